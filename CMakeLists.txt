@@ -1,0 +1,37 @@
+cmake_minimum_required(VERSION 3.25)
+project(ergopark VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Feedback-controlled parking incentives, abstract and in SUMO")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+
+option(ERGOPARK_WARNINGS_AS_ERRORS "Treat warnings on ergopark's own targets as errors" OFF)
+option(ERGOPARK_NATIVE "Optimise for this machine's CPU (-march=native)" OFF)
+option(ERGOPARK_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(ERGOPARK_BUILD_TESTS "Build the tests" ON)
+option(ERGOPARK_BUILD_BENCHMARKS "Build the benchmarks" ON)
+
+include(ErgoparkOptions)   # ergopark_options: warnings/sanitizers, linked only by our targets
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(fmt REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
+find_package(PCG REQUIRED)
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+
+add_subdirectory(src)
+
+if(ERGOPARK_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(ERGOPARK_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,15 @@
+# Warnings and sanitizers live on an INTERFACE target that only ergopark's own targets link,
+# so third-party headers and find_package targets are never built with -Werror.
+add_library(ergopark_options INTERFACE)
+target_compile_options(ergopark_options INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion -Wnon-virtual-dtor
+  -Wold-style-cast -Wcast-align -Woverloaded-virtual -Wdouble-promotion
+  $<$<BOOL:${ERGOPARK_WARNINGS_AS_ERRORS}>:-Werror>
+  # GCC 12 reports false maybe-uninitialized warnings inside its own AVX-512 intrinsics when Eigen's
+  # packet code is inlined into ours; they are not about our code.
+  $<$<BOOL:${ERGOPARK_NATIVE}>:-march=native -Wno-maybe-uninitialized>)
+if(ERGOPARK_SANITIZE)
+  target_compile_options(ergopark_options INTERFACE
+    -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  target_link_options(ergopark_options INTERFACE -fsanitize=address,undefined)
+endif()

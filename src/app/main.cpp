@@ -1,0 +1,22 @@
+#include "app/commands.hpp"
+#include "scenario/input_error.hpp"
+
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include <cstdio>
+#include <exception>
+
+int main(int argc, char** argv) {
+  spdlog::set_pattern("[%l] %v");
+  spdlog::set_default_logger(spdlog::stderr_color_mt("ergopark"));
+  try {
+    return ergopark::app::run_cli(argc, argv);
+  } catch (const ergopark::scenario::InputError& e) {
+    for (const auto& problem : e.problems()) std::fprintf(stderr, "error: %s\n", problem.to_string().c_str());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 1;
+  }
+}

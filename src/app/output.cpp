@@ -1,0 +1,56 @@
+#include "app/output.hpp"
+
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+#include <system_error>
+#include <unistd.h>
+
+namespace ergopark::app {
+
+void write_atomically(const std::filesystem::path& path, std::string_view content) {
+  const std::filesystem::path temporary = path.string() + fmt::format(".tmp.{}", ::getpid());
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    out.write(content.data(), static_cast<std::streamsize>(content.size()));
+    out.flush();
+    if (!out) {
+      std::error_code ignored;
+      std::filesystem::remove(temporary, ignored);
+      throw std::runtime_error("cannot write " + path.string());
+    }
+  }
+  std::filesystem::rename(temporary, path);
+}
+
+std::string stats_csv(const loop::SignalLayout& layout, const loop::StepStatistics& stats) {
+  fmt::memory_buffer out;
+  fmt::format_to(std::back_inserter(out), "step,signal,mean,std,min,max\n");
+  const auto& names = layout.names();
+  for (std::size_t k = 0; k < stats.steps(); ++k)
+    for (std::size_t s = 0; s < names.size(); ++s)
+      fmt::format_to(std::back_inserter(out), "{},{},{},{},{},{}\n", k, names[s], stats.mean(k, s), stats.stddev(k, s),
+                     stats.min(k, s), stats.max(k, s));
+  return fmt::to_string(out);
+}
+
+std::vector<SignalSummary> summarise(const loop::SignalLayout& layout, const loop::StepStatistics& stats) {
+  std::vector<SignalSummary> summary;
+  const std::size_t first = stats.steps() / 2;
+  const double n = static_cast<double>(stats.steps() - first);
+  for (std::size_t s = 0; s < layout.size(); ++s) {
+    SignalSummary entry{layout.names()[s], 0.0, 0.0};
+    for (std::size_t k = first; k < stats.steps(); ++k) {
+      entry.mean += stats.mean(k, s);
+      entry.std += stats.stddev(k, s);
+    }
+    entry.mean /= n;
+    entry.std /= n;
+    summary.push_back(entry);
+  }
+  return summary;
+}
+
+}  // namespace ergopark::app

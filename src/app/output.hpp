@@ -1,0 +1,27 @@
+#pragma once
+// The data ergopark writes. Every file is written to a temporary name beside its target and renamed,
+// so an interrupted run never leaves a truncated file behind.
+#include "loop/signals.hpp"
+#include "loop/step_statistics.hpp"
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+namespace ergopark::app {
+
+void write_atomically(const std::filesystem::path& path, std::string_view content);
+
+// Long form: step,signal,mean,std,min,max; std is the sample standard deviation across runs.
+std::string stats_csv(const loop::SignalLayout& layout, const loop::StepStatistics& stats);
+
+// Per signal: mean over runs and steps K/2..K-1 of the per-step means, and the per-step standard
+// deviation across runs averaged over the same steps.
+struct SignalSummary {
+  std::string name;
+  double mean = 0.0;
+  double std = 0.0;
+};
+std::vector<SignalSummary> summarise(const loop::SignalLayout& layout, const loop::StepStatistics& stats);
+
+}  // namespace ergopark::app

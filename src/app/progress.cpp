@@ -1,0 +1,36 @@
+#include "app/progress.hpp"
+
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <unistd.h>
+
+namespace ergopark::app {
+
+Progress::Progress(std::string unit, std::size_t total, bool quiet)
+    : unit_(std::move(unit)), total_(total), enabled_(!quiet && ::isatty(STDERR_FILENO) != 0),
+      start_(std::chrono::steady_clock::now()), last_(start_) {}
+
+Progress::~Progress() {
+  if (drawn_) std::fputs("\n", stderr);
+}
+
+void Progress::update(std::size_t done) {
+  if (!enabled_) return;
+  std::lock_guard lock(mutex_);
+  const auto now = std::chrono::steady_clock::now();
+  if (done < total_ && now - last_ < std::chrono::milliseconds(100)) return;
+  last_ = now;
+  draw(done);
+}
+
+void Progress::draw(std::size_t done) {
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  const double rate = elapsed > 0.0 ? static_cast<double>(done) / elapsed : 0.0;
+  const double left = rate > 0.0 ? static_cast<double>(total_ - done) / rate : 0.0;
+  fmt::print(stderr, "\r{}/{} {}  {:.1f} {}/s  {:.0f} s left   ", done, total_, unit_, rate, unit_, left);
+  std::fflush(stderr);
+  drawn_ = true;
+}
+
+}  // namespace ergopark::app

@@ -1,0 +1,30 @@
+#pragma once
+// Progress of a long run on a terminal: done/total, rate and time left, redrawn at most 10 times a
+// second on stderr. Silent when stderr is not a terminal or when quiet.
+#include <chrono>
+#include <mutex>
+#include <string>
+
+namespace ergopark::app {
+
+class Progress {
+ public:
+  Progress(std::string unit, std::size_t total, bool quiet);
+  ~Progress();
+  Progress(const Progress&) = delete;
+  Progress& operator=(const Progress&) = delete;
+
+  void update(std::size_t done);  // thread-safe
+
+ private:
+  void draw(std::size_t done);
+
+  std::string unit_;
+  std::size_t total_;
+  bool enabled_;
+  bool drawn_ = false;
+  std::chrono::steady_clock::time_point start_, last_;
+  std::mutex mutex_;
+};
+
+}  // namespace ergopark::app

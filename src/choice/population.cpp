@@ -1,0 +1,163 @@
+#include "choice/population.hpp"
+
+#include "choice/logit.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <stdexcept>
+#include <string>
+
+namespace ergopark::choice {
+namespace {
+
+constexpr double kTwoTo32 = 4294967296.0;
+
+}  // namespace
+
+Population::Population(std::span<const DriverClass> classes, random::Rng& taste_rng) {
+  if (classes.empty()) throw std::invalid_argument("population: no driver classes");
+  num_suburbs_ = classes.front().incentive_weight.size();
+  std::size_t groups = 0;
+  for (const DriverClass& c : classes) {
+    if (c.incentive_weight.size() != num_suburbs_ || c.attribute_utility.size() != num_suburbs_ + 1)
+      throw std::invalid_argument("population: class '" + c.name + "' has " +
+                                  std::to_string(c.incentive_weight.size()) + " incentive weights and " +
+                                  std::to_string(c.attribute_utility.size()) +
+                                  " location utilities; expected M and M + 1 with M = " +
+                                  std::to_string(num_suburbs_));
+    groups += c.taste.heterogeneous() ? c.count : (c.count > 0 ? 1 : 0);
+    num_drivers_ += c.count;
+    class_names_.push_back(c.name);
+  }
+  if (num_drivers_ == 0) throw std::invalid_argument("population: no drivers");
+
+  const auto locations = static_cast<Eigen::Index>(num_locations());
+  const auto suburbs = static_cast<Eigen::Index>(num_suburbs_);
+  base_.resize(static_cast<Eigen::Index>(groups), locations);
+  incentive_weight_.resize(static_cast<Eigen::Index>(groups), suburbs);
+  Eigen::Index g = 0;
+  for (std::size_t c = 0; c < classes.size(); ++c) {
+    const DriverClass& dc = classes[c];
+    const bool each_own = dc.taste.heterogeneous();
+    const std::size_t n_groups = each_own ? dc.count : (dc.count > 0 ? 1 : 0);
+    for (std::size_t i = 0; i < n_groups; ++i, ++g) {
+      const double z = each_own ? random::standard_normal(taste_rng) : 0.0;
+      const double w = each_own ? random::standard_normal(taste_rng) : 0.0;
+      for (Eigen::Index j = 0; j < suburbs; ++j)
+        incentive_weight_(g, j) = dc.incentive_weight[static_cast<std::size_t>(j)] + dc.taste.incentive_weight_sd * z;
+      for (Eigen::Index l = 0; l < locations; ++l) base_(g, l) = dc.attribute_utility[static_cast<std::size_t>(l)];
+      base_(g, suburbs) += dc.city_bias + dc.taste.bias_sd * w;
+      group_size_.push_back(each_own ? 1 : dc.count);
+      group_class_.push_back(c);
+      group_end_driver_.push_back((group_end_driver_.empty() ? 0 : group_end_driver_.back()) + group_size_.back());
+    }
+  }
+}
+
+std::size_t Population::group_of_driver(std::size_t driver) const {
+  if (driver >= num_drivers_)
+    throw std::out_of_range("population: driver " + std::to_string(driver) + " of " + std::to_string(num_drivers_));
+  return static_cast<std::size_t>(
+      std::upper_bound(group_end_driver_.begin(), group_end_driver_.end(), driver) - group_end_driver_.begin());
+}
+
+std::size_t Population::class_of_driver(std::size_t driver) const { return group_class_[group_of_driver(driver)]; }
+
+void Population::driver_utilities(std::size_t driver, std::span<const double> incentive,
+                                  std::span<double> out) const {
+  assert(incentive.size() == num_suburbs_ && out.size() == num_locations());
+  const auto g = static_cast<Eigen::Index>(group_of_driver(driver));
+  for (std::size_t l = 0; l < num_locations(); ++l) out[l] = base_(g, static_cast<Eigen::Index>(l));
+  for (std::size_t j = 0; j < num_suburbs_; ++j)
+    out[j] += incentive_weight_(g, static_cast<Eigen::Index>(j)) * incentive[j];
+}
+
+Population::Workspace Population::make_workspace() const {
+  Workspace ws;
+  ws.weight.resize(base_.rows(), base_.cols());
+  ws.thresholds.resize(num_suburbs_);
+  ws.at_or_above.resize(num_suburbs_);
+  ws.bits.resize(128);
+  return ws;
+}
+
+void Population::draw_group(std::size_t g, random::Rng& rng, Workspace& ws, std::span<double> counts) const {
+  // A driver's location is the number of cumulative thresholds at or below its 32-bit uniform; each
+  // 64-bit draw serves two drivers. Drawing a batch first and counting, per threshold, the uniforms at
+  // or above it turns the per-driver work into comparisons the compiler vectorises.
+  std::fill(ws.at_or_above.begin(), ws.at_or_above.end(), 0U);
+  for (std::size_t left = group_size_[g]; left > 0;) {
+    const std::size_t drivers = std::min(left, 2 * ws.bits.size());
+    const std::size_t pairs = drivers / 2;
+    const std::span<std::uint64_t> bits(ws.bits.data(), (drivers + 1) / 2);
+    rng.fill(bits);
+    for (std::size_t j = 0; j < num_suburbs_; ++j) {
+      const std::uint64_t t = ws.thresholds[j];
+      std::uint64_t count = 0;
+      for (std::size_t i = 0; i < pairs; ++i)
+        count += static_cast<std::uint64_t>((bits[i] & 0xffffffffULL) >= t) + static_cast<std::uint64_t>((bits[i] >> 32) >= t);
+      if (drivers % 2 == 1) count += static_cast<std::uint64_t>((bits[pairs] >> 32) >= t);
+      ws.at_or_above[j] += count;
+    }
+    left -= drivers;
+  }
+  double* c = counts.data() + group_class_[g] * num_locations();
+  std::uint64_t previous = group_size_[g];
+  for (std::size_t j = 0; j < num_suburbs_; ++j) {
+    c[j] += static_cast<double>(previous - ws.at_or_above[j]);
+    previous = ws.at_or_above[j];
+  }
+  c[num_suburbs_] += static_cast<double>(previous);
+}
+
+void Population::sample(std::span<const double> incentive, random::Rng& rng, Workspace& ws,
+                        std::span<double> counts) const {
+  assert(incentive.size() == num_suburbs_ && counts.size() == num_classes() * num_locations());
+  const auto suburbs = static_cast<Eigen::Index>(num_suburbs_);
+  // Log-sum-exp form: subtract each group's largest utility before exponentiating (Eigen vectorises exp).
+  ws.weight = base_;
+  for (Eigen::Index j = 0; j < suburbs; ++j) ws.weight.col(j) += incentive_weight_.col(j) * incentive[static_cast<std::size_t>(j)];
+  ws.weight.colwise() -= ws.weight.rowwise().maxCoeff();
+  ws.weight = ws.weight.exp();
+  for (std::size_t g = 0; g < group_size_.size(); ++g) {
+    const auto row = static_cast<Eigen::Index>(g);
+    const double scale = kTwoTo32 / ws.weight.row(row).sum();
+    double cumulative = 0.0;
+    for (Eigen::Index j = 0; j < suburbs; ++j) {
+      cumulative += ws.weight(row, j);
+      ws.thresholds[static_cast<std::size_t>(j)] = static_cast<std::uint64_t>(cumulative * scale);
+    }
+    draw_group(g, rng, ws, counts);
+  }
+}
+
+void Population::sample_given(std::span<const double> class_probabilities, random::Rng& rng, Workspace& ws,
+                              std::span<double> counts) const {
+  const std::size_t locations = num_locations();
+  assert(class_probabilities.size() == num_classes() * locations && counts.size() == class_probabilities.size());
+  for (std::size_t g = 0; g < group_size_.size(); ++g) {
+    const double* p = class_probabilities.data() + group_class_[g] * locations;
+    double cumulative = 0.0;
+    for (std::size_t j = 0; j < num_suburbs_; ++j) {
+      cumulative += p[j];
+      ws.thresholds[j] = static_cast<std::uint64_t>(std::min(cumulative, 1.0) * kTwoTo32);
+    }
+    draw_group(g, rng, ws, counts);
+  }
+}
+
+std::size_t Population::sample_driver(std::size_t driver, std::span<const double> incentive,
+                                      random::Rng& rng) const {
+  std::vector<double> utility(num_locations());
+  driver_utilities(driver, incentive, utility);
+  logit_probabilities(utility, utility);
+  const double u = random::uniform01(rng);
+  double cumulative = 0.0;
+  for (std::size_t l = 0; l + 1 < utility.size(); ++l) {
+    cumulative += utility[l];
+    if (u < cumulative) return l;
+  }
+  return num_suburbs_;
+}
+
+}  // namespace ergopark::choice

@@ -1,0 +1,97 @@
+#pragma once
+// The drivers: the "plant" of the paper's Fig. 2 in its abstract form. Each driver i chooses a location
+// l in {Suburb_1, ..., Suburb_M, City} with multinomial-logit probabilities over
+//   U_j    = gamma_j0 * pi_j + sum_k gamma_jk X_jk     (suburb j = 0..M-1)
+//   U_City = bias        + sum_k gamma_Ck X_Ck         (location index M)
+// Locations are indexed 0..M-1 for the suburbs and M for the City everywhere in ergopark.
+#include "random/random.hpp"
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace ergopark::choice {
+
+// Taste heterogeneity within a class (mixed logit). Driver i of the class gets
+//   gamma^i_j0 = gamma_j0 + incentive_weight_sd * z_i   (one z_i ~ N(0,1) for all suburbs: the driver's
+//                                                        sensitivity to money)
+//   bias^i     = bias + bias_sd * w_i                    (w_i ~ N(0,1))
+struct Taste {
+  double incentive_weight_sd = 0.0;
+  double bias_sd = 0.0;
+  bool heterogeneous() const { return incentive_weight_sd > 0.0 || bias_sd > 0.0; }
+};
+
+// A class of drivers (the paper's populations, e.g. electric and combustion cars).
+struct DriverClass {
+  std::string name;
+  std::size_t count = 0;
+  std::vector<double> incentive_weight;   // gamma_j0 per suburb, size M
+  std::vector<double> attribute_utility;  // sum_k gamma_lk X_lk per location, size M + 1 (City last)
+  double city_bias = 0.0;
+  Taste taste;
+};
+
+// The drivers of one run. Drivers with identical utilities form a group (a homogeneous class is one
+// group; a heterogeneous class is one group per driver), so the same code samples both at full speed.
+// Drivers are numbered class by class, in the order of the classes given.
+// Immutable once built; sampling state lives in a Workspace owned by the caller.
+class Population {
+ public:
+  // Throws std::invalid_argument on inconsistent sizes or an empty population. Heterogeneous tastes
+  // are drawn from taste_rng.
+  Population(std::span<const DriverClass> classes, random::Rng& taste_rng);
+
+  std::size_t num_suburbs() const { return num_suburbs_; }
+  std::size_t num_locations() const { return num_suburbs_ + 1; }
+  std::size_t num_classes() const { return class_names_.size(); }
+  std::size_t num_drivers() const { return num_drivers_; }
+  std::size_t num_groups() const { return group_size_.size(); }
+  const std::vector<std::string>& class_names() const { return class_names_; }
+  std::size_t class_of_driver(std::size_t driver) const;
+
+  // Utilities U_l of one driver at the given incentives (size M), into out (size M + 1).
+  void driver_utilities(std::size_t driver, std::span<const double> incentive, std::span<double> out) const;
+
+  // Scratch space for sample(); reused across steps so the hot loop never allocates.
+  struct Workspace {
+    Eigen::ArrayXXd weight;  // groups x locations
+    std::vector<std::uint64_t> thresholds;   // cumulative probabilities scaled to 2^32, per suburb
+    std::vector<std::uint64_t> at_or_above;  // drivers whose uniform is >= each threshold
+    std::vector<std::uint64_t> bits;         // a batch of random bits, two drivers per entry
+  };
+  Workspace make_workspace() const;
+
+  // Every driver draws a location from the logit at `incentive`; adds the number of drivers of class c
+  // choosing location l to counts[c * (M + 1) + l].
+  void sample(std::span<const double> incentive, random::Rng& rng, Workspace& ws,
+              std::span<double> counts) const;
+
+  // Every driver of class c draws from class_probabilities[c * (M + 1) + l] instead (the paper's random
+  // initial conditions); counts as above.
+  void sample_given(std::span<const double> class_probabilities, random::Rng& rng, Workspace& ws,
+                    std::span<double> counts) const;
+
+  // One driver's draw at `incentive` (a SUMO commuter choosing at departure). Returns the location.
+  std::size_t sample_driver(std::size_t driver, std::span<const double> incentive, random::Rng& rng) const;
+
+ private:
+  std::size_t group_of_driver(std::size_t driver) const;
+  // Draws group g's drivers from ws.thresholds (cumulative probabilities scaled to 2^32) and adds them
+  // to their class's row of counts.
+  void draw_group(std::size_t g, random::Rng& rng, Workspace& ws, std::span<double> counts) const;
+
+  std::size_t num_suburbs_ = 0;
+  std::size_t num_drivers_ = 0;
+  std::vector<std::string> class_names_;
+  Eigen::ArrayXXd base_;             // groups x locations: attribute utilities, City bias included
+  Eigen::ArrayXXd incentive_weight_;  // groups x suburbs
+  std::vector<std::size_t> group_size_;
+  std::vector<std::size_t> group_class_;
+  std::vector<std::size_t> group_end_driver_;  // prefix sums of group sizes
+};
+
+}  // namespace ergopark::choice

@@ -1,0 +1,26 @@
+#pragma once
+// The plant of Fig. 2: the drivers, abstract or in SUMO. It takes the incentives pi[k] offered at step k
+// and returns what was realised: occupancy per location, each class's choices, plant metrics.
+#include "random/random.hpp"
+
+#include <cstdint>
+#include <span>
+
+namespace ergopark::loop {
+
+struct PlantOutput {
+  std::span<double> occupancy;  // M + 1, City last
+  std::span<double> choices;    // classes x (M + 1), row-major
+  std::span<double> metrics;    // the plant's metric names, in order
+};
+
+class Plant {
+ public:
+  virtual ~Plant() = default;
+  // Begins run `run` (random initial conditions come from rng).
+  virtual void start_run(std::uint64_t run, random::Rng& rng) = 0;
+  // Realises step k under incentives pi[k]. The outputs arrive zeroed.
+  virtual void step(std::size_t k, std::span<const double> incentive, random::Rng& rng, const PlantOutput& out) = 0;
+};
+
+}  // namespace ergopark::loop

@@ -1,0 +1,46 @@
+#pragma once
+// Statistics across runs of every signal at every step, streamed: memory is steps x signals whatever
+// the number of runs. Welford updates within a batch of runs, Chan et al.'s pairwise formula to merge
+// batches. Floating-point merging is not associative, so callers that want results independent of
+// parallelism merge batches of fixed composition in a fixed order (see Ensemble).
+#include <cstddef>
+#include <span>
+#include <vector>
+
+namespace ergopark::loop {
+
+class StepStatistics {
+ public:
+  StepStatistics() = default;
+  StepStatistics(std::size_t steps, std::size_t signals);
+
+  std::size_t steps() const { return steps_; }
+  std::size_t signals() const { return signals_; }
+
+  void add(std::size_t step, std::span<const double> row);
+  void merge(const StepStatistics& other);
+  void clear();
+
+  std::size_t count(std::size_t step) const { return count_[step]; }
+  double mean(std::size_t step, std::size_t signal) const { return mean_[at(step, signal)]; }
+  // Sample standard deviation across runs (n - 1 in the denominator); 0 for a single run.
+  double stddev(std::size_t step, std::size_t signal) const;
+  double min(std::size_t step, std::size_t signal) const { return min_[at(step, signal)]; }
+  double max(std::size_t step, std::size_t signal) const { return max_[at(step, signal)]; }
+
+  // Raw state, for moving statistics between processes and to checkpoints bit-exactly.
+  struct Raw {
+    std::vector<double> count, mean, m2, min, max;
+  };
+  Raw raw() const;
+  static StepStatistics from_raw(std::size_t steps, std::size_t signals, const Raw& raw);
+
+ private:
+  std::size_t at(std::size_t step, std::size_t signal) const { return step * signals_ + signal; }
+
+  std::size_t steps_ = 0, signals_ = 0;
+  std::vector<std::size_t> count_;
+  std::vector<double> mean_, m2_, min_, max_;
+};
+
+}  // namespace ergopark::loop

@@ -1,0 +1,433 @@
+#include "scenario/scenario.hpp"
+
+#include "scenario/yaml_reader.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <set>
+#include <sstream>
+
+namespace ergopark::scenario {
+namespace {
+
+// Marginal stability (a pole on the unit circle, e.g. a PI controller's integrator) gets a warning;
+// a spectral radius beyond this is unstable and refused unless the scenario accepts it.
+constexpr double kUnitCircleTolerance = 1e-12;
+
+bool valid_name(const std::string& name) {
+  static const std::regex pattern("[A-Za-z][A-Za-z0-9_-]*");
+  return std::regex_match(name, pattern);
+}
+
+std::optional<std::string> name_of(MapReader& map) {
+  auto name = map.text("name", true);
+  if (name && !valid_name(*name)) {
+    map.report("name", "expected a name of letters, digits, '_' or '-' starting with a letter, found '" + *name + "'");
+    return std::nullopt;
+  }
+  return name;
+}
+
+std::optional<Eigen::MatrixXd> matrix(MapReader& map, std::string_view key) {
+  const YAML::Node node = map.child(key, true);
+  if (!node.IsDefined()) return std::nullopt;
+  if (auto scalar = as_number(node)) return Eigen::MatrixXd::Constant(1, 1, *scalar);
+  const auto fail = [&](const YAML::Node& at) {
+    map.diagnostics().report(at.Mark(), map.key_path(key),
+                             "expected a matrix (a number or a list of rows of numbers), found " + describe(at));
+    return std::nullopt;
+  };
+  if (!node.IsSequence()) return fail(node);
+  const auto rows = static_cast<Eigen::Index>(node.size());
+  if (rows == 0) return Eigen::MatrixXd(0, 0);
+  const auto cols = static_cast<Eigen::Index>(node[0].IsSequence() ? node[0].size() : 0);
+  Eigen::MatrixXd m(rows, cols);
+  for (Eigen::Index i = 0; i < rows; ++i) {
+    const YAML::Node row = node[static_cast<std::size_t>(i)];
+    if (!row.IsSequence() || static_cast<Eigen::Index>(row.size()) != cols) return fail(row);
+    for (Eigen::Index j = 0; j < cols; ++j) {
+      const auto value = as_number(row[static_cast<std::size_t>(j)]);
+      if (!value) return fail(row[static_cast<std::size_t>(j)]);
+      m(i, j) = *value;
+    }
+  }
+  return m;
+}
+
+std::optional<control::StateSpace> state_space(MapReader& map) {
+  auto A = matrix(map, "A");
+  auto B = matrix(map, "B");
+  auto C = matrix(map, "C");
+  auto D = matrix(map, "D");
+  if (!A || !B || !C || !D) return std::nullopt;
+  try {
+    return control::StateSpace(*A, *B, *C, *D);
+  } catch (const std::invalid_argument& e) {
+    map.report("A", e.what());
+    return std::nullopt;
+  }
+}
+
+std::optional<std::size_t> steps_of(MapReader& map) {
+  auto steps = map.integer("steps", true);
+  if (!steps) return std::nullopt;
+  if (*steps < 1 || *steps > 100000) {
+    map.check("steps", false, "an integer from 1 to 100000", static_cast<double>(*steps));
+    return std::nullopt;
+  }
+  return static_cast<std::size_t>(*steps);
+}
+
+std::optional<control::StateSpace> controller_system(MapReader& map, std::string& type) {
+  type = map.text("type", true).value_or("");
+  if (type == "lag") {
+    auto alpha = map.number("alpha", true), beta = map.number("beta", true), kappa = map.number("kappa", true);
+    if (alpha && beta && kappa) return control::lag_controller(*alpha, *beta, *kappa);
+  } else if (type == "pi") {
+    auto kp = map.number("kp", true), ki = map.number("ki", true);
+    if (kp && ki) return control::pi_controller(*kp, *ki);
+  } else if (type == "state_space") {
+    return state_space(map);
+  } else if (map.has("type")) {
+    map.report("type", "expected lag, pi or state_space, found '" + type + "'");
+  }
+  return std::nullopt;
+}
+
+std::optional<control::StateSpace> filter_system(MapReader& map, std::string& type) {
+  type = map.text("type", true).value_or("");
+  if (type == "delay") {
+    if (auto steps = steps_of(map)) return control::delay(*steps);
+  } else if (type == "moving_average") {
+    if (auto steps = steps_of(map)) return control::moving_average(*steps);
+  } else if (type == "state_space") {
+    auto system = state_space(map);
+    if (system && !system->is_strictly_proper()) {
+      map.report("D", "expected D = 0: a filter must be strictly proper, since its output sets the incentive "
+                      "that produces its own input");
+      return std::nullopt;
+    }
+    return system;
+  } else if (map.has("type")) {
+    map.report("type", "expected delay, moving_average or state_space, found '" + type + "'");
+  }
+  return std::nullopt;
+}
+
+// Theorem 1 needs every controller and filter stable (spectral radius < 1).
+void check_stability(MapReader& map, std::string_view key, const control::StateSpace& system, bool accept_unstable) {
+  const double radius = system.spectral_radius();
+  if (radius > 1.0 + kUnitCircleTolerance && !accept_unstable)
+    map.report(key, fmt::format("expected a stable system (spectral radius < 1, Theorem 1), found spectral radius "
+                                "{:.6g}; set accept_unstable: true on the suburb to run it anyway",
+                                radius));
+}
+
+std::optional<Suburb> parse_suburb(Diagnostics& d, const YAML::Node& node, const std::string& path) {
+  MapReader map(d, node, path);
+  if (!map.ok()) return std::nullopt;
+  const std::size_t before = d.size();
+  const std::string name = name_of(map).value_or("");
+  const auto reference = map.number("reference", true);
+  if (reference) map.check("reference", *reference >= 0.0, "a reference >= 0 (drivers)", *reference);
+  const auto capacity = map.number("capacity", false);
+  if (capacity) map.check("capacity", *capacity > 0.0, "a capacity > 0 (parking spaces)", *capacity);
+  if (reference && capacity && *capacity > 0.0)
+    map.check("reference", *reference <= *capacity, fmt::format("a reference <= capacity {}", *capacity), *reference);
+  const bool accept_unstable = map.boolean("accept_unstable", false).value_or(false);
+  std::string controller_type, filter_type;
+
+  std::optional<control::StateSpace> controller, filter;
+  if (YAML::Node c = map.child("controller", true); c.IsDefined()) {
+    MapReader cm(d, c, map.key_path("controller"));
+    if (cm.ok()) controller = controller_system(cm, controller_type);
+    if (controller) check_stability(map, "controller", *controller, accept_unstable);
+    cm.finish();
+  }
+  if (YAML::Node f = map.child("filter", true); f.IsDefined()) {
+    MapReader fm(d, f, map.key_path("filter"));
+    if (fm.ok()) filter = filter_system(fm, filter_type);
+    if (filter) check_stability(map, "filter", *filter, accept_unstable);
+    fm.finish();
+  }
+  std::optional<control::Limits> limits;
+  if (YAML::Node l = map.child("incentive_limits", false); l.IsDefined()) {
+    MapReader lm(d, l, map.key_path("incentive_limits"));
+    const auto lo = lm.number("min", true), hi = lm.number("max", true);
+    if (lo && hi) {
+      lm.check("max", *lo <= *hi, fmt::format("max >= min = {}", *lo), *hi);
+      limits = control::Limits{*lo, *hi};
+    }
+    if (controller && controller->is_strictly_proper())
+      map.report("incentive_limits", "limits need a controller with direct feedthrough (D != 0) for anti-windup");
+    lm.finish();
+  }
+  map.finish();
+  if (d.size() != before || !reference || !controller || !filter) return std::nullopt;
+  return Suburb{name, capacity, controller_type, filter_type, accept_unstable,
+                loop::SuburbControl{*reference, control::Controller(*controller, limits), *filter}};
+}
+
+// A per-location table {location: value}, every location present.
+std::optional<std::vector<double>> location_values(MapReader& map, std::string_view key,
+                                                   const std::vector<std::string>& locations, bool required) {
+  const YAML::Node node = map.child(key, required);
+  if (!node.IsDefined()) return std::nullopt;
+  MapReader table(map.diagnostics(), node, map.key_path(key));
+  if (!table.ok()) return std::nullopt;
+  std::vector<double> values;
+  bool complete = true;
+  for (const auto& l : locations) {
+    const auto v = table.number(l, true);
+    complete = complete && v.has_value();
+    values.push_back(v.value_or(0.0));
+  }
+  table.finish();
+  if (!complete) return std::nullopt;
+  return values;
+}
+
+// sum_k gamma_lk X_lk per location, from `attributes: {location: {attribute: X}}` and
+// `weights: {attribute: gamma}` (the same at every location) or `weights: {location: {attribute: gamma}}`.
+std::optional<std::vector<double>> attribute_sums(MapReader& map, const std::vector<std::string>& locations) {
+  const YAML::Node attributes = map.child("attributes", true);
+  const YAML::Node weights = map.child("weights", true);
+  if (!attributes.IsDefined() || !weights.IsDefined()) return std::nullopt;
+  Diagnostics& d = map.diagnostics();
+  MapReader am(d, attributes, map.key_path("attributes"));
+  MapReader wm(d, weights, map.key_path("weights"));
+  if (!am.ok() || !wm.ok()) return std::nullopt;
+  const bool per_location = std::any_of(weights.begin(), weights.end(), [](const auto& e) { return e.second.IsMap(); });
+  std::vector<double> sums;
+  bool complete = true;
+  std::map<std::string, std::unique_ptr<MapReader>> shared_weights;
+  for (const auto& l : locations) {
+    const YAML::Node x = am.child(l, true);
+    if (!x.IsDefined()) {
+      complete = false;
+      sums.push_back(0.0);
+      continue;
+    }
+    MapReader xm(d, x, am.key_path(l));
+    YAML::Node location_weights = per_location ? wm.child(l, true) : weights;
+    if (!xm.ok() || !location_weights.IsDefined()) {
+      complete = false;
+      sums.push_back(0.0);
+      continue;
+    }
+    double sum = 0.0;
+    for (const auto& entry : x) {
+      const std::string attribute = entry.first.as<std::string>("");
+      const auto value = xm.number(attribute, true);
+      const YAML::Node w = location_weights[attribute];
+      const auto gamma = as_number(w);
+      if (!gamma) {
+        d.report(w.IsDefined() ? w.Mark() : location_weights.Mark(),
+                 (per_location ? wm.key_path(l) : wm.path()) + "." + attribute,
+                 "expected a weight for attribute '" + attribute + "', found " + describe(w));
+        complete = false;
+      }
+      if (value && gamma) sum += *value * *gamma;
+      complete = complete && value.has_value();
+    }
+    xm.finish();
+    sums.push_back(sum);
+  }
+  if (per_location) wm.finish();
+  am.finish();
+  if (!complete) return std::nullopt;
+  return sums;
+}
+
+std::optional<choice::DriverClass> parse_class(Diagnostics& d, const YAML::Node& node, const std::string& path,
+                                               const std::vector<std::string>& suburbs,
+                                               const std::vector<std::string>& locations) {
+  MapReader map(d, node, path);
+  if (!map.ok()) return std::nullopt;
+  const std::size_t before = d.size();
+  choice::DriverClass c;
+  c.name = name_of(map).value_or("");
+  if (const auto count = map.integer("count", true)) {
+    map.check("count", *count >= 1, "a class with at least 1 driver", static_cast<double>(*count));
+    c.count = static_cast<std::size_t>(std::max(0LL, *count));
+  }
+  c.city_bias = map.number("bias", false).value_or(0.0);
+
+  const YAML::Node iw = map.child("incentive_weight", true);
+  if (auto scalar = as_number(iw)) {
+    c.incentive_weight.assign(suburbs.size(), *scalar);
+  } else if (iw.IsDefined()) {
+    if (auto per = location_values(map, "incentive_weight", suburbs, true)) c.incentive_weight = *per;
+  }
+
+  const bool sums = map.has("utility");
+  const bool named = map.has("attributes") || map.has("weights");
+  std::optional<std::vector<double>> utility;
+  if (sums && named) {
+    map.report("utility", "give either utility (precomputed sums) or attributes with weights, not both");
+  } else if (named) {
+    utility = attribute_sums(map, locations);
+  } else {
+    utility = location_values(map, "utility", locations, true);
+  }
+  // Mark the alternative keys as known for the unknown-key check.
+  map.child("utility", false), map.child("attributes", false), map.child("weights", false);
+  if (utility) c.attribute_utility = *utility;
+
+  if (YAML::Node t = map.child("taste", false); t.IsDefined()) {
+    MapReader tm(d, t, map.key_path("taste"));
+    c.taste.incentive_weight_sd = tm.number("incentive_weight_sd", false).value_or(0.0);
+    c.taste.bias_sd = tm.number("bias_sd", false).value_or(0.0);
+    tm.check("incentive_weight_sd", c.taste.incentive_weight_sd >= 0.0, "a standard deviation >= 0",
+             c.taste.incentive_weight_sd);
+    tm.check("bias_sd", c.taste.bias_sd >= 0.0, "a standard deviation >= 0", c.taste.bias_sd);
+    tm.finish();
+  }
+  map.finish();
+  if (d.size() != before) return std::nullopt;
+  return c;
+}
+
+template <class T, class Parse>
+std::vector<T> parse_list(MapReader& top, std::string_view key, Parse parse) {
+  std::vector<T> items;
+  const YAML::Node list = top.child(key, true);
+  if (!list.IsDefined()) return items;
+  if (!list.IsSequence() || list.size() == 0) {
+    top.report(key, "expected a non-empty list, found " + describe(list));
+    return items;
+  }
+  for (std::size_t i = 0; i < list.size(); ++i)
+    if (auto item = parse(list[i], top.key_path(key) + "[" + std::to_string(i) + "]")) items.push_back(std::move(*item));
+  return items;
+}
+
+void check_unique_names(Diagnostics& d, const YAML::Node& root, const Scenario& s) {
+  std::set<std::string> seen{s.city};
+  const auto check = [&](const std::string& name, std::string_view list, std::size_t i) {
+    if (!seen.insert(name).second)
+      d.report(root[std::string(list)][i]["name"].Mark(), fmt::format("{}[{}].name", list, i),
+               "expected a name not used by the city or another suburb, found '" + name + "' again");
+  };
+  for (std::size_t i = 0; i < s.suburbs.size(); ++i) check(s.suburbs[i].name, "suburbs", i);
+  std::set<std::string> classes;
+  for (std::size_t i = 0; i < s.classes.size(); ++i)
+    if (!classes.insert(s.classes[i].name).second)
+      d.report(root["classes"][i]["name"].Mark(), fmt::format("classes[{}].name", i),
+               "expected a class name not used before, found '" + s.classes[i].name + "' again");
+}
+
+}  // namespace
+
+std::size_t Scenario::num_drivers() const {
+  std::size_t n = 0;
+  for (const auto& c : classes) n += c.count;
+  return n;
+}
+
+std::vector<std::string> Scenario::suburb_names() const {
+  std::vector<std::string> names;
+  for (const auto& s : suburbs) names.push_back(s.name);
+  return names;
+}
+
+std::vector<std::string> Scenario::class_names() const {
+  std::vector<std::string> names;
+  for (const auto& c : classes) names.push_back(c.name);
+  return names;
+}
+
+loop::FeedbackLoop Scenario::feedback_loop() const {
+  std::vector<loop::SuburbControl> controls;
+  for (const auto& s : suburbs) controls.push_back(s.control);
+  return loop::FeedbackLoop(std::move(controls));
+}
+
+loop::SignalLayout Scenario::signal_layout(std::vector<std::string> metrics) const {
+  return loop::SignalLayout(suburb_names(), city, class_names(), std::move(metrics));
+}
+
+Scenario parse_scenario(const std::string& text, const std::string& file) {
+  Diagnostics d(file);
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    d.report(e.mark, "", "not valid YAML: " + e.msg);
+    d.throw_if_any();
+  }
+  Scenario s;
+  s.source = text;
+  MapReader top(d, root, "");
+  if (!top.ok()) d.throw_if_any();
+  s.name = name_of(top).value_or("");
+  s.description = top.text("description", false).value_or("");
+  s.city = top.text("city", false).value_or("city");
+  if (!valid_name(s.city)) top.report("city", "expected a name of letters, digits, '_' or '-', found '" + s.city + "'");
+  if (YAML::Node plant = top.child("plant", false); plant.IsDefined()) {
+    MapReader pm(d, plant, "plant");
+    const auto type = pm.text("type", true);
+    if (type && *type != "abstract") pm.report("type", "expected abstract, found '" + *type + "'");
+    pm.finish();
+  }
+
+  s.suburbs = parse_list<Suburb>(top, "suburbs", [&](const YAML::Node& n, const std::string& path) {
+    return parse_suburb(d, n, path);
+  });
+  std::vector<std::string> suburb_names, locations;
+  const YAML::Node suburb_list = root["suburbs"];
+  if (suburb_list.IsSequence())
+    for (const auto& n : suburb_list)
+      if (n.IsMap() && n["name"].IsScalar()) suburb_names.push_back(n["name"].Scalar());
+  locations = suburb_names;
+  locations.push_back(s.city);
+  s.classes = parse_list<choice::DriverClass>(top, "classes", [&](const YAML::Node& n, const std::string& path) {
+    return parse_class(d, n, path, suburb_names, locations);
+  });
+
+  if (YAML::Node e = top.child("ensemble", false); e.IsDefined()) {
+    MapReader em(d, e, "ensemble");
+    if (auto runs = em.integer("runs", false)) {
+      em.check("runs", *runs >= 1, "runs >= 1", static_cast<double>(*runs));
+      s.ensemble.runs = static_cast<std::size_t>(std::max(1LL, *runs));
+    }
+    if (auto steps = em.integer("steps", false)) {
+      em.check("steps", *steps >= 1, "steps >= 1", static_cast<double>(*steps));
+      s.ensemble.steps = static_cast<std::size_t>(std::max(1LL, *steps));
+    }
+    if (auto seed = em.integer("seed", false)) {
+      em.check("seed", *seed >= 0, "a seed >= 0", static_cast<double>(*seed));
+      s.ensemble.seed = static_cast<std::uint64_t>(std::max(0LL, *seed));
+    }
+    em.finish();
+  }
+  top.finish();
+
+  const double drivers = static_cast<double>(s.num_drivers());
+  if (!s.classes.empty() && d.empty())
+    for (std::size_t i = 0; i < s.suburbs.size(); ++i)
+      if (s.suburbs[i].control.reference > drivers)
+        d.report(root["suburbs"][i]["reference"].Mark(), fmt::format("suburbs[{}].reference", i),
+                 fmt::format("expected a reference <= the number of drivers {}, found {}", drivers,
+                             s.suburbs[i].control.reference));
+  if (d.empty()) check_unique_names(d, root, s);
+  d.throw_if_any();
+  return s;
+}
+
+Scenario load_scenario(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError({Problem{path.string(), 0, 0, "", "cannot read the scenario file (does it exist?)"}});
+  std::ostringstream text;
+  text << in.rdbuf();
+  Scenario s = parse_scenario(text.str(), path.string());
+  s.path = path;
+  return s;
+}
+
+}  // namespace ergopark::scenario

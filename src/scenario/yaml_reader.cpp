@@ -1,0 +1,143 @@
+#include "scenario/yaml_reader.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+
+namespace ergopark::scenario {
+namespace {
+
+// Levenshtein distance, for "did you mean" suggestions.
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+}  // namespace
+
+void Diagnostics::report(const YAML::Mark& mark, std::string key, std::string message) {
+  const bool known = mark.line >= 0 && !mark.is_null();
+  problems_.push_back(Problem{file_, known ? mark.line + 1 : 0, known ? mark.column + 1 : 0, std::move(key),
+                              std::move(message)});
+}
+
+void Diagnostics::throw_if_any() const {
+  if (!problems_.empty()) throw InputError(problems_);
+}
+
+std::string describe(const YAML::Node& node) {
+  switch (node.Type()) {
+    case YAML::NodeType::Map: return "a mapping";
+    case YAML::NodeType::Sequence: return "a list";
+    case YAML::NodeType::Null: return "nothing";
+    case YAML::NodeType::Undefined: return "nothing";
+    case YAML::NodeType::Scalar: return "'" + node.Scalar() + "'";
+  }
+  return "something else";
+}
+
+std::optional<double> as_number(const YAML::Node& node) {
+  if (!node.IsScalar()) return std::nullopt;
+  double value = 0.0;
+  if (!YAML::convert<double>::decode(node, value) || !std::isfinite(value)) return std::nullopt;
+  return value;
+}
+
+MapReader::MapReader(Diagnostics& diagnostics, const YAML::Node& node, std::string path)
+    : diagnostics_(diagnostics), node_(node), path_(std::move(path)) {
+  if (!node_.IsMap()) {
+    diagnostics_.report(node_.Mark(), path_, "expected a mapping, found " + describe(node_));
+    ok_ = false;
+  }
+}
+
+std::string MapReader::key_path(std::string_view key) const {
+  return path_.empty() ? std::string(key) : path_ + "." + std::string(key);
+}
+
+bool MapReader::has(std::string_view key) const { return ok_ && node_[std::string(key)].IsDefined(); }
+
+YAML::Mark MapReader::mark_of(std::string_view key) const {
+  const YAML::Node value = ok_ ? node_[std::string(key)] : YAML::Node();
+  return value.IsDefined() ? value.Mark() : node_.Mark();
+}
+
+YAML::Node MapReader::child(std::string_view key, bool required) {
+  read_.emplace(key);
+  if (has(key)) return node_[std::string(key)];
+  if (required && ok_) diagnostics_.report(node_.Mark(), key_path(key), "missing (required)");
+  return YAML::Node(YAML::NodeType::Undefined);
+}
+
+std::optional<double> MapReader::number(std::string_view key, bool required) {
+  const YAML::Node value = child(key, required);
+  if (!value.IsDefined()) return std::nullopt;
+  if (auto n = as_number(value)) return n;
+  diagnostics_.report(value.Mark(), key_path(key), "expected a number, found " + describe(value));
+  return std::nullopt;
+}
+
+std::optional<long long> MapReader::integer(std::string_view key, bool required) {
+  const YAML::Node value = child(key, required);
+  if (!value.IsDefined()) return std::nullopt;
+  long long n = 0;
+  if (value.IsScalar() && YAML::convert<long long>::decode(value, n)) return n;
+  diagnostics_.report(value.Mark(), key_path(key), "expected an integer, found " + describe(value));
+  return std::nullopt;
+}
+
+std::optional<std::string> MapReader::text(std::string_view key, bool required) {
+  const YAML::Node value = child(key, required);
+  if (!value.IsDefined()) return std::nullopt;
+  if (value.IsScalar()) return value.Scalar();
+  diagnostics_.report(value.Mark(), key_path(key), "expected a string, found " + describe(value));
+  return std::nullopt;
+}
+
+std::optional<bool> MapReader::boolean(std::string_view key, bool required) {
+  const YAML::Node value = child(key, required);
+  if (!value.IsDefined()) return std::nullopt;
+  bool b = false;
+  if (value.IsScalar() && YAML::convert<bool>::decode(value, b)) return b;
+  diagnostics_.report(value.Mark(), key_path(key), "expected true or false, found " + describe(value));
+  return std::nullopt;
+}
+
+void MapReader::check(std::string_view key, bool valid, std::string_view expected, double found) {
+  if (!valid) diagnostics_.report(mark_of(key), key_path(key), fmt::format("expected {}, found {}", expected, found));
+}
+
+void MapReader::report(std::string_view key, std::string message) {
+  diagnostics_.report(mark_of(key), key_path(key), std::move(message));
+}
+
+void MapReader::finish() {
+  if (!ok_) return;
+  for (const auto& entry : node_) {
+    const std::string key = entry.first.as<std::string>("");
+    if (read_.count(key)) continue;
+    std::string suggestion;
+    std::size_t best = 3;  // suggest only near misses
+    for (const auto& known : read_) {
+      const std::size_t d = edit_distance(key, known);
+      if (d < best) best = d, suggestion = known;
+    }
+    std::string known_list;
+    for (const auto& known : read_) known_list += (known_list.empty() ? "" : ", ") + known;
+    diagnostics_.report(entry.first.Mark(), key_path(key),
+                        "unknown key" + (suggestion.empty() ? "" : " (did you mean '" + suggestion + "'?)") +
+                            "; expected one of: " + known_list);
+  }
+}
+
+}  // namespace ergopark::scenario

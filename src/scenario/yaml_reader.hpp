@@ -1,0 +1,77 @@
+#pragma once
+// Reading a YAML document while collecting every problem at once: each accessor checks presence and
+// type, records a Problem (file, line, column, dotted key, expected vs found) instead of throwing, and
+// returns std::nullopt so parsing can go on and report the next problem too.
+#include "scenario/input_error.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <functional>
+#include <optional>
+#include <set>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace ergopark::scenario {
+
+class Diagnostics {
+ public:
+  explicit Diagnostics(std::string file) : file_(std::move(file)) {}
+  const std::string& file() const { return file_; }
+  void report(const YAML::Mark& mark, std::string key, std::string message);
+  bool empty() const { return problems_.empty(); }
+  std::size_t size() const { return problems_.size(); }
+  // Throws InputError with every problem reported, if any.
+  void throw_if_any() const;
+
+ private:
+  std::string file_;
+  std::vector<Problem> problems_;
+};
+
+// A YAML mapping being read. Keys not read by the time finish() runs are reported as unknown, with the
+// closest known key as a suggestion.
+class MapReader {
+ public:
+  // Reports (and reads as empty) a node that is not a mapping.
+  MapReader(Diagnostics& diagnostics, const YAML::Node& node, std::string path);
+
+  bool ok() const { return ok_; }
+  const std::string& path() const { return path_; }
+  std::string key_path(std::string_view key) const;
+  const YAML::Node& node() const { return node_; }
+  Diagnostics& diagnostics() const { return diagnostics_; }
+
+  bool has(std::string_view key) const;
+  // The child node, or an undefined node (after reporting it, if required) when missing.
+  YAML::Node child(std::string_view key, bool required);
+
+  std::optional<double> number(std::string_view key, bool required);
+  std::optional<long long> integer(std::string_view key, bool required);
+  std::optional<std::string> text(std::string_view key, bool required);
+  std::optional<bool> boolean(std::string_view key, bool required);
+
+  // Checks a value read from `key`: reports "expected <expected>, found <value>" when !valid.
+  void check(std::string_view key, bool valid, std::string_view expected, double found);
+  void report(std::string_view key, std::string message);
+
+  // Reports keys present but never read; `known` lists what would have been valid.
+  void finish();
+
+ private:
+  YAML::Mark mark_of(std::string_view key) const;
+
+  Diagnostics& diagnostics_;
+  YAML::Node node_;
+  std::string path_;
+  bool ok_ = true;
+  std::set<std::string, std::less<>> read_;
+};
+
+// Describes what a node holds ("a mapping", "the string 'x'", ...) for "found ..." messages.
+std::string describe(const YAML::Node& node);
+// Decodes a scalar as a finite number, or nullopt.
+std::optional<double> as_number(const YAML::Node& node);
+
+}  // namespace ergopark::scenario
