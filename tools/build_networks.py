@@ -47,7 +47,7 @@ class Plan:
         self.edges = {}        # id -> (from, to, type)
         self.cbd_edges = []
         self.origins = []
-        self.suburbs = {}      # location -> {"lots": [edge], "in": edge, "out": edge, "capacity": int}
+        self.suburbs = {}      # location -> {"lots": [lot edge], "capacity": spaces per lot}
         self.cbd_areas = (0, 0)  # (number of areas, capacity each)
         self.bus_lines = []    # (line, [(edge, busStop or None)]) in driving order
 
@@ -98,7 +98,7 @@ def add_suburb(plan, location, inner, outer, lots, capacity):
         plan.edge(outer, a, "lot", both=False)
         lot_edges.append(plan.edge(a, b, "lot", both=False))
         plan.edge(b, inner, "lot", both=False)
-    plan.suburbs[location] = {"lots": lot_edges, "inner": inner, "capacity": capacity}
+    plan.suburbs[location] = {"lots": lot_edges, "capacity": capacity}
 
 
 def add_homes(plan, hub, name, dx, dy):

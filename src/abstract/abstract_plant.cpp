@@ -21,21 +21,14 @@ AbstractPlant::AbstractPlant(std::vector<choice::DriverClass> classes)
     : classes_(std::move(classes)),
       heterogeneous_(any_heterogeneous(classes_)),
       population_(homogeneous_population(classes_)),
-      workspace_(population_.make_workspace()),
-      initial_probabilities_(population_.num_classes() * population_.num_locations()) {}
+      workspace_(population_.make_workspace()) {}
 
 void AbstractPlant::start_run(std::uint64_t /*run*/, random::Rng& rng) {
   if (heterogeneous_) {
     population_ = choice::Population(classes_, rng);
     workspace_ = population_.make_workspace();
   }
-  const std::size_t locations = population_.num_locations();
-  for (std::size_t c = 0; c < population_.num_classes(); ++c) {
-    double* p = initial_probabilities_.data() + c * locations;
-    double sum = 0.0;
-    for (std::size_t l = 0; l < locations; ++l) sum += p[l] = random::standard_exponential(rng);
-    for (std::size_t l = 0; l < locations; ++l) p[l] /= sum;
-  }
+  initial_probabilities_ = choice::random_choice_probabilities(population_.num_classes(), population_.num_locations(), rng);
 }
 
 void AbstractPlant::step(std::size_t k, std::span<const double> incentive, random::Rng& rng,

@@ -2,7 +2,7 @@ add_library(ergopark_app output.cpp progress.cpp commands.cpp)
 target_include_directories(ergopark_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(ergopark_app PRIVATE ERGOPARK_VERSION="${PROJECT_VERSION}")
 target_link_libraries(ergopark_app
-  PUBLIC ergopark_scenario ergopark_abstract ergopark_loop
+  PUBLIC ergopark_scenario ergopark_abstract ergopark_sumo ergopark_loop
   PRIVATE ergopark_options CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog fmt::fmt)
 
 add_executable(ergopark main.cpp)

@@ -7,6 +7,7 @@
 #include "loop/ensemble.hpp"
 #include "scenario/input_error.hpp"
 #include "scenario/scenario.hpp"
+#include "sumo/sumo_plant.hpp"
 
 #include <CLI/CLI.hpp>
 #include <Eigen/Core>
@@ -35,12 +36,17 @@ constexpr const char* kVersion = ERGOPARK_VERSION;
 
 std::size_t default_threads() { return std::max(1U, std::thread::hardware_concurrency()); }
 
-struct EnsembleArgs {
+// What every running command shares: how much to run and how to reach SUMO.
+struct RunArgs {
   std::string scenario;
   std::string out;
   std::optional<std::size_t> runs, steps, threads;
   std::optional<std::uint64_t> seed;
   bool quiet = false;
+  bool sumo_outputs = false;  // keep SUMO's own outputs under DIR/sumo/
+  bool gui = false;
+  std::optional<std::string> connect;
+  std::vector<std::string> sumo_options;
 };
 
 std::string format_poles(const control::StateSpace& system) {
@@ -86,47 +92,149 @@ nlohmann::json versions() {
           {"compiler", __VERSION__}};
 }
 
-int command_ensemble(const EnsembleArgs& args) {
-  const scenario::Scenario s = scenario::load_scenario(args.scenario);
+// A policy of `compare`: the scenario's controllers, or the same loop with fixed incentives.
+enum class Policy { controlled, none, fixed };
+
+loop::FeedbackLoop policy_loop(const scenario::Scenario& s, Policy policy) {
+  if (policy == Policy::controlled) return s.feedback_loop();
+  std::vector<loop::SuburbControl> controls;
+  for (std::size_t j = 0; j < s.suburbs.size(); ++j) {
+    const double offset = policy == Policy::fixed ? s.sumo->fixed_incentive->at(j) : 0.0;
+    controls.push_back({s.suburbs[j].control.reference, control::Controller::constant(offset), s.suburbs[j].control.filter});
+  }
+  return loop::FeedbackLoop(std::move(controls));
+}
+
+struct Outcome {
+  loop::SignalLayout layout;
+  loop::StepStatistics stats;
   loop::EnsembleOptions options;
-  options.runs = args.runs.value_or(s.ensemble.runs);
-  options.steps = args.steps.value_or(s.ensemble.steps);
+};
+
+// Runs the scenario's ensemble under `policy` and writes DIR/stats.csv and DIR/summary.json.
+Outcome run_and_write(const scenario::Scenario& s, const RunArgs& args, const fs::path& out, Policy policy,
+                      std::size_t default_runs) {
+  loop::EnsembleOptions options;
+  options.runs = args.runs.value_or(default_runs);
   options.seed = args.seed.value_or(s.ensemble.seed);
   options.threads = args.threads.value_or(default_threads());
+  std::size_t default_steps = s.ensemble.steps;
+  if (s.sumo && s.sumo->time_scale == sumo::TimeScale::within_day) default_steps = sumo::SumoPlant::periods_per_day(*s.sumo);
+  options.steps = args.steps.value_or(default_steps);
   if (options.runs == 0) bad_argument("--runs", "expected at least 1 run, found 0");
   if (options.steps == 0) bad_argument("--steps", "expected at least 1 step, found 0");
   if (options.threads == 0) bad_argument("--threads", "expected at least 1 thread, found 0");
 
-  const fs::path out(args.out);
+  const loop::SignalLayout layout = s.signal_layout(s.sumo ? sumo::SumoPlant::metric_names() : std::vector<std::string>{});
+  const loop::FeedbackLoop loop = policy_loop(s, policy);
+  loop::PlantFactory make_plant;
+  if (s.sumo) {
+    if (options.threads > 1) {
+      spdlog::info("SUMO runs one simulation per process: replications run one after another");
+      options.threads = 1;
+    }
+    sumo::SumoSettings settings = *s.sumo;
+    settings.transport = sumo::Transport{args.gui || args.connect.has_value(), args.gui ? "sumo-gui" : "sumo", args.connect};
+    settings.sumo_options.insert(settings.sumo_options.end(), args.sumo_options.begin(), args.sumo_options.end());
+    std::optional<fs::path> sumo_dir;
+    if (args.sumo_outputs) sumo_dir = out / "sumo";
+    make_plant = [&s, settings, sumo_dir] {
+      return std::make_unique<sumo::SumoPlant>(settings, s.suburb_names(), s.city, s.classes, sumo_dir);
+    };
+    options.progress_every_step = true;
+  } else {
+    make_plant = [&s] { return std::make_unique<abstract::AbstractPlant>(s.classes); };
+  }
   fs::create_directories(out);
-  const loop::SignalLayout layout = s.signal_layout();
-  const loop::FeedbackLoop loop = s.feedback_loop();
-  spdlog::info("{}: {} runs x {} steps, {} drivers, seed {}, {} threads", s.name, options.runs, options.steps,
-               s.num_drivers(), options.seed, options.threads);
-  Progress progress("runs", options.runs, args.quiet);
+  const bool days = s.sumo && s.sumo->time_scale == sumo::TimeScale::day_to_day;
+  spdlog::info("{}: {} runs x {} {}, {} drivers, seed {}{}", s.name, options.runs, options.steps,
+               days ? "days" : "steps", s.num_drivers(), options.seed,
+               s.sumo ? "" : fmt::format(", {} threads", options.threads));
+  Progress progress(days ? "days" : "steps", options.runs * options.steps, args.quiet);
   options.on_progress = [&progress](std::size_t done) { progress.update(done); };
 
   const auto start = std::chrono::steady_clock::now();
-  const loop::StepStatistics stats = loop::run_ensemble(
-      loop, [&s] { return std::make_unique<abstract::AbstractPlant>(s.classes); }, layout, options);
-  const double simulated_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-
+  loop::StepStatistics stats = loop::run_ensemble(loop, make_plant, layout, options);
   write_atomically(out / "stats.csv", stats_csv(layout, stats));
+  nlohmann::json references = nlohmann::json::object();
+  for (const auto& sub : s.suburbs) references[sub.name] = sub.control.reference;
   nlohmann::json signals = nlohmann::json::object();
   for (const SignalSummary& entry : summarise(layout, stats)) signals[entry.name] = {{"mean", entry.mean}, {"std", entry.std}};
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const nlohmann::json summary = {
-      {"scenario", {{"name", s.name}, {"path", args.scenario}, {"text", s.source}}},
-      {"seed", options.seed},
-      {"runs", options.runs},
-      {"steps", options.steps},
-      {"threads", options.threads},
-      {"summary_steps", {options.steps / 2, options.steps - 1}},
-      {"signals", signals},
-      {"versions", versions()},
-      {"wall_time_s", {{"simulation", simulated_s}, {"total", wall_s}}}};
+  nlohmann::json summary = {{"scenario", {{"name", s.name}, {"path", args.scenario}, {"text", s.source}}},
+                            {"plant", s.sumo ? "sumo" : "abstract"},
+                            {"seed", options.seed},
+                            {"runs", options.runs},
+                            {"steps", options.steps},
+                            {"threads", options.threads},
+                            {"summary_steps", {options.steps / 2, options.steps - 1}},
+                            {"references", references},
+                            {"signals", signals},
+                            {"versions", versions()},
+                            {"wall_time_s", wall_s}};
   write_atomically(out / "summary.json", summary.dump(2) + "\n");
-  spdlog::info("{} runs in {:.3f} s; results in {} (stats.csv, summary.json)", options.runs, wall_s, out.string());
+  spdlog::info("{} runs in {:.3f} s; results in {} (stats.csv, summary.json{})", options.runs, wall_s, out.string(),
+               args.sumo_outputs && s.sumo ? ", sumo/" : "");
+  return Outcome{layout, std::move(stats), options};
+}
+
+int command_ensemble(const RunArgs& args) {
+  const scenario::Scenario s = scenario::load_scenario(args.scenario);
+  run_and_write(s, args, args.out, Policy::controlled, s.ensemble.runs);
+  return 0;
+}
+
+// One run of a scenario (SUMO's own outputs kept under DIR/sumo/).
+int command_run(RunArgs args) {
+  const scenario::Scenario s = scenario::load_scenario(args.scenario);
+  args.runs = 1;
+  args.sumo_outputs = true;
+  run_and_write(s, args, args.out, Policy::controlled, 1);
+  return 0;
+}
+
+// The same demand and random numbers under each policy (common random numbers: run r of every policy
+// draws from make_rng(seed, r), and every decision consumes the same draws whatever its outcome).
+int command_compare(const RunArgs& args) {
+  const scenario::Scenario s = scenario::load_scenario(args.scenario);
+  std::vector<std::pair<std::string, Policy>> policies{{"none", Policy::none}, {"controlled", Policy::controlled}};
+  if (s.sumo && s.sumo->fixed_incentive) policies.emplace_back("fixed", Policy::fixed);
+  const fs::path out(args.out);
+  fmt::memory_buffer csv;
+  fmt::format_to(std::back_inserter(csv), "policy,metric,mean,std\n");
+  std::vector<std::vector<SignalSummary>> summaries;
+  for (const auto& [name, policy] : policies) {
+    const Outcome o = run_and_write(s, args, out / name, policy, s.ensemble.runs);
+    summaries.push_back(summarise(o.layout, o.stats));
+    for (const SignalSummary& e : summaries.back())
+      fmt::format_to(std::back_inserter(csv), "{},{},{},{}\n", name, e.name, e.mean, e.std);
+  }
+  write_atomically(out / "comparison.csv", fmt::to_string(csv));
+
+  fmt::memory_buffer md;
+  fmt::format_to(std::back_inserter(md), "# {}: what the incentives bought\n\n", s.name);
+  fmt::format_to(std::back_inserter(md), "Mean over runs and over the second half of the steps (+- the standard deviation "
+                                         "across runs). Change is relative to no incentives.\n\n| signal |");
+  for (const auto& p : policies) fmt::format_to(std::back_inserter(md), " {} |", p.first);
+  for (std::size_t i = 1; i < policies.size(); ++i) fmt::format_to(std::back_inserter(md), " change ({}) |", policies[i].first);
+  fmt::format_to(std::back_inserter(md), "\n|---|");
+  for (std::size_t i = 0; i < 2 * policies.size() - 1; ++i) fmt::format_to(std::back_inserter(md), "---:|");
+  fmt::format_to(std::back_inserter(md), "\n");
+  for (std::size_t k = 0; k < summaries.front().size(); ++k) {
+    const std::string& name = summaries.front()[k].name;
+    if (name.rfind("choices.", 0) == 0) continue;  // the table shows outcomes; choices are in the CSV
+    fmt::format_to(std::back_inserter(md), "| {} |", name);
+    for (const auto& sum : summaries) fmt::format_to(std::back_inserter(md), " {:.4g} +- {:.3g} |", sum[k].mean, sum[k].std);
+    const double base = summaries.front()[k].mean;
+    for (std::size_t i = 1; i < summaries.size(); ++i) {
+      const double v = summaries[i][k].mean;
+      if (base != 0.0) fmt::format_to(std::back_inserter(md), " {:+.1f}% |", 100.0 * (v - base) / std::abs(base));
+      else fmt::format_to(std::back_inserter(md), " {:+.4g} |", v - base);
+    }
+    fmt::format_to(std::back_inserter(md), "\n");
+  }
+  write_atomically(out / "comparison.md", fmt::to_string(md));
+  spdlog::info("comparison of {} policies in {} (comparison.csv, comparison.md)", policies.size(), out.string());
   return 0;
 }
 
@@ -193,6 +301,8 @@ int run_cli(int argc, char** argv) {
              "  ergopark check scenarios/paper.yaml\n"
              "  ergopark ensemble scenarios/paper.yaml --out out/paper\n"
              "  ergopark ensemble scenarios/paper.yaml --out out/quick --runs 100 --steps 200 --seed 7\n"
+             "  ergopark run scenarios/small.yaml --out out/small --days 10\n"
+             "  ergopark compare scenarios/small.yaml --out out/compare\n"
              "Exit codes: 0 success, 1 failure while running, 2 bad input (scenario or arguments).");
 
   std::string check_path;
@@ -200,16 +310,36 @@ int run_cli(int argc, char** argv) {
                                                 "whether Theorem 1's stability precondition holds");
   check->add_option("scenario", check_path, "Scenario file (YAML)")->required();
 
-  EnsembleArgs ens;
+  RunArgs ens, run, cmp;
+  const auto add_run_options = [](CLI::App* sub, RunArgs& a, bool many_runs) {
+    sub->add_option("scenario", a.scenario, "Scenario file (YAML)")->required();
+    sub->add_option("--out", a.out, "Output directory (created)")->required();
+    if (many_runs) sub->add_option("--runs", a.runs, "Number of runs R (default: the scenario's ensemble.runs)");
+    sub->add_option("--steps,--days", a.steps,
+                    "Steps per run K; with a day-to-day SUMO scenario a step is a day (default: ensemble.steps; "
+                    "within-day: the periods of one day)");
+    sub->add_option("--seed", a.seed, "Seed; run r draws from a generator derived from (seed, r)");
+    if (many_runs) sub->add_option("--threads", a.threads, "Threads for abstract scenarios (default: all cores); "
+                                                           "results do not depend on it");
+    sub->add_flag("--quiet,-q", a.quiet, "No progress display");
+    sub->add_flag("--gui", a.gui, "SUMO scenarios: run in sumo-gui through libtraci, to watch");
+    sub->add_option("--connect", a.connect, "SUMO scenarios: attach to a running `sumo --remote-port P` at HOST:P");
+    sub->add_option("--sumo-option", a.sumo_options, "SUMO scenarios: extra SUMO option words, passed through "
+                                                      "(repeat: --sumo-option=--time-to-teleport --sumo-option=120)")
+        ->allow_extra_args(false);
+  };
   CLI::App* ensemble = app.add_subcommand("ensemble", "Run R independent runs of K steps (random initial conditions "
-                                                      "per run) and write per-step statistics across runs");
-  ensemble->add_option("scenario", ens.scenario, "Scenario file (YAML)")->required();
-  ensemble->add_option("--out", ens.out, "Output directory (created): stats.csv, summary.json")->required();
-  ensemble->add_option("--runs", ens.runs, "Number of runs R (default: the scenario's ensemble.runs)");
-  ensemble->add_option("--steps", ens.steps, "Steps per run K (default: the scenario's ensemble.steps)");
-  ensemble->add_option("--seed", ens.seed, "Seed; run r draws from a generator derived from (seed, r)");
-  ensemble->add_option("--threads", ens.threads, "Threads (default: all cores); results do not depend on it");
-  ensemble->add_flag("--quiet,-q", ens.quiet, "No progress display");
+                                                      "per run); write per-step statistics across runs "
+                                                      "(stats.csv, summary.json)");
+  add_run_options(ensemble, ens, true);
+  ensemble->add_flag("--sumo-outputs", ens.sumo_outputs, "SUMO scenarios: keep SUMO's outputs under DIR/sumo/");
+  CLI::App* run_cmd = app.add_subcommand("run", "One run of a scenario (SUMO: one closed-loop simulation, SUMO's "
+                                                "outputs kept under DIR/sumo/)");
+  add_run_options(run_cmd, run, false);
+  CLI::App* compare = app.add_subcommand("compare", "Run the scenario with no incentives, with its controllers and "
+                                                    "(if it names one) a fixed incentive, on common random numbers; "
+                                                    "write comparison.csv and comparison.md");
+  add_run_options(compare, cmp, true);
 
   ProbabilityArgs prob;
   CLI::App* probabilities = app.add_subcommand(
@@ -233,6 +363,8 @@ int run_cli(int argc, char** argv) {
   }
   if (*check) return command_check(check_path);
   if (*ensemble) return command_ensemble(ens);
+  if (*run_cmd) return command_run(run);
+  if (*compare) return command_compare(cmp);
   return command_probabilities(prob);
 }
 

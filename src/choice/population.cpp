@@ -151,13 +151,29 @@ std::size_t Population::sample_driver(std::size_t driver, std::span<const double
   std::vector<double> utility(num_locations());
   driver_utilities(driver, incentive, utility);
   logit_probabilities(utility, utility);
+  return draw_location(utility, rng);
+}
+
+std::vector<double> random_choice_probabilities(std::size_t classes, std::size_t locations, random::Rng& rng) {
+  std::vector<double> p(classes * locations);
+  for (std::size_t c = 0; c < classes; ++c) {
+    double* row = p.data() + c * locations;
+    double sum = 0.0;
+    for (std::size_t l = 0; l < locations; ++l) sum += row[l] = random::standard_exponential(rng);
+    for (std::size_t l = 0; l < locations; ++l) row[l] /= sum;
+  }
+  return p;
+}
+
+std::size_t draw_location(std::span<const double> probabilities, random::Rng& rng) {
+  assert(!probabilities.empty());
   const double u = random::uniform01(rng);
   double cumulative = 0.0;
-  for (std::size_t l = 0; l + 1 < utility.size(); ++l) {
-    cumulative += utility[l];
+  for (std::size_t l = 0; l + 1 < probabilities.size(); ++l) {
+    cumulative += probabilities[l];
     if (u < cumulative) return l;
   }
-  return num_suburbs_;
+  return probabilities.size() - 1;
 }
 
 }  // namespace ergopark::choice

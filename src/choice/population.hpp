@@ -35,6 +35,13 @@ struct DriverClass {
   Taste taste;
 };
 
+// Random initial conditions (the paper's Section IV): for each class, choice probabilities drawn
+// uniformly on the simplex (Dirichlet(1, ..., 1)); classes x locations, row-major.
+std::vector<double> random_choice_probabilities(std::size_t classes, std::size_t locations, random::Rng& rng);
+
+// One draw from `probabilities` (summing to one): the index l with probability probabilities[l].
+std::size_t draw_location(std::span<const double> probabilities, random::Rng& rng);
+
 // The drivers of one run. Drivers with identical utilities form a group (a homogeneous class is one
 // group; a heterogeneous class is one group per driver), so the same code samples both at full speed.
 // Drivers are numbered class by class, in the order of the classes given.

@@ -1,6 +1,6 @@
 #pragma once
-// A suburb authority's controller C_j: a StateSpace from error e to incentive pi, optionally limited to
-// [min, max]. Limits use anti-windup by conditioning (Hanus): when the output saturates, the state is
+// A suburb authority's controller C_j: a StateSpace from error e to incentive pi, plus a constant
+// offset (a fixed scheme is a zero system with an offset), optionally limited to [min, max]. Limits use anti-windup by conditioning (Hanus): when the output saturates, the state is
 // advanced with the error that would have produced the saturated output,
 //   e_c = e + (pi_sat - pi_raw) / D,
 // so the controller's memory stays consistent with the incentive actually offered and it leaves the
@@ -21,7 +21,10 @@ class Controller {
  public:
   // Throws std::invalid_argument if min > max, or if limits are given for a strictly proper system
   // (D = 0), whose output cannot be conditioned through its current input.
-  explicit Controller(StateSpace system, std::optional<Limits> limits = std::nullopt);
+  explicit Controller(StateSpace system, std::optional<Limits> limits = std::nullopt, double offset = 0.0);
+
+  // pi[k] = offset, whatever the error: a fixed incentive (0 for "no incentives").
+  static Controller constant(double offset);
 
   const StateSpace& system() const { return system_; }
   const std::optional<Limits>& limits() const { return limits_; }
@@ -33,6 +36,7 @@ class Controller {
  private:
   StateSpace system_;
   std::optional<Limits> limits_;
+  double offset_ = 0.0;
 };
 
 }  // namespace ergopark::control

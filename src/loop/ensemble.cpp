@@ -20,8 +20,8 @@ StepStatistics run_ensemble(const FeedbackLoop& loop, const PlantFactory& make_p
 
   StepStatistics total(options.steps, layout.size());
   std::map<std::size_t, StepStatistics> finished;  // batches waiting for their predecessors
-  std::size_t merged = 0, runs_done = 0;
-  std::atomic<std::size_t> next_batch{0};
+  std::size_t merged = 0;
+  std::atomic<std::size_t> next_batch{0}, steps_done{0};
   std::atomic<bool> failed{false};
   std::exception_ptr error;
   std::mutex mutex;
@@ -31,7 +31,13 @@ StepStatistics run_ensemble(const FeedbackLoop& loop, const PlantFactory& make_p
     try {
       const std::unique_ptr<Plant> plant = make_plant();
       StepStatistics batch(options.steps, layout.size());
-      const auto sink = [&batch](std::size_t k, std::span<const double> row) { batch.add(k, row); };
+      // Progress is counted once per run (an atomic per step would cost more than the abstract step).
+      const auto sink = [&](std::size_t k, std::span<const double> row) {
+        batch.add(k, row);
+        if (!options.on_progress) return;
+        if (options.progress_every_step) options.on_progress(++steps_done);
+        else if (k + 1 == options.steps) options.on_progress(steps_done += options.steps);
+      };
       while (!failed) {
         const std::size_t b = next_batch++;
         if (b >= batches) break;
@@ -52,8 +58,6 @@ StepStatistics run_ensemble(const FeedbackLoop& loop, const PlantFactory& make_p
           finished.erase(it);
           ++merged;
         }
-        runs_done += end - b * kRunsPerBatch;
-        if (options.on_progress) options.on_progress(runs_done);
         merged_more.notify_all();
       }
     } catch (...) {

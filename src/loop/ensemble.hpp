@@ -23,8 +23,10 @@ struct EnsembleOptions {
   std::size_t steps = 0;
   std::uint64_t seed = 0;
   std::size_t threads = 1;  // >= 1; each thread builds its own plant
-  // Called (from any thread, serialised) with the number of runs finished so far.
+  // Called (from any thread) with the number of steps finished so far (of runs x steps): after every
+  // run, or after every step when progress_every_step (slow plants such as SUMO, where a step is a day).
   std::function<void(std::size_t)> on_progress;
+  bool progress_every_step = false;
 };
 
 // Runs the ensemble; rethrows the first exception a run raised, after stopping the others.

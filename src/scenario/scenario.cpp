@@ -293,6 +293,67 @@ std::optional<choice::DriverClass> parse_class(Diagnostics& d, const YAML::Node&
   return c;
 }
 
+double positive_seconds(MapReader& map, std::string_view key, double fallback) {
+  const auto value = map.number(key, false);
+  if (value) map.check(key, *value > 0.0, "a duration > 0 (seconds)", *value);
+  return value.value_or(fallback);
+}
+
+// plant: {type: sumo, network: DIR, ...}: see README.md, "SUMO scenarios".
+std::optional<sumo::SumoSettings> parse_sumo(MapReader& pm, const std::filesystem::path& base,
+                                             const std::vector<std::string>& suburbs, const std::string& city,
+                                             const std::vector<std::string>& classes) {
+  sumo::SumoSettings s;
+  Diagnostics& d = pm.diagnostics();
+  const std::size_t before = d.size();
+  if (auto network = pm.text("network", true)) {
+    try {
+      s.network = sumo::load_network_layout(base / *network);
+      std::vector<std::string> locations = suburbs;
+      locations.push_back(city);
+      for (const auto& l : locations)
+        if (!s.network.parking_areas.count(l))
+          pm.report("network", "expected the network's layout.json to name parking areas for location '" + l +
+                                   "', found none");
+    } catch (const std::exception& e) {
+      pm.report("network", e.what());
+    }
+  }
+  if (auto scale = pm.text("time_scale", false)) {
+    if (*scale == "within_day") s.time_scale = sumo::TimeScale::within_day;
+    else if (*scale != "day_to_day") pm.report("time_scale", "expected day_to_day or within_day, found '" + *scale + "'");
+  }
+  if (auto profile = pm.text("profile", false)) {
+    if (*profile == "uniform") s.profile = sumo::DepartureProfile::uniform;
+    else if (*profile != "triangular") pm.report("profile", "expected uniform or triangular, found '" + *profile + "'");
+  }
+  s.step_length_s = positive_seconds(pm, "step_length_s", s.step_length_s);
+  s.peak_start_s = pm.number("peak_start_s", false).value_or(s.peak_start_s);
+  pm.check("peak_start_s", s.peak_start_s >= 0.0, "a time >= 0 (seconds)", s.peak_start_s);
+  s.peak_duration_s = positive_seconds(pm, "peak_duration_s", s.peak_duration_s);
+  s.day_end_s = pm.number("day_end_s", false).value_or(s.peak_start_s + s.peak_duration_s + 1800.0);
+  pm.check("day_end_s", s.day_end_s >= s.peak_start_s + s.peak_duration_s,
+           fmt::format("a day end >= the end of the peak ({} s)", s.peak_start_s + s.peak_duration_s), s.day_end_s);
+  s.control_period_s = positive_seconds(pm, "control_period_s", s.control_period_s);
+  s.parking_duration_s = positive_seconds(pm, "parking_duration_s", s.parking_duration_s);
+  if (YAML::Node types = pm.child("vehicle_types", true); types.IsDefined()) {
+    MapReader tm(d, types, pm.key_path("vehicle_types"));
+    for (const auto& c : classes)
+      if (auto type = tm.text(c, true)) s.vehicle_types[c] = *type;
+    tm.finish();
+  }
+  if (YAML::Node options = pm.child("sumo_options", false); options.IsDefined()) {
+    if (!options.IsSequence()) pm.report("sumo_options", "expected a list of SUMO command-line words, found " + describe(options));
+    else
+      for (const auto& o : options) s.sumo_options.push_back(o.as<std::string>(""));
+  }
+  if (YAML::Node fixed = pm.child("fixed_incentive", false); fixed.IsDefined()) {
+    if (auto values = location_values(pm, "fixed_incentive", suburbs, true)) s.fixed_incentive = *values;
+  }
+  if (d.size() != before) return std::nullopt;
+  return s;
+}
+
 template <class T, class Parse>
 std::vector<T> parse_list(MapReader& top, std::string_view key, Parse parse) {
   std::vector<T> items;
@@ -369,12 +430,6 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
   s.description = top.text("description", false).value_or("");
   s.city = top.text("city", false).value_or("city");
   if (!valid_name(s.city)) top.report("city", "expected a name of letters, digits, '_' or '-', found '" + s.city + "'");
-  if (YAML::Node plant = top.child("plant", false); plant.IsDefined()) {
-    MapReader pm(d, plant, "plant");
-    const auto type = pm.text("type", true);
-    if (type && *type != "abstract") pm.report("type", "expected abstract, found '" + *type + "'");
-    pm.finish();
-  }
 
   s.suburbs = parse_list<Suburb>(top, "suburbs", [&](const YAML::Node& n, const std::string& path) {
     return parse_suburb(d, n, path);
@@ -389,6 +444,22 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
   s.classes = parse_list<choice::DriverClass>(top, "classes", [&](const YAML::Node& n, const std::string& path) {
     return parse_class(d, n, path, suburb_names, locations);
   });
+
+  if (YAML::Node plant = top.child("plant", false); plant.IsDefined()) {
+    MapReader pm(d, plant, "plant");
+    const auto type = pm.text("type", true);
+    if (type == "sumo") {
+      std::vector<std::string> class_names;
+      const YAML::Node class_list = root["classes"];
+      if (class_list.IsSequence())
+        for (const auto& n : class_list)
+          if (n.IsMap() && n["name"].IsScalar()) class_names.push_back(n["name"].Scalar());
+      s.sumo = parse_sumo(pm, std::filesystem::path(file).parent_path(), suburb_names, s.city, class_names);
+    } else if (type && *type != "abstract") {
+      pm.report("type", "expected abstract or sumo, found '" + *type + "'");
+    }
+    pm.finish();
+  }
 
   if (YAML::Node e = top.child("ensemble", false); e.IsDefined()) {
     MapReader em(d, e, "ensemble");
@@ -408,6 +479,17 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
   }
   top.finish();
 
+  if (s.sumo)
+    for (std::size_t i = 0; i < s.suburbs.size(); ++i) {
+      double spaces = 0.0;
+      for (const auto& area : s.sumo->network.parking_areas.at(s.suburbs[i].name)) spaces += s.sumo->network.capacities.at(area);
+      Suburb& sub = s.suburbs[i];
+      if (!sub.capacity) sub.capacity = spaces;
+      if (sub.control.reference > *sub.capacity)
+        d.report(root["suburbs"][i]["reference"].Mark(), fmt::format("suburbs[{}].reference", i),
+                 fmt::format("expected a reference <= the suburb's {} parking spaces, found {}", *sub.capacity,
+                             sub.control.reference));
+    }
   const double drivers = static_cast<double>(s.num_drivers());
   if (!s.classes.empty() && d.empty())
     for (std::size_t i = 0; i < s.suburbs.size(); ++i)

@@ -4,6 +4,7 @@
 #include "choice/population.hpp"
 #include "loop/feedback_loop.hpp"
 #include "loop/signals.hpp"
+#include "sumo/settings.hpp"
 
 #include <cstdint>
 #include <filesystem>
@@ -37,6 +38,7 @@ struct Scenario {
   std::vector<Suburb> suburbs;
   std::vector<choice::DriverClass> classes;
   EnsembleDefaults ensemble;
+  std::optional<sumo::SumoSettings> sumo;  // set when plant.type is sumo
 
   std::size_t num_drivers() const;
   std::vector<std::string> suburb_names() const;

@@ -1,0 +1,56 @@
+#pragma once
+// What a scenario says about its SUMO plant. Plain data, validated by the scenario loader.
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace ergopark::sumo {
+
+// day_to_day: step k is one morning peak (the paper's k); SUMO starts each day afresh.
+// within_day: one run is one day; the controllers update every control_period_s.
+enum class TimeScale { day_to_day, within_day };
+enum class DepartureProfile { uniform, triangular };
+
+// A network folder (see networks/README.md): the net, additional files and layout.json, which names the
+// parking areas of each location, the origin edges and the CBD edges.
+struct NetworkLayout {
+  std::filesystem::path directory;
+  std::filesystem::path net_file;
+  std::vector<std::filesystem::path> additional_files;
+  std::vector<std::filesystem::path> route_files;  // background traffic (buses)
+  std::map<std::string, std::vector<std::string>> parking_areas;  // location -> parkingArea IDs
+  std::map<std::string, int> capacities;                          // parkingArea ID -> spaces
+  std::vector<std::string> origins;                                // home edges
+  std::vector<std::string> cbd_edges;
+};
+
+// How ergopark reaches SUMO: in-process libsumo (default) or libtraci.
+struct Transport {
+  bool traci = false;
+  std::string binary = "sumo";         // with traci: sumo or sumo-gui
+  std::optional<std::string> connect;  // host:port of a running `sumo --remote-port`
+};
+
+struct SumoSettings {
+  NetworkLayout network;
+  TimeScale time_scale = TimeScale::day_to_day;
+  double step_length_s = 1.0;
+  double peak_start_s = 0.0;
+  double peak_duration_s = 3600.0;
+  DepartureProfile profile = DepartureProfile::triangular;
+  double day_end_s = 5400.0;          // a day ends here at the latest (or when every commuter parked)
+  double control_period_s = 300.0;    // within_day only
+  double parking_duration_s = 36000.0;
+  std::map<std::string, std::string> vehicle_types;  // class -> SUMO vType
+  std::vector<std::string> sumo_options;             // passed through to SUMO
+  std::optional<std::vector<double>> fixed_incentive;  // per suburb, for `compare`
+  Transport transport;
+};
+
+// Reads DIR/layout.json and finds the net and additional files beside it. Throws std::runtime_error
+// naming the file and what is wrong.
+NetworkLayout load_network_layout(const std::filesystem::path& directory);
+
+}  // namespace ergopark::sumo

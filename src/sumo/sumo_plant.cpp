@@ -1,0 +1,256 @@
+#include "sumo/sumo_plant.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <unordered_map>
+
+namespace ergopark::sumo {
+namespace {
+
+std::string join(const std::vector<std::filesystem::path>& files) {
+  std::string text;
+  for (const auto& f : files) text += (text.empty() ? "" : ",") + f.string();
+  return text;
+}
+
+// SUMO 1.15's HBEFA fuel consumption is in mg; petrol weighs about 745 g per litre.
+constexpr double kPetrolDensityMgPerLitre = 745e3;
+
+}  // namespace
+
+struct SumoPlant::Totals {
+  explicit Totals(std::size_t classes, std::size_t locations) : choices(classes * locations, 0.0), paid_for(locations, 0.0) {}
+  std::vector<double> choices;   // classes x locations, intended at departure
+  std::vector<double> paid_for;  // commuters who parked in each location
+  double start_s = 0.0, vehicle_s = 0.0, time_loss_s = 0.0, trip_s = 0.0, search_s = 0.0;
+  double cbd_vehicle_m = 0.0, cbd_vehicle_s = 0.0, cbd_halting_s = 0.0, co2_mg = 0.0, fuel_mg = 0.0;
+  std::size_t trips = 0, overflows = 0, failed = 0, teleports = 0;
+};
+
+SumoPlant::SumoPlant(SumoSettings settings, std::vector<std::string> suburbs, std::string city,
+                     std::vector<choice::DriverClass> classes, std::optional<std::filesystem::path> outputs)
+    : settings_(std::move(settings)), locations_(std::move(suburbs)), classes_(std::move(classes)),
+      outputs_(std::move(outputs)) {
+  locations_.push_back(std::move(city));
+  for (std::size_t l = 0; l < locations_.size(); ++l)
+    for (const auto& area : settings_.network.parking_areas.at(locations_[l])) area_location_[area] = l;
+  const Transport& t = settings_.transport;
+  traffic_ = t.traci ? make_libtraci_traffic(t.binary, t.connect) : make_libsumo_traffic();
+}
+
+SumoPlant::~SumoPlant() = default;
+
+std::vector<std::string> SumoPlant::metric_names() {
+  return {"vehicle_hours", "time_loss_h", "mean_trip_min", "cbd_vehicle_km", "cbd_mean_speed_kmh",
+          "cbd_halting",   "cbd_parked",  "search_time_h", "overflows",      "failed_parkings",
+          "teleports",     "co2_kg",      "fuel_l",        "incentive_paid"};
+}
+
+std::size_t SumoPlant::periods_per_day(const SumoSettings& s) {
+  return static_cast<std::size_t>(std::ceil((s.day_end_s - s.peak_start_s) / s.control_period_s - 1e-9));
+}
+
+std::vector<std::string> SumoPlant::day_options(std::size_t day, std::uint64_t sumo_seed) const {
+  const NetworkLayout& n = settings_.network;
+  std::vector<std::string> options{"-n", n.net_file.string(), "-a", join(n.additional_files), "-r",
+                                   join(n.route_files), "--seed", std::to_string(sumo_seed), "--step-length",
+                                   fmt::format("{}", settings_.step_length_s), "--no-step-log", "true",
+                                   "--duration-log.disable", "true"};
+  if (outputs_) {
+    std::filesystem::path dir = *outputs_ / fmt::format("run{}", run_);
+    if (settings_.time_scale == TimeScale::day_to_day) dir /= fmt::format("day{}", day);
+    std::filesystem::create_directories(dir);
+    for (auto [option, file] : {std::pair{"--summary-output", "summary.xml"}, {"--tripinfo-output", "tripinfo.xml"},
+                                {"--statistic-output", "statistics.xml"}, {"--log", "sumo.log"}})
+      options.insert(options.end(), {option, (dir / file).string()});
+    options.insert(options.end(), {"--tripinfo-output.write-unfinished", "true"});
+  } else {
+    options.insert(options.end(), {"--no-warnings", "true"});
+  }
+  options.insert(options.end(), settings_.sumo_options.begin(), settings_.sumo_options.end());
+  return options;
+}
+
+void SumoPlant::start_run(std::uint64_t run, random::Rng& rng) {
+  run_ = run;
+  population_.emplace(classes_, rng);
+  initial_probabilities_ =
+      choice::random_choice_probabilities(population_->num_classes(), population_->num_locations(), rng);
+  homes_.resize(population_->num_drivers());
+  for (auto& home : homes_) home = static_cast<std::size_t>(rng() % settings_.network.origins.size());
+  sumo_seed_ = rng() >> 34;
+  if (settings_.time_scale == TimeScale::within_day) begin_day(0, rng);
+}
+
+void SumoPlant::begin_day(std::size_t day, random::Rng& rng) {
+  traffic_->begin(day_options(day, sumo_seed_ + day));
+  if (area_edge_.empty())
+    for (const auto& [area, location] : area_location_) area_edge_[area] = traffic_->parking_area_edge(area);
+  route_ids_.clear();
+  commuters_.clear();
+  vehicle_index_.clear();
+  en_route_.clear();
+  next_departure_ = 0;
+  for (std::size_t i = 0; i < homes_.size(); ++i) {
+    const double u = random::uniform01(rng);
+    const double shape = settings_.profile == DepartureProfile::uniform ? u : 0.5 * (u + random::uniform01(rng));
+    Commuter c;
+    c.driver = i;
+    c.home = homes_[i];
+    c.depart_s = settings_.peak_start_s + shape * settings_.peak_duration_s;
+    commuters_.push_back(c);
+  }
+  std::stable_sort(commuters_.begin(), commuters_.end(), [](const Commuter& a, const Commuter& b) { return a.depart_s < b.depart_s; });
+}
+
+void SumoPlant::depart(Commuter& c, std::size_t k, std::span<const double> incentive, random::Rng& rng, Totals& totals) {
+  const std::size_t cls = population_->class_of_driver(c.driver);
+  const std::size_t n_locations = locations_.size();
+  c.chosen_location = k == 0 ? choice::draw_location(std::span(initial_probabilities_).subspan(cls * n_locations, n_locations), rng)
+                             : population_->sample_driver(c.driver, incentive, rng);
+  totals.choices[cls * n_locations + c.chosen_location] += 1.0;
+  // One of the location's areas, in proportion to capacity.
+  const auto& areas = settings_.network.parking_areas.at(locations_[c.chosen_location]);
+  double total = 0.0;
+  for (const auto& a : areas) total += settings_.network.capacities.at(a);
+  double u = random::uniform01(rng) * total;
+  c.chosen_area = areas.back();
+  for (const auto& a : areas)
+    if ((u -= settings_.network.capacities.at(a)) < 0.0) {
+      c.chosen_area = a;
+      break;
+    }
+  auto [route, fresh] = route_ids_.try_emplace({c.home, c.chosen_area}, fmt::format("r{}_{}", c.home, c.chosen_area));
+  if (fresh) {
+    const std::string& origin = settings_.network.origins[c.home];
+    const auto edges = traffic_->route(origin, area_edge_.at(c.chosen_area));
+    if (edges.empty())
+      throw SumoError(fmt::format("no route from origin edge '{}' to parking area '{}'", origin, c.chosen_area));
+    traffic_->add_route(route->second, edges);
+  }
+  c.vehicle = fmt::format("commuter{}", c.driver);
+  traffic_->add_parking_vehicle(c.vehicle, route->second, settings_.vehicle_types.at(classes_[cls].name), c.chosen_area,
+                                settings_.parking_duration_s);
+  c.en_route = true;
+}
+
+void SumoPlant::observe(double dt, Totals& totals) {
+  const double now = traffic_->time_s();
+  for (const std::string& v : traffic_->parking_started()) {
+    const auto it = vehicle_index_.find(v);
+    if (it == vehicle_index_.end()) continue;  // not a commuter
+    Commuter& c = commuters_[it->second];
+    const std::string area = traffic_->next_parking_area(v);
+    c.parked = true;
+    c.en_route = false;
+    totals.trip_s += now - c.depart_s;
+    ++totals.trips;
+    totals.time_loss_s += traffic_->time_loss_s(v);
+    if (area != c.chosen_area) {
+      ++totals.overflows;
+      if (c.reached_target_s >= 0.0) totals.search_s += now - c.reached_target_s;
+    }
+    if (const auto l = area_location_.find(area); l != area_location_.end()) totals.paid_for[l->second] += 1.0;
+  }
+  for (const std::string& v : traffic_->arrived()) {
+    const auto it = vehicle_index_.find(v);
+    if (it == vehicle_index_.end() || commuters_[it->second].parked) continue;
+    commuters_[it->second].en_route = false;  // left the network without parking (e.g. teleported past its stop)
+    ++totals.failed;
+  }
+  for (std::size_t i : en_route_) {
+    Commuter& c = commuters_[i];
+    if (!c.en_route) continue;
+    totals.vehicle_s += dt;
+    const std::string road = traffic_->road(c.vehicle);
+    if (road.empty()) continue;  // waiting for insertion
+    if (c.reached_target_s < 0.0 && road == area_edge_.at(c.chosen_area)) c.reached_target_s = now;
+    totals.co2_mg += traffic_->co2_mg_per_s(c.vehicle) * dt;
+    totals.fuel_mg += traffic_->fuel_per_s(c.vehicle) * dt;
+  }
+  std::erase_if(en_route_, [this](std::size_t i) { return !commuters_[i].en_route; });
+  totals.teleports += static_cast<std::size_t>(traffic_->teleports_started());
+  for (const std::string& e : settings_.network.cbd_edges) {
+    const EdgeLoad load = traffic_->edge_load(e);
+    totals.cbd_vehicle_m += load.vehicles * load.mean_speed_m_s * dt;
+    totals.cbd_vehicle_s += load.vehicles * dt;
+    totals.cbd_halting_s += load.halting * dt;
+  }
+}
+
+void SumoPlant::advance_until(double end_s, std::size_t k, std::span<const double> incentive, random::Rng& rng,
+                              Totals& totals) {
+  const double dt = settings_.step_length_s;
+  while (traffic_->time_s() < end_s - 1e-9) {
+    const double now = traffic_->time_s();
+    for (; next_departure_ < commuters_.size() && commuters_[next_departure_].depart_s <= now; ++next_departure_) {
+      depart(commuters_[next_departure_], k, incentive, rng, totals);
+      vehicle_index_[commuters_[next_departure_].vehicle] = next_departure_;
+      en_route_.push_back(next_departure_);
+    }
+    traffic_->step();
+    observe(dt, totals);
+    // A day ends early once every commuter has parked (or given up): nothing left to measure.
+    if (settings_.time_scale == TimeScale::day_to_day && next_departure_ == commuters_.size() && en_route_.empty()) break;
+  }
+}
+
+void SumoPlant::finish_step(std::span<const double> incentive, Totals& totals, const loop::PlantOutput& out,
+                            bool day_over) {
+  const double now = traffic_->time_s();
+  if (day_over) {
+    // Commuters still searching (or never inserted) at the end of the day failed to park.
+    for (std::size_t i = 0; i < commuters_.size(); ++i) {
+      Commuter& c = commuters_[i];
+      if (c.parked) continue;
+      if (c.en_route) {
+        totals.time_loss_s += traffic_->road(c.vehicle).empty() ? 0.0 : traffic_->time_loss_s(c.vehicle);
+        if (c.reached_target_s >= 0.0) totals.search_s += now - c.reached_target_s;
+        ++totals.failed;
+      } else if (i >= next_departure_) {
+        ++totals.failed;
+      }
+    }
+  }
+  for (const auto& [area, location] : area_location_) out.occupancy[location] += traffic_->parked(area);
+  std::copy(totals.choices.begin(), totals.choices.end(), out.choices.begin());
+  double paid = 0.0;
+  for (std::size_t j = 0; j < incentive.size(); ++j) paid += incentive[j] * totals.paid_for[j];
+  const double duration_s = std::max(now - totals.start_s, settings_.step_length_s);
+  const double values[] = {totals.vehicle_s / 3600.0,
+                           totals.time_loss_s / 3600.0,
+                           totals.trips ? totals.trip_s / static_cast<double>(totals.trips) / 60.0 : 0.0,
+                           totals.cbd_vehicle_m / 1000.0,
+                           totals.cbd_vehicle_s > 0.0 ? totals.cbd_vehicle_m / totals.cbd_vehicle_s * 3.6 : 0.0,
+                           totals.cbd_halting_s / duration_s,
+                           out.occupancy.back(),
+                           totals.search_s / 3600.0,
+                           static_cast<double>(totals.overflows),
+                           static_cast<double>(totals.failed),
+                           static_cast<double>(totals.teleports),
+                           totals.co2_mg / 1e6,
+                           totals.fuel_mg / kPetrolDensityMgPerLitre,
+                           paid};
+  std::copy(std::begin(values), std::end(values), out.metrics.begin());
+}
+
+void SumoPlant::step(std::size_t k, std::span<const double> incentive, random::Rng& rng, const loop::PlantOutput& out) {
+  Totals totals(classes_.size(), locations_.size());
+  bool day_over = true;
+  if (settings_.time_scale == TimeScale::day_to_day) {
+    begin_day(k, rng);
+    totals.start_s = traffic_->time_s();
+    advance_until(settings_.day_end_s, k, incentive, rng, totals);
+  } else {
+    totals.start_s = traffic_->time_s();
+    const double end_s = std::min(settings_.day_end_s, settings_.peak_start_s + static_cast<double>(k + 1) * settings_.control_period_s);
+    advance_until(end_s, k, incentive, rng, totals);
+    day_over = k + 1 >= periods_per_day(settings_);
+  }
+  finish_step(incentive, totals, out, day_over);
+}
+
+}  // namespace ergopark::sumo

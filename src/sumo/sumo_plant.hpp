@@ -1,0 +1,89 @@
+#pragma once
+// The drivers in a real traffic network: a Plant over SUMO (through Traffic, the one door to SUMO).
+//
+// Each commuter of the run's population has a home (an origin edge, drawn once per run) and departs
+// at a time drawn each day from the demand profile. At departure it samples its location from the logit
+// at the incentives in force (on step 0 from the run's random initial probabilities, as in the paper),
+// picks one of that location's parking areas in proportion to capacity, and drives there to park. A
+// driver who finds the area full searches, through SUMO's parking rerouters. What is fed back is
+// realised: occupancy y_l = vehicles parked in location l's areas as SUMO reports them.
+//
+// day_to_day: step k is one morning peak, SUMO reloaded afresh; y[k] at the end of the day.
+// within_day: a run is one day; step k covers [k, k+1) x control_period_s; y at the period's end.
+//
+// Metrics (per step: the day, or the period), defined in README.md "Congestion metrics".
+#include "choice/population.hpp"
+#include "loop/plant.hpp"
+#include "sumo/settings.hpp"
+#include "sumo/traffic.hpp"
+
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <unordered_map>
+#include <string>
+#include <vector>
+
+namespace ergopark::sumo {
+
+class SumoPlant final : public loop::Plant {
+ public:
+  // outputs: where SUMO's own outputs go (run<r>/day<k>/ or run<r>/), or none.
+  SumoPlant(SumoSettings settings, std::vector<std::string> suburbs, std::string city,
+            std::vector<choice::DriverClass> classes, std::optional<std::filesystem::path> outputs);
+  ~SumoPlant() override;
+
+  static std::vector<std::string> metric_names();
+  // Control steps in one within-day run: the day's length over the control period.
+  static std::size_t periods_per_day(const SumoSettings& settings);
+
+  void start_run(std::uint64_t run, random::Rng& rng) override;
+  void step(std::size_t k, std::span<const double> incentive, random::Rng& rng,
+            const loop::PlantOutput& out) override;
+
+ private:
+  struct Commuter {
+    std::size_t driver = 0;
+    std::size_t home = 0;  // index into origins
+    double depart_s = 0.0;
+    std::size_t chosen_location = 0;
+    std::string chosen_area;
+    std::string vehicle;       // SUMO ID, set at departure
+    double reached_target_s = -1.0;  // when it first reached its chosen area's edge
+    bool parked = false;
+    bool en_route = false;
+  };
+  struct Totals;  // metric accumulators for one step
+
+  void begin_day(std::size_t day, random::Rng& rng);
+  void depart(Commuter& c, std::size_t k, std::span<const double> incentive, random::Rng& rng, Totals& totals);
+  void advance_until(double end_s, std::size_t k, std::span<const double> incentive, random::Rng& rng,
+                     Totals& totals);
+  void observe(double dt, Totals& totals);
+  // day_over: the day ends with this step, so commuters not parked by now failed to park.
+  void finish_step(std::span<const double> incentive, Totals& totals, const loop::PlantOutput& out, bool day_over);
+  std::vector<std::string> day_options(std::size_t day, std::uint64_t sumo_seed) const;
+
+  SumoSettings settings_;
+  std::vector<std::string> locations_;  // suburbs then city
+  std::vector<choice::DriverClass> classes_;
+  std::optional<std::filesystem::path> outputs_;
+  std::unique_ptr<Traffic> traffic_;
+  std::optional<choice::Population> population_;
+  std::vector<double> initial_probabilities_;
+  std::vector<std::size_t> homes_;  // per driver
+  std::map<std::string, std::string> area_edge_;
+  std::map<std::string, std::size_t> area_location_;
+  std::vector<std::size_t> cbd_area_count_;
+  std::map<std::pair<std::size_t, std::string>, std::string> route_ids_;  // (home, area) -> route
+  std::vector<Commuter> commuters_;  // sorted by departure
+  std::size_t next_departure_ = 0;
+  std::unordered_map<std::string, std::size_t> vehicle_index_;  // SUMO vehicle ID -> commuters_ index
+  std::vector<std::size_t> en_route_;  // indices into commuters_
+  std::uint64_t run_ = 0;
+  std::uint64_t sumo_seed_ = 0;
+  double step_start_s_ = 0.0;
+};
+
+}  // namespace ergopark::sumo

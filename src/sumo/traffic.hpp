@@ -1,0 +1,66 @@
+#pragma once
+// The one door to SUMO. Everything ergopark asks of a traffic simulation goes through Traffic, with
+// two transports behind it: libsumo (SUMO inside this process, fastest) and libtraci (a socket to a
+// sumo or sumo-gui process, to watch a run or to use SUMO elsewhere). Only src/sumo/ includes
+// <libsumo/...>. SUMO failures surface as SumoError.
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace ergopark::sumo {
+
+class SumoError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct EdgeLoad {
+  int vehicles = 0;           // on the edge in the last step
+  double mean_speed_m_s = 0;  // of those vehicles (the edge's speed limit if empty)
+  int halting = 0;            // slower than 0.1 m/s
+};
+
+class Traffic {
+ public:
+  virtual ~Traffic() = default;
+
+  // A fresh simulation with these SUMO options (no binary name): the first call starts SUMO, later
+  // calls reload it, so each day starts afresh.
+  virtual void begin(const std::vector<std::string>& options) = 0;
+  // Ends the simulation, flushing SUMO's own outputs. Safe to call when not running.
+  virtual void end() = 0;
+
+  virtual void step() = 0;  // one simulation step
+  virtual double time_s() = 0;
+
+  virtual std::vector<std::string> route(const std::string& from_edge, const std::string& to_edge) = 0;
+  virtual void add_route(const std::string& id, const std::vector<std::string>& edges) = 0;
+  // Inserts a vehicle now on `route_id` that parks in `parking_area` for `duration_s`.
+  virtual void add_parking_vehicle(const std::string& id, const std::string& route_id, const std::string& type,
+                                   const std::string& parking_area, double duration_s) = 0;
+
+  virtual std::vector<std::string> parking_started() = 0;   // vehicles that began parking this step
+  virtual int teleports_started() = 0;                        // this step
+  virtual std::vector<std::string> arrived() = 0;             // vehicles that left the network this step
+  virtual std::string road(const std::string& vehicle) = 0;   // current edge
+  virtual std::string next_parking_area(const std::string& vehicle) = 0;  // "" when none
+  virtual double time_loss_s(const std::string& vehicle) = 0;
+  virtual double co2_mg_per_s(const std::string& vehicle) = 0;
+  virtual double fuel_per_s(const std::string& vehicle) = 0;  // SUMO 1.15: mg/s
+
+  virtual int parked(const std::string& parking_area) = 0;
+  virtual int capacity(const std::string& parking_area) = 0;
+  virtual std::string parking_area_edge(const std::string& parking_area) = 0;
+  virtual EdgeLoad edge_load(const std::string& edge) = 0;
+};
+
+// SUMO inside this process. libsumo holds one simulation per process: make one at a time.
+std::unique_ptr<Traffic> make_libsumo_traffic();
+
+// libtraci: with `connect` ("host:port") attaches to a running `sumo --remote-port`; otherwise starts
+// `binary` (sumo or sumo-gui) itself.
+std::unique_ptr<Traffic> make_libtraci_traffic(std::string binary, std::optional<std::string> connect);
+
+}  // namespace ergopark::sumo

@@ -1,0 +1,114 @@
+// The Traffic interface over one SUMO client API. Included by traffic_libsumo.cpp with SUMO_API =
+// libsumo and by traffic_libtraci.cpp with SUMO_API = libtraci: the two transports share their C++
+// API (the same static classes in different namespaces), so one text serves both.
+// Expects: SUMO_API, and a function `void start_sumo(const std::vector<std::string>& options)` in the
+// including file that starts the simulation on the first begin().
+
+namespace {
+
+template <class F>
+auto guarded(const char* what, F&& f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (const std::exception& e) {
+    throw SumoError(std::string("SUMO ") + what + ": " + e.what());
+  }
+}
+
+class ApiTraffic : public Traffic {
+ public:
+  ~ApiTraffic() override { end(); }
+
+  void begin(const std::vector<std::string>& options) override {
+    guarded("start", [&] {
+      if (running_) {
+        SUMO_API::Simulation::load(options);
+      } else {
+        start_sumo(options);
+        running_ = true;
+      }
+    });
+  }
+
+  void end() override {
+    if (!running_) return;
+    running_ = false;
+    try {
+      SUMO_API::Simulation::close();
+    } catch (const std::exception&) {
+      // Closing a simulation that already failed: nothing left to flush.
+    }
+  }
+
+  void step() override { guarded("step", [] { SUMO_API::Simulation::step(); }); }
+  double time_s() override { return guarded("time", [] { return SUMO_API::Simulation::getTime(); }); }
+
+  std::vector<std::string> route(const std::string& from_edge, const std::string& to_edge) override {
+    return guarded("route", [&] { return SUMO_API::Simulation::findRoute(from_edge, to_edge).edges; });
+  }
+  void add_route(const std::string& id, const std::vector<std::string>& edges) override {
+    guarded("add route", [&] { SUMO_API::Route::add(id, edges); });
+  }
+  void add_parking_vehicle(const std::string& id, const std::string& route_id, const std::string& type,
+                           const std::string& parking_area, double duration_s) override {
+    guarded("add vehicle", [&] {
+      // Route files default to the best lane at full speed; Vehicle::add defaults do not.
+      SUMO_API::Vehicle::add(id, route_id, type, "now", "best", "base", "max");
+      SUMO_API::Vehicle::setStop(id, parking_area, 1.0, 0, duration_s,
+                                 libsumo::STOP_PARKING | libsumo::STOP_PARKING_AREA);
+    });
+  }
+
+  std::vector<std::string> parking_started() override {
+    return guarded("events", [] { return SUMO_API::Simulation::getParkingStartingVehiclesIDList(); });
+  }
+  int teleports_started() override {
+    return guarded("events", [] { return SUMO_API::Simulation::getStartingTeleportNumber(); });
+  }
+  std::vector<std::string> arrived() override {
+    return guarded("events", [] { return SUMO_API::Simulation::getArrivedIDList(); });
+  }
+  std::string road(const std::string& vehicle) override {
+    return guarded("vehicle", [&] { return SUMO_API::Vehicle::getRoadID(vehicle); });
+  }
+  std::string next_parking_area(const std::string& vehicle) override {
+    return guarded("vehicle", [&] {
+      const auto stops = SUMO_API::Vehicle::getStops(vehicle, 1);
+      return stops.empty() ? std::string() : stops.front().stoppingPlaceID;
+    });
+  }
+  double time_loss_s(const std::string& vehicle) override {
+    return guarded("vehicle", [&] { return SUMO_API::Vehicle::getTimeLoss(vehicle); });
+  }
+  double co2_mg_per_s(const std::string& vehicle) override {
+    return guarded("vehicle", [&] { return SUMO_API::Vehicle::getCO2Emission(vehicle); });
+  }
+  double fuel_per_s(const std::string& vehicle) override {
+    return guarded("vehicle", [&] { return SUMO_API::Vehicle::getFuelConsumption(vehicle); });
+  }
+
+  int parked(const std::string& parking_area) override {
+    return guarded("parking area", [&] { return SUMO_API::ParkingArea::getVehicleCount(parking_area); });
+  }
+  int capacity(const std::string& parking_area) override {
+    return guarded("parking area", [&] {
+      return std::stoi(SUMO_API::Simulation::getParameter(parking_area, "parkingArea.capacity"));
+    });
+  }
+  std::string parking_area_edge(const std::string& parking_area) override {
+    return guarded("parking area", [&] {
+      return SUMO_API::Lane::getEdgeID(SUMO_API::ParkingArea::getLaneID(parking_area));
+    });
+  }
+  EdgeLoad edge_load(const std::string& edge) override {
+    return guarded("edge", [&] {
+      return EdgeLoad{SUMO_API::Edge::getLastStepVehicleNumber(edge), SUMO_API::Edge::getLastStepMeanSpeed(edge),
+                      SUMO_API::Edge::getLastStepHaltingNumber(edge)};
+    });
+  }
+
+ protected:
+  bool running_ = false;
+};
+
+}  // namespace

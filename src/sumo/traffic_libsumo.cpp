@@ -1,0 +1,22 @@
+#include "sumo/traffic.hpp"
+
+#include <libsumo/libsumo.h>
+
+namespace ergopark::sumo {
+namespace {
+
+void start_sumo(const std::vector<std::string>& options) {
+  std::vector<std::string> command{"sumo"};
+  command.insert(command.end(), options.begin(), options.end());
+  libsumo::Simulation::start(command);
+}
+
+}  // namespace
+
+#define SUMO_API libsumo
+#include "sumo/traffic_api.inc"
+#undef SUMO_API
+
+std::unique_ptr<Traffic> make_libsumo_traffic() { return std::make_unique<ApiTraffic>(); }
+
+}  // namespace ergopark::sumo

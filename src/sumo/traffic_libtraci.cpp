@@ -1,0 +1,40 @@
+#include "sumo/traffic.hpp"
+
+#include <libsumo/libtraci.h>
+
+namespace ergopark::sumo {
+namespace {
+
+// Set before the first begin(): how to reach SUMO. libtraci keeps one default connection per process.
+struct TraciTarget {
+  std::string binary;
+  std::optional<std::string> connect;
+};
+TraciTarget traci_target;
+
+void start_sumo(const std::vector<std::string>& options) {
+  if (traci_target.connect) {
+    const std::string& where = *traci_target.connect;
+    const auto colon = where.rfind(':');
+    if (colon == std::string::npos) throw std::invalid_argument("expected host:port, found '" + where + "'");
+    libtraci::Simulation::init(std::stoi(where.substr(colon + 1)), 60, where.substr(0, colon));
+    libtraci::Simulation::load(options);
+    return;
+  }
+  std::vector<std::string> command{traci_target.binary};
+  command.insert(command.end(), options.begin(), options.end());
+  libtraci::Simulation::start(command);
+}
+
+}  // namespace
+
+#define SUMO_API libtraci
+#include "sumo/traffic_api.inc"
+#undef SUMO_API
+
+std::unique_ptr<Traffic> make_libtraci_traffic(std::string binary, std::optional<std::string> connect) {
+  traci_target = TraciTarget{std::move(binary), std::move(connect)};
+  return std::make_unique<ApiTraffic>();
+}
+
+}  // namespace ergopark::sumo
