@@ -1,6 +1,7 @@
 # Day-to-day closed loop on the `small` network: the paper's two classes and lag controllers, with
 # N = 300 commuters for a CBD of 150 spaces, so without incentives half the commuters search in vain.
-# References scaled from the paper's 25 % and 35 % of N.
+# References scaled from the paper's 25 % and 35 % of N, and the gains kappa by 100 / N, so the loop
+# gain (drivers moved per unit of error) is the paper's.
 name: small
 description: The paper's loop on networks/small, one step per morning peak.
 plant:
@@ -17,11 +18,11 @@ city: city
 suburbs:
   - name: suburb1
     reference: 75
-    controller: {type: lag, alpha: -0.01, beta: 0.9, kappa: 0.15}
+    controller: {type: lag, alpha: -0.01, beta: 0.9, kappa: 0.05}
     filter: {type: delay, steps: 1}
   - name: suburb2
     reference: 105
-    controller: {type: lag, alpha: -0.01, beta: 0.99, kappa: 0.2}
+    controller: {type: lag, alpha: -0.01, beta: 0.99, kappa: 0.0667}
     filter: {type: delay, steps: 1}
 classes:
   - name: electric

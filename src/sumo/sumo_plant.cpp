@@ -1,6 +1,9 @@
 #include "sumo/sumo_plant.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <cstdio>
 
 #include <algorithm>
 #include <cmath>
@@ -53,6 +56,34 @@ std::size_t SumoPlant::periods_per_day(const SumoSettings& s) {
   return static_cast<std::size_t>(std::ceil((s.day_end_s - s.peak_start_s) / s.control_period_s - 1e-9));
 }
 
+std::filesystem::path SumoPlant::day_directory(std::size_t day) const {
+  std::filesystem::path dir = *outputs_ / fmt::format("run{}", run_);
+  if (settings_.time_scale == TimeScale::day_to_day) dir /= fmt::format("day{}", day);
+  return dir;
+}
+
+void SumoPlant::write_demand(std::size_t day) const {
+  fmt::memory_buffer xml;
+  fmt::format_to(std::back_inserter(xml), "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<routes>\n");
+  for (const Commuter& c : commuters_) {
+    if (c.vehicle.empty()) continue;
+    const std::string type = settings_.vehicle_types.at(classes_[population_->class_of_driver(c.driver)].name);
+    fmt::format_to(std::back_inserter(xml),
+                   "    <vehicle id=\"{}\" type=\"{}\" depart=\"{}\" departLane=\"best\" departSpeed=\"max\">\n"
+                   "        <route edges=\"{}\"/>\n"
+                   "        <stop parkingArea=\"{}\" duration=\"{}\" parking=\"true\"/>\n    </vehicle>\n",
+                   c.vehicle, type, std::ceil(c.depart_s / settings_.step_length_s) * settings_.step_length_s,
+                   fmt::join(route_edges_.at(c.route), " "), c.chosen_area, settings_.parking_duration_s);
+  }
+  fmt::format_to(std::back_inserter(xml), "</routes>\n");
+  const std::filesystem::path file = day_directory(day) / "demand.rou.xml";
+  const std::filesystem::path temporary = file.string() + ".tmp";
+  std::FILE* out = std::fopen(temporary.c_str(), "wb");
+  if (!out || std::fwrite(xml.data(), 1, xml.size(), out) != xml.size() || std::fclose(out) != 0)
+    throw std::runtime_error("cannot write " + file.string());
+  std::filesystem::rename(temporary, file);
+}
+
 std::vector<std::string> SumoPlant::day_options(std::size_t day, std::uint64_t sumo_seed) const {
   const NetworkLayout& n = settings_.network;
   std::vector<std::string> options{"-n", n.net_file.string(), "-a", join(n.additional_files), "-r",
@@ -60,8 +91,7 @@ std::vector<std::string> SumoPlant::day_options(std::size_t day, std::uint64_t s
                                    fmt::format("{}", settings_.step_length_s), "--no-step-log", "true",
                                    "--duration-log.disable", "true"};
   if (outputs_) {
-    std::filesystem::path dir = *outputs_ / fmt::format("run{}", run_);
-    if (settings_.time_scale == TimeScale::day_to_day) dir /= fmt::format("day{}", day);
+    const std::filesystem::path dir = day_directory(day);
     std::filesystem::create_directories(dir);
     for (auto [option, file] : {std::pair{"--summary-output", "summary.xml"}, {"--tripinfo-output", "tripinfo.xml"},
                                 {"--statistic-output", "statistics.xml"}, {"--log", "sumo.log"}})
@@ -86,10 +116,12 @@ void SumoPlant::start_run(std::uint64_t run, random::Rng& rng) {
 }
 
 void SumoPlant::begin_day(std::size_t day, random::Rng& rng) {
+  day_ = day;
   traffic_->begin(day_options(day, sumo_seed_ + day));
   if (area_edge_.empty())
     for (const auto& [area, location] : area_location_) area_edge_[area] = traffic_->parking_area_edge(area);
   route_ids_.clear();
+  route_edges_.clear();
   commuters_.clear();
   vehicle_index_.clear();
   en_route_.clear();
@@ -130,7 +162,9 @@ void SumoPlant::depart(Commuter& c, std::size_t k, std::span<const double> incen
     if (edges.empty())
       throw SumoError(fmt::format("no route from origin edge '{}' to parking area '{}'", origin, c.chosen_area));
     traffic_->add_route(route->second, edges);
+    route_edges_[route->second] = edges;
   }
+  c.route = route->second;
   c.vehicle = fmt::format("commuter{}", c.driver);
   traffic_->add_parking_vehicle(c.vehicle, route->second, settings_.vehicle_types.at(classes_[cls].name), c.chosen_area,
                                 settings_.parking_duration_s);
@@ -215,6 +249,7 @@ void SumoPlant::finish_step(std::span<const double> incentive, Totals& totals, c
       }
     }
   }
+  if (day_over && outputs_) write_demand(day_);
   for (const auto& [area, location] : area_location_) out.occupancy[location] += traffic_->parked(area);
   std::copy(totals.choices.begin(), totals.choices.end(), out.choices.begin());
   double paid = 0.0;

@@ -50,6 +50,7 @@ class SumoPlant final : public loop::Plant {
     std::size_t chosen_location = 0;
     std::string chosen_area;
     std::string vehicle;       // SUMO ID, set at departure
+    std::string route;         // SUMO route ID, set at departure
     double reached_target_s = -1.0;  // when it first reached its chosen area's edge
     bool parked = false;
     bool en_route = false;
@@ -64,6 +65,11 @@ class SumoPlant final : public loop::Plant {
   // day_over: the day ends with this step, so commuters not parked by now failed to park.
   void finish_step(std::span<const double> incentive, Totals& totals, const loop::PlantOutput& out, bool day_over);
   std::vector<std::string> day_options(std::size_t day, std::uint64_t sumo_seed) const;
+  std::filesystem::path day_directory(std::size_t day) const;
+  // The day's commuters as plain SUMO demand (fixed routes and parking stops), to replay the day in
+  // sumo or sumo-gui without ergopark, and as the floor of the overhead benchmark.
+  void write_demand(std::size_t day) const;
+  std::size_t day_ = 0;
 
   SumoSettings settings_;
   std::vector<std::string> locations_;  // suburbs then city
@@ -77,6 +83,7 @@ class SumoPlant final : public loop::Plant {
   std::map<std::string, std::size_t> area_location_;
   std::vector<std::size_t> cbd_area_count_;
   std::map<std::pair<std::size_t, std::string>, std::string> route_ids_;  // (home, area) -> route
+  std::map<std::string, std::vector<std::string>> route_edges_;           // route -> edges, for demand.rou.xml
   std::vector<Commuter> commuters_;  // sorted by departure
   std::size_t next_departure_ = 0;
   std::unordered_map<std::string, std::size_t> vehicle_index_;  // SUMO vehicle ID -> commuters_ index
