@@ -35,4 +35,4 @@ classes:
     bias: 35
     incentive_weight: 10
     utility: {suburb1: -51.5, suburb2: -61, city: -35}
-ensemble: {runs: 3, steps: 12, seed: 1}
+ensemble: {runs: 2, steps: 10, seed: 1}

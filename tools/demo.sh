@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# The quick start's main job: sets up, builds, runs the bundled default scenario and draws its figures.
+# The quick start's main job: sets up, builds, and runs the bundled default scenarios with figures:
+# `compare` on the small SUMO network (what the incentives buy), and the paper's abstract ensemble.
 # Usage: tools/demo.sh [OUT_DIR]   (default: out/)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -9,7 +10,9 @@ export SUMO_HOME=${SUMO_HOME:-/usr/share/sumo}
 cmake --preset release
 cmake --build --preset release -j "$(nproc)"
 ergopark=build/release/src/app/ergopark
+"$ergopark" compare scenarios/small.yaml --out "$out/small"
+/usr/bin/python3 tools/plot_compare.py "$out/small"
 "$ergopark" ensemble scenarios/paper.yaml --out "$out/paper"
 "$ergopark" probabilities scenarios/paper.yaml --out "$out/paper/probabilities.csv"
 /usr/bin/python3 tools/plot_ensemble.py "$out/paper"
-echo "demo: results and figures in $out/paper"
+echo "demo: $out/small/comparison.md and $out/small/plots/ (SUMO); $out/paper/plots/ (the paper's figures)"

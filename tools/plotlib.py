@@ -113,3 +113,8 @@ def save(fig, path, tight=True):
     fig.savefig(path, dpi=DPI, bbox_inches="tight" if tight else None)
     plt.close(fig)
     print(path)
+
+
+def names(stats, prefix):
+    """Suffixes of the signals starting with `prefix`, in file order."""
+    return [s[len(prefix):] for s in stats if s.startswith(prefix)]

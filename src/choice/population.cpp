@@ -51,6 +51,9 @@ Population::Population(std::span<const DriverClass> classes, random::Rng& taste_
       group_class_.push_back(c);
       group_end_driver_.push_back((group_end_driver_.empty() ? 0 : group_end_driver_.back()) + group_size_.back());
     }
+    heterogeneous_class_.push_back(each_own);
+    if (each_own && n_groups > 0)
+      singleton_classes_.push_back(SingletonClass{c, static_cast<std::size_t>(g) - n_groups, n_groups});
   }
 }
 
@@ -114,20 +117,55 @@ void Population::sample(std::span<const double> incentive, random::Rng& rng, Wor
                         std::span<double> counts) const {
   assert(incentive.size() == num_suburbs_ && counts.size() == num_classes() * num_locations());
   const auto suburbs = static_cast<Eigen::Index>(num_suburbs_);
-  // Log-sum-exp form: subtract each group's largest utility before exponentiating (Eigen vectorises exp).
+  const auto locations = static_cast<Eigen::Index>(num_locations());
+  // Log-sum-exp form: subtract each group's largest utility before exponentiating. Column-wise
+  // operations over all groups at once, which Eigen vectorises (exp included).
   ws.weight = base_;
   for (Eigen::Index j = 0; j < suburbs; ++j) ws.weight.col(j) += incentive_weight_.col(j) * incentive[static_cast<std::size_t>(j)];
-  ws.weight.colwise() -= ws.weight.rowwise().maxCoeff();
-  ws.weight = ws.weight.exp();
+  ws.top = ws.weight.col(0);
+  for (Eigen::Index l = 1; l < locations; ++l) ws.top = ws.top.max(ws.weight.col(l));
+  ws.total.setZero(ws.weight.rows());
+  for (Eigen::Index l = 0; l < locations; ++l) {
+    ws.weight.col(l) = (ws.weight.col(l) - ws.top).exp();
+    ws.total += ws.weight.col(l);
+  }
+  if (!singleton_classes_.empty()) sample_singletons(rng, ws, counts);
   for (std::size_t g = 0; g < group_size_.size(); ++g) {
+    if (heterogeneous_class_[group_class_[g]]) continue;  // drawn above
     const auto row = static_cast<Eigen::Index>(g);
-    const double scale = kTwoTo32 / ws.weight.row(row).sum();
+    const double scale = kTwoTo32 / ws.total(row);
     double cumulative = 0.0;
     for (Eigen::Index j = 0; j < suburbs; ++j) {
       cumulative += ws.weight(row, j);
       ws.thresholds[static_cast<std::size_t>(j)] = static_cast<std::uint64_t>(cumulative * scale);
     }
     draw_group(g, rng, ws, counts);
+  }
+}
+
+void Population::sample_singletons(random::Rng& rng, Workspace& ws, std::span<double> counts) const {
+  // The same rule as draw_group (location = number of thresholds floor(cumulative * 2^32 / total) at or
+  // below the driver's 32-bit uniform), evaluated for all drivers at once, column by column.
+  const Eigen::Index groups = ws.weight.rows();
+  ws.driver_bits.resize(static_cast<std::size_t>((groups + 1) / 2));
+  rng.fill(ws.driver_bits);
+  ws.uniform.resize(groups);
+  for (Eigen::Index i = 0; i < groups; ++i) {
+    const std::uint64_t bits = ws.driver_bits[static_cast<std::size_t>(i / 2)];
+    ws.uniform(i) = static_cast<double>(i % 2 == 0 ? bits & 0xffffffffULL : bits >> 32);
+  }
+  ws.scale = kTwoTo32 / ws.total;
+  ws.cumulative.setZero(groups);
+  ws.location.setZero(groups);
+  for (Eigen::Index j = 0; j < static_cast<Eigen::Index>(num_suburbs_); ++j) {
+    ws.cumulative += ws.weight.col(j);
+    ws.location += (ws.uniform >= (ws.cumulative * ws.scale).floor()).cast<double>();
+  }
+  const std::size_t locations = num_locations();
+  for (const SingletonClass& c : singleton_classes_) {
+    const auto segment = ws.location.segment(static_cast<Eigen::Index>(c.first_group), static_cast<Eigen::Index>(c.groups));
+    for (std::size_t l = 0; l < locations; ++l)
+      counts[c.index * locations + l] += static_cast<double>((segment == static_cast<double>(l)).count());
   }
 }
 

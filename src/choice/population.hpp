@@ -66,6 +66,8 @@ class Population {
   // Scratch space for sample(); reused across steps so the hot loop never allocates.
   struct Workspace {
     Eigen::ArrayXXd weight;  // groups x locations
+    Eigen::ArrayXd top, total, uniform, scale, cumulative, location;  // per group
+    std::vector<std::uint64_t> driver_bits;
     std::vector<std::uint64_t> thresholds;   // cumulative probabilities scaled to 2^32, per suburb
     std::vector<std::uint64_t> at_or_above;  // drivers whose uniform is >= each threshold
     std::vector<std::uint64_t> bits;         // a batch of random bits, two drivers per entry
@@ -90,6 +92,14 @@ class Population {
   // Draws group g's drivers from ws.thresholds (cumulative probabilities scaled to 2^32) and adds them
   // to their class's row of counts.
   void draw_group(std::size_t g, random::Rng& rng, Workspace& ws, std::span<double> counts) const;
+  // Draws every driver of the heterogeneous classes (groups of one) in one vectorised pass.
+  void sample_singletons(random::Rng& rng, Workspace& ws, std::span<double> counts) const;
+
+  struct SingletonClass {
+    std::size_t index, first_group, groups;
+  };
+  std::vector<SingletonClass> singleton_classes_;  // heterogeneous classes: one group per driver
+  std::vector<bool> heterogeneous_class_;
 
   std::size_t num_suburbs_ = 0;
   std::size_t num_drivers_ = 0;
