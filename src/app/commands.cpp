@@ -1,6 +1,7 @@
 #include "app/commands.hpp"
 
 #include "abstract/abstract_plant.hpp"
+#include "app/experiment.hpp"
 #include "app/output.hpp"
 #include "app/progress.hpp"
 #include "choice/logit.hpp"
@@ -47,6 +48,8 @@ struct RunArgs {
   bool gui = false;
   std::optional<std::string> connect;
   std::vector<std::string> sumo_options;
+  std::optional<std::size_t> workers;
+  std::optional<std::string> resume;
 };
 
 std::string format_poles(const control::StateSpace& system) {
@@ -86,117 +89,61 @@ int command_check(const std::string& path) {
   return 0;
 }
 
-nlohmann::json versions() {
-  return {{"ergopark", kVersion},
-          {"eigen", fmt::format("{}.{}.{}", EIGEN_WORLD_VERSION, EIGEN_MAJOR_VERSION, EIGEN_MINOR_VERSION)},
-          {"compiler", __VERSION__}};
-}
 
-// A policy of `compare`: the scenario's controllers, or the same loop with fixed incentives.
-enum class Policy { controlled, none, fixed };
-
-loop::FeedbackLoop policy_loop(const scenario::Scenario& s, Policy policy) {
-  if (policy == Policy::controlled) return s.feedback_loop();
-  std::vector<loop::SuburbControl> controls;
-  for (std::size_t j = 0; j < s.suburbs.size(); ++j) {
-    const double offset = policy == Policy::fixed ? s.sumo->fixed_incentive->at(j) : 0.0;
-    controls.push_back({s.suburbs[j].control.reference, control::Controller::constant(offset), s.suburbs[j].control.filter});
-  }
-  return loop::FeedbackLoop(std::move(controls));
-}
-
-struct Outcome {
-  loop::SignalLayout layout;
-  loop::StepStatistics stats;
-  loop::EnsembleOptions options;
-};
-
-// Runs the scenario's ensemble under `policy` and writes DIR/stats.csv and DIR/summary.json.
-Outcome run_and_write(const scenario::Scenario& s, const RunArgs& args, const fs::path& out, Policy policy,
-                      std::size_t default_runs) {
-  loop::EnsembleOptions options;
-  options.runs = args.runs.value_or(default_runs);
-  options.seed = args.seed.value_or(s.ensemble.seed);
-  options.threads = args.threads.value_or(default_threads());
+RunSettings settings_for(const scenario::Scenario& s, const RunArgs& args, std::size_t default_runs) {
+  RunSettings r;
+  r.runs = args.runs.value_or(default_runs);
+  r.seed = args.seed.value_or(s.ensemble.seed);
+  r.threads = args.threads.value_or(default_threads());
+  r.workers = args.workers.value_or(default_threads());
   std::size_t default_steps = s.ensemble.steps;
   if (s.sumo && s.sumo->time_scale == sumo::TimeScale::within_day) default_steps = sumo::SumoPlant::periods_per_day(*s.sumo);
-  options.steps = args.steps.value_or(default_steps);
-  if (options.runs == 0) bad_argument("--runs", "expected at least 1 run, found 0");
-  if (options.steps == 0) bad_argument("--steps", "expected at least 1 step, found 0");
-  if (options.threads == 0) bad_argument("--threads", "expected at least 1 thread, found 0");
+  r.steps = args.steps.value_or(default_steps);
+  if (r.runs == 0) bad_argument("--runs", "expected at least 1 run, found 0");
+  if (r.steps == 0) bad_argument("--steps", "expected at least 1 step, found 0");
+  if (r.threads == 0) bad_argument("--threads", "expected at least 1 thread, found 0");
+  if (r.workers == 0) bad_argument("--workers", "expected at least 1 worker, found 0");
+  r.quiet = args.quiet;
+  r.sumo_outputs = args.sumo_outputs;
+  r.transport = sumo::Transport{args.gui || args.connect.has_value(), args.gui ? "sumo-gui" : "sumo", args.connect};
+  r.sumo_options = args.sumo_options;
+  return r;
+}
 
-  const loop::SignalLayout layout = s.signal_layout(s.sumo ? sumo::SumoPlant::metric_names() : std::vector<std::string>{});
-  const loop::FeedbackLoop loop = policy_loop(s, policy);
-  loop::PlantFactory make_plant;
-  if (s.sumo) {
-    if (options.threads > 1) {
-      spdlog::info("SUMO runs one simulation per process: replications run one after another");
-      options.threads = 1;
-    }
-    sumo::SumoSettings settings = *s.sumo;
-    settings.transport = sumo::Transport{args.gui || args.connect.has_value(), args.gui ? "sumo-gui" : "sumo", args.connect};
-    settings.sumo_options.insert(settings.sumo_options.end(), args.sumo_options.begin(), args.sumo_options.end());
-    std::optional<fs::path> sumo_dir;
-    if (args.sumo_outputs) sumo_dir = out / "sumo";
-    make_plant = [&s, settings, sumo_dir] {
-      return std::make_unique<sumo::SumoPlant>(settings, s.suburb_names(), s.city, s.classes, sumo_dir);
-    };
-    options.progress_every_step = true;
-  } else {
-    make_plant = [&s] { return std::make_unique<abstract::AbstractPlant>(s.classes); };
-  }
-  fs::create_directories(out);
-  const bool days = s.sumo && s.sumo->time_scale == sumo::TimeScale::day_to_day;
-  spdlog::info("{}: {} runs x {} {}, {} drivers, seed {}{}", s.name, options.runs, options.steps,
-               days ? "days" : "steps", s.num_drivers(), options.seed,
-               s.sumo ? "" : fmt::format(", {} threads", options.threads));
-  Progress progress(days ? "days" : "steps", options.runs * options.steps, args.quiet);
-  options.on_progress = [&progress](std::size_t done) { progress.update(done); };
-
-  const auto start = std::chrono::steady_clock::now();
-  loop::StepStatistics stats = loop::run_ensemble(loop, make_plant, layout, options);
-  write_atomically(out / "stats.csv", stats_csv(layout, stats));
-  nlohmann::json references = nlohmann::json::object();
-  for (const auto& sub : s.suburbs) references[sub.name] = sub.control.reference;
-  nlohmann::json signals = nlohmann::json::object();
-  for (const SignalSummary& entry : summarise(layout, stats)) signals[entry.name] = {{"mean", entry.mean}, {"std", entry.std}};
-  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  nlohmann::json summary = {{"scenario", {{"name", s.name}, {"path", args.scenario}, {"text", s.source}}},
-                            {"plant", s.sumo ? "sumo" : "abstract"},
-                            {"seed", options.seed},
-                            {"runs", options.runs},
-                            {"steps", options.steps},
-                            {"threads", options.threads},
-                            {"summary_steps", {options.steps / 2, options.steps - 1}},
-                            {"references", references},
-                            {"signals", signals},
-                            {"versions", versions()},
-                            {"wall_time_s", wall_s}};
-  write_atomically(out / "summary.json", summary.dump(2) + "\n");
-  spdlog::info("{} runs in {:.3f} s; results in {} (stats.csv, summary.json{})", options.runs, wall_s, out.string(),
-               args.sumo_outputs && s.sumo ? ", sumo/" : "");
-  return Outcome{layout, std::move(stats), options};
+scenario::Scenario load(const RunArgs& args) {
+  if (args.scenario.empty()) bad_argument("scenario", "expected a scenario file (or --resume DIR)");
+  return scenario::load_scenario(args.scenario);
 }
 
 int command_ensemble(const RunArgs& args) {
-  const scenario::Scenario s = scenario::load_scenario(args.scenario);
-  run_and_write(s, args, args.out, Policy::controlled, s.ensemble.runs);
+  if (args.resume) {
+    resume_experiment(*args.resume, args.quiet);
+    return 0;
+  }
+  if (args.out.empty()) bad_argument("--out", "expected an output directory");
+  const scenario::Scenario s = load(args);
+  run_experiment(s, args.scenario, settings_for(s, args, s.ensemble.runs), args.out, Policy::controlled);
   return 0;
 }
 
-// One run of a scenario (SUMO's own outputs kept under DIR/sumo/).
-int command_run(RunArgs args) {
-  const scenario::Scenario s = scenario::load_scenario(args.scenario);
-  args.runs = 1;
-  args.sumo_outputs = true;
-  run_and_write(s, args, args.out, Policy::controlled, 1);
+// One run of a scenario, every finished step in DIR/trace.csv (SUMO: SUMO's outputs under DIR/sumo/).
+int command_run(const RunArgs& args) {
+  if (args.resume) {
+    resume_experiment(*args.resume, args.quiet);
+    return 0;
+  }
+  if (args.out.empty()) bad_argument("--out", "expected an output directory");
+  const scenario::Scenario s = load(args);
+  RunSettings settings = settings_for(s, args, 1);
+  settings.sumo_outputs = true;
+  settings.trace = true;
+  run_experiment(s, args.scenario, settings, args.out, Policy::controlled);
   return 0;
 }
 
-// The same demand and random numbers under each policy (common random numbers: run r of every policy
-// draws from make_rng(seed, r), and every decision consumes the same draws whatever its outcome).
 int command_compare(const RunArgs& args) {
-  const scenario::Scenario s = scenario::load_scenario(args.scenario);
+  if (args.out.empty()) bad_argument("--out", "expected an output directory");
+  const scenario::Scenario s = load(args);
   std::vector<std::pair<std::string, Policy>> policies{{"none", Policy::none}, {"controlled", Policy::controlled}};
   if (s.sumo && s.sumo->fixed_incentive) policies.emplace_back("fixed", Policy::fixed);
   const fs::path out(args.out);
@@ -204,7 +151,7 @@ int command_compare(const RunArgs& args) {
   fmt::format_to(std::back_inserter(csv), "policy,metric,mean,std\n");
   std::vector<std::vector<SignalSummary>> summaries;
   for (const auto& [name, policy] : policies) {
-    const Outcome o = run_and_write(s, args, out / name, policy, s.ensemble.runs);
+    const Outcome o = run_experiment(s, args.scenario, settings_for(s, args, s.ensemble.runs), out / name, policy);
     summaries.push_back(summarise(o.layout, o.stats));
     for (const SignalSummary& e : summaries.back())
       fmt::format_to(std::back_inserter(csv), "{},{},{},{}\n", name, e.name, e.mean, e.std);
@@ -312,8 +259,8 @@ int run_cli(int argc, char** argv) {
 
   RunArgs ens, run, cmp;
   const auto add_run_options = [](CLI::App* sub, RunArgs& a, bool many_runs) {
-    sub->add_option("scenario", a.scenario, "Scenario file (YAML)")->required();
-    sub->add_option("--out", a.out, "Output directory (created)")->required();
+    sub->add_option("scenario", a.scenario, "Scenario file (YAML)");
+    sub->add_option("--out", a.out, "Output directory (created)");
     if (many_runs) sub->add_option("--runs", a.runs, "Number of runs R (default: the scenario's ensemble.runs)");
     sub->add_option("--steps,--days", a.steps,
                     "Steps per run K; with a day-to-day SUMO scenario a step is a day (default: ensemble.steps; "
@@ -321,6 +268,11 @@ int run_cli(int argc, char** argv) {
     sub->add_option("--seed", a.seed, "Seed; run r draws from a generator derived from (seed, r)");
     if (many_runs) sub->add_option("--threads", a.threads, "Threads for abstract scenarios (default: all cores); "
                                                            "results do not depend on it");
+    if (many_runs) sub->add_option("--workers", a.workers, "Worker processes for SUMO scenarios (default: all cores); "
+                                                           "results do not depend on it");
+    sub->add_option("--resume", a.resume, "Continue the interrupted experiment in this directory (its "
+                                          "checkpoint.json names scenario and settings); ends with the same "
+                                          "results as an uninterrupted run");
     sub->add_flag("--quiet,-q", a.quiet, "No progress display");
     sub->add_flag("--gui", a.gui, "SUMO scenarios: run in sumo-gui through libtraci, to watch");
     sub->add_option("--connect", a.connect, "SUMO scenarios: attach to a running `sumo --remote-port P` at HOST:P");

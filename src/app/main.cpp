@@ -1,4 +1,6 @@
 #include "app/commands.hpp"
+#include "app/experiment.hpp"
+#include "loop/interrupt.hpp"
 #include "scenario/input_error.hpp"
 
 #include <spdlog/sinks/stdout_color_sinks.h>
@@ -10,11 +12,14 @@
 int main(int argc, char** argv) {
   spdlog::set_pattern("[%l] %v");
   spdlog::set_default_logger(spdlog::stderr_color_mt("ergopark"));
+  ergopark::app::install_stop_handlers();
   try {
     return ergopark::app::run_cli(argc, argv);
   } catch (const ergopark::scenario::InputError& e) {
     for (const auto& problem : e.problems()) std::fprintf(stderr, "error: %s\n", problem.to_string().c_str());
     return 2;
+  } catch (const ergopark::loop::Interrupted&) {
+    return 130;  // the shell's convention for a process stopped by SIGINT
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 1;

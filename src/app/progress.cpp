@@ -11,8 +11,12 @@ Progress::Progress(std::string unit, std::size_t total, bool quiet)
     : unit_(std::move(unit)), total_(total), enabled_(!quiet && ::isatty(STDERR_FILENO) != 0),
       start_(std::chrono::steady_clock::now()), last_(start_) {}
 
-Progress::~Progress() {
+Progress::~Progress() { finish(); }
+
+void Progress::finish() {
+  std::lock_guard lock(mutex_);
   if (drawn_) std::fputs("\n", stderr);
+  drawn_ = false;
 }
 
 void Progress::update(std::size_t done) {

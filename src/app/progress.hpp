@@ -15,6 +15,7 @@ class Progress {
   Progress& operator=(const Progress&) = delete;
 
   void update(std::size_t done);  // thread-safe
+  void finish();                  // ends the progress line, if one was drawn
 
  private:
   void draw(std::size_t done);

@@ -1,27 +1,85 @@
 #include "loop/ensemble.hpp"
 
+#include "loop/interrupt.hpp"
+#include "loop/worker_processes.hpp"
+
 #include <algorithm>
 #include <atomic>
 #include <condition_variable>
-#include <exception>
-#include <map>
 #include <mutex>
 #include <stdexcept>
 #include <thread>
 
 namespace ergopark::loop {
 
-StepStatistics run_ensemble(const FeedbackLoop& loop, const PlantFactory& make_plant, const SignalLayout& layout,
-                            const EnsembleOptions& options) {
+StepStatistics run_batch(const FeedbackLoop& loop, Plant& plant, const SignalLayout& layout,
+                         const EnsembleOptions& options, std::size_t b, const std::function<void(std::size_t)>& finished_steps) {
+  StepStatistics batch(options.steps, layout.size());
+  std::size_t run = b * options.runs_per_batch;
+  const auto sink = [&](std::size_t k, std::span<const double> row) {
+    batch.add(k, row);
+    if (options.on_row) options.on_row(run, k, row);
+    if (options.progress_every_step) finished_steps(1);
+    else if (k + 1 == options.steps) finished_steps(options.steps);
+  };
+  const std::size_t end = std::min(options.runs, (b + 1) * options.runs_per_batch);
+  for (; run < end; ++run) {
+    random::Rng rng = random::make_rng(options.seed, run);
+    loop.simulate(run, options.steps, plant, rng, layout, sink);
+  }
+  return batch;
+}
+
+void OrderedMerge::offer(std::size_t batch, StepStatistics stats) {
+  pending_.emplace(batch, std::move(stats));
+  for (auto it = pending_.find(next_); it != pending_.end(); it = pending_.find(next_)) {
+    total_.merge(it->second);
+    pending_.erase(it);
+    ++next_;
+  }
+}
+
+namespace {
+
+void check(const EnsembleOptions& options, const SignalLayout& layout) {
   if (options.threads == 0) throw std::invalid_argument("ensemble: threads must be at least 1");
-  const std::size_t batches = (options.runs + kRunsPerBatch - 1) / kRunsPerBatch;
+  if (options.runs_per_batch == 0) throw std::invalid_argument("ensemble: runs_per_batch must be at least 1");
+  if (options.resume && (options.resume->steps() != options.steps || options.resume->signals() != layout.size() ||
+                         options.resume_batches > options.batches()))
+    throw std::invalid_argument("ensemble: the resumed statistics do not fit this ensemble");
+}
+
+EnsembleResult finish(OrderedMerge& merge, const EnsembleOptions& options, std::exception_ptr error) {
+  EnsembleResult result;
+  result.batches_merged = merge.next();
+  result.runs_merged = std::min(options.runs, merge.next() * options.runs_per_batch);
+  result.complete = merge.next() == options.batches();
+  result.stats = merge.take();
+  if (error) {
+    try {
+      std::rethrow_exception(error);
+    } catch (const Interrupted&) {
+      result.interrupted = true;
+    } catch (...) {
+      result.error = error;
+    }
+  }
+  return result;
+}
+
+EnsembleResult run_on_threads(const FeedbackLoop& loop, const PlantFactory& make_plant, const SignalLayout& layout,
+                              const EnsembleOptions& options, OrderedMerge& merge) {
+  const std::size_t batches = options.batches();
   // A thread may run ahead of the merge by at most this many batches, which bounds memory.
   const std::size_t window = 2 * options.threads + 1;
-
-  StepStatistics total(options.steps, layout.size());
-  std::map<std::size_t, StepStatistics> finished;  // batches waiting for their predecessors
-  std::size_t merged = 0;
-  std::atomic<std::size_t> next_batch{0}, steps_done{0};
+  std::atomic<std::size_t> next_batch{options.resume_batches};
+  std::atomic<std::size_t> steps_done{options.resume_batches * options.runs_per_batch * options.steps};
+  // Progress is counted once per run unless asked per step: an atomic per abstract step would cost more
+  // than the step.
+  const auto finished_steps = [&](std::size_t n) {
+    const std::size_t done = steps_done += n;
+    if (options.on_progress) options.on_progress(done);
+  };
   std::atomic<bool> failed{false};
   std::exception_ptr error;
   std::mutex mutex;
@@ -30,34 +88,17 @@ StepStatistics run_ensemble(const FeedbackLoop& loop, const PlantFactory& make_p
   const auto worker = [&] {
     try {
       const std::unique_ptr<Plant> plant = make_plant();
-      StepStatistics batch(options.steps, layout.size());
-      // Progress is counted once per run (an atomic per step would cost more than the abstract step).
-      const auto sink = [&](std::size_t k, std::span<const double> row) {
-        batch.add(k, row);
-        if (!options.on_progress) return;
-        if (options.progress_every_step) options.on_progress(++steps_done);
-        else if (k + 1 == options.steps) options.on_progress(steps_done += options.steps);
-      };
       while (!failed) {
         const std::size_t b = next_batch++;
         if (b >= batches) break;
         {
           std::unique_lock lock(mutex);
-          merged_more.wait(lock, [&] { return failed || b < merged + window; });
+          merged_more.wait(lock, [&] { return failed || b < merge.next() + window; });
+          if (failed) break;
         }
-        batch.clear();
-        const std::size_t end = std::min(options.runs, (b + 1) * kRunsPerBatch);
-        for (std::size_t run = b * kRunsPerBatch; run < end && !failed; ++run) {
-          random::Rng rng = random::make_rng(options.seed, run);
-          loop.simulate(run, options.steps, *plant, rng, layout, sink);
-        }
+        StepStatistics stats = run_batch(loop, *plant, layout, options, b, finished_steps);
         std::lock_guard lock(mutex);
-        finished.emplace(b, batch);
-        for (auto it = finished.find(merged); it != finished.end(); it = finished.find(merged)) {
-          total.merge(it->second);
-          finished.erase(it);
-          ++merged;
-        }
+        merge.offer(b, std::move(stats));
         merged_more.notify_all();
       }
     } catch (...) {
@@ -69,11 +110,33 @@ StepStatistics run_ensemble(const FeedbackLoop& loop, const PlantFactory& make_p
   };
 
   std::vector<std::thread> threads;
-  const std::size_t n_threads = std::max<std::size_t>(1, std::min(options.threads, batches));
+  const std::size_t n_threads = std::max<std::size_t>(1, std::min(options.threads, batches - options.resume_batches));
   for (std::size_t t = 0; t < n_threads; ++t) threads.emplace_back(worker);
   for (auto& t : threads) t.join();
-  if (error) std::rethrow_exception(error);
-  return total;
+  return finish(merge, options, error);
+}
+
+}  // namespace
+
+EnsembleResult run_ensemble_until_stopped(const FeedbackLoop& loop, const PlantFactory& make_plant,
+                                          const SignalLayout& layout, const EnsembleOptions& options) {
+  check(options, layout);
+  OrderedMerge merge(options.resume ? *options.resume : StepStatistics(options.steps, layout.size()),
+                     options.resume_batches);
+  if (merge.next() == options.batches()) return finish(merge, options, nullptr);
+  if (options.workers > 0) {
+    const std::exception_ptr error = run_in_worker_processes(loop, make_plant, layout, options, merge);
+    return finish(merge, options, error);
+  }
+  return run_on_threads(loop, make_plant, layout, options, merge);
+}
+
+StepStatistics run_ensemble(const FeedbackLoop& loop, const PlantFactory& make_plant, const SignalLayout& layout,
+                            const EnsembleOptions& options) {
+  EnsembleResult result = run_ensemble_until_stopped(loop, make_plant, layout, options);
+  if (result.error) std::rethrow_exception(result.error);
+  if (result.interrupted) throw Interrupted();
+  return std::move(result.stats);
 }
 
 }  // namespace ergopark::loop

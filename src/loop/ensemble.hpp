@@ -1,16 +1,20 @@
 #pragma once
 // Monte Carlo over runs (Drake's monte_carlo.h in spirit): run r draws every random number from
-// make_rng(seed, r), so any run replays alone. Runs are grouped into fixed batches of kRunsPerBatch,
-// each batch's statistics accumulated in run order and batches merged in batch order, so the result is
-// bit-identical for any number of threads. Memory stays O(threads x steps x signals).
+// make_rng(seed, r), so any run replays alone. Runs are grouped into batches of fixed composition
+// (runs_per_batch, never the number of threads or processes); each batch's statistics accumulate in run
+// order and batches merge in batch order, so the result is bit-identical however the batches are spread
+// over threads, worker processes or MPI ranks, and a stopped ensemble resumes from its merged prefix.
 #include "loop/feedback_loop.hpp"
 #include "loop/plant.hpp"
 #include "loop/signals.hpp"
 #include "loop/step_statistics.hpp"
 
 #include <cstdint>
+#include <exception>
 #include <functional>
+#include <map>
 #include <memory>
+#include <optional>
 
 namespace ergopark::loop {
 
@@ -22,14 +26,61 @@ struct EnsembleOptions {
   std::size_t runs = 0;
   std::size_t steps = 0;
   std::uint64_t seed = 0;
-  std::size_t threads = 1;  // >= 1; each thread builds its own plant
+  std::size_t threads = 1;  // in-process threads, each with its own plant
+  std::size_t workers = 0;  // > 0: forked worker processes instead of threads (for libsumo)
+  std::size_t runs_per_batch = kRunsPerBatch;
   // Called (from any thread) with the number of steps finished so far (of runs x steps): after every
   // run, or after every step when progress_every_step (slow plants such as SUMO, where a step is a day).
   std::function<void(std::size_t)> on_progress;
   bool progress_every_step = false;
+  // Called with every finished step's signals (in the process that ran it).
+  std::function<void(std::size_t run, std::size_t step, std::span<const double> row)> on_row;
+  // Resume: the merged statistics of batches [0, resume_batches) of an earlier, stopped ensemble.
+  std::optional<StepStatistics> resume;
+  std::size_t resume_batches = 0;
+
+  std::size_t batches() const { return (runs + runs_per_batch - 1) / runs_per_batch; }
 };
 
-// Runs the ensemble; rethrows the first exception a run raised, after stopping the others.
+// What an ensemble got through: the statistics of batches [0, batches_merged), complete when that is
+// every batch; otherwise it stopped on a request (interrupted) or on a failure (error).
+struct EnsembleResult {
+  StepStatistics stats;
+  std::size_t batches_merged = 0;
+  std::size_t runs_merged = 0;
+  bool complete = false;
+  bool interrupted = false;
+  std::exception_ptr error;
+};
+
+// The runs of batch b, in order, with one plant; finished_steps(n) hears of n more steps done (every
+// step if options.progress_every_step, else every run).
+StepStatistics run_batch(const FeedbackLoop& loop, Plant& plant, const SignalLayout& layout,
+                         const EnsembleOptions& options, std::size_t b,
+                         const std::function<void(std::size_t)>& finished_steps);
+
+// Merges batch results in batch order, holding early arrivals until their predecessors come.
+class OrderedMerge {
+ public:
+  OrderedMerge(StepStatistics start, std::size_t first_batch) : total_(std::move(start)), next_(first_batch) {}
+  void offer(std::size_t batch, StepStatistics stats);
+  std::size_t next() const { return next_; }        // the first batch not yet merged
+  std::size_t pending() const { return pending_.size(); }
+  const StepStatistics& total() const { return total_; }
+  StepStatistics take() { return std::move(total_); }
+
+ private:
+  StepStatistics total_;
+  std::size_t next_;
+  std::map<std::size_t, StepStatistics> pending_;
+};
+
+// Runs the ensemble on threads (or worker processes when options.workers > 0). Failures of runs do not
+// throw: they stop the ensemble and come back in the result with what was merged before them.
+EnsembleResult run_ensemble_until_stopped(const FeedbackLoop& loop, const PlantFactory& make_plant,
+                                          const SignalLayout& layout, const EnsembleOptions& options);
+
+// The same, all or nothing: rethrows a run's failure (or Interrupted).
 StepStatistics run_ensemble(const FeedbackLoop& loop, const PlantFactory& make_plant, const SignalLayout& layout,
                             const EnsembleOptions& options);
 

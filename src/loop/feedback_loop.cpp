@@ -1,5 +1,7 @@
 #include "loop/feedback_loop.hpp"
 
+#include "loop/interrupt.hpp"
+
 #include <algorithm>
 #include <cassert>
 #include <stdexcept>
@@ -56,6 +58,7 @@ void FeedbackLoop::simulate(std::uint64_t run, std::size_t steps, Plant& plant, 
   LoopState state = initial_state();
   std::vector<double> row(layout.size());
   for (std::size_t k = 0; k < steps; ++k) {
+    throw_if_stop_requested();
     step(k, state, plant, rng, layout, row);
     sink(k, row);
   }

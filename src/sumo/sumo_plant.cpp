@@ -1,5 +1,7 @@
 #include "sumo/sumo_plant.hpp"
 
+#include "loop/interrupt.hpp"
+
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
@@ -219,6 +221,7 @@ void SumoPlant::advance_until(double end_s, std::size_t k, std::span<const doubl
                               Totals& totals) {
   const double dt = settings_.step_length_s;
   while (traffic_->time_s() < end_s - 1e-9) {
+    loop::throw_if_stop_requested();  // a SUMO day can take minutes: stop within a second
     const double now = traffic_->time_s();
     for (; next_departure_ < commuters_.size() && commuters_[next_departure_].depart_s <= now; ++next_departure_) {
       depart(commuters_[next_departure_], k, incentive, rng, totals);

@@ -1,0 +1,226 @@
+#include "app/experiment.hpp"
+
+#include "abstract/abstract_plant.hpp"
+#include "app/output.hpp"
+#include "app/progress.hpp"
+#include "loop/interrupt.hpp"
+#include "loop/worker_processes.hpp"
+#include "scenario/input_error.hpp"
+#include "sumo/sumo_plant.hpp"
+
+#include <Eigen/Core>
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <csignal>
+#include <fstream>
+
+namespace ergopark::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* kVersion = ERGOPARK_VERSION;
+
+const char* policy_name(Policy p) { return p == Policy::controlled ? "controlled" : p == Policy::none ? "none" : "fixed"; }
+
+Policy policy_from(const std::string& name) {
+  if (name == "none") return Policy::none;
+  if (name == "fixed") return Policy::fixed;
+  return Policy::controlled;
+}
+
+void on_signal(int) {
+  loop::request_stop();
+  std::signal(SIGINT, SIG_DFL);  // a second signal ends the process at once
+  std::signal(SIGTERM, SIG_DFL);
+}
+
+nlohmann::json versions() {
+  return {{"ergopark", kVersion},
+          {"eigen", fmt::format("{}.{}.{}", EIGEN_WORLD_VERSION, EIGEN_MAJOR_VERSION, EIGEN_MINOR_VERSION)},
+          {"compiler", __VERSION__}};
+}
+
+loop::PlantFactory plant_factory(const scenario::Scenario& s, const RunSettings& settings, const fs::path& out) {
+  if (!s.sumo) return [&s] { return std::make_unique<abstract::AbstractPlant>(s.classes); };
+  sumo::SumoSettings sumo = *s.sumo;
+  sumo.transport = settings.transport;
+  sumo.sumo_options.insert(sumo.sumo_options.end(), settings.sumo_options.begin(), settings.sumo_options.end());
+  std::optional<fs::path> sumo_dir;
+  if (settings.sumo_outputs) sumo_dir = out / "sumo";
+  return [&s, sumo, sumo_dir] {
+    return std::make_unique<sumo::SumoPlant>(sumo, s.suburb_names(), s.city, s.classes, sumo_dir);
+  };
+}
+
+// Rewrites DIR/trace.csv (step, then every signal) with each finished step of run 0.
+class Trace {
+ public:
+  Trace(fs::path file, const loop::SignalLayout& layout) : file_(std::move(file)) {
+    fmt::format_to(std::back_inserter(text_), "step");
+    for (const auto& name : layout.names()) fmt::format_to(std::back_inserter(text_), ",{}", name);
+    fmt::format_to(std::back_inserter(text_), "\n");
+  }
+  void add(std::size_t k, std::span<const double> row) {
+    fmt::format_to(std::back_inserter(text_), "{}", k);
+    for (double v : row) fmt::format_to(std::back_inserter(text_), ",{}", v);
+    fmt::format_to(std::back_inserter(text_), "\n");
+    write_atomically(file_, std::string_view(text_.data(), text_.size()));
+  }
+
+ private:
+  fs::path file_;
+  fmt::memory_buffer text_;
+};
+
+void write_results(const scenario::Scenario& s, const std::string& scenario_path, const RunSettings& settings,
+                   const fs::path& out, const loop::SignalLayout& layout, const loop::EnsembleResult& result,
+                   double wall_s) {
+  write_atomically(out / "stats.csv", stats_csv(layout, result.stats));
+  nlohmann::json references = nlohmann::json::object();
+  for (const auto& sub : s.suburbs) references[sub.name] = sub.control.reference;
+  nlohmann::json signals = nlohmann::json::object();
+  for (const SignalSummary& e : summarise(layout, result.stats)) signals[e.name] = {{"mean", e.mean}, {"std", e.std}};
+  const nlohmann::json summary = {{"scenario", {{"name", s.name}, {"path", scenario_path}, {"text", s.source}}},
+                                  {"plant", s.sumo ? "sumo" : "abstract"},
+                                  {"complete", result.complete},
+                                  {"seed", settings.seed},
+                                  {"runs", result.runs_merged},
+                                  {"runs_requested", settings.runs},
+                                  {"steps", settings.steps},
+                                  {"summary_steps", {settings.steps / 2, settings.steps - 1}},
+                                  {"references", references},
+                                  {"signals", signals},
+                                  {"versions", versions()},
+                                  {"wall_time_s", wall_s}};
+  write_atomically(out / "summary.json", summary.dump(2) + "\n");
+}
+
+void write_checkpoint(const std::string& scenario_path, const scenario::Scenario& s, Policy policy,
+                      const RunSettings& settings, const loop::EnsembleResult& result, const fs::path& out) {
+  nlohmann::json j = {{"about", "ergopark checkpoint: continue with `ergopark ensemble --resume DIR`"},
+                      {"scenario_path", scenario_path},
+                      {"scenario_text", s.source},
+                      {"policy", policy_name(policy)},
+                      {"runs", settings.runs},
+                      {"steps", settings.steps},
+                      {"seed", settings.seed},
+                      {"threads", settings.threads},
+                      {"workers", settings.workers},
+                      {"sumo_outputs", settings.sumo_outputs},
+                      {"trace", settings.trace},
+                      {"sumo_options", settings.sumo_options},
+                      {"batches_merged", result.batches_merged}};
+  // Merged statistics, bit-exact (JSON numbers round-trip doubles); none before the first batch.
+  if (result.batches_merged > 0) j["statistics"] = loop::serialise(result.stats);
+  write_atomically(out / "checkpoint.json", j.dump() + "\n");
+}
+
+Outcome run_from(const scenario::Scenario& s, const std::string& scenario_path, RunSettings settings,
+                 const fs::path& out, Policy policy, std::optional<loop::StepStatistics> resume,
+                 std::size_t resume_batches) {
+  const loop::SignalLayout layout = s.signal_layout(s.sumo ? sumo::SumoPlant::metric_names() : std::vector<std::string>{});
+  const loop::FeedbackLoop loop = policy_loop(s, policy);
+  loop::EnsembleOptions options;
+  options.runs = settings.runs;
+  options.steps = settings.steps;
+  options.seed = settings.seed;
+  options.threads = settings.threads;
+  if (s.sumo) {
+    // libsumo runs one simulation per process: SUMO runs go to worker processes, one run per batch.
+    options.workers = settings.workers;
+    options.runs_per_batch = 1;
+    options.progress_every_step = true;
+  }
+  options.resume = std::move(resume);
+  options.resume_batches = resume_batches;
+  fs::create_directories(out);
+  std::optional<Trace> trace;
+  if (settings.trace) trace.emplace(out / "trace.csv", layout);
+  if (trace) options.on_row = [&trace](std::size_t run, std::size_t k, std::span<const double> row) {
+    if (run == 0) trace->add(k, row);
+  };
+
+  const bool days = s.sumo && s.sumo->time_scale == sumo::TimeScale::day_to_day;
+  spdlog::info("{}: {} runs x {} {}, {} drivers, seed {}, {}", s.name, settings.runs, settings.steps,
+               days ? "days" : "steps", s.num_drivers(), settings.seed,
+               s.sumo ? fmt::format("{} SUMO worker processes", std::min(settings.workers, settings.runs))
+                      : fmt::format("{} threads", settings.threads));
+  Progress progress(days ? "days" : "steps", settings.runs * settings.steps, settings.quiet);
+  options.on_progress = [&progress](std::size_t done) { progress.update(done); };
+
+  const auto start = std::chrono::steady_clock::now();
+  loop::EnsembleResult result = loop::run_ensemble_until_stopped(loop, plant_factory(s, settings, out), layout, options);
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  progress.finish();
+  if (result.runs_merged > 0) write_results(s, scenario_path, settings, out, layout, result, wall_s);
+  if (result.complete) {
+    fs::remove(out / "checkpoint.json");
+    spdlog::info("{} runs in {:.3f} s; results in {} (stats.csv, summary.json{}{})", settings.runs, wall_s,
+                 out.string(), settings.trace ? ", trace.csv" : "", settings.sumo_outputs && s.sumo ? ", sumo/" : "");
+    return Outcome{layout, std::move(result.stats)};
+  }
+  write_checkpoint(scenario_path, s, policy, settings, result, out);
+  spdlog::warn("{} of {} runs finished and are in {}; continue with: ergopark ensemble --resume {}",
+               result.runs_merged, settings.runs, out.string(), out.string());
+  if (result.error) std::rethrow_exception(result.error);
+  throw loop::Interrupted();
+}
+
+}  // namespace
+
+loop::FeedbackLoop policy_loop(const scenario::Scenario& s, Policy policy) {
+  if (policy == Policy::controlled) return s.feedback_loop();
+  std::vector<loop::SuburbControl> controls;
+  for (std::size_t j = 0; j < s.suburbs.size(); ++j) {
+    const double offset = policy == Policy::fixed ? s.sumo->fixed_incentive->at(j) : 0.0;
+    controls.push_back({s.suburbs[j].control.reference, control::Controller::constant(offset), s.suburbs[j].control.filter});
+  }
+  return loop::FeedbackLoop(std::move(controls));
+}
+
+Outcome run_experiment(const scenario::Scenario& s, const std::string& scenario_path, RunSettings settings,
+                       const fs::path& out, Policy policy) {
+  return run_from(s, scenario_path, std::move(settings), out, policy, std::nullopt, 0);
+}
+
+Outcome resume_experiment(const fs::path& out, bool quiet) {
+  const fs::path file = out / "checkpoint.json";
+  std::ifstream in(file);
+  if (!in)
+    throw scenario::InputError({scenario::Problem{file.string(), 0, 0, "", "no checkpoint to resume from (nothing was interrupted there?)"}});
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw scenario::InputError({scenario::Problem{file.string(), 0, 0, "", std::string("not a valid checkpoint: ") + e.what()}});
+  }
+  const std::string path = j.at("scenario_path").get<std::string>();
+  const scenario::Scenario s = scenario::parse_scenario(j.at("scenario_text").get<std::string>(), path);
+  RunSettings settings;
+  settings.runs = j.at("runs").get<std::size_t>();
+  settings.steps = j.at("steps").get<std::size_t>();
+  settings.seed = j.at("seed").get<std::uint64_t>();
+  settings.threads = j.at("threads").get<std::size_t>();
+  settings.workers = j.at("workers").get<std::size_t>();
+  settings.sumo_outputs = j.at("sumo_outputs").get<bool>();
+  settings.trace = j.at("trace").get<bool>();
+  settings.sumo_options = j.at("sumo_options").get<std::vector<std::string>>();
+  settings.quiet = quiet;
+  const auto batches = j.at("batches_merged").get<std::size_t>();
+  std::optional<loop::StepStatistics> stats;
+  const std::size_t signals = s.signal_layout(s.sumo ? sumo::SumoPlant::metric_names() : std::vector<std::string>{}).size();
+  if (batches > 0) stats = loop::deserialise(settings.steps, signals, j.at("statistics").get<std::vector<double>>());
+  spdlog::info("resuming {} after {} finished batches", out.string(), batches);
+  return run_from(s, path, settings, out, policy_from(j.at("policy").get<std::string>()), std::move(stats), batches);
+}
+
+void install_stop_handlers() {
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+}
+
+}  // namespace ergopark::app

@@ -1,0 +1,50 @@
+#pragma once
+// Running a scenario's ensemble under a policy and writing its results: the part every running command
+// (ensemble, run, compare) shares. Handles worker processes for SUMO, SIGINT/SIGTERM (stop within a
+// second, keep what finished, leave a checkpoint), resuming from that checkpoint, and failures (what
+// finished is written before the error propagates).
+#include "loop/ensemble.hpp"
+#include "loop/feedback_loop.hpp"
+#include "scenario/scenario.hpp"
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace ergopark::app {
+
+// A policy of `compare`: the scenario's controllers, no incentives, or its fixed incentive.
+enum class Policy { controlled, none, fixed };
+loop::FeedbackLoop policy_loop(const scenario::Scenario& s, Policy policy);
+
+struct RunSettings {
+  std::size_t runs = 1;
+  std::size_t steps = 1;
+  std::uint64_t seed = 1;
+  std::size_t threads = 1;  // abstract plants
+  std::size_t workers = 1;  // SUMO plants: worker processes
+  bool quiet = false;
+  bool sumo_outputs = false;  // keep SUMO's outputs under DIR/sumo/
+  bool trace = false;         // write every step of run 0 to DIR/trace.csv as it finishes
+  sumo::Transport transport;
+  std::vector<std::string> sumo_options;
+};
+
+struct Outcome {
+  loop::SignalLayout layout;
+  loop::StepStatistics stats;
+};
+
+// Runs and writes DIR/stats.csv and DIR/summary.json. If stopped by a signal, writes what finished plus
+// DIR/checkpoint.json and throws loop::Interrupted; if a run fails, writes what finished and rethrows.
+Outcome run_experiment(const scenario::Scenario& s, const std::string& scenario_path, RunSettings settings,
+                       const std::filesystem::path& out, Policy policy);
+
+// Continues the stopped experiment in DIR (its checkpoint.json names the scenario, policy and settings).
+Outcome resume_experiment(const std::filesystem::path& out, bool quiet);
+
+// SIGINT and SIGTERM request a cooperative stop (a second signal ends the process at once).
+void install_stop_handlers();
+
+}  // namespace ergopark::app

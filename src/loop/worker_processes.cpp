@@ -1,0 +1,169 @@
+#include "loop/worker_processes.hpp"
+
+#include "loop/interrupt.hpp"
+
+#include <poll.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdint>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+
+namespace ergopark::loop {
+namespace {
+
+enum class Message : std::uint64_t { batch, steps, interrupted, failed, done };
+
+struct Header {
+  Message type;
+  std::uint64_t value;  // batch index, or steps finished
+  std::uint64_t bytes;  // payload size
+};
+
+bool write_all(int fd, const void* data, std::size_t size) {
+  const char* p = static_cast<const char*>(data);
+  while (size > 0) {
+    const ssize_t n = ::write(fd, p, size);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    p += n;
+    size -= static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
+// false on end of file before `size` bytes.
+bool read_all(int fd, void* data, std::size_t size) {
+  char* p = static_cast<char*>(data);
+  while (size > 0) {
+    const ssize_t n = ::read(fd, p, size);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    p += n;
+    size -= static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
+void send(int fd, Message type, std::uint64_t value, const void* payload = nullptr, std::size_t bytes = 0) {
+  const Header h{type, value, bytes};
+  if (!write_all(fd, &h, sizeof h) || (bytes > 0 && !write_all(fd, payload, bytes))) ::_exit(3);
+}
+
+[[noreturn]] void work(int fd, std::size_t worker, std::size_t workers, const FeedbackLoop& loop,
+                       const PlantFactory& make_plant, const SignalLayout& layout, const EnsembleOptions& options,
+                       std::size_t first) {
+  try {
+    const std::unique_ptr<Plant> plant = make_plant();
+    for (std::size_t b = first + worker; b < options.batches(); b += workers) {
+      const StepStatistics stats =
+          run_batch(loop, *plant, layout, options, b, [fd](std::size_t n) { send(fd, Message::steps, n); });
+      const std::vector<double> data = serialise(stats);
+      send(fd, Message::batch, b, data.data(), data.size() * sizeof(double));
+    }
+    send(fd, Message::done, 0);
+  } catch (const Interrupted&) {
+    send(fd, Message::interrupted, 0);
+  } catch (const std::exception& e) {
+    send(fd, Message::failed, 0, e.what(), std::strlen(e.what()));
+  } catch (...) {
+    send(fd, Message::failed, 0, "unknown error", 13);
+  }
+  ::_exit(0);
+}
+
+}  // namespace
+
+std::vector<double> serialise(const StepStatistics& stats) {
+  const StepStatistics::Raw raw = stats.raw();
+  std::vector<double> data;
+  for (const auto* part : {&raw.count, &raw.mean, &raw.m2, &raw.min, &raw.max}) data.insert(data.end(), part->begin(), part->end());
+  return data;
+}
+
+StepStatistics deserialise(std::size_t steps, std::size_t signals, std::span<const double> data) {
+  const std::size_t cells = steps * signals;
+  if (data.size() != steps + 4 * cells) throw std::invalid_argument("statistics of the wrong size");
+  StepStatistics::Raw raw;
+  std::size_t at = 0;
+  for (auto [part, n] : {std::pair{&raw.count, steps}, {&raw.mean, cells}, {&raw.m2, cells}, {&raw.min, cells}, {&raw.max, cells}}) {
+    part->assign(data.begin() + static_cast<std::ptrdiff_t>(at), data.begin() + static_cast<std::ptrdiff_t>(at + n));
+    at += n;
+  }
+  return StepStatistics::from_raw(steps, signals, raw);
+}
+
+std::exception_ptr run_in_worker_processes(const FeedbackLoop& loop, const PlantFactory& make_plant,
+                                           const SignalLayout& layout, const EnsembleOptions& options,
+                                           OrderedMerge& merge) {
+  const std::size_t first = merge.next();
+  const std::size_t workers = std::min(options.workers, options.batches() - first);
+  std::vector<pid_t> pids;
+  std::vector<pollfd> fds;
+  for (std::size_t w = 0; w < workers; ++w) {
+    int p[2];
+    if (::pipe(p) != 0) throw std::runtime_error(std::string("cannot create a pipe: ") + std::strerror(errno));
+    const pid_t pid = ::fork();
+    if (pid < 0) throw std::runtime_error(std::string("cannot start a worker process: ") + std::strerror(errno));
+    if (pid == 0) {
+      ::close(p[0]);
+      for (const pollfd& other : fds) ::close(other.fd);
+      work(p[1], w, workers, loop, make_plant, layout, options, first);
+    }
+    ::close(p[1]);
+    pids.push_back(pid);
+    fds.push_back(pollfd{p[0], POLLIN, 0});
+  }
+
+  std::exception_ptr error;
+  std::size_t steps_done = first * options.runs_per_batch * options.steps;
+  const auto fail = [&](std::exception_ptr e) {
+    if (!error) error = e;
+    for (pid_t pid : pids) ::kill(pid, SIGTERM);  // the others stop at their next step
+  };
+  std::size_t open = fds.size();
+  bool forwarded = false;
+  while (open > 0) {
+    if (::poll(fds.data(), fds.size(), 100) < 0 && errno != EINTR) break;
+    if (stop_requested() && !forwarded) {
+      // A signal that reached only this process (kill PID rather than the terminal's process group).
+      for (pid_t pid : pids) ::kill(pid, SIGTERM);
+      forwarded = true;
+    }
+    for (std::size_t w = 0; w < fds.size(); ++w) {
+      pollfd& f = fds[w];
+      if (f.fd < 0 || !(f.revents & (POLLIN | POLLHUP | POLLERR))) continue;
+      Header h{};
+      std::vector<char> payload;
+      bool ok = read_all(f.fd, &h, sizeof h);
+      if (ok && h.bytes > 0) {
+        payload.resize(h.bytes);
+        ok = read_all(f.fd, payload.data(), payload.size());
+      }
+      if (!ok || h.type == Message::done || h.type == Message::interrupted || h.type == Message::failed) {
+        if (!ok) fail(std::make_exception_ptr(std::runtime_error("worker process " + std::to_string(w) + " died")));
+        if (ok && h.type == Message::interrupted) fail(std::make_exception_ptr(Interrupted()));
+        if (ok && h.type == Message::failed) fail(std::make_exception_ptr(std::runtime_error(std::string(payload.begin(), payload.end()))));
+        ::close(f.fd);
+        f.fd = -1;
+        --open;
+        continue;
+      }
+      if (h.type == Message::steps) {
+        steps_done += h.value;
+        if (options.on_progress) options.on_progress(steps_done);
+      } else if (!error) {
+        const std::span<const double> data(reinterpret_cast<const double*>(payload.data()), payload.size() / sizeof(double));
+        merge.offer(h.value, deserialise(options.steps, layout.size(), data));
+      }
+    }
+  }
+  for (pid_t pid : pids) ::waitpid(pid, nullptr, 0);
+  return error;
+}
+
+}  // namespace ergopark::loop

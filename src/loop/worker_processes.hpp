@@ -1,0 +1,22 @@
+#pragma once
+// Batches of an ensemble in forked worker processes: libsumo runs one simulation per process, so
+// parallel SUMO runs need processes. Each worker builds its own plant after the fork and sends each
+// finished batch's statistics (bit-exact) through a pipe; the parent merges them in batch order.
+#include "loop/ensemble.hpp"
+
+#include <exception>
+
+namespace ergopark::loop {
+
+// Runs batches [merge.next(), options.batches()) on options.workers processes (batch b on worker
+// (b - first) % workers). Returns the failure that stopped it (an Interrupted if a stop was requested),
+// or null when every batch merged. The parent must not have started SUMO.
+std::exception_ptr run_in_worker_processes(const FeedbackLoop& loop, const PlantFactory& make_plant,
+                                           const SignalLayout& layout, const EnsembleOptions& options,
+                                           OrderedMerge& merge);
+
+// StepStatistics as a flat array of doubles and back (count, mean, m2, min, max), bit-exact.
+std::vector<double> serialise(const StepStatistics& stats);
+StepStatistics deserialise(std::size_t steps, std::size_t signals, std::span<const double> data);
+
+}  // namespace ergopark::loop
