@@ -13,6 +13,7 @@ option(ERGOPARK_NATIVE "Optimise for this machine's CPU (-march=native)" OFF)
 option(ERGOPARK_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(ERGOPARK_BUILD_TESTS "Build the tests" ON)
 option(ERGOPARK_BUILD_BENCHMARKS "Build the benchmarks" ON)
+option(ERGOPARK_MPI "Build MPI ensembles (OpenMPI)" ON)
 
 include(ErgoparkOptions)   # ergopark_options: warnings/sanitizers, linked only by our targets
 
@@ -25,6 +26,9 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PCG REQUIRED)
 find_package(SUMO REQUIRED)
+if(ERGOPARK_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+endif()
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
 add_subdirectory(src)

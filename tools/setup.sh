@@ -8,6 +8,8 @@ packages=(
   libeigen3-dev libspdlog-dev libfmt-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libpcg-cpp-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   sumo sumo-tools
+  libopenmpi-dev openmpi-bin
+  clang libclang-rt-14-dev
   python3 python3-numpy python3-matplotlib
 )
 

@@ -5,5 +5,10 @@ target_link_libraries(ergopark_app
   PUBLIC ergopark_scenario ergopark_abstract ergopark_sumo ergopark_loop
   PRIVATE ergopark_options CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog fmt::fmt)
 
+if(ERGOPARK_MPI)
+  target_link_libraries(ergopark_app PUBLIC ergopark_mpi)
+  target_compile_definitions(ergopark_app PUBLIC ERGOPARK_WITH_MPI=1)
+endif()
+
 add_executable(ergopark main.cpp)
 target_link_libraries(ergopark PRIVATE ergopark_app ergopark_options)

@@ -156,6 +156,7 @@ int command_compare(const RunArgs& args) {
     for (const SignalSummary& e : summaries.back())
       fmt::format_to(std::back_inserter(csv), "{},{},{},{}\n", name, e.name, e.mean, e.std);
   }
+  if (!writes_outputs()) return 0;
   write_atomically(out / "comparison.csv", fmt::to_string(csv));
 
   fmt::memory_buffer md;

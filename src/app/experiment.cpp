@@ -16,6 +16,11 @@
 #include <chrono>
 #include <csignal>
 #include <fstream>
+#include <memory>
+
+#ifdef ERGOPARK_WITH_MPI
+#include "mpi/mpi_ensemble.hpp"
+#endif
 
 namespace ergopark::app {
 namespace {
@@ -23,6 +28,31 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr const char* kVersion = ERGOPARK_VERSION;
+
+#ifdef ERGOPARK_WITH_MPI
+std::unique_ptr<mpi::Session> mpi_session;
+#endif
+
+bool on_mpi() {
+#ifdef ERGOPARK_WITH_MPI
+  return mpi_session && mpi_session->size() > 1;
+#else
+  return false;
+#endif
+}
+
+loop::EnsembleResult run_anywhere(const loop::FeedbackLoop& loop, const loop::PlantFactory& make_plant,
+                                  const loop::SignalLayout& layout, const loop::EnsembleOptions& options) {
+#ifdef ERGOPARK_WITH_MPI
+  if (on_mpi()) {
+    loop::EnsembleOptions one = options;
+    one.workers = 0;  // a rank is already a process of its own
+    one.threads = 1;
+    return mpi::run_ensemble(*mpi_session, loop, make_plant, layout, one);
+  }
+#endif
+  return loop::run_ensemble_until_stopped(loop, make_plant, layout, options);
+}
 
 const char* policy_name(Policy p) { return p == Policy::controlled ? "controlled" : p == Policy::none ? "none" : "fixed"; }
 
@@ -137,9 +167,9 @@ Outcome run_from(const scenario::Scenario& s, const std::string& scenario_path, 
   }
   options.resume = std::move(resume);
   options.resume_batches = resume_batches;
-  fs::create_directories(out);
+  if (writes_outputs()) fs::create_directories(out);
   std::optional<Trace> trace;
-  if (settings.trace) trace.emplace(out / "trace.csv", layout);
+  if (settings.trace && writes_outputs()) trace.emplace(out / "trace.csv", layout);
   if (trace) options.on_row = [&trace](std::size_t run, std::size_t k, std::span<const double> row) {
     if (run == 0) trace->add(k, row);
   };
@@ -147,15 +177,20 @@ Outcome run_from(const scenario::Scenario& s, const std::string& scenario_path, 
   const bool days = s.sumo && s.sumo->time_scale == sumo::TimeScale::day_to_day;
   spdlog::info("{}: {} runs x {} {}, {} drivers, seed {}, {}", s.name, settings.runs, settings.steps,
                days ? "days" : "steps", s.num_drivers(), settings.seed,
-               s.sumo ? fmt::format("{} SUMO worker processes", std::min(settings.workers, settings.runs))
-                      : fmt::format("{} threads", settings.threads));
-  Progress progress(days ? "days" : "steps", settings.runs * settings.steps, settings.quiet);
+               on_mpi()  ? "over MPI ranks"
+               : s.sumo ? fmt::format("{} SUMO worker processes", std::min(settings.workers, settings.runs))
+                        : fmt::format("{} threads", settings.threads));
+  Progress progress(days ? "days" : "steps", settings.runs * settings.steps, settings.quiet || !writes_outputs());
   options.on_progress = [&progress](std::size_t done) { progress.update(done); };
 
   const auto start = std::chrono::steady_clock::now();
-  loop::EnsembleResult result = loop::run_ensemble_until_stopped(loop, plant_factory(s, settings, out), layout, options);
+  loop::EnsembleResult result = run_anywhere(loop, plant_factory(s, settings, out), layout, options);
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   progress.finish();
+  if (!writes_outputs()) {
+    if (!result.complete) throw loop::Interrupted();
+    return Outcome{layout, std::move(result.stats)};
+  }
   if (result.runs_merged > 0) write_results(s, scenario_path, settings, out, layout, result, wall_s);
   if (result.complete) {
     fs::remove(out / "checkpoint.json");
@@ -166,6 +201,9 @@ Outcome run_from(const scenario::Scenario& s, const std::string& scenario_path, 
   write_checkpoint(scenario_path, s, policy, settings, result, out);
   spdlog::warn("{} of {} runs finished and are in {}; continue with: ergopark ensemble --resume {}",
                result.runs_merged, settings.runs, out.string(), out.string());
+#ifdef ERGOPARK_WITH_MPI
+  if (on_mpi()) mpi_session->abort(result.error ? 1 : 130);  // other ranks may wait to send
+#endif
   if (result.error) std::rethrow_exception(result.error);
   throw loop::Interrupted();
 }
@@ -216,6 +254,22 @@ Outcome resume_experiment(const fs::path& out, bool quiet) {
   if (batches > 0) stats = loop::deserialise(settings.steps, signals, j.at("statistics").get<std::vector<double>>());
   spdlog::info("resuming {} after {} finished batches", out.string(), batches);
   return run_from(s, path, settings, out, policy_from(j.at("policy").get<std::string>()), std::move(stats), batches);
+}
+
+void use_mpi_if_launched([[maybe_unused]] int& argc, [[maybe_unused]] char**& argv) {
+#ifdef ERGOPARK_WITH_MPI
+  if (!mpi::launched_by_mpi()) return;
+  mpi_session = std::make_unique<mpi::Session>(argc, argv);
+  if (mpi_session->rank() != 0) spdlog::set_level(spdlog::level::off);
+#endif
+}
+
+bool writes_outputs() {
+#ifdef ERGOPARK_WITH_MPI
+  return !mpi_session || mpi_session->rank() == 0;
+#else
+  return true;
+#endif
 }
 
 void install_stop_handlers() {

@@ -47,4 +47,9 @@ Outcome resume_experiment(const std::filesystem::path& out, bool quiet);
 // SIGINT and SIGTERM request a cooperative stop (a second signal ends the process at once).
 void install_stop_handlers();
 
+// Under mpirun/srun (built with MPI): ensembles spread over the ranks and only rank 0 writes.
+// Call once from main, before run_cli; the session lives until main returns.
+void use_mpi_if_launched(int& argc, char**& argv);
+bool writes_outputs();  // false on MPI ranks other than 0
+
 }  // namespace ergopark::app

@@ -12,6 +12,7 @@
 int main(int argc, char** argv) {
   spdlog::set_pattern("[%l] %v");
   spdlog::set_default_logger(spdlog::stderr_color_mt("ergopark"));
+  ergopark::app::use_mpi_if_launched(argc, argv);
   ergopark::app::install_stop_handlers();
   try {
     return ergopark::app::run_cli(argc, argv);

@@ -49,7 +49,9 @@ void check(const EnsembleOptions& options, const SignalLayout& layout) {
     throw std::invalid_argument("ensemble: the resumed statistics do not fit this ensemble");
 }
 
-EnsembleResult finish(OrderedMerge& merge, const EnsembleOptions& options, std::exception_ptr error) {
+}  // namespace
+
+EnsembleResult make_result(OrderedMerge& merge, const EnsembleOptions& options, std::exception_ptr error) {
   EnsembleResult result;
   result.batches_merged = merge.next();
   result.runs_merged = std::min(options.runs, merge.next() * options.runs_per_batch);
@@ -66,6 +68,8 @@ EnsembleResult finish(OrderedMerge& merge, const EnsembleOptions& options, std::
   }
   return result;
 }
+
+namespace {
 
 EnsembleResult run_on_threads(const FeedbackLoop& loop, const PlantFactory& make_plant, const SignalLayout& layout,
                               const EnsembleOptions& options, OrderedMerge& merge) {
@@ -113,7 +117,7 @@ EnsembleResult run_on_threads(const FeedbackLoop& loop, const PlantFactory& make
   const std::size_t n_threads = std::max<std::size_t>(1, std::min(options.threads, batches - options.resume_batches));
   for (std::size_t t = 0; t < n_threads; ++t) threads.emplace_back(worker);
   for (auto& t : threads) t.join();
-  return finish(merge, options, error);
+  return make_result(merge, options, error);
 }
 
 }  // namespace
@@ -123,10 +127,10 @@ EnsembleResult run_ensemble_until_stopped(const FeedbackLoop& loop, const PlantF
   check(options, layout);
   OrderedMerge merge(options.resume ? *options.resume : StepStatistics(options.steps, layout.size()),
                      options.resume_batches);
-  if (merge.next() == options.batches()) return finish(merge, options, nullptr);
+  if (merge.next() == options.batches()) return make_result(merge, options, nullptr);
   if (options.workers > 0) {
     const std::exception_ptr error = run_in_worker_processes(loop, make_plant, layout, options, merge);
-    return finish(merge, options, error);
+    return make_result(merge, options, error);
   }
   return run_on_threads(loop, make_plant, layout, options, merge);
 }

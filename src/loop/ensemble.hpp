@@ -75,6 +75,9 @@ class OrderedMerge {
   std::map<std::size_t, StepStatistics> pending_;
 };
 
+// The result of a merge that stopped (or finished): error, if any, tells why it stopped.
+EnsembleResult make_result(OrderedMerge& merge, const EnsembleOptions& options, std::exception_ptr error);
+
 // Runs the ensemble on threads (or worker processes when options.workers > 0). Failures of runs do not
 // throw: they stop the ensemble and come back in the result with what was merged before them.
 EnsembleResult run_ensemble_until_stopped(const FeedbackLoop& loop, const PlantFactory& make_plant,
