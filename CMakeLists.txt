@@ -14,6 +14,7 @@ option(ERGOPARK_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitiz
 option(ERGOPARK_BUILD_TESTS "Build the tests" ON)
 option(ERGOPARK_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(ERGOPARK_MPI "Build MPI ensembles (OpenMPI)" ON)
+option(ERGOPARK_FUZZ "Build the libFuzzer targets (clang; ASan + UBSan)" OFF)
 
 include(ErgoparkOptions)   # ergopark_options: warnings/sanitizers, linked only by our targets
 
@@ -36,6 +37,9 @@ add_subdirectory(src)
 if(ERGOPARK_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(ERGOPARK_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 if(ERGOPARK_BUILD_BENCHMARKS)
   add_subdirectory(bench)

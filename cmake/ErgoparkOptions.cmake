@@ -8,7 +8,7 @@ target_compile_options(ergopark_options INTERFACE
   # GCC 12 reports false maybe-uninitialized warnings inside its own AVX-512 intrinsics when Eigen's
   # packet code is inlined into ours; they are not about our code.
   $<$<BOOL:${ERGOPARK_NATIVE}>:-march=native -Wno-maybe-uninitialized>)
-if(ERGOPARK_SANITIZE)
+if(ERGOPARK_SANITIZE OR ERGOPARK_FUZZ)
   target_compile_options(ergopark_options INTERFACE
     -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   target_link_options(ergopark_options INTERFACE -fsanitize=address,undefined)

@@ -76,8 +76,9 @@ std::optional<control::StateSpace> state_space(MapReader& map) {
 std::optional<std::size_t> steps_of(MapReader& map) {
   auto steps = map.integer("steps", true);
   if (!steps) return std::nullopt;
-  if (*steps < 1 || *steps > 100000) {
-    map.check("steps", false, "an integer from 1 to 100000", static_cast<double>(*steps));
+  // Shift registers are dense n x n matrices whose poles are computed at load: keep n modest.
+  if (*steps < 1 || *steps > 500) {
+    map.check("steps", false, "an integer from 1 to 500", static_cast<double>(*steps));
     return std::nullopt;
   }
   return static_cast<std::size_t>(*steps);
@@ -354,6 +355,18 @@ std::optional<sumo::SumoSettings> parse_sumo(MapReader& pm, const std::filesyste
   return s;
 }
 
+// The `name` of every mapping in a list that has one (used before the items are parsed in full).
+std::vector<std::string> names_in(const YAML::Node& list) {
+  std::vector<std::string> names;
+  if (!list.IsSequence()) return names;
+  for (const auto& n : list) {
+    if (!n.IsMap()) continue;
+    const YAML::Node name = n["name"];
+    if (name.IsDefined() && name.IsScalar()) names.push_back(name.Scalar());
+  }
+  return names;
+}
+
 template <class T, class Parse>
 std::vector<T> parse_list(MapReader& top, std::string_view key, Parse parse) {
   std::vector<T> items;
@@ -434,12 +447,8 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
   s.suburbs = parse_list<Suburb>(top, "suburbs", [&](const YAML::Node& n, const std::string& path) {
     return parse_suburb(d, n, path);
   });
-  std::vector<std::string> suburb_names, locations;
-  const YAML::Node suburb_list = root["suburbs"];
-  if (suburb_list.IsSequence())
-    for (const auto& n : suburb_list)
-      if (n.IsMap() && n["name"].IsScalar()) suburb_names.push_back(n["name"].Scalar());
-  locations = suburb_names;
+  const std::vector<std::string> suburb_names = names_in(root["suburbs"]);
+  std::vector<std::string> locations = suburb_names;
   locations.push_back(s.city);
   s.classes = parse_list<choice::DriverClass>(top, "classes", [&](const YAML::Node& n, const std::string& path) {
     return parse_class(d, n, path, suburb_names, locations);
@@ -449,12 +458,7 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
     MapReader pm(d, plant, "plant");
     const auto type = pm.text("type", true);
     if (type == "sumo") {
-      std::vector<std::string> class_names;
-      const YAML::Node class_list = root["classes"];
-      if (class_list.IsSequence())
-        for (const auto& n : class_list)
-          if (n.IsMap() && n["name"].IsScalar()) class_names.push_back(n["name"].Scalar());
-      s.sumo = parse_sumo(pm, std::filesystem::path(file).parent_path(), suburb_names, s.city, class_names);
+      s.sumo = parse_sumo(pm, std::filesystem::path(file).parent_path(), suburb_names, s.city, names_in(root["classes"]));
     } else if (type && *type != "abstract") {
       pm.report("type", "expected abstract or sumo, found '" + *type + "'");
     }
