@@ -103,6 +103,14 @@ std::vector<std::string> SumoPlant::day_options(std::size_t day, std::uint64_t s
     options.insert(options.end(), {"--no-warnings", "true"});
   }
   options.insert(options.end(), settings_.sumo_options.begin(), settings_.sumo_options.end());
+  if (outputs_) {
+    // The exact options of the day, one per line: with demand.rou.xml added to -r they replay the day.
+    std::FILE* f = std::fopen((day_directory(day) / "sumo_options.txt").c_str(), "wb");
+    if (f) {
+      for (const auto& o : options) std::fprintf(f, "%s\n", o.c_str());
+      std::fclose(f);
+    }
+  }
   return options;
 }
 

@@ -1,0 +1,109 @@
+#!/usr/bin/python3
+"""Wall time of one closed-loop ergopark day against plain `sumo` replaying the same vehicles on fixed
+routes and parking stops (the floor), side by side, plus SUMO's start-up cost per day.
+
+  /usr/bin/python3 tools/bench_sumo.py [--scenarios small city] [--repeat 3] [--commuters N ...]
+
+For each scenario: `ergopark run SCENARIO --days 1` writes the day's demand (demand.rou.xml: every
+commuter with its realised departure, route and parking stop); `sumo` then runs that file with the same
+network, additional files, seed, outputs and end time. Repetitions alternate the two so that machine
+noise hits both; the medians and their ratio are printed. --commuters rescales the scenario's classes
+(keeping their shares) to time one day against the number of commuters.
+"""
+import argparse
+import os
+import re
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+ERGOPARK = os.path.join(ROOT, "build", "release", "src", "app", "ergopark")
+
+
+def timed(cmd, **kw):
+    start = time.perf_counter()
+    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, **kw)
+    return time.perf_counter() - start
+
+
+def scaled_scenario(path, commuters, directory):
+    """The scenario with its class counts scaled to `commuters` in total (same shares)."""
+    text = open(path).read()
+    counts = [int(c) for c in re.findall(r"^    count: (\d+)$", text, flags=re.M)]
+    total = sum(counts)
+    new = [round(c * commuters / total) for c in counts]
+    new[-1] = commuters - sum(new[:-1])
+    it = iter(new)
+    text = re.sub(r"^    count: \d+$", lambda m: f"    count: {next(it)}", text, flags=re.M)
+    # References must stay within capacity and N: scale them too.
+    text = re.sub(r"^    reference: (\d+)$", lambda m: f"    reference: {int(m.group(1)) * commuters // total}",
+                  text, flags=re.M)
+    text = text.replace("network: ../networks/", f"network: {ROOT}/networks/")
+    out = os.path.join(directory, f"scenario_{commuters}.yaml")
+    open(out, "w").write(text)
+    return out
+
+
+def network_of(scenario):
+    return re.search(r"^\s+network: (\S+)", open(scenario).read(), flags=re.M).group(1).rstrip("/").split("/")[-1]
+
+
+def floor_command(day_dir):
+    """The day's own SUMO options (sumo_options.txt), with its demand added and its end time, outputs
+    renamed so they do not overwrite the day's."""
+    options = open(os.path.join(day_dir, "sumo_options.txt")).read().split("\n")[:-1]
+    end = max(float(t) for t in re.findall(r'<step time="([0-9.]+)"', open(os.path.join(day_dir, "summary.xml")).read()))
+    for i, o in enumerate(options[:-1]):
+        if o == "-r":
+            options[i + 1] += "," + os.path.join(day_dir, "demand.rou.xml")
+        elif o.endswith("-output") or o == "--log":
+            options[i + 1] = os.path.join(day_dir, "floor_" + os.path.basename(options[i + 1]))
+    return ["sumo"] + options + ["--end", str(end + 1)]
+
+
+def bench(scenario, repeat, label):
+    with tempfile.TemporaryDirectory() as tmp:
+        ours, floor = [], []
+        network = network_of(scenario)
+        out = os.path.join(tmp, "run")
+        for _ in range(repeat):
+            ours.append(timed([ERGOPARK, "run", scenario, "--out", out, "--days", "1", "--seed", "1", "-q"],
+                              env=dict(os.environ, SUMO_HOME="/usr/share/sumo")))
+            floor.append(timed(floor_command(os.path.join(out, "sumo", "run0", "day0")),
+                               env=dict(os.environ, SUMO_HOME="/usr/share/sumo")))
+        net = os.path.join(ROOT, "networks", network)
+        startup = statistics.median(timed(["sumo", "-n", os.path.join(net, f"{network}.net.xml"), "-a",
+                                           ",".join([os.path.join(ROOT, "networks", "vtypes.add.xml"),
+                                                     os.path.join(net, "parking.add.xml"),
+                                                     os.path.join(net, "rerouters.add.xml")]),
+                                           "--end", "1", "--no-step-log", "true"]) for _ in range(repeat))
+        o, f = statistics.median(ours), statistics.median(floor)
+        print(f"| {label} | {o:.2f} s | {f:.2f} s | {o / f:.3f} | {startup:.2f} s |", flush=True)
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--scenarios", nargs="+", default=["small", "city"])
+    p.add_argument("--repeat", type=int, default=3)
+    p.add_argument("--commuters", type=int, nargs="*", default=[],
+                   help="time one day of the first scenario at these numbers of commuters")
+    a = p.parse_args()
+    if not os.path.exists(ERGOPARK):
+        sys.exit(f"error: {ERGOPARK} not built (cmake --preset release && cmake --build --preset release)")
+    print("| scenario | ergopark day (wall) | plain sumo, same vehicles (floor) | ratio | SUMO start-up |")
+    print("|---|---:|---:|---:|---:|")
+    if a.commuters:
+        with tempfile.TemporaryDirectory() as tmp:
+            for n in a.commuters:
+                scenario = scaled_scenario(os.path.join(ROOT, "scenarios", f"{a.scenarios[0]}.yaml"), n, tmp)
+                bench(scenario, a.repeat, f"{a.scenarios[0]}, {n} commuters")
+        return
+    for name in a.scenarios:
+        bench(os.path.join(ROOT, "scenarios", f"{name}.yaml"), a.repeat, name)
+
+
+if __name__ == "__main__":
+    main()
