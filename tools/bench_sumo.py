@@ -59,7 +59,7 @@ def floor_command(day_dir):
     for i, o in enumerate(options[:-1]):
         if o == "-r":
             options[i + 1] += "," + os.path.join(day_dir, "demand.rou.xml")
-        elif o.endswith("-output") or o == "--log":
+        elif o.endswith("-output") or o.endswith("-log"):
             options[i + 1] = os.path.join(day_dir, "floor_" + os.path.basename(options[i + 1]))
     return ["sumo"] + options + ["--end", str(end + 1)]
 

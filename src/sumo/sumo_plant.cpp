@@ -96,7 +96,7 @@ std::vector<std::string> SumoPlant::day_options(std::size_t day, std::uint64_t s
     const std::filesystem::path dir = day_directory(day);
     std::filesystem::create_directories(dir);
     for (auto [option, file] : {std::pair{"--summary-output", "summary.xml"}, {"--tripinfo-output", "tripinfo.xml"},
-                                {"--statistic-output", "statistics.xml"}, {"--log", "sumo.log"}})
+                                {"--statistic-output", "statistics.xml"}})
       options.insert(options.end(), {option, (dir / file).string()});
     options.insert(options.end(), {"--tripinfo-output.write-unfinished", "true"});
   } else {

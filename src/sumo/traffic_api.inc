@@ -6,14 +6,52 @@
 
 namespace {
 
-template <class F>
-auto guarded(const char* what, F&& f) -> decltype(f()) {
-  try {
-    return f();
-  } catch (const std::exception& e) {
-    throw SumoError(std::string("SUMO ") + what + ": " + e.what());
+// SUMO reports the cause of a failure on its standard error, not in the exception ("Process Error").
+// While a Traffic exists, this process's stderr goes to a file of its own (SUMO's chatter stays off the
+// terminal), and a failure's message quotes SUMO's "Error:" lines from it.
+class StderrCapture {
+ public:
+  StderrCapture()
+      : path_((std::filesystem::temp_directory_path() / ("ergopark-sumo-" + std::to_string(::getpid()) + ".log")).string()) {
+    std::fflush(stderr);
+    saved_ = ::dup(STDERR_FILENO);
+    const int fd = ::open(path_.c_str(), O_CREAT | O_TRUNC | O_WRONLY, 0600);
+    if (fd >= 0) {
+      ::dup2(fd, STDERR_FILENO);
+      ::close(fd);
+    }
   }
-}
+  ~StderrCapture() {
+    std::fflush(stderr);
+    if (saved_ >= 0) {
+      ::dup2(saved_, STDERR_FILENO);
+      ::close(saved_);
+    }
+    std::remove(path_.c_str());
+  }
+  StderrCapture(const StderrCapture&) = delete;
+  StderrCapture& operator=(const StderrCapture&) = delete;
+
+  // SUMO's error messages so far, on one line.
+  std::string errors() const {
+    std::cerr.flush();
+    std::ifstream in(path_);
+    std::string line, text;
+    bool in_error = false;
+    while (std::getline(in, line)) {
+      if (line.rfind("Error:", 0) == 0) in_error = true;
+      else if (line.empty() || line[0] != ' ') in_error = false;
+      if (!in_error) continue;
+      if (!text.empty()) text += ' ';
+      text += line.substr(line.find_first_not_of(' '));
+    }
+    return text;
+  }
+
+ private:
+  std::string path_;
+  int saved_ = -1;
+};
 
 class ApiTraffic : public Traffic {
  public:
@@ -107,7 +145,21 @@ class ApiTraffic : public Traffic {
     });
   }
 
- protected:
+ private:
+  template <class F>
+  auto guarded(const char* what, F&& f) -> decltype(f()) {
+    try {
+      return f();
+    } catch (const std::exception& e) {
+      // After a failure the simulation (or the connection to it) is in no state to be closed: a
+      // libtraci close on a dead server blocks.
+      running_ = false;
+      const std::string cause = capture_.errors();
+      throw SumoError(std::string("SUMO ") + what + ": " + (cause.empty() ? e.what() : cause));
+    }
+  }
+
+  StderrCapture capture_;
   bool running_ = false;
 };
 

@@ -1,5 +1,13 @@
 #include "sumo/traffic.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
 #include <libsumo/libtraci.h>
 
 namespace ergopark::sumo {
