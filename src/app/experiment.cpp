@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
+#include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
 #include <chrono>
@@ -270,6 +271,11 @@ bool writes_outputs() {
 #else
   return true;
 #endif
+}
+
+void log_to_stderr() {
+  spdlog::set_default_logger(spdlog::stderr_color_mt("ergopark"));
+  spdlog::set_pattern("[%H:%M:%S] [%^%l%$] %v");
 }
 
 void install_stop_handlers() {

@@ -44,6 +44,9 @@ Outcome run_experiment(const scenario::Scenario& s, const std::string& scenario_
 // Continues the stopped experiment in DIR (its checkpoint.json names the scenario, policy and settings).
 Outcome resume_experiment(const std::filesystem::path& out, bool quiet);
 
+// Progress and log lines go to stderr (stdout stays for data such as `check`'s report).
+void log_to_stderr();
+
 // SIGINT and SIGTERM request a cooperative stop (a second signal ends the process at once).
 void install_stop_handlers();
 

@@ -3,15 +3,11 @@
 #include "loop/interrupt.hpp"
 #include "scenario/input_error.hpp"
 
-#include <spdlog/sinks/stdout_color_sinks.h>
-#include <spdlog/spdlog.h>
-
 #include <cstdio>
 #include <exception>
 
 int main(int argc, char** argv) {
-  spdlog::set_pattern("[%l] %v");
-  spdlog::set_default_logger(spdlog::stderr_color_mt("ergopark"));
+  ergopark::app::log_to_stderr();
   ergopark::app::use_mpi_if_launched(argc, argv);
   ergopark::app::install_stop_handlers();
   try {

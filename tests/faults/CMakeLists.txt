@@ -1,0 +1,12 @@
+# Faults and interruptions through the real binary: Interrupt.* and BadInput.* are quick ("cli"),
+# the SUMO ones run SUMO ("sumo").
+add_executable(faults_test faults_test.cpp)
+target_link_libraries(faults_test PRIVATE GTest::gtest_main ergopark_options)
+target_include_directories(faults_test PRIVATE "${PROJECT_SOURCE_DIR}/tests" "${PROJECT_SOURCE_DIR}/src")
+target_link_libraries(faults_test PRIVATE Eigen3::Eigen PCG::pcg)
+target_compile_definitions(faults_test PRIVATE ERGOPARK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           ERGOPARK_BINARY="$<TARGET_FILE:ergopark>")
+add_dependencies(faults_test ergopark)
+gtest_discover_tests(faults_test TEST_FILTER "Interrupt.*:BadInput.*" PROPERTIES LABELS cli)
+gtest_discover_tests(faults_test TEST_FILTER "InterruptSumo.*:SumoFailure.*" PROPERTIES LABELS sumo
+                     ENVIRONMENT "SUMO_HOME=/usr/share/sumo" TIMEOUT 600)

@@ -1,0 +1,155 @@
+// Faults and interruptions, through the real `ergopark` binary (labels "cli" and "sumo"): SIGINT stops
+// a run within a second, keeps what finished and a checkpoint; --resume ends with the same stats.csv
+// as an uninterrupted run; SUMO failures give one line and exit code 1; outputs are never half-written.
+#include "support/test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+extern char** environ;
+
+namespace ergopark {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+
+fs::path fresh(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("ergopark_faults_" + name);
+  fs::remove_all(dir);
+  return dir;
+}
+
+std::string read(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+struct Process {
+  pid_t pid = -1;
+  fs::path stderr_file;
+};
+
+// Starts ergopark with args, its stderr to a file.
+Process start(const std::vector<std::string>& args, const std::string& name) {
+  Process p;
+  p.stderr_file = fs::temp_directory_path() / ("ergopark_faults_" + name + ".stderr");
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, p.stderr_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  std::vector<std::string> argv_text{ERGOPARK_BINARY};
+  argv_text.insert(argv_text.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& a : argv_text) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  EXPECT_EQ(posix_spawn(&p.pid, ERGOPARK_BINARY, &actions, nullptr, argv.data(), environ), 0);
+  posix_spawn_file_actions_destroy(&actions);
+  return p;
+}
+
+int wait_exit(const Process& p) {
+  int status = 0;
+  waitpid(p.pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+int run(const std::vector<std::string>& args, const std::string& name = "run") { return wait_exit(start(args, name)); }
+
+bool has_temporaries(const fs::path& dir) {
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.path().filename().string().find(".tmp") != std::string::npos) return true;
+  return false;
+}
+
+// Interrupts `args` after `delay`, checks the stop was quick and left a checkpoint, resumes, and
+// compares with an uninterrupted run of the same arguments.
+void interrupt_and_resume(const std::vector<std::string>& args, std::chrono::milliseconds delay, const std::string& name) {
+  const fs::path whole = fresh(name + "_whole"), cut = fresh(name + "_cut");
+  std::vector<std::string> a = args;
+  a.insert(a.end(), {"--out", whole.string()});
+  ASSERT_EQ(run(a), 0);
+
+  std::vector<std::string> b = args;
+  b.insert(b.end(), {"--out", cut.string()});
+  const Process p = start(b, name);
+  // The output directory appears once the run has begun (signal handlers installed, scenario valid).
+  for (int i = 0; i < 1000 && !fs::exists(cut); ++i) std::this_thread::sleep_for(10ms);
+  std::this_thread::sleep_for(delay);
+  const auto signalled = std::chrono::steady_clock::now();
+  kill(p.pid, SIGINT);
+  const int code = wait_exit(p);
+  const auto stop_time = std::chrono::steady_clock::now() - signalled;
+  ASSERT_EQ(code, 130) << read(p.stderr_file);
+  EXPECT_LT(stop_time, 1s);
+  ASSERT_TRUE(fs::exists(cut / "checkpoint.json"));
+  EXPECT_FALSE(has_temporaries(cut));
+  EXPECT_NE(read(p.stderr_file).find("--resume"), std::string::npos);
+
+  ASSERT_EQ(run({"ensemble", "--resume", cut.string(), "-q"}), 0);
+  EXPECT_FALSE(fs::exists(cut / "checkpoint.json"));
+  EXPECT_EQ(read(cut / "stats.csv"), read(whole / "stats.csv"));
+}
+
+TEST(Interrupt, AbstractEnsembleResumesToTheSameStatistics) {
+  interrupt_and_resume({"ensemble", test_support::source_path("scenarios/paper.yaml").string(), "--runs", "3000",
+                        "--steps", "1000", "--seed", "4", "-q"},
+                       200ms, "abstract");
+}
+
+TEST(InterruptSumo, SumoEnsembleResumesToTheSameStatistics) {
+  interrupt_and_resume({"ensemble", test_support::source_path("scenarios/small.yaml").string(), "--runs", "4", "--days",
+                        "3", "--workers", "2", "--seed", "4", "-q"},
+                       5s, "sumo");
+}
+
+TEST(SumoFailure, RejectedNetworkGivesOneLineAndExitCodeOne) {
+  // A copy of networks/small whose net file is cut short: SUMO rejects it at start.
+  const fs::path dir = fresh("badnet");
+  fs::create_directories(dir / "networks");
+  fs::copy(test_support::source_path("networks/small"), dir / "networks/small", fs::copy_options::recursive);
+  fs::copy(test_support::source_path("networks/vtypes.add.xml"), dir / "networks/vtypes.add.xml");
+  const std::string net = read(dir / "networks/small/small.net.xml");
+  std::ofstream(dir / "networks/small/small.net.xml", std::ios::trunc) << net.substr(0, net.size() / 3);
+  fs::create_directories(dir / "scenarios");
+  fs::copy(test_support::source_path("scenarios/small.yaml"), dir / "scenarios/small.yaml");
+
+  const Process p = start({"run", (dir / "scenarios/small.yaml").string(), "--out", (dir / "out").string(), "--days", "2", "-q"},
+                          "badnet");
+  EXPECT_EQ(wait_exit(p), 1);
+  const std::string err = read(p.stderr_file);
+  const auto error_line = err.find("error: ");
+  ASSERT_NE(error_line, std::string::npos) << err;
+  EXPECT_EQ(err.find('\n', error_line), err.size() - 1) << "the error is the last line, and one line: " << err;
+  EXPECT_NE(err.find("small.net.xml", error_line), std::string::npos) << err;
+}
+
+TEST(BadInput, ScenarioNamingALocationTheNetworkLacksIsRefusedWithoutOutput) {
+  const fs::path dir = fresh("badlocation");
+  fs::create_directories(dir);
+  std::string text = read(test_support::source_path("scenarios/small.yaml"));
+  text.replace(text.find("name: suburb2"), 13, "name: suburb9");
+  const std::size_t at = text.find("network: ../networks/small");
+  text.replace(at, 26, "network: " + test_support::source_path("networks/small").string());
+  std::ofstream(dir / "bad.yaml") << text;
+  const Process p = start({"run", (dir / "bad.yaml").string(), "--out", (dir / "out").string()}, "badlocation");
+  EXPECT_EQ(wait_exit(p), 2);
+  EXPECT_NE(read(p.stderr_file).find("location 'suburb9'"), std::string::npos) << read(p.stderr_file);
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+}  // namespace
+}  // namespace ergopark
