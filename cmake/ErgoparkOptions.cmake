@@ -1,6 +1,9 @@
 # Warnings and sanitizers live on an INTERFACE target that only ergopark's own targets link,
 # so third-party headers and find_package targets are never built with -Werror.
 add_library(ergopark_options INTERFACE)
+# Our asserts guard invariants that fail only if the code is wrong: always on, in every build type
+# (Eigen's own bounds checks stay off in optimised builds).
+target_compile_options(ergopark_options INTERFACE -UNDEBUG $<$<NOT:$<CONFIG:Debug>>:-DEIGEN_NO_DEBUG>)
 target_compile_options(ergopark_options INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion -Wnon-virtual-dtor
   -Wold-style-cast -Wcast-align -Woverloaded-virtual -Wdouble-promotion

@@ -1,1 +1,41 @@
+# ergopark's tests. Labels:
+#   unit        core maths, sampling, loop, scenario parsing; seconds in total (the asan preset runs these)
+#   regression  the paper's ensemble, reduced, against tests/regression/paper_expected.json
+#   cli         the built `ergopark` binary, run through tests/cli/run_cli.cmake
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+set(ERGOPARK_TEST_LIBRARIES
+    ergopark_choice ergopark_control ergopark_loop ergopark_abstract ergopark_scenario ergopark_app)
+
+# One executable per <thing>_test.cpp, its gtest cases discovered as ctest tests with the given label.
+function(ergopark_add_gtest source label)
+  get_filename_component(name "${source}" NAME_WE)
+  add_executable(${name} "${source}")
+  target_link_libraries(${name} PRIVATE ${ERGOPARK_TEST_LIBRARIES} ${ARGN} GTest::gtest_main ergopark_options)
+  target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_compile_definitions(${name} PRIVATE ERGOPARK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # Discovery runs the binary once; sanitizer builds start slowly, hence the generous timeout.
+  gtest_discover_tests(${name} PROPERTIES LABELS "${label}" DISCOVERY_TIMEOUT 120)
+endfunction()
+
+foreach(source IN ITEMS
+        unit/logit_test.cpp
+        unit/population_test.cpp
+        unit/state_space_test.cpp
+        unit/controller_test.cpp
+        unit/signals_test.cpp
+        unit/feedback_loop_test.cpp
+        unit/step_statistics_test.cpp
+        unit/ensemble_test.cpp
+        unit/ensemble_resume_test.cpp
+        unit/scenario_test.cpp
+        unit/output_test.cpp)
+  ergopark_add_gtest(${source} unit)
+endforeach()
+
+ergopark_add_gtest(regression/paper_regression_test.cpp regression nlohmann_json::nlohmann_json)
+
+add_subdirectory(cli)
+add_subdirectory(sumo)
+add_subdirectory(faults)

@@ -1,12 +1,13 @@
 #!/usr/bin/python3
-"""Wall time of one closed-loop ergopark day against plain `sumo` replaying the same vehicles on fixed
-routes and parking stops (the floor), side by side, plus SUMO's start-up cost per day.
+"""Wall time of a closed-loop ergopark day against plain `sumo` replaying the same vehicles on fixed
+routes and parking stops (the floor), side by side, plus ergopark's start-up cost.
 
   /usr/bin/python3 tools/bench_sumo.py [--scenarios small city] [--repeat 3] [--commuters N ...]
 
-For each scenario: `ergopark run SCENARIO --days 1` writes the day's demand (demand.rou.xml: every
-commuter with its realised departure, route and parking stop); `sumo` then runs that file with the same
-network, additional files, seed, outputs and end time. Repetitions alternate the two so that machine
+For each scenario: `ergopark run SCENARIO --days 3` writes each day's demand (demand.rou.xml: every
+commuter with its realised departure, route and parking stop) and options (sumo_options.txt); `sumo`
+then replays days 1 and 2 with the same network, additional files, seed, outputs and end time. Per day:
+ergopark's time for days 1-2 (a 3-day run minus a 1-day run, which share day 0) over the two floors. Repetitions alternate the two so that machine
 noise hits both; the medians and their ratio are printed. --commuters rescales the scenario's classes
 (keeping their shares) to time one day against the number of commuters.
 """
@@ -59,29 +60,30 @@ def floor_command(day_dir):
     for i, o in enumerate(options[:-1]):
         if o == "-r":
             options[i + 1] += "," + os.path.join(day_dir, "demand.rou.xml")
-        elif o.endswith("-output") or o.endswith("-log"):
+        elif o.endswith("-output"):
             options[i + 1] = os.path.join(day_dir, "floor_" + os.path.basename(options[i + 1]))
     return ["sumo"] + options + ["--end", str(end + 1)]
 
 
 def bench(scenario, repeat, label):
+    """ergopark's marginal cost of days 1 and 2 (a 3-day run minus a 1-day run: the same day 0, since
+    runs are deterministic) against plain sumo replaying those two days' demand; and the process
+    start-up (the 1-day run minus its day's floor)."""
+    env = dict(os.environ, SUMO_HOME="/usr/share/sumo")
     with tempfile.TemporaryDirectory() as tmp:
-        ours, floor = [], []
-        network = network_of(scenario)
-        out = os.path.join(tmp, "run")
-        for _ in range(repeat):
-            ours.append(timed([ERGOPARK, "run", scenario, "--out", out, "--days", "1", "--seed", "1", "-q"],
-                              env=dict(os.environ, SUMO_HOME="/usr/share/sumo")))
-            floor.append(timed(floor_command(os.path.join(out, "sumo", "run0", "day0")),
-                               env=dict(os.environ, SUMO_HOME="/usr/share/sumo")))
-        net = os.path.join(ROOT, "networks", network)
-        startup = statistics.median(timed(["sumo", "-n", os.path.join(net, f"{network}.net.xml"), "-a",
-                                           ",".join([os.path.join(ROOT, "networks", "vtypes.add.xml"),
-                                                     os.path.join(net, "parking.add.xml"),
-                                                     os.path.join(net, "rerouters.add.xml")]),
-                                           "--end", "1", "--no-step-log", "true"]) for _ in range(repeat))
-        o, f = statistics.median(ours), statistics.median(floor)
-        print(f"| {label} | {o:.2f} s | {f:.2f} s | {o / f:.3f} | {startup:.2f} s |", flush=True)
+        one, three, floor, startup = [], [], [], []
+        for r in range(repeat):
+            out1, out3 = os.path.join(tmp, f"one{r}"), os.path.join(tmp, f"three{r}")
+            one.append(timed([ERGOPARK, "run", scenario, "--out", out1, "--days", "1", "--seed", "1", "-q"], env=env))
+            three.append(timed([ERGOPARK, "run", scenario, "--out", out3, "--days", "3", "--seed", "1", "-q"], env=env))
+            days = [os.path.join(out3, "sumo", "run0", f"day{d}") for d in (0, 1, 2)]
+            floors = [timed(floor_command(d), env=env) for d in days]
+            floor.append(floors[1] + floors[2])
+            startup.append(one[-1] - floors[0])
+        o = statistics.median(three) - statistics.median(one)
+        f = statistics.median(floor)
+        s = statistics.median(startup)
+        print(f"| {label} | {o / 2:.2f} s | {f / 2:.2f} s | {o / f:.3f} | {s:.2f} s |", flush=True)
 
 
 def main():
@@ -93,7 +95,7 @@ def main():
     a = p.parse_args()
     if not os.path.exists(ERGOPARK):
         sys.exit(f"error: {ERGOPARK} not built (cmake --preset release && cmake --build --preset release)")
-    print("| scenario | ergopark day (wall) | plain sumo, same vehicles (floor) | ratio | SUMO start-up |")
+    print("| scenario | ergopark, per day | plain sumo, same vehicles (floor), per day | ratio | ergopark start-up |")
     print("|---|---:|---:|---:|---:|")
     if a.commuters:
         with tempfile.TemporaryDirectory() as tmp:

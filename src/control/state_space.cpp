@@ -55,8 +55,8 @@ double StateSpace::dcgain() const {
   const Eigen::MatrixXd I_minus_A = Eigen::MatrixXd::Identity(A_.rows(), A_.cols()) - A_;
   Eigen::FullPivLU<Eigen::MatrixXd> lu(I_minus_A);
   if (!lu.isInvertible()) {
-    // A pole at z = 1: an integrator, infinite gain at DC (sign of the residue's numerator).
-    return std::copysign(std::numeric_limits<double>::infinity(), (C_ * B_)(0, 0) + feedthrough());
+    // A pole at z = 1: an integrator, infinite gain at DC, signed by the integrator's residue C B.
+    return std::copysign(std::numeric_limits<double>::infinity(), (C_ * B_)(0, 0));
   }
   return (C_ * lu.solve(B_))(0, 0) + feedthrough();
 }
@@ -79,7 +79,7 @@ double StateSpace::output(std::span<const double> x, double u) const {
 }
 
 void StateSpace::next_state(std::span<const double> x, double u, std::span<double> x_next) const {
-  assert(x.size() == nstates() && x_next.size() == nstates() && x.data() != x_next.data());
+  assert(x.size() == nstates() && x_next.size() == nstates() && (nstates() == 0 || x.data() != x_next.data()));
   for (std::size_t i = 0; i < x.size(); ++i) {
     double sum = B_(static_cast<Eigen::Index>(i), 0) * u;
     for (std::size_t p = row_start_[i]; p < row_start_[i + 1]; ++p) sum += value_[p] * x[column_[p]];

@@ -16,9 +16,9 @@ namespace ergopark::sumo {
 namespace {
 
 std::string join(const std::vector<std::filesystem::path>& files) {
-  std::string text;
-  for (const auto& f : files) text += (text.empty() ? "" : ",") + f.string();
-  return text;
+  std::vector<std::string> names;
+  for (const auto& f : files) names.push_back(f.string());
+  return fmt::format("{}", fmt::join(names, ","));
 }
 
 // SUMO 1.15's HBEFA fuel consumption is in mg; petrol weighs about 745 g per litre.

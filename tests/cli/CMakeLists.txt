@@ -1,0 +1,66 @@
+# Smoke tests of the `ergopark` binary: exit codes, what it prints, what it writes (label "cli").
+# Each test runs run_cli.cmake, which executes the binary once and checks the expectations passed as -D
+# options (see the top of run_cli.cmake).
+set(ERGOPARK_RUN_CLI "${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake")
+set(ERGOPARK_PAPER "${PROJECT_SOURCE_DIR}/scenarios/paper.yaml")
+set(ERGOPARK_BAD "${PROJECT_SOURCE_DIR}/tests/data/bad")
+set(ERGOPARK_CLI_OUT "${CMAKE_CURRENT_BINARY_DIR}/out")
+
+function(ergopark_cli_test name)
+  add_test(NAME cli.${name}
+           COMMAND ${CMAKE_COMMAND} "-DERGOPARK=$<TARGET_FILE:ergopark>" ${ARGN} -P "${ERGOPARK_RUN_CLI}")
+  set_tests_properties(cli.${name} PROPERTIES LABELS cli)
+endfunction()
+
+ergopark_cli_test(help -DARGS=--help -DEXPECT_EXIT=0 "-DSTDOUT_REGEX=ensemble@@check@@Usage")
+ergopark_cli_test(version -DARGS=--version -DEXPECT_EXIT=0 "-DSTDOUT_EXACT=ergopark 0.1.0")
+ergopark_cli_test(no_subcommand -DARGS= -DEXPECT_EXIT=2 -DSTDERR_LINES=1)
+ergopark_cli_test(unknown_option "-DARGS=check|${ERGOPARK_PAPER}|--frobnicate" -DEXPECT_EXIT=2 -DSTDERR_LINES=1)
+
+ergopark_cli_test(check_paper "-DARGS=check|${ERGOPARK_PAPER}" -DEXPECT_EXIT=0
+                  "-DSTDOUT_REGEX=is valid: 100 drivers in 2 classes, 2 suburbs@@Theorem 1 precondition.*: holds")
+
+# A bad scenario: exit 2 and one stderr line per problem, "error: file:line:col: key: message".
+ergopark_cli_test(check_unknown_key "-DARGS=check|${ERGOPARK_BAD}/unknown_key.yaml" -DEXPECT_EXIT=2 -DSTDERR_LINES=1
+                  "-DSTDERR_REGEX=^error: .*unknown_key.yaml:8:5: suburbs\\[0\\]\\.capacty: unknown key \\(did you mean 'capacity'\\?\\)")
+ergopark_cli_test(check_missing_key "-DARGS=check|${ERGOPARK_BAD}/missing_key.yaml" -DEXPECT_EXIT=2 -DSTDERR_LINES=1
+                  "-DSTDERR_REGEX=missing_key.yaml:[0-9]+:[0-9]+: classes\\[0\\]\\.count: missing \\(required\\)")
+ergopark_cli_test(check_wrong_type "-DARGS=check|${ERGOPARK_BAD}/wrong_type.yaml" -DEXPECT_EXIT=2 -DSTDERR_LINES=1
+                  "-DSTDERR_REGEX=wrong_type.yaml:6:[0-9]+: suburbs\\[0\\]\\.reference: expected a number, found 'lots'")
+ergopark_cli_test(check_out_of_range "-DARGS=check|${ERGOPARK_BAD}/out_of_range.yaml" -DEXPECT_EXIT=2 -DSTDERR_LINES=1
+                  "-DSTDERR_REGEX=out_of_range.yaml:11:[0-9]+: classes\\[0\\]\\.count: expected a class with at least 1 driver, found 0")
+ergopark_cli_test(check_unstable "-DARGS=check|${ERGOPARK_BAD}/unstable.yaml" -DEXPECT_EXIT=2 -DSTDERR_LINES=1
+                  "-DSTDERR_REGEX=unstable.yaml:7:[0-9]+: suburbs\\[0\\]\\.controller: expected a stable system")
+ergopark_cli_test(check_three_mistakes "-DARGS=check|${ERGOPARK_BAD}/three_mistakes.yaml" -DEXPECT_EXIT=2
+                  -DSTDERR_LINES=3 "-DSTDERR_REGEX=three_mistakes.yaml:6:16: .*three_mistakes.yaml:8:34: .*three_mistakes.yaml:11:12: ")
+ergopark_cli_test(check_missing_file "-DARGS=check|${ERGOPARK_BAD}/no_such_file.yaml" -DEXPECT_EXIT=2 -DSTDERR_LINES=1
+                  "-DSTDERR_REGEX=cannot read the scenario file")
+
+set(ensemble_out "${ERGOPARK_CLI_OUT}/ensemble")
+ergopark_cli_test(ensemble
+                  "-DARGS=ensemble|${ERGOPARK_PAPER}|--out|${ensemble_out}|--runs|20|--steps|30|--threads|2|--quiet"
+                  -DEXPECT_EXIT=0 "-DREMOVE_FIRST=${ensemble_out}"
+                  "-DEXPECT_FILES=${ensemble_out}/stats.csv|${ensemble_out}/summary.json"
+                  "-DFIRST_LINE=${ensemble_out}/stats.csv=step,signal,mean,std,min,max"
+                  # 30 steps x 13 signals (2 incentives, 2 errors, 3 occupancies, 2 x 3 choices) + the header
+                  "-DFILE_LINES=${ensemble_out}/stats.csv=391"
+                  "-DFILE_REGEX=${ensemble_out}/summary.json=\"runs\": 20,.*\"signals\": \\{.*\"occupancy.suburb1\": \\{")
+
+# Bad input must fail before anything is created.
+set(bad_out "${ERGOPARK_CLI_OUT}/bad_scenario")
+ergopark_cli_test(ensemble_bad_scenario
+                  "-DARGS=ensemble|${ERGOPARK_BAD}/wrong_type.yaml|--out|${bad_out}|--runs|2|--steps|3|--quiet"
+                  -DEXPECT_EXIT=2 -DSTDERR_LINES=1 "-DREMOVE_FIRST=${bad_out}" "-DEXPECT_ABSENT=${bad_out}")
+set(zero_out "${ERGOPARK_CLI_OUT}/zero_runs")
+ergopark_cli_test(ensemble_zero_runs
+                  "-DARGS=ensemble|${ERGOPARK_PAPER}|--out|${zero_out}|--runs|0|--steps|3|--quiet"
+                  -DEXPECT_EXIT=2 "-DSTDERR_REGEX=--runs: expected at least 1 run" "-DREMOVE_FIRST=${zero_out}"
+                  "-DEXPECT_ABSENT=${zero_out}")
+
+set(probabilities_out "${ERGOPARK_CLI_OUT}/probabilities/p.csv")
+ergopark_cli_test(probabilities
+                  "-DARGS=probabilities|${ERGOPARK_PAPER}|--out|${probabilities_out}|--points|3|--max-incentive|10"
+                  -DEXPECT_EXIT=0 "-DREMOVE_FIRST=${probabilities_out}"
+                  "-DFIRST_LINE=${probabilities_out}=class,incentive.suburb1,incentive.suburb2,p.suburb1,p.suburb2,p.city"
+                  # 2 classes x 3 x 3 grid points + the header
+                  "-DFILE_LINES=${probabilities_out}=19")

@@ -1,0 +1,203 @@
+// Ensembles that stop and resume, run in worker processes, and merge batches in order
+// (loop/ensemble.hpp, loop/worker_processes.hpp, loop/interrupt.hpp).
+#include "abstract/abstract_plant.hpp"
+#include "app/output.hpp"
+#include "loop/ensemble.hpp"
+#include "loop/interrupt.hpp"
+#include "loop/worker_processes.hpp"
+#include "scenario/scenario.hpp"
+#include "support/test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+namespace {
+
+using ergopark::abstract::AbstractPlant;
+using ergopark::loop::EnsembleOptions;
+using ergopark::loop::EnsembleResult;
+using ergopark::loop::StepStatistics;
+namespace loop = ergopark::loop;
+namespace scenario = ergopark::scenario;
+
+const scenario::Scenario& paper() {
+  static const scenario::Scenario s = scenario::load_scenario(ergopark::test_support::source_path("scenarios/paper.yaml"));
+  return s;
+}
+
+EnsembleOptions options(std::size_t runs, std::size_t steps, std::uint64_t seed, std::size_t threads) {
+  EnsembleOptions o;
+  o.runs = runs;
+  o.steps = steps;
+  o.seed = seed;
+  o.threads = threads;
+  return o;
+}
+
+loop::PlantFactory abstract_plants() {
+  return [] { return std::make_unique<AbstractPlant>(paper().classes); };
+}
+
+std::string csv(const StepStatistics& stats) { return ergopark::app::stats_csv(paper().signal_layout(), stats); }
+
+std::string full_csv(std::size_t runs, std::size_t steps, std::uint64_t seed) {
+  return csv(loop::run_ensemble(paper().feedback_loop(), abstract_plants(), paper().signal_layout(),
+                                options(runs, steps, seed, 1)));
+}
+
+// The paper's drivers, except that starting run `fail_run` throws (or requests a stop, if `interrupt`).
+class StoppingPlant final : public loop::Plant {
+ public:
+  StoppingPlant(std::uint64_t fail_run, bool interrupt) : inner_(paper().classes), fail_run_(fail_run), interrupt_(interrupt) {}
+  void start_run(std::uint64_t run, ergopark::random::Rng& rng) override {
+    if (run == fail_run_) {
+      if (!interrupt_) throw std::runtime_error("run " + std::to_string(run) + " failed");
+      loop::request_stop();
+    }
+    inner_.start_run(run, rng);
+  }
+  void step(std::size_t k, std::span<const double> incentive, ergopark::random::Rng& rng,
+            const loop::PlantOutput& out) override {
+    inner_.step(k, incentive, rng, out);
+  }
+
+ private:
+  AbstractPlant inner_;
+  std::uint64_t fail_run_;
+  bool interrupt_;
+};
+
+TEST(EnsembleStop, FailureKeepsTheMergedPrefixAndResumes) {
+  // 60 runs in batches of 16; run 37 (batch 2) fails on one thread: batches 0 and 1 are merged.
+  const std::size_t runs = 60, steps = 15;
+  EnsembleOptions o = options(runs, steps, 9, 1);
+  const EnsembleResult stopped = loop::run_ensemble_until_stopped(
+      paper().feedback_loop(), [] { return std::make_unique<StoppingPlant>(37, false); }, paper().signal_layout(), o);
+  ASSERT_TRUE(stopped.error);
+  EXPECT_FALSE(stopped.complete);
+  EXPECT_FALSE(stopped.interrupted);
+  EXPECT_EQ(stopped.batches_merged, 2U);
+  EXPECT_EQ(stopped.runs_merged, 32U);
+  EXPECT_EQ(stopped.stats.count(0), 32U);
+  EXPECT_THROW(std::rethrow_exception(stopped.error), std::runtime_error);
+
+  // Resuming from the merged prefix with working plants gives exactly the uninterrupted ensemble.
+  o.resume = stopped.stats;
+  o.resume_batches = stopped.batches_merged;
+  o.threads = 2;
+  const EnsembleResult resumed =
+      loop::run_ensemble_until_stopped(paper().feedback_loop(), abstract_plants(), paper().signal_layout(), o);
+  ASSERT_FALSE(resumed.error);
+  EXPECT_TRUE(resumed.complete);
+  EXPECT_EQ(resumed.runs_merged, runs);
+  EXPECT_EQ(csv(resumed.stats), full_csv(runs, steps, 9));
+}
+
+TEST(EnsembleStop, StopRequestInterruptsCleanly) {
+  loop::clear_stop();
+  const EnsembleResult stopped = loop::run_ensemble_until_stopped(
+      paper().feedback_loop(), [] { return std::make_unique<StoppingPlant>(20, true); }, paper().signal_layout(),
+      options(60, 10, 3, 1));
+  EXPECT_TRUE(loop::stop_requested());
+  loop::clear_stop();
+  EXPECT_FALSE(loop::stop_requested());
+  EXPECT_TRUE(stopped.interrupted);
+  EXPECT_FALSE(stopped.error);
+  EXPECT_FALSE(stopped.complete);
+  EXPECT_EQ(stopped.batches_merged, 1U);  // run 20 is in batch 1
+  // The all-or-nothing form throws Interrupted.
+  EXPECT_THROW(loop::run_ensemble(paper().feedback_loop(), [] { return std::make_unique<StoppingPlant>(5, true); },
+                                  paper().signal_layout(), options(20, 5, 3, 1)),
+               loop::Interrupted);
+  loop::clear_stop();
+}
+
+TEST(EnsembleStop, InterruptedOnThreadsResumesToTheSameStatistics) {
+  // A stop requested in run 150 of 300 while two threads work: whatever prefix of batches got merged,
+  // resuming from it reproduces the uninterrupted ensemble bit for bit.
+  loop::clear_stop();
+  const std::size_t runs = 300, steps = 30;
+  EnsembleOptions o = options(runs, steps, 4, 2);
+  const EnsembleResult stopped = loop::run_ensemble_until_stopped(
+      paper().feedback_loop(), [] { return std::make_unique<StoppingPlant>(150, true); }, paper().signal_layout(), o);
+  loop::clear_stop();
+  ASSERT_TRUE(stopped.interrupted);
+  ASSERT_GT(stopped.batches_merged, 0U);
+  ASSERT_LT(stopped.batches_merged, o.batches());
+  EXPECT_EQ(stopped.stats.count(0), stopped.runs_merged);
+  o.resume = stopped.stats;
+  o.resume_batches = stopped.batches_merged;
+  const EnsembleResult resumed =
+      loop::run_ensemble_until_stopped(paper().feedback_loop(), abstract_plants(), paper().signal_layout(), o);
+  ASSERT_TRUE(resumed.complete);
+  EXPECT_EQ(csv(resumed.stats), full_csv(runs, steps, 4));
+}
+
+TEST(EnsembleStop, RejectsInconsistentOptions) {
+  EnsembleOptions o = options(20, 5, 1, 1);
+  o.runs_per_batch = 0;
+  EXPECT_THROW(loop::run_ensemble(paper().feedback_loop(), abstract_plants(), paper().signal_layout(), o),
+               std::invalid_argument);
+  o = options(20, 5, 1, 1);
+  o.resume = StepStatistics(6, paper().signal_layout().size());  // 6 steps, not 5
+  EXPECT_THROW(loop::run_ensemble(paper().feedback_loop(), abstract_plants(), paper().signal_layout(), o),
+               std::invalid_argument);
+}
+
+TEST(EnsembleBatches, ResultsDoNotDependOnThreadsButOnBatchComposition) {
+  EnsembleOptions o = options(40, 20, 5, 1);
+  o.runs_per_batch = 7;
+  const std::string seven = csv(loop::run_ensemble(paper().feedback_loop(), abstract_plants(), paper().signal_layout(), o));
+  o.threads = 3;
+  EXPECT_EQ(csv(loop::run_ensemble(paper().feedback_loop(), abstract_plants(), paper().signal_layout(), o)), seven);
+}
+
+TEST(EnsembleWorkers, ForkedWorkersGiveTheThreadedResultBitForBit) {
+  EnsembleOptions o = options(40, 20, 12, 1);
+  const std::string threaded = csv(loop::run_ensemble(paper().feedback_loop(), abstract_plants(), paper().signal_layout(), o));
+  o.workers = 2;
+  EXPECT_EQ(csv(loop::run_ensemble(paper().feedback_loop(), abstract_plants(), paper().signal_layout(), o)), threaded);
+}
+
+TEST(EnsembleWorkers, SerialiseRoundTripIsBitExact) {
+  StepStatistics stats(3, 2);
+  for (int r = 0; r < 5; ++r)
+    for (std::size_t k = 0; k < 3; ++k)
+      stats.add(k, std::vector<double>{0.1 * r + static_cast<double>(k), 1e6 / (r + 1.0)});
+  const auto flat = loop::serialise(stats);
+  const StepStatistics back = loop::deserialise(3, 2, flat);
+  EXPECT_EQ(back.raw().count, stats.raw().count);
+  EXPECT_EQ(back.raw().mean, stats.raw().mean);
+  EXPECT_EQ(back.raw().m2, stats.raw().m2);
+  EXPECT_EQ(back.raw().min, stats.raw().min);
+  EXPECT_EQ(back.raw().max, stats.raw().max);
+}
+
+StepStatistics one_value(double x) {
+  StepStatistics s(1, 1);
+  s.add(0, std::vector<double>{x});
+  return s;
+}
+
+TEST(OrderedMerge, HoldsEarlyBatchesUntilTheirPredecessorsArrive) {
+  loop::OrderedMerge merge(StepStatistics(1, 1), 0);
+  merge.offer(2, one_value(30.0));
+  merge.offer(1, one_value(20.0));
+  EXPECT_EQ(merge.next(), 0U);
+  EXPECT_EQ(merge.pending(), 2U);
+  EXPECT_EQ(merge.total().count(0), 0U);
+  merge.offer(0, one_value(10.0));
+  EXPECT_EQ(merge.next(), 3U);
+  EXPECT_EQ(merge.pending(), 0U);
+  // Same as merging in batch order.
+  StepStatistics in_order(1, 1);
+  for (double x : {10.0, 20.0, 30.0}) in_order.merge(one_value(x));
+  EXPECT_EQ(merge.total().raw().mean, in_order.raw().mean);
+  EXPECT_EQ(merge.total().raw().m2, in_order.raw().m2);
+  EXPECT_EQ(merge.take().count(0), 3U);
+}
+
+}  // namespace

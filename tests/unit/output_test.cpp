@@ -1,0 +1,79 @@
+// The files ergopark writes (app/output.hpp).
+#include "app/output.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+namespace {
+
+using ergopark::app::stats_csv;
+using ergopark::app::summarise;
+using ergopark::loop::SignalLayout;
+using ergopark::loop::StepStatistics;
+
+SignalLayout one_suburb() { return SignalLayout({"s"}, "c", {"k"}, {}); }  // 1 + 1 + 2 + 2 = 6 signals
+
+TEST(Output, StatsCsvLongForm) {
+  const SignalLayout layout = one_suburb();
+  StepStatistics stats(2, layout.size());
+  stats.add(0, std::vector<double>{1, 2, 3, 4, 5, 6});
+  stats.add(0, std::vector<double>{3, 2, 3, 4, 5, 6});
+  stats.add(1, std::vector<double>{0.5, 0, 0, 0, 0, 0});
+  stats.add(1, std::vector<double>{0.5, 0, 0, 0, 0, 0});
+  const std::string csv = stats_csv(layout, stats);
+  std::istringstream in(csv);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  ASSERT_EQ(lines.size(), 1U + 2U * 6U);
+  EXPECT_EQ(lines[0], "step,signal,mean,std,min,max");
+  // mean 2, sample std sqrt(2), min 1, max 3.
+  EXPECT_EQ(lines[1].rfind("0,incentive.s,2,1.414213562373", 0), 0U) << lines[1];
+  EXPECT_EQ(lines[1].substr(lines[1].size() - 4), ",1,3");
+  EXPECT_EQ(lines[2], "0,error.s,2,0,2,2");
+  EXPECT_EQ(lines[7], "1,incentive.s,0.5,0,0.5,0.5");
+  EXPECT_EQ(lines[12].rfind("1,choices.k.c,", 0), 0U);
+}
+
+TEST(Output, SummaryAveragesTheSecondHalfOfTheSteps) {
+  const SignalLayout layout = one_suburb();
+  StepStatistics stats(5, layout.size());  // steps 2, 3, 4 are summarised
+  for (std::size_t k = 0; k < 5; ++k) {
+    const double v = static_cast<double>(k * k);
+    stats.add(k, std::vector<double>{v, -v, 1, 1, 1, 1});
+    stats.add(k, std::vector<double>{v + 2.0, -v, 1, 1, 1, 1});
+  }
+  const auto summary = summarise(layout, stats);
+  ASSERT_EQ(summary.size(), layout.size());
+  EXPECT_EQ(summary[0].name, "incentive.s");
+  // Per-step means k^2 + 1 at k = 2, 3, 4: (5 + 10 + 17) / 3; per-step std sqrt(2) everywhere.
+  EXPECT_DOUBLE_EQ(summary[0].mean, 32.0 / 3.0);
+  EXPECT_DOUBLE_EQ(summary[0].std, std::sqrt(2.0));
+  EXPECT_DOUBLE_EQ(summary[1].mean, -(4.0 + 9.0 + 16.0) / 3.0);
+  EXPECT_EQ(summary[1].std, 0.0);
+}
+
+TEST(Output, WriteAtomicallyReplacesTheFileAndLeavesNoTemporary) {
+  const auto dir = std::filesystem::temp_directory_path() / ("ergopark_output_test_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const auto path = dir / "out.txt";
+  ergopark::app::write_atomically(path, "first\n");
+  ergopark::app::write_atomically(path, "second\n");
+  std::ifstream in(path);
+  std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(content, "second\n");
+  std::size_t files = 0;
+  for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(dir)) ++files;
+  EXPECT_EQ(files, 1U);
+  EXPECT_ANY_THROW(ergopark::app::write_atomically(dir / "missing" / "x.txt", "x"));
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace

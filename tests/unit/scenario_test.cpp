@@ -1,0 +1,367 @@
+// Scenario files: the paper's numbers, and precise error reports (scenario/scenario.hpp, input_error.hpp).
+#include "scenario/input_error.hpp"
+#include "scenario/scenario.hpp"
+#include "support/test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+using ergopark::scenario::InputError;
+using ergopark::scenario::load_scenario;
+using ergopark::scenario::parse_scenario;
+using ergopark::scenario::Problem;
+using ergopark::scenario::Scenario;
+
+std::string read_text(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+TEST(Scenario, PaperFileGivesThePapersNumbers) {
+  const std::string text = read_text(ergopark::test_support::source_path("scenarios/paper.yaml"));
+  ASSERT_FALSE(text.empty());
+  const Scenario s = parse_scenario(text, "paper.yaml");
+  EXPECT_EQ(s.name, "paper");
+  EXPECT_EQ(s.city, "city");
+  EXPECT_EQ(s.source, text);
+  ASSERT_EQ(s.suburbs.size(), 2U);
+  EXPECT_EQ(s.suburb_names(), (std::vector<std::string>{"suburb1", "suburb2"}));
+
+  struct Expected {
+    double reference, alpha, beta, kappa;
+  };
+  const Expected expected[] = {{25.0, -0.01, 0.9, 0.15}, {35.0, -0.01, 0.99, 0.2}};
+  for (std::size_t j = 0; j < 2; ++j) {
+    SCOPED_TRACE(s.suburbs[j].name);
+    const auto& sub = s.suburbs[j];
+    const auto& [reference, alpha, beta, kappa] = expected[j];
+    EXPECT_EQ(sub.control.reference, reference);
+    EXPECT_EQ(sub.controller_type, "lag");
+    EXPECT_EQ(sub.filter_type, "delay");
+    EXPECT_FALSE(sub.accept_unstable);
+    EXPECT_FALSE(sub.capacity.has_value());
+    EXPECT_FALSE(sub.control.controller.limits().has_value());
+    // The lag's realisation: A = beta, B = 1, C = kappa (beta - alpha), D = kappa.
+    const auto& c = sub.control.controller.system();
+    ASSERT_EQ(c.nstates(), 1U);
+    EXPECT_EQ(c.A()(0, 0), beta);
+    EXPECT_EQ(c.B()(0, 0), 1.0);
+    EXPECT_DOUBLE_EQ(c.C()(0, 0), kappa * (beta - alpha));
+    EXPECT_EQ(c.D()(0, 0), kappa);
+    EXPECT_TRUE(c.is_stable());
+    // One-step delay filter.
+    const auto& f = sub.control.filter;
+    ASSERT_EQ(f.nstates(), 1U);
+    EXPECT_EQ(f.A()(0, 0), 0.0);
+    EXPECT_EQ(f.C()(0, 0), 1.0);
+    EXPECT_EQ(f.D()(0, 0), 0.0);
+  }
+
+  ASSERT_EQ(s.classes.size(), 2U);
+  EXPECT_EQ(s.class_names(), (std::vector<std::string>{"electric", "combustion"}));
+  EXPECT_EQ(s.num_drivers(), 100U);
+  const auto& electric = s.classes[0];
+  EXPECT_EQ(electric.count, 20U);
+  EXPECT_EQ(electric.city_bias, 35.0);
+  EXPECT_EQ(electric.incentive_weight, (std::vector<double>{10.0, 10.0}));
+  EXPECT_EQ(electric.attribute_utility, (std::vector<double>{-62.28, -66.0, -53.12}));
+  EXPECT_FALSE(electric.taste.heterogeneous());
+  const auto& combustion = s.classes[1];
+  EXPECT_EQ(combustion.count, 80U);
+  EXPECT_EQ(combustion.city_bias, 35.0);
+  EXPECT_EQ(combustion.incentive_weight, (std::vector<double>{10.0, 10.0}));
+  EXPECT_EQ(combustion.attribute_utility, (std::vector<double>{-51.5, -61.0, -35.0}));
+
+  EXPECT_EQ(s.ensemble.runs, 1000U);
+  EXPECT_EQ(s.ensemble.steps, 1000U);
+  EXPECT_EQ(s.ensemble.seed, 1U);
+
+  EXPECT_EQ(s.signal_layout().size(), 2U + 2U + 3U + 6U);
+  EXPECT_EQ(s.signal_layout({"m"}).names().back(), "metric.m");
+  EXPECT_EQ(s.feedback_loop().num_suburbs(), 2U);
+}
+
+TEST(Scenario, LoadScenarioReadsTheFile) {
+  const auto path = ergopark::test_support::source_path("scenarios/paper.yaml");
+  const Scenario s = load_scenario(path);
+  EXPECT_EQ(s.path, path);
+  EXPECT_EQ(s.name, "paper");
+}
+
+TEST(Scenario, MissingFileIsAnInputError) {
+  try {
+    load_scenario("/nonexistent/ergopark/none.yaml");
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    ASSERT_EQ(e.problems().size(), 1U);
+    EXPECT_EQ(e.problems()[0].file, "/nonexistent/ergopark/none.yaml");
+    EXPECT_EQ(e.problems()[0].line, 0);
+  }
+}
+
+// A small valid scenario; the line numbers of its keys are used below (line 1 is "name: small").
+const std::string kSmall = R"(name: small
+city: city
+suburbs:
+  - name: s1
+    reference: 25
+    controller: {type: lag, alpha: -0.01, beta: 0.9, kappa: 0.15}
+    filter: {type: delay, steps: 1}
+classes:
+  - name: ev
+    count: 40
+    bias: 35
+    incentive_weight: 10
+    utility: {s1: -62.28, city: -53.12}
+ensemble: {runs: 10, steps: 20, seed: 3}
+)";
+
+// kSmall with `from` replaced by `to` (which must occur exactly once).
+std::string edited(const std::string& from, const std::string& to, std::string text = kSmall) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  EXPECT_EQ(text.find(from, at + 1), std::string::npos) << from << " occurs twice";
+  return text.replace(at, from.size(), to);
+}
+
+// The problems parsing `text` reports (none if it parses).
+std::vector<Problem> problems_of(const std::string& text) {
+  try {
+    parse_scenario(text, "test.yaml");
+  } catch (const InputError& e) {
+    return e.problems();
+  }
+  return {};
+}
+
+std::string describe(const std::vector<Problem>& problems) {
+  std::string out;
+  for (const auto& p : problems) out += p.to_string() + "\n";
+  return out;
+}
+
+// Exactly one problem, at `key`, on `line`, with `fragment` in its message.
+void expect_one_problem(const std::string& text, const std::string& key, int line, const std::string& fragment) {
+  const auto problems = problems_of(text);
+  ASSERT_EQ(problems.size(), 1U) << describe(problems);
+  const Problem& p = problems[0];
+  EXPECT_EQ(p.file, "test.yaml");
+  EXPECT_EQ(p.key, key) << p.to_string();
+  EXPECT_EQ(p.line, line) << p.to_string();
+  EXPECT_GT(p.column, 0) << p.to_string();
+  EXPECT_NE(p.message.find(fragment), std::string::npos) << p.to_string();
+}
+
+TEST(ScenarioErrors, SmallScenarioIsValid) {
+  EXPECT_TRUE(problems_of(kSmall).empty()) << describe(problems_of(kSmall));
+  const Scenario s = parse_scenario(kSmall, "test.yaml");
+  EXPECT_EQ(s.num_drivers(), 40U);
+  EXPECT_EQ(s.classes[0].incentive_weight, std::vector<double>{10.0});
+  EXPECT_EQ(s.classes[0].attribute_utility, (std::vector<double>{-62.28, -53.12}));
+  EXPECT_EQ(s.ensemble.runs, 10U);
+  EXPECT_EQ(s.ensemble.seed, 3U);
+}
+
+TEST(ScenarioErrors, UnknownKeySuggestsTheClosestKnownKey) {
+  expect_one_problem(edited("    reference: 25\n", "    reference: 25\n    capacty: 50\n"), "suburbs[0].capacty", 6,
+                     "did you mean 'capacity'");
+  expect_one_problem(edited("city: city\n", "city: city\ndescriptin: x\n"), "descriptin", 3,
+                     "did you mean 'description'");
+  // Far from every known key: unknown, without a suggestion.
+  const auto problems = problems_of(edited("city: city\n", "city: city\nzzzzzzzzzz: 1\n"));
+  ASSERT_EQ(problems.size(), 1U) << describe(problems);
+  EXPECT_NE(problems[0].message.find("unknown key"), std::string::npos);
+  EXPECT_EQ(problems[0].message.find("did you mean"), std::string::npos);
+}
+
+TEST(ScenarioErrors, MisspeltRequiredKeyIsMissingAndUnknown) {
+  const auto problems = problems_of(edited("    reference: 25", "    refrence: 25"));
+  ASSERT_EQ(problems.size(), 2U) << describe(problems);
+  std::string all = describe(problems);
+  EXPECT_NE(all.find("suburbs[0].reference: missing (required)"), std::string::npos) << all;
+  EXPECT_NE(all.find("did you mean 'reference'"), std::string::npos) << all;
+}
+
+TEST(ScenarioErrors, MissingKey) {
+  // Reported at the mapping that lacks it: the class starting on line 9.
+  expect_one_problem(edited("    count: 40\n", ""), "classes[0].count", 9, "missing (required)");
+  expect_one_problem(edited(", kappa: 0.15}", "}"), "suburbs[0].controller.kappa", 6, "missing (required)");
+}
+
+TEST(ScenarioErrors, WrongType) {
+  expect_one_problem(edited("count: 40", "count: many"), "classes[0].count", 10, "expected an integer, found 'many'");
+  expect_one_problem(edited("beta: 0.9", "beta: high"), "suburbs[0].controller.beta", 6, "expected a number, found 'high'");
+  expect_one_problem(edited("reference: 25", "reference: [25]"), "suburbs[0].reference", 5, "expected a number");
+}
+
+TEST(ScenarioErrors, OutOfRangeValues) {
+  expect_one_problem(edited("count: 40", "count: 0"), "classes[0].count", 10, "at least 1 driver");
+  expect_one_problem(edited("reference: 25", "reference: -5"), "suburbs[0].reference", 5, "reference >= 0");
+  expect_one_problem(edited("reference: 25", "reference: 150"), "suburbs[0].reference", 5,
+                     "reference <= the number of drivers 40");
+  expect_one_problem(edited("steps: 1}", "steps: 0}"), "suburbs[0].filter.steps", 7, "expected an integer from 1 to");
+}
+
+TEST(ScenarioErrors, UnstableControllerNeedsAcceptUnstable) {
+  const std::string unstable = edited("beta: 0.9", "beta: 1.5");
+  expect_one_problem(unstable, "suburbs[0].controller", 6, "spectral radius 1.5");
+  const Scenario s = parse_scenario(edited("    reference: 25\n", "    reference: 25\n    accept_unstable: true\n", unstable),
+                                    "test.yaml");
+  EXPECT_TRUE(s.suburbs[0].accept_unstable);
+  EXPECT_FALSE(s.suburbs[0].control.controller.system().is_stable());
+  EXPECT_DOUBLE_EQ(s.suburbs[0].control.controller.system().spectral_radius(), 1.5);
+}
+
+TEST(ScenarioErrors, ProblemCarriesFileLineColumnAndKey) {
+  const auto problems = problems_of(edited("reference: 25", "reference: -5"));
+  ASSERT_EQ(problems.size(), 1U);
+  // "    reference: -5": the value starts in column 16.
+  EXPECT_EQ(problems[0].line, 5);
+  EXPECT_EQ(problems[0].column, 16);
+  EXPECT_EQ(problems[0].to_string().rfind("test.yaml:5:16: suburbs[0].reference: expected", 0), 0U)
+      << problems[0].to_string();
+}
+
+TEST(ScenarioErrors, SeveralProblemsAreReportedAtOnce) {
+  std::string text = edited("reference: 25", "reference: -5");
+  text = edited("steps: 1}", "steps: 0}", text);
+  text = edited("count: 40", "count: 0", text);
+  const auto problems = problems_of(text);
+  ASSERT_EQ(problems.size(), 3U) << describe(problems);
+  EXPECT_EQ(problems[0].key, "suburbs[0].reference");
+  EXPECT_EQ(problems[0].line, 5);
+  EXPECT_EQ(problems[1].key, "suburbs[0].filter.steps");
+  EXPECT_EQ(problems[1].line, 7);
+  EXPECT_EQ(problems[2].key, "classes[0].count");
+  EXPECT_EQ(problems[2].line, 10);
+  // what() lists them all, one per line.
+  try {
+    parse_scenario(text, "test.yaml");
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), describe(problems).substr(0, describe(problems).size() - 1));
+  }
+}
+
+TEST(ScenarioErrors, InvalidYaml) {
+  const auto problems = problems_of("name: x\nsuburbs: [\n");
+  ASSERT_EQ(problems.size(), 1U);
+  EXPECT_NE(problems[0].message.find("not valid YAML"), std::string::npos);
+  EXPECT_GT(problems[0].line, 0);
+}
+
+TEST(ScenarioErrors, DuplicateNames) {
+  const std::string twice = edited("  - name: s1\n    reference: 25\n    controller: {type: lag, alpha: -0.01, beta: 0.9, kappa: 0.15}\n"
+                                   "    filter: {type: delay, steps: 1}\n",
+                                   "  - name: s1\n    reference: 5\n    controller: {type: lag, alpha: -0.01, beta: 0.9, kappa: 0.15}\n"
+                                   "    filter: {type: delay, steps: 1}\n"
+                                   "  - name: s1\n    reference: 5\n    controller: {type: lag, alpha: -0.01, beta: 0.9, kappa: 0.15}\n"
+                                   "    filter: {type: delay, steps: 1}\n");
+  const auto problems = problems_of(twice);
+  ASSERT_EQ(problems.size(), 1U) << describe(problems);
+  EXPECT_EQ(problems[0].key, "suburbs[1].name");
+  EXPECT_EQ(problems[0].line, 8);
+}
+
+TEST(ScenarioErrors, IncentiveLimits) {
+  const Scenario s = parse_scenario(
+      edited("    reference: 25\n", "    reference: 25\n    incentive_limits: {min: 0, max: 10}\n"), "test.yaml");
+  ASSERT_TRUE(s.suburbs[0].control.controller.limits().has_value());
+  EXPECT_EQ(s.suburbs[0].control.controller.limits()->min, 0.0);
+  EXPECT_EQ(s.suburbs[0].control.controller.limits()->max, 10.0);
+  expect_one_problem(edited("    reference: 25\n", "    reference: 25\n    incentive_limits: {min: 5, max: 1}\n"),
+                     "suburbs[0].incentive_limits.max", 6, "max >= min");
+}
+
+TEST(ScenarioForms, AttributesWithSharedWeights) {
+  const Scenario s = parse_scenario(edited("    utility: {s1: -62.28, city: -53.12}\n",
+                                           "    attributes:\n"
+                                           "      s1: {time: 45, fare: 4.5}\n"
+                                           "      city: {time: 35, fare: 0}\n"
+                                           "    weights: {time: -1, fare: -1.444}\n"),
+                                    "test.yaml");
+  ASSERT_EQ(s.classes[0].attribute_utility.size(), 2U);
+  EXPECT_NEAR(s.classes[0].attribute_utility[0], -45.0 - 1.444 * 4.5, 1e-12);
+  EXPECT_NEAR(s.classes[0].attribute_utility[1], -35.0, 1e-12);
+}
+
+TEST(ScenarioForms, AttributesWithPerLocationWeights) {
+  const Scenario s = parse_scenario(edited("    utility: {s1: -62.28, city: -53.12}\n",
+                                           "    attributes:\n"
+                                           "      s1: {time: 45, fare: 4.5}\n"
+                                           "      city: {time: 35, fare: 1}\n"
+                                           "    weights: {s1: {time: -1, fare: -2}, city: {time: -0.5, fare: -1}}\n"),
+                                    "test.yaml");
+  EXPECT_NEAR(s.classes[0].attribute_utility[0], -45.0 - 9.0, 1e-12);
+  EXPECT_NEAR(s.classes[0].attribute_utility[1], -17.5 - 1.0, 1e-12);
+}
+
+TEST(ScenarioForms, AttributeWithoutAWeightIsReported) {
+  expect_one_problem(edited("    utility: {s1: -62.28, city: -53.12}\n",
+                            "    attributes:\n"
+                            "      s1: {time: 45, fare: 4.5}\n"
+                            "      city: {time: 35}\n"
+                            "    weights: {time: -1}\n"),
+                     "classes[0].weights.fare", 16, "expected a weight for attribute 'fare'");
+}
+
+TEST(ScenarioForms, UtilityAndAttributesTogetherAreRefused) {
+  const auto problems = problems_of(edited("    utility: {s1: -62.28, city: -53.12}\n",
+                                           "    utility: {s1: -62.28, city: -53.12}\n"
+                                           "    weights: {time: -1}\n"));
+  ASSERT_EQ(problems.size(), 1U) << describe(problems);
+  EXPECT_NE(problems[0].message.find("not both"), std::string::npos);
+}
+
+TEST(ScenarioForms, PerSuburbIncentiveWeightsAndTastes) {
+  const Scenario s = parse_scenario(edited("    incentive_weight: 10\n",
+                                           "    incentive_weight: {s1: 7.5}\n"
+                                           "    taste: {incentive_weight_sd: 2, bias_sd: 5}\n"),
+                                    "test.yaml");
+  EXPECT_EQ(s.classes[0].incentive_weight, std::vector<double>{7.5});
+  EXPECT_EQ(s.classes[0].taste.incentive_weight_sd, 2.0);
+  EXPECT_EQ(s.classes[0].taste.bias_sd, 5.0);
+  expect_one_problem(edited("    incentive_weight: 10\n", "    incentive_weight: 10\n    taste: {bias_sd: -1}\n"),
+                     "classes[0].taste.bias_sd", 13, "a standard deviation >= 0");
+}
+
+TEST(ScenarioForms, OtherControllersAndFilters) {
+  const Scenario pi = parse_scenario(
+      edited("{type: lag, alpha: -0.01, beta: 0.9, kappa: 0.15}", "{type: pi, kp: 0.5, ki: 0.1}"), "test.yaml");
+  EXPECT_EQ(pi.suburbs[0].controller_type, "pi");
+  EXPECT_EQ(pi.suburbs[0].control.controller.system().spectral_radius(), 1.0);  // marginal: accepted
+  const Scenario ma = parse_scenario(edited("{type: delay, steps: 1}", "{type: moving_average, steps: 4}"), "test.yaml");
+  EXPECT_EQ(ma.suburbs[0].filter_type, "moving_average");
+  EXPECT_EQ(ma.suburbs[0].control.filter.nstates(), 4U);
+  const Scenario ss = parse_scenario(
+      edited("{type: delay, steps: 1}", "{type: state_space, A: [[0.5]], B: [[1]], C: [[0.5]], D: 0}"), "test.yaml");
+  EXPECT_EQ(ss.suburbs[0].control.filter.A()(0, 0), 0.5);
+  EXPECT_EQ(ss.suburbs[0].control.filter.C()(0, 0), 0.5);
+  // A filter with D != 0 is refused, and so is an unknown type.
+  expect_one_problem(edited("{type: delay, steps: 1}", "{type: state_space, A: [[0.5]], B: [[1]], C: [[1]], D: 1}"),
+                     "suburbs[0].filter.D", 7, "strictly proper");
+  expect_one_problem(edited("{type: lag, alpha: -0.01, beta: 0.9, kappa: 0.15}", "{type: pid}"),
+                     "suburbs[0].controller.type", 6, "expected lag, pi or state_space, found 'pid'");
+}
+
+TEST(ScenarioForms, CapacityBoundsTheReference) {
+  const Scenario s = parse_scenario(edited("    reference: 25\n", "    reference: 25\n    capacity: 30\n"), "test.yaml");
+  ASSERT_TRUE(s.suburbs[0].capacity.has_value());
+  EXPECT_EQ(*s.suburbs[0].capacity, 30.0);
+  expect_one_problem(edited("    reference: 25\n", "    reference: 25\n    capacity: 20\n"), "suburbs[0].reference", 5,
+                     "a reference <= capacity 20");
+}
+
+TEST(ScenarioForms, UnknownPlantType) {
+  expect_one_problem(edited("city: city\n", "city: city\nplant: {type: magic}\n"), "plant.type", 3,
+                     "found 'magic'");
+}
+
+}  // namespace
