@@ -39,8 +39,9 @@ def scaled_scenario(path, commuters, directory):
     new[-1] = commuters - sum(new[:-1])
     it = iter(new)
     text = re.sub(r"^    count: \d+$", lambda m: f"    count: {next(it)}", text, flags=re.M)
-    # References must stay within capacity and N: scale them too.
-    text = re.sub(r"^    reference: (\d+)$", lambda m: f"    reference: {int(m.group(1)) * commuters // total}",
+    # References must stay within N (and the suburbs' capacity): scale them down, never up.
+    text = re.sub(r"^    reference: (\d+)$",
+                  lambda m: f"    reference: {min(int(m.group(1)), int(m.group(1)) * commuters // total)}",
                   text, flags=re.M)
     text = text.replace("network: ../networks/", f"network: {ROOT}/networks/")
     out = os.path.join(directory, f"scenario_{commuters}.yaml")

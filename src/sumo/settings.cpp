@@ -3,9 +3,29 @@
 #include <nlohmann/json.hpp>
 
 #include <fstream>
+#include <iterator>
+#include <set>
 #include <stdexcept>
 
 namespace ergopark::sumo {
+namespace {
+
+// The id attributes of every <tag ...> element in an XML file (a plain scan: SUMO's files put the id
+// first, as netconvert and our builder write them).
+std::set<std::string> element_ids(const std::filesystem::path& file, const std::string& tag) {
+  std::ifstream in(file, std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::set<std::string> ids;
+  const std::string open = "<" + tag + " ";
+  for (std::size_t at = text.find(open); at != std::string::npos; at = text.find(open, at + 1)) {
+    const std::size_t id = text.find("id=\"", at);
+    const std::size_t end = id == std::string::npos ? id : text.find('"', id + 4);
+    if (end != std::string::npos && id < text.find('>', at)) ids.insert(text.substr(id + 4, end - id - 4));
+  }
+  return ids;
+}
+
+}  // namespace
 
 NetworkLayout load_network_layout(const std::filesystem::path& directory) {
   namespace fs = std::filesystem;
@@ -35,6 +55,17 @@ NetworkLayout load_network_layout(const std::filesystem::path& directory) {
   for (const auto& file : {layout.net_file, layout.additional_files[0], layout.additional_files[1],
                            layout.additional_files[2], layout.route_files[0]})
     if (!fs::exists(file)) throw std::runtime_error(file.string() + ": missing from the network folder");
+  // Every ID that layout.json names must exist in SUMO's files.
+  const std::set<std::string> areas = element_ids(layout.additional_files[1], "parkingArea");
+  for (const auto& [area, capacity] : layout.capacities)
+    if (!areas.count(area))
+      throw std::runtime_error(layout_file.string() + ": parking area '" + area + "' is not defined in " +
+                               layout.additional_files[1].string());
+  const std::set<std::string> edges = element_ids(layout.net_file, "edge");
+  for (const auto* list : {&layout.origins, &layout.cbd_edges})
+    for (const auto& edge : *list)
+      if (!edges.count(edge))
+        throw std::runtime_error(layout_file.string() + ": edge '" + edge + "' is not in " + layout.net_file.string());
   return layout;
 }
 

@@ -151,5 +151,23 @@ TEST(BadInput, ScenarioNamingALocationTheNetworkLacksIsRefusedWithoutOutput) {
   EXPECT_FALSE(fs::exists(dir / "out"));
 }
 
+TEST(BadInput, NetworkLackingANamedParkingAreaIsRefusedWithoutOutput) {
+  const fs::path dir = fresh("lackingarea");
+  fs::create_directories(dir / "networks");
+  fs::copy(test_support::source_path("networks/small"), dir / "networks/small", fs::copy_options::recursive);
+  fs::copy(test_support::source_path("networks/vtypes.add.xml"), dir / "networks/vtypes.add.xml");
+  std::string parking = read(dir / "networks/small/parking.add.xml");
+  parking.replace(parking.find("id=\"pa_s2\""), 11, "id=\"pa_sX\"");
+  std::ofstream(dir / "networks/small/parking.add.xml", std::ios::trunc) << parking;
+  fs::create_directories(dir / "scenarios");
+  fs::copy(test_support::source_path("scenarios/small.yaml"), dir / "scenarios/small.yaml");
+  const Process p = start({"run", (dir / "scenarios/small.yaml").string(), "--out", (dir / "out").string()}, "lackingarea");
+  EXPECT_EQ(wait_exit(p), 2);
+  const std::string err = read(p.stderr_file);
+  EXPECT_NE(err.find("small.yaml:"), std::string::npos) << err;
+  EXPECT_NE(err.find("parking area 'pa_s2' is not defined"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
 }  // namespace
 }  // namespace ergopark
