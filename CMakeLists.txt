@@ -12,6 +12,9 @@ option(ERGOPARK_WARNINGS_AS_ERRORS "Treat warnings on ergopark's own targets as 
 option(ERGOPARK_NATIVE "Optimise for this machine's CPU (-march=native)" OFF)
 option(ERGOPARK_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(ERGOPARK_BUILD_TESTS "Build the tests" ON)
+# Our libraries are shared: the SUMO plant library, loaded at run time, must share the one loop
+# library (its stop flag, its types) with the executable that loads it.
+option(BUILD_SHARED_LIBS "Build ergopark's libraries as shared libraries" ON)
 option(ERGOPARK_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(ERGOPARK_MPI "Build MPI ensembles (OpenMPI)" ON)
 option(ERGOPARK_FUZZ "Build the libFuzzer targets (clang; ASan + UBSan)" OFF)

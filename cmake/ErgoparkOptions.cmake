@@ -4,6 +4,8 @@ add_library(ergopark_options INTERFACE)
 # Our asserts guard invariants that fail only if the code is wrong: always on, in every build type
 # (Eigen's own bounds checks stay off in optimised builds).
 target_compile_options(ergopark_options INTERFACE -UNDEBUG $<$<NOT:$<CONFIG:Debug>>:-DEIGEN_NO_DEBUG>)
+# Shared libraries: let calls within a library inline and bind locally (no interposition via the PLT).
+target_compile_options(ergopark_options INTERFACE -fno-semantic-interposition)
 target_compile_options(ergopark_options INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion -Wnon-virtual-dtor
   -Wold-style-cast -Wcast-align -Woverloaded-virtual -Wdouble-promotion

@@ -2,7 +2,7 @@ add_library(ergopark_app output.cpp progress.cpp experiment.cpp commands.cpp)
 target_include_directories(ergopark_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(ergopark_app PRIVATE ERGOPARK_VERSION="${PROJECT_VERSION}")
 target_link_libraries(ergopark_app
-  PUBLIC ergopark_scenario ergopark_abstract ergopark_sumo ergopark_loop
+  PUBLIC ergopark_scenario ergopark_abstract ergopark_sumo_settings ergopark_loop
   PRIVATE ergopark_options CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog fmt::fmt)
 
 if(ERGOPARK_MPI)
@@ -11,4 +11,5 @@ if(ERGOPARK_MPI)
 endif()
 
 add_executable(ergopark main.cpp)
+add_dependencies(ergopark ergopark_sumo)  # loaded at run time by SUMO scenarios
 target_link_libraries(ergopark PRIVATE ergopark_app ergopark_options)

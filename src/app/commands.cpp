@@ -8,7 +8,7 @@
 #include "loop/ensemble.hpp"
 #include "scenario/input_error.hpp"
 #include "scenario/scenario.hpp"
-#include "sumo/sumo_plant.hpp"
+#include "sumo/plant_factory.hpp"
 
 #include <CLI/CLI.hpp>
 #include <Eigen/Core>
@@ -97,7 +97,7 @@ RunSettings settings_for(const scenario::Scenario& s, const RunArgs& args, std::
   r.threads = args.threads.value_or(default_threads());
   r.workers = args.workers.value_or(default_threads());
   std::size_t default_steps = s.ensemble.steps;
-  if (s.sumo && s.sumo->time_scale == sumo::TimeScale::within_day) default_steps = sumo::SumoPlant::periods_per_day(*s.sumo);
+  if (s.sumo && s.sumo->time_scale == sumo::TimeScale::within_day) default_steps = sumo::periods_per_day(*s.sumo);
   r.steps = args.steps.value_or(default_steps);
   if (r.runs == 0) bad_argument("--runs", "expected at least 1 run, found 0");
   if (r.steps == 0) bad_argument("--steps", "expected at least 1 step, found 0");

@@ -6,7 +6,7 @@
 #include "loop/interrupt.hpp"
 #include "loop/worker_processes.hpp"
 #include "scenario/input_error.hpp"
-#include "sumo/sumo_plant.hpp"
+#include "sumo/plant_factory.hpp"
 
 #include <Eigen/Core>
 #include <fmt/format.h>
@@ -83,7 +83,7 @@ loop::PlantFactory plant_factory(const scenario::Scenario& s, const RunSettings&
   std::optional<fs::path> sumo_dir;
   if (settings.sumo_outputs) sumo_dir = out / "sumo";
   return [&s, sumo, sumo_dir] {
-    return std::make_unique<sumo::SumoPlant>(sumo, s.suburb_names(), s.city, s.classes, sumo_dir);
+    return sumo::make_sumo_plant(sumo::PlantRequest{sumo, s.suburb_names(), s.city, s.classes, sumo_dir});
   };
 }
 
@@ -153,7 +153,7 @@ void write_checkpoint(const std::string& scenario_path, const scenario::Scenario
 Outcome run_from(const scenario::Scenario& s, const std::string& scenario_path, RunSettings settings,
                  const fs::path& out, Policy policy, std::optional<loop::StepStatistics> resume,
                  std::size_t resume_batches) {
-  const loop::SignalLayout layout = s.signal_layout(s.sumo ? sumo::SumoPlant::metric_names() : std::vector<std::string>{});
+  const loop::SignalLayout layout = s.signal_layout(s.sumo ? sumo::metric_names() : std::vector<std::string>{});
   const loop::FeedbackLoop loop = policy_loop(s, policy);
   loop::EnsembleOptions options;
   options.runs = settings.runs;
@@ -251,7 +251,7 @@ Outcome resume_experiment(const fs::path& out, bool quiet) {
   settings.quiet = quiet;
   const auto batches = j.at("batches_merged").get<std::size_t>();
   std::optional<loop::StepStatistics> stats;
-  const std::size_t signals = s.signal_layout(s.sumo ? sumo::SumoPlant::metric_names() : std::vector<std::string>{}).size();
+  const std::size_t signals = s.signal_layout(s.sumo ? sumo::metric_names() : std::vector<std::string>{}).size();
   if (batches > 0) stats = loop::deserialise(settings.steps, signals, j.at("statistics").get<std::vector<double>>());
   spdlog::info("resuming {} after {} finished batches", out.string(), batches);
   return run_from(s, path, settings, out, policy_from(j.at("policy").get<std::string>()), std::move(stats), batches);

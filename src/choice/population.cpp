@@ -52,6 +52,7 @@ Population::Population(std::span<const DriverClass> classes, random::Rng& taste_
       group_end_driver_.push_back((group_end_driver_.empty() ? 0 : group_end_driver_.back()) + group_size_.back());
     }
     heterogeneous_class_.push_back(each_own);
+    if (!each_own && n_groups > 0) shared_groups_.push_back(static_cast<std::size_t>(g) - 1);
     if (each_own && n_groups > 0)
       singleton_classes_.push_back(SingletonClass{c, static_cast<std::size_t>(g) - n_groups, n_groups});
   }
@@ -79,36 +80,35 @@ Population::Workspace Population::make_workspace() const {
   Workspace ws;
   ws.weight.resize(base_.rows(), base_.cols());
   ws.thresholds.resize(num_suburbs_);
-  ws.at_or_above.resize(num_suburbs_);
-  ws.bits.resize(128);
+  ws.utility.resize(num_locations());
+  // Random bits for every driver of the shared groups at once (and for any one group in sample_given).
+  std::size_t words = 0, largest = 0;
+  for (std::size_t g = 0; g < group_size_.size(); ++g) {
+    if (!heterogeneous_class_[group_class_[g]]) words += (group_size_[g] + 1) / 2;
+    largest = std::max(largest, (group_size_[g] + 1) / 2);
+  }
+  ws.bits.resize(std::max(words, largest));
   return ws;
 }
 
-void Population::draw_group(std::size_t g, random::Rng& rng, Workspace& ws, std::span<double> counts) const {
+void Population::count_group(std::size_t g, std::span<const std::uint64_t> bits, Workspace& ws,
+                             std::span<double> counts) const {
   // A driver's location is the number of cumulative thresholds at or below its 32-bit uniform; each
-  // 64-bit draw serves two drivers. Drawing a batch first and counting, per threshold, the uniforms at
-  // or above it turns the per-driver work into comparisons the compiler vectorises.
-  std::fill(ws.at_or_above.begin(), ws.at_or_above.end(), 0U);
-  for (std::size_t left = group_size_[g]; left > 0;) {
-    const std::size_t drivers = std::min(left, 2 * ws.bits.size());
-    const std::size_t pairs = drivers / 2;
-    const std::span<std::uint64_t> bits(ws.bits.data(), (drivers + 1) / 2);
-    rng.fill(bits);
-    for (std::size_t j = 0; j < num_suburbs_; ++j) {
-      const std::uint64_t t = ws.thresholds[j];
-      std::uint64_t count = 0;
-      for (std::size_t i = 0; i < pairs; ++i)
-        count += static_cast<std::uint64_t>((bits[i] & 0xffffffffULL) >= t) + static_cast<std::uint64_t>((bits[i] >> 32) >= t);
-      if (drivers % 2 == 1) count += static_cast<std::uint64_t>((bits[pairs] >> 32) >= t);
-      ws.at_or_above[j] += count;
-    }
-    left -= drivers;
-  }
+  // 64-bit draw serves two drivers (the last one alone takes the high half). Counting, per threshold,
+  // the uniforms at or above it is comparisons the compiler vectorises.
+  const std::size_t n = group_size_[g];
+  const std::size_t pairs = n / 2;
+  assert(bits.size() == (n + 1) / 2);
   double* c = counts.data() + group_class_[g] * num_locations();
-  std::uint64_t previous = group_size_[g];
+  std::uint64_t previous = n;
   for (std::size_t j = 0; j < num_suburbs_; ++j) {
-    c[j] += static_cast<double>(previous - ws.at_or_above[j]);
-    previous = ws.at_or_above[j];
+    const std::uint64_t t = ws.thresholds[j];
+    std::uint64_t at_or_above = 0;
+    for (std::size_t i = 0; i < pairs; ++i)
+      at_or_above += static_cast<std::uint64_t>((bits[i] & 0xffffffffULL) >= t) + static_cast<std::uint64_t>((bits[i] >> 32) >= t);
+    if (n % 2 == 1) at_or_above += static_cast<std::uint64_t>((bits[pairs] >> 32) >= t);
+    c[j] += static_cast<double>(previous - at_or_above);
+    previous = at_or_above;
   }
   c[num_suburbs_] += static_cast<double>(previous);
 }
@@ -116,30 +116,46 @@ void Population::draw_group(std::size_t g, random::Rng& rng, Workspace& ws, std:
 void Population::sample(std::span<const double> incentive, random::Rng& rng, Workspace& ws,
                         std::span<double> counts) const {
   assert(incentive.size() == num_suburbs_ && counts.size() == num_classes() * num_locations());
-  const auto suburbs = static_cast<Eigen::Index>(num_suburbs_);
-  const auto locations = static_cast<Eigen::Index>(num_locations());
-  // Log-sum-exp form: subtract each group's largest utility before exponentiating. Column-wise
-  // operations over all groups at once, which Eigen vectorises (exp included).
-  ws.weight = base_;
-  for (Eigen::Index j = 0; j < suburbs; ++j) ws.weight.col(j) += incentive_weight_.col(j) * incentive[static_cast<std::size_t>(j)];
-  ws.top = ws.weight.col(0);
-  for (Eigen::Index l = 1; l < locations; ++l) ws.top = ws.top.max(ws.weight.col(l));
-  ws.total.setZero(ws.weight.rows());
-  for (Eigen::Index l = 0; l < locations; ++l) {
-    ws.weight.col(l) = (ws.weight.col(l) - ws.top).exp();
-    ws.total += ws.weight.col(l);
-  }
-  if (!singleton_classes_.empty()) sample_singletons(rng, ws, counts);
-  for (std::size_t g = 0; g < group_size_.size(); ++g) {
-    if (heterogeneous_class_[group_class_[g]]) continue;  // drawn above
-    const auto row = static_cast<Eigen::Index>(g);
-    const double scale = kTwoTo32 / ws.total(row);
-    double cumulative = 0.0;
-    for (Eigen::Index j = 0; j < suburbs; ++j) {
-      cumulative += ws.weight(row, j);
-      ws.thresholds[static_cast<std::size_t>(j)] = static_cast<std::uint64_t>(cumulative * scale);
+  if (!singleton_classes_.empty()) {
+    const auto suburbs = static_cast<Eigen::Index>(num_suburbs_);
+    const auto locations = static_cast<Eigen::Index>(num_locations());
+    // Log-sum-exp form: subtract each driver's largest utility before exponentiating. Column-wise
+    // operations over all drivers at once, which Eigen vectorises (exp included).
+    ws.weight = base_;
+    for (Eigen::Index j = 0; j < suburbs; ++j) ws.weight.col(j) += incentive_weight_.col(j) * incentive[static_cast<std::size_t>(j)];
+    ws.top = ws.weight.col(0);
+    for (Eigen::Index l = 1; l < locations; ++l) ws.top = ws.top.max(ws.weight.col(l));
+    ws.total.setZero(ws.weight.rows());
+    for (Eigen::Index l = 0; l < locations; ++l) {
+      ws.weight.col(l) = (ws.weight.col(l) - ws.top).exp();
+      ws.total += ws.weight.col(l);
     }
-    draw_group(g, rng, ws, counts);
+    sample_singletons(rng, ws, counts);
+  }
+  if (shared_groups_.empty()) return;
+  // Groups of identical drivers (homogeneous classes) are few: plain loops, and one draw of random bits
+  // for all their drivers.
+  rng.fill(ws.bits);
+  std::size_t offset = 0;
+  for (const std::size_t g : shared_groups_) {
+    const auto row = static_cast<Eigen::Index>(g);
+    double* u = ws.utility.data();
+    for (std::size_t l = 0; l < num_locations(); ++l) u[l] = base_(row, static_cast<Eigen::Index>(l));
+    for (std::size_t j = 0; j < num_suburbs_; ++j) u[j] += incentive_weight_(row, static_cast<Eigen::Index>(j)) * incentive[j];
+    // Log-sum-exp: weights exp(U_l - max U), the largest exactly 1; thresholds scale the cumulative
+    // weights to 2^32 with one division.
+    const double top = *std::max_element(u, u + num_locations());
+    double total = 0.0;
+    for (std::size_t l = 0; l < num_locations(); ++l) total += u[l] = u[l] == top ? 1.0 : std::exp(u[l] - top);
+    const double scale = kTwoTo32 / total;
+    double cumulative = 0.0;
+    for (std::size_t j = 0; j < num_suburbs_; ++j) {
+      cumulative += u[j];
+      ws.thresholds[j] = static_cast<std::uint64_t>(std::min(cumulative * scale, kTwoTo32));
+    }
+    const std::size_t words = (group_size_[g] + 1) / 2;
+    count_group(g, std::span<const std::uint64_t>(ws.bits).subspan(offset, words), ws, counts);
+    offset += words;
   }
 }
 
@@ -180,7 +196,9 @@ void Population::sample_given(std::span<const double> class_probabilities, rando
       cumulative += p[j];
       ws.thresholds[j] = static_cast<std::uint64_t>(std::min(cumulative, 1.0) * kTwoTo32);
     }
-    draw_group(g, rng, ws, counts);
+    const std::span<std::uint64_t> bits(ws.bits.data(), (group_size_[g] + 1) / 2);
+    rng.fill(bits);
+    count_group(g, bits, ws, counts);
   }
 }
 

@@ -68,9 +68,9 @@ class Population {
     Eigen::ArrayXXd weight;  // groups x locations
     Eigen::ArrayXd top, total, uniform, scale, cumulative, location;  // per group
     std::vector<std::uint64_t> driver_bits;
-    std::vector<std::uint64_t> thresholds;   // cumulative probabilities scaled to 2^32, per suburb
-    std::vector<std::uint64_t> at_or_above;  // drivers whose uniform is >= each threshold
-    std::vector<std::uint64_t> bits;         // a batch of random bits, two drivers per entry
+    std::vector<double> utility;           // one group's utilities, then probabilities
+    std::vector<std::uint64_t> thresholds;  // cumulative probabilities scaled to 2^32, per suburb
+    std::vector<std::uint64_t> bits;        // random bits of the shared groups' drivers, two per entry
   };
   Workspace make_workspace() const;
 
@@ -89,9 +89,9 @@ class Population {
 
  private:
   std::size_t group_of_driver(std::size_t driver) const;
-  // Draws group g's drivers from ws.thresholds (cumulative probabilities scaled to 2^32) and adds them
-  // to their class's row of counts.
-  void draw_group(std::size_t g, random::Rng& rng, Workspace& ws, std::span<double> counts) const;
+  // Draws group g's drivers from ws.thresholds (cumulative probabilities scaled to 2^32), one 32-bit
+  // uniform each from `bits`, and adds them to their class's row of counts.
+  void count_group(std::size_t g, std::span<const std::uint64_t> bits, Workspace& ws, std::span<double> counts) const;
   // Draws every driver of the heterogeneous classes (groups of one) in one vectorised pass.
   void sample_singletons(random::Rng& rng, Workspace& ws, std::span<double> counts) const;
 
@@ -100,6 +100,7 @@ class Population {
   };
   std::vector<SingletonClass> singleton_classes_;  // heterogeneous classes: one group per driver
   std::vector<bool> heterogeneous_class_;
+  std::vector<std::size_t> shared_groups_;  // groups of the homogeneous classes
 
   std::size_t num_suburbs_ = 0;
   std::size_t num_drivers_ = 0;

@@ -1,12 +1,15 @@
-# The only module that sees SUMO's headers. Both transports live in one library: libsumo and libtraci
-# coexist in one process (checked), and the CLI picks one per run. The scenario loader needs only the
-# settings (no SUMO), so they are a library of their own.
-add_library(ergopark_sumo_settings settings.cpp)
+# The only module that sees SUMO's headers. ergopark_sumo (both transports: libsumo and libtraci coexist
+# in one process, checked) is a shared library that the CLI loads on first use (plant_factory.hpp), so
+# abstract runs never load libsumo's dependencies. The scenario loader and the CLI need only the
+# settings and the factory, which do not link SUMO.
+add_library(ergopark_sumo_settings settings.cpp plant_factory.cpp)
 target_include_directories(ergopark_sumo_settings PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(ergopark_sumo_settings PRIVATE ergopark_options nlohmann_json::nlohmann_json)
+target_link_libraries(ergopark_sumo_settings PUBLIC ergopark_loop ergopark_choice
+                      PRIVATE ergopark_options nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 
-add_library(ergopark_sumo traffic_libsumo.cpp traffic_libtraci.cpp sumo_plant.cpp)
+add_library(ergopark_sumo SHARED traffic_libsumo.cpp traffic_libtraci.cpp sumo_plant.cpp)
 target_include_directories(ergopark_sumo PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(ergopark_sumo
   PUBLIC ergopark_loop ergopark_choice ergopark_sumo_settings
   PRIVATE ergopark_options SUMO::libsumo SUMO::libtraci fmt::fmt)
+target_compile_definitions(ergopark_sumo_settings PRIVATE ERGOPARK_SUMO_LIBRARY="$<TARGET_FILE:ergopark_sumo>")

@@ -49,6 +49,12 @@ struct SumoSettings {
   Transport transport;
 };
 
+// The SUMO plant's metrics (signals metric.<name>), in order; see README.md "Congestion metrics".
+std::vector<std::string> metric_names();
+
+// Control steps in one within-day run: the day's length over the control period.
+std::size_t periods_per_day(const SumoSettings& settings);
+
 // Reads DIR/layout.json and finds the net and additional files beside it. Throws std::runtime_error
 // naming the file and what is wrong.
 NetworkLayout load_network_layout(const std::filesystem::path& directory);

@@ -1,6 +1,7 @@
 #include "sumo/sumo_plant.hpp"
 
 #include "loop/interrupt.hpp"
+#include "sumo/plant_factory.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -47,16 +48,6 @@ SumoPlant::SumoPlant(SumoSettings settings, std::vector<std::string> suburbs, st
 }
 
 SumoPlant::~SumoPlant() = default;
-
-std::vector<std::string> SumoPlant::metric_names() {
-  return {"vehicle_hours", "time_loss_h", "mean_trip_min", "cbd_vehicle_km", "cbd_mean_speed_kmh",
-          "cbd_halting",   "cbd_parked",  "search_time_h", "overflows",      "failed_parkings",
-          "teleports",     "co2_kg",      "fuel_l",        "incentive_paid"};
-}
-
-std::size_t SumoPlant::periods_per_day(const SumoSettings& s) {
-  return static_cast<std::size_t>(std::ceil((s.day_end_s - s.peak_start_s) / s.control_period_s - 1e-9));
-}
 
 std::filesystem::path SumoPlant::day_directory(std::size_t day) const {
   std::filesystem::path dir = *outputs_ / fmt::format("run{}", run_);
@@ -300,3 +291,9 @@ void SumoPlant::step(std::size_t k, std::span<const double> incentive, random::R
 }
 
 }  // namespace ergopark::sumo
+
+// The entry point plant_factory.cpp looks up after loading this library.
+extern "C" ergopark::loop::Plant* ergopark_make_sumo_plant(const ergopark::sumo::PlantRequest* request) {
+  return new ergopark::sumo::SumoPlant(request->settings, request->suburbs, request->city, request->classes,
+                                       request->outputs);
+}

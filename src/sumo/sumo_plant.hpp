@@ -34,10 +34,6 @@ class SumoPlant final : public loop::Plant {
             std::vector<choice::DriverClass> classes, std::optional<std::filesystem::path> outputs);
   ~SumoPlant() override;
 
-  static std::vector<std::string> metric_names();
-  // Control steps in one within-day run: the day's length over the control period.
-  static std::size_t periods_per_day(const SumoSettings& settings);
-
   void start_run(std::uint64_t run, random::Rng& rng) override;
   void step(std::size_t k, std::span<const double> incentive, random::Rng& rng,
             const loop::PlantOutput& out) override;

@@ -117,13 +117,14 @@ TEST(InterruptSumo, SumoEnsembleResumesToTheSameStatistics) {
 }
 
 TEST(SumoFailure, RejectedNetworkGivesOneLineAndExitCodeOne) {
-  // A copy of networks/small whose net file is cut short: SUMO rejects it at start.
+  // A copy of networks/small whose net file lacks its last lines (every edge is still there, so the
+  // scenario validates): SUMO rejects it at start.
   const fs::path dir = fresh("badnet");
   fs::create_directories(dir / "networks");
   fs::copy(test_support::source_path("networks/small"), dir / "networks/small", fs::copy_options::recursive);
   fs::copy(test_support::source_path("networks/vtypes.add.xml"), dir / "networks/vtypes.add.xml");
   const std::string net = read(dir / "networks/small/small.net.xml");
-  std::ofstream(dir / "networks/small/small.net.xml", std::ios::trunc) << net.substr(0, net.size() / 3);
+  std::ofstream(dir / "networks/small/small.net.xml", std::ios::trunc) << net.substr(0, net.size() - 200);
   fs::create_directories(dir / "scenarios");
   fs::copy(test_support::source_path("scenarios/small.yaml"), dir / "scenarios/small.yaml");
 

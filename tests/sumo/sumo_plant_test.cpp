@@ -43,7 +43,7 @@ struct Day {
 class SmallPlant : public ::testing::Test {
  protected:
   SmallPlant()
-      : s(small()), layout(s.signal_layout(sumo::SumoPlant::metric_names())),
+      : s(small()), layout(s.signal_layout(sumo::metric_names())),
         plant(*s.sumo, s.suburb_names(), s.city, s.classes, out) {}
 
   Day run_day(std::size_t k, std::vector<double> incentive) {
@@ -116,7 +116,7 @@ TEST_F(SmallPlant, FullCbdMakesDriversSearchAndRealisedDiffersFromIntended) {
 // of the lag loop is of that order.
 TEST(SumoClosedLoop, MeanSuburbanOccupancyNearReferences) {
   const scenario::Scenario s = small();
-  const loop::SignalLayout layout = s.signal_layout(sumo::SumoPlant::metric_names());
+  const loop::SignalLayout layout = s.signal_layout(sumo::metric_names());
   loop::EnsembleOptions options;
   options.runs = 1;
   options.steps = 14;
