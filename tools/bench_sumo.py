@@ -87,6 +87,16 @@ def bench(scenario, repeat, label):
         print(f"| {label} | {o / 2:.2f} s | {f / 2:.2f} s | {o / f:.3f} | {s:.2f} s |", flush=True)
 
 
+def bench_one_day(scenario, label):
+    """One day, start-up included, against plain sumo replaying it (for the commuter sweep)."""
+    env = dict(os.environ, SUMO_HOME="/usr/share/sumo")
+    with tempfile.TemporaryDirectory() as tmp:
+        out = os.path.join(tmp, "one")
+        ours = timed([ERGOPARK, "run", scenario, "--out", out, "--days", "1", "--seed", "1", "-q"], env=env)
+        floor = timed(floor_command(os.path.join(out, "sumo", "run0", "day0")), env=env)
+        print(f"| {label} | {ours:.2f} s | {floor:.2f} s | {ours / floor:.3f} | (in the day) |", flush=True)
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--scenarios", nargs="+", default=["small", "city"])
@@ -102,7 +112,7 @@ def main():
         with tempfile.TemporaryDirectory() as tmp:
             for n in a.commuters:
                 scenario = scaled_scenario(os.path.join(ROOT, "scenarios", f"{a.scenarios[0]}.yaml"), n, tmp)
-                bench(scenario, a.repeat, f"{a.scenarios[0]}, {n} commuters")
+                bench_one_day(scenario, f"{a.scenarios[0]}, {n} commuters, one day")
         return
     for name in a.scenarios:
         bench(os.path.join(ROOT, "scenarios", f"{name}.yaml"), a.repeat, name)

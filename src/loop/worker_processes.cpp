@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <csignal>
 #include <cstdint>
 #include <cstring>
 #include <stdexcept>
@@ -54,12 +55,13 @@ void send(int fd, Message type, std::uint64_t value, const void* payload = nullp
   if (!write_all(fd, &h, sizeof h) || (bytes > 0 && !write_all(fd, payload, bytes))) ::_exit(3);
 }
 
-[[noreturn]] void work(int fd, std::size_t worker, std::size_t workers, const FeedbackLoop& loop,
-                       const PlantFactory& make_plant, const SignalLayout& layout, const EnsembleOptions& options,
-                       std::size_t first) {
+// The worker: runs the batches the parent sends on `orders` (one index each, until end of file).
+[[noreturn]] void work(int fd, int orders, const FeedbackLoop& loop, const PlantFactory& make_plant,
+                       const SignalLayout& layout, const EnsembleOptions& options) {
   try {
     const std::unique_ptr<Plant> plant = make_plant();
-    for (std::size_t b = first + worker; b < options.batches(); b += workers) {
+    std::uint64_t b = 0;
+    while (read_all(orders, &b, sizeof b)) {
       const StepStatistics stats =
           run_batch(loop, *plant, layout, options, b, [fd](std::size_t n) { send(fd, Message::steps, n); });
       const std::vector<double> data = serialise(stats);
@@ -102,27 +104,49 @@ std::exception_ptr run_in_worker_processes(const FeedbackLoop& loop, const Plant
                                            OrderedMerge& merge) {
   const std::size_t first = merge.next();
   const std::size_t workers = std::min(options.workers, options.batches() - first);
+  std::signal(SIGPIPE, SIG_IGN);  // a worker that died: the failed write says so, no signal needed
   std::vector<pid_t> pids;
-  std::vector<pollfd> fds;
+  std::vector<pollfd> fds;      // results, worker -> parent
+  std::vector<int> orders;      // batch indices, parent -> worker
   for (std::size_t w = 0; w < workers; ++w) {
-    int p[2];
-    if (::pipe(p) != 0) throw std::runtime_error(std::string("cannot create a pipe: ") + std::strerror(errno));
+    int results[2], commands[2];
+    if (::pipe(results) != 0 || ::pipe(commands) != 0)
+      throw std::runtime_error(std::string("cannot create a pipe: ") + std::strerror(errno));
     const pid_t pid = ::fork();
     if (pid < 0) throw std::runtime_error(std::string("cannot start a worker process: ") + std::strerror(errno));
     if (pid == 0) {
-      ::close(p[0]);
+      ::close(results[0]);
+      ::close(commands[1]);
       for (const pollfd& other : fds) ::close(other.fd);
-      work(p[1], w, workers, loop, make_plant, layout, options, first);
+      for (int other : orders) ::close(other);
+      work(results[1], commands[0], loop, make_plant, layout, options);
     }
-    ::close(p[1]);
+    ::close(results[1]);
+    ::close(commands[0]);
     pids.push_back(pid);
-    fds.push_back(pollfd{p[0], POLLIN, 0});
+    fds.push_back(pollfd{results[0], POLLIN, 0});
+    orders.push_back(commands[1]);
   }
+  // Batches go to whichever worker is free (SUMO runs vary in length); an order that cannot be sent
+  // (no batches left, or a failure) closes the worker's order pipe, which ends it.
+  std::size_t next_batch = first;
+  const auto give_work = [&](std::size_t w) {
+    if (orders[w] < 0) return;
+    const std::uint64_t b = next_batch;
+    if (next_batch < options.batches() && !stop_requested() && write_all(orders[w], &b, sizeof b)) {
+      ++next_batch;
+      return;
+    }
+    ::close(orders[w]);
+    orders[w] = -1;
+  };
+  for (std::size_t w = 0; w < workers; ++w) give_work(w);
 
   std::exception_ptr error;
   std::size_t steps_done = first * options.runs_per_batch * options.steps;
   const auto fail = [&](std::exception_ptr e) {
     if (!error) error = e;
+    next_batch = options.batches();
     for (pid_t pid : pids) ::kill(pid, SIGTERM);  // the others stop at their next step
   };
   std::size_t open = fds.size();
@@ -156,12 +180,17 @@ std::exception_ptr run_in_worker_processes(const FeedbackLoop& loop, const Plant
       if (h.type == Message::steps) {
         steps_done += h.value;
         if (options.on_progress) options.on_progress(steps_done);
-      } else if (!error) {
-        const std::span<const double> data(reinterpret_cast<const double*>(payload.data()), payload.size() / sizeof(double));
-        merge.offer(h.value, deserialise(options.steps, layout.size(), data));
+      } else {
+        if (!error) {
+          const std::span<const double> data(reinterpret_cast<const double*>(payload.data()), payload.size() / sizeof(double));
+          merge.offer(h.value, deserialise(options.steps, layout.size(), data));
+        }
+        give_work(w);
       }
     }
   }
+  for (int o : orders)
+    if (o >= 0) ::close(o);
   for (pid_t pid : pids) ::waitpid(pid, nullptr, 0);
   return error;
 }

@@ -8,8 +8,8 @@
 
 namespace ergopark::loop {
 
-// Runs batches [merge.next(), options.batches()) on options.workers processes (batch b on worker
-// (b - first) % workers). Returns the failure that stopped it (an Interrupted if a stop was requested),
+// Runs batches [merge.next(), options.batches()) on options.workers processes, each batch sent to the
+// next free worker. Returns the failure that stopped it (an Interrupted if a stop was requested),
 // or null when every batch merged. The parent must not have started SUMO.
 std::exception_ptr run_in_worker_processes(const FeedbackLoop& loop, const PlantFactory& make_plant,
                                            const SignalLayout& layout, const EnsembleOptions& options,
