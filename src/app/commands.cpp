@@ -115,32 +115,24 @@ scenario::Scenario load(const RunArgs& args) {
   return scenario::load_scenario(args.scenario);
 }
 
-int command_ensemble(const RunArgs& args) {
+// `ensemble`, or with single_run `run` (one run, every finished step in DIR/trace.csv, SUMO's outputs
+// under DIR/sumo/); either continues an interrupted experiment with --resume.
+int command_ensemble(const RunArgs& args, bool single_run) {
   if (args.resume) {
     resume_experiment(*args.resume, args.quiet);
     return 0;
   }
   if (args.out.empty()) bad_argument("--out", "expected an output directory");
   const scenario::Scenario s = load(args);
-  run_experiment(s, args.scenario, settings_for(s, args, s.ensemble.runs), args.out, Policy::controlled);
-  return 0;
-}
-
-// One run of a scenario, every finished step in DIR/trace.csv (SUMO: SUMO's outputs under DIR/sumo/).
-int command_run(const RunArgs& args) {
-  if (args.resume) {
-    resume_experiment(*args.resume, args.quiet);
-    return 0;
-  }
-  if (args.out.empty()) bad_argument("--out", "expected an output directory");
-  const scenario::Scenario s = load(args);
-  RunSettings settings = settings_for(s, args, 1);
-  settings.sumo_outputs = true;
-  settings.trace = true;
+  RunSettings settings = settings_for(s, args, single_run ? 1 : s.ensemble.runs);
+  settings.sumo_outputs = settings.sumo_outputs || single_run;
+  settings.trace = single_run;
   run_experiment(s, args.scenario, settings, args.out, Policy::controlled);
   return 0;
 }
 
+// The same demand and random numbers under each policy (common random numbers: run r of every policy
+// draws from make_rng(seed, r), and every decision consumes the same draws whatever its outcome).
 int command_compare(const RunArgs& args) {
   if (args.out.empty()) bad_argument("--out", "expected an output directory");
   const scenario::Scenario s = load(args);
@@ -315,8 +307,8 @@ int run_cli(int argc, char** argv) {
     throw InputError({Problem{"command line", 0, 0, "", e.what()}});
   }
   if (*check) return command_check(check_path);
-  if (*ensemble) return command_ensemble(ens);
-  if (*run_cmd) return command_run(run);
+  if (*ensemble) return command_ensemble(ens, false);
+  if (*run_cmd) return command_ensemble(run, true);
   if (*compare) return command_compare(cmp);
   return command_probabilities(prob);
 }
