@@ -24,6 +24,7 @@ std::string join(const std::vector<std::filesystem::path>& files) {
 
 // SUMO 1.15's HBEFA fuel consumption is in mg; petrol weighs about 745 g per litre.
 constexpr double kPetrolDensityMgPerLitre = 745e3;
+constexpr std::size_t kEmissionSampleSteps = 5;
 
 }  // namespace
 
@@ -196,15 +197,24 @@ void SumoPlant::observe(double dt, Totals& totals) {
     commuters_[it->second].en_route = false;  // left the network without parking (e.g. teleported past its stop)
     ++totals.failed;
   }
+  // Per en-route commuter and step, at most one libsumo call: its road until it first reaches its
+  // chosen area (search time starts there), and its emission rates every kEmissionSampleSteps steps
+  // (SUMO computes emissions on demand; sampled, they cost a fifth and integrate the same over a trip).
+  const bool sample_emissions = ++observed_steps_ % kEmissionSampleSteps == 0;
   for (std::size_t i : en_route_) {
     Commuter& c = commuters_[i];
     if (!c.en_route) continue;
     totals.vehicle_s += dt;
-    const std::string road = traffic_->road(c.vehicle);
-    if (road.empty()) continue;  // waiting for insertion
-    if (c.reached_target_s < 0.0 && road == area_edge_.at(c.chosen_area)) c.reached_target_s = now;
-    totals.co2_mg += traffic_->co2_mg_per_s(c.vehicle) * dt;
-    totals.fuel_mg += traffic_->fuel_per_s(c.vehicle) * dt;
+    if (c.reached_target_s < 0.0) {
+      const std::string road = traffic_->road(c.vehicle);
+      if (road.empty()) continue;  // waiting for insertion
+      c.inserted = true;
+      if (road == area_edge_.at(c.chosen_area)) c.reached_target_s = now;
+    }
+    if (sample_emissions && c.inserted) {
+      totals.co2_mg += traffic_->co2_mg_per_s(c.vehicle) * dt * static_cast<double>(kEmissionSampleSteps);
+      totals.fuel_mg += traffic_->fuel_per_s(c.vehicle) * dt * static_cast<double>(kEmissionSampleSteps);
+    }
   }
   std::erase_if(en_route_, [this](std::size_t i) { return !commuters_[i].en_route; });
   totals.teleports += static_cast<std::size_t>(traffic_->teleports_started());
@@ -243,7 +253,7 @@ void SumoPlant::finish_step(std::span<const double> incentive, Totals& totals, c
       Commuter& c = commuters_[i];
       if (c.parked) continue;
       if (c.en_route) {
-        totals.time_loss_s += traffic_->road(c.vehicle).empty() ? 0.0 : traffic_->time_loss_s(c.vehicle);
+        totals.time_loss_s += c.inserted ? traffic_->time_loss_s(c.vehicle) : 0.0;
         if (c.reached_target_s >= 0.0) totals.search_s += now - c.reached_target_s;
         ++totals.failed;
       } else if (i >= next_departure_) {

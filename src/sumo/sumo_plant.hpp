@@ -50,6 +50,7 @@ class SumoPlant final : public loop::Plant {
     double reached_target_s = -1.0;  // when it first reached its chosen area's edge
     bool parked = false;
     bool en_route = false;
+    bool inserted = false;  // on the road (SUMO inserted it)
   };
   struct Totals;  // metric accumulators for one step
 
@@ -86,7 +87,7 @@ class SumoPlant final : public loop::Plant {
   std::vector<std::size_t> en_route_;  // indices into commuters_
   std::uint64_t run_ = 0;
   std::uint64_t sumo_seed_ = 0;
-  double step_start_s_ = 0.0;
+  std::size_t observed_steps_ = 0;
 };
 
 }  // namespace ergopark::sumo
