@@ -108,6 +108,7 @@ std::vector<std::string> SumoPlant::day_options(std::size_t day, std::uint64_t s
 
 void SumoPlant::start_run(std::uint64_t run, random::Rng& rng) {
   run_ = run;
+  route_edges_.clear();  // routing results stay within a run, so runs do not depend on each other
   population_.emplace(classes_, rng);
   initial_probabilities_ =
       choice::random_choice_probabilities(population_->num_classes(), population_->num_locations(), rng);
@@ -122,8 +123,7 @@ void SumoPlant::begin_day(std::size_t day, random::Rng& rng) {
   traffic_->begin(day_options(day, sumo_seed_ + day));
   if (area_edge_.empty())
     for (const auto& [area, location] : area_location_) area_edge_[area] = traffic_->parking_area_edge(area);
-  route_ids_.clear();
-  route_edges_.clear();
+  route_ids_.clear();  // routes live in one simulation; their edges are kept for the run
   commuters_.clear();
   vehicle_index_.clear();
   en_route_.clear();
@@ -159,12 +159,16 @@ void SumoPlant::depart(Commuter& c, std::size_t k, std::span<const double> incen
     }
   auto [route, fresh] = route_ids_.try_emplace({c.home, c.chosen_area}, fmt::format("r{}_{}", c.home, c.chosen_area));
   if (fresh) {
-    const std::string& origin = settings_.network.origins[c.home];
-    const auto edges = traffic_->route(origin, area_edge_.at(c.chosen_area));
-    if (edges.empty())
-      throw SumoError(fmt::format("no route from origin edge '{}' to parking area '{}'", origin, c.chosen_area));
-    traffic_->add_route(route->second, edges);
-    route_edges_[route->second] = edges;
+    // A home's route to an area is computed once per run (SUMO's shortest path at its first use) and
+    // re-added to each day's fresh simulation: on city, routing every day cost more than the traffic.
+    auto [edges, unknown] = route_edges_.try_emplace(route->second);
+    if (unknown) {
+      const std::string& origin = settings_.network.origins[c.home];
+      edges->second = traffic_->route(origin, area_edge_.at(c.chosen_area));
+      if (edges->second.empty())
+        throw SumoError(fmt::format("no route from origin edge '{}' to parking area '{}'", origin, c.chosen_area));
+    }
+    traffic_->add_route(route->second, edges->second);
   }
   c.route = route->second;
   c.vehicle = fmt::format("commuter{}", c.driver);

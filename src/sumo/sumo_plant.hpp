@@ -79,8 +79,8 @@ class SumoPlant final : public loop::Plant {
   std::map<std::string, std::string> area_edge_;
   std::map<std::string, std::size_t> area_location_;
   std::vector<std::size_t> cbd_area_count_;
-  std::map<std::pair<std::size_t, std::string>, std::string> route_ids_;  // (home, area) -> route
-  std::map<std::string, std::vector<std::string>> route_edges_;           // route -> edges, for demand.rou.xml
+  std::map<std::pair<std::size_t, std::string>, std::string> route_ids_;  // (home, area) -> route, today
+  std::map<std::string, std::vector<std::string>> route_edges_;           // route -> edges, this run
   std::vector<Commuter> commuters_;  // sorted by departure
   std::size_t next_departure_ = 0;
   std::unordered_map<std::string, std::size_t> vehicle_index_;  // SUMO vehicle ID -> commuters_ index
