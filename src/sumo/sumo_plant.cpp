@@ -124,6 +124,7 @@ void SumoPlant::begin_day(std::size_t day, random::Rng& rng) {
   if (area_edge_.empty())
     for (const auto& [area, location] : area_location_) area_edge_[area] = traffic_->parking_area_edge(area);
   route_ids_.clear();  // routes live in one simulation; their edges are kept for the run
+  observed_steps_ = 0;  // each day samples emissions from its own first step, whatever ran before
   commuters_.clear();
   vehicle_index_.clear();
   en_route_.clear();
