@@ -2,6 +2,7 @@
 #   unit        core maths, sampling, loop, scenario parsing; seconds in total (the asan preset runs these)
 #   regression  the paper's ensemble, reduced, against tests/regression/paper_expected.json
 #   cli         the built `ergopark` binary, run through tests/cli/run_cli.cmake
+#   mpi         `mpiexec -n 2 ergopark ensemble` against one process (when ERGOPARK_MPI is on)
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -39,3 +40,6 @@ ergopark_add_gtest(regression/paper_regression_test.cpp regression nlohmann_json
 add_subdirectory(cli)
 add_subdirectory(sumo)
 add_subdirectory(faults)
+if(ERGOPARK_MPI)
+  add_subdirectory(mpi)
+endif()

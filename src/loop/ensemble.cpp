@@ -12,9 +12,9 @@
 
 namespace ergopark::loop {
 
-StepStatistics run_batch(const FeedbackLoop& loop, Plant& plant, const SignalLayout& layout,
-                         const EnsembleOptions& options, std::size_t b, const std::function<void(std::size_t)>& finished_steps) {
-  StepStatistics batch(options.steps, layout.size());
+void run_batch(const FeedbackLoop& loop, Plant& plant, const SignalLayout& layout, const EnsembleOptions& options,
+               std::size_t b, StepStatistics& batch, const std::function<void(std::size_t)>& finished_steps) {
+  batch.clear();
   std::size_t run = b * options.runs_per_batch;
   const auto sink = [&](std::size_t k, std::span<const double> row) {
     batch.add(k, row);
@@ -27,17 +27,25 @@ StepStatistics run_batch(const FeedbackLoop& loop, Plant& plant, const SignalLay
     random::Rng rng = random::make_rng(options.seed, run);
     loop.simulate(run, options.steps, plant, rng, layout, sink);
   }
-  return batch;
 }
 
-void OrderedMerge::offer(std::size_t batch, StepStatistics stats) {
-  pending_.emplace(batch, std::move(stats));
+template <class Stats>
+void OrderedMerge::take_in(std::size_t batch, Stats&& stats) {
+  if (batch == next_) {
+    total_.merge(stats);
+    ++next_;
+  } else {
+    pending_.emplace(batch, std::forward<Stats>(stats));
+  }
   for (auto it = pending_.find(next_); it != pending_.end(); it = pending_.find(next_)) {
     total_.merge(it->second);
     pending_.erase(it);
     ++next_;
   }
 }
+
+void OrderedMerge::offer(std::size_t batch, const StepStatistics& stats) { take_in(batch, stats); }
+void OrderedMerge::offer(std::size_t batch, StepStatistics&& stats) { take_in(batch, std::move(stats)); }
 
 namespace {
 
@@ -92,6 +100,7 @@ EnsembleResult run_on_threads(const FeedbackLoop& loop, const PlantFactory& make
   const auto worker = [&] {
     try {
       const std::unique_ptr<Plant> plant = make_plant();
+      StepStatistics stats(options.steps, layout.size());
       while (!failed) {
         const std::size_t b = next_batch++;
         if (b >= batches) break;
@@ -100,9 +109,9 @@ EnsembleResult run_on_threads(const FeedbackLoop& loop, const PlantFactory& make
           merged_more.wait(lock, [&] { return failed || b < merge.next() + window; });
           if (failed) break;
         }
-        StepStatistics stats = run_batch(loop, *plant, layout, options, b, finished_steps);
+        run_batch(loop, *plant, layout, options, b, stats, finished_steps);
         std::lock_guard lock(mutex);
-        merge.offer(b, std::move(stats));
+        merge.offer(b, stats);
         merged_more.notify_all();
       }
     } catch (...) {

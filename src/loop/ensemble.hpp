@@ -53,17 +53,19 @@ struct EnsembleResult {
   std::exception_ptr error;
 };
 
-// The runs of batch b, in order, with one plant; finished_steps(n) hears of n more steps done (every
-// step if options.progress_every_step, else every run).
-StepStatistics run_batch(const FeedbackLoop& loop, Plant& plant, const SignalLayout& layout,
-                         const EnsembleOptions& options, std::size_t b,
-                         const std::function<void(std::size_t)>& finished_steps);
+// The runs of batch b, in order, with one plant, into batch (cleared first; a table of steps x signals
+// reused from batch to batch); finished_steps(n) hears of n more steps done (every step if
+// options.progress_every_step, else every run).
+void run_batch(const FeedbackLoop& loop, Plant& plant, const SignalLayout& layout, const EnsembleOptions& options,
+               std::size_t b, StepStatistics& batch, const std::function<void(std::size_t)>& finished_steps);
 
 // Merges batch results in batch order, holding early arrivals until their predecessors come.
 class OrderedMerge {
  public:
   OrderedMerge(StepStatistics start, std::size_t first_batch) : total_(std::move(start)), next_(first_batch) {}
-  void offer(std::size_t batch, StepStatistics stats);
+  // Merges at once when batch is the next one (no copy), else keeps a copy (or the moved table).
+  void offer(std::size_t batch, const StepStatistics& stats);
+  void offer(std::size_t batch, StepStatistics&& stats);
   std::size_t next() const { return next_; }        // the first batch not yet merged
   std::size_t pending() const { return pending_.size(); }
   const StepStatistics& total() const { return total_; }
@@ -73,6 +75,9 @@ class OrderedMerge {
   StepStatistics total_;
   std::size_t next_;
   std::map<std::size_t, StepStatistics> pending_;
+
+  template <class Stats>
+  void take_in(std::size_t batch, Stats&& stats);
 };
 
 // The result of a merge that stopped (or finished): error, if any, tells why it stopped.

@@ -70,17 +70,34 @@ StepStatistics::Raw StepStatistics::raw() const {
   return Raw{std::vector<double>(count_.begin(), count_.end()), mean_, m2_, min_, max_};
 }
 
-StepStatistics StepStatistics::from_raw(std::size_t steps, std::size_t signals, const Raw& raw) {
-  StepStatistics s(steps, signals);
-  if (raw.count.size() != steps || raw.mean.size() != steps * signals || raw.m2.size() != steps * signals ||
-      raw.min.size() != steps * signals || raw.max.size() != steps * signals)
-    throw std::invalid_argument("step statistics: raw state of the wrong size");
-  for (std::size_t k = 0; k < steps; ++k) s.count_[k] = static_cast<std::size_t>(raw.count[k]);
-  s.mean_ = raw.mean;
-  s.m2_ = raw.m2;
-  s.min_ = raw.min;
-  s.max_ = raw.max;
-  return s;
+void StepStatistics::write_flat(std::span<double> out) const {
+  if (out.size() != flat_size(steps_, signals_)) throw std::invalid_argument("step statistics: flat array of the wrong size");
+  std::transform(count_.begin(), count_.end(), out.begin(), [](std::size_t n) { return static_cast<double>(n); });
+  double* at = out.data() + steps_;
+  for (const auto* part : {&mean_, &m2_, &min_, &max_}) at = std::copy(part->begin(), part->end(), at);
+}
+
+void StepStatistics::read_flat(std::span<const double> in) {
+  if (in.size() != flat_size(steps_, signals_)) throw std::invalid_argument("step statistics: flat array of the wrong size");
+  std::transform(in.begin(), in.begin() + static_cast<std::ptrdiff_t>(steps_), count_.begin(),
+                 [](double n) { return static_cast<std::size_t>(n); });
+  const double* at = in.data() + steps_;
+  for (auto* part : {&mean_, &m2_, &min_, &max_}) {
+    std::copy(at, at + part->size(), part->begin());
+    at += part->size();
+  }
+}
+
+std::vector<double> serialise(const StepStatistics& stats) {
+  std::vector<double> data(StepStatistics::flat_size(stats.steps(), stats.signals()));
+  stats.write_flat(data);
+  return data;
+}
+
+StepStatistics deserialise(std::size_t steps, std::size_t signals, std::span<const double> data) {
+  StepStatistics stats(steps, signals);
+  stats.read_flat(data);
+  return stats;
 }
 
 }  // namespace ergopark::loop

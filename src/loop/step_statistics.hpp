@@ -28,12 +28,18 @@ class StepStatistics {
   double min(std::size_t step, std::size_t signal) const { return min_[at(step, signal)]; }
   double max(std::size_t step, std::size_t signal) const { return max_[at(step, signal)]; }
 
-  // Raw state, for moving statistics between processes and to checkpoints bit-exactly.
+  // Raw state, to compare tables bit for bit.
   struct Raw {
     std::vector<double> count, mean, m2, min, max;
   };
   Raw raw() const;
-  static StepStatistics from_raw(std::size_t steps, std::size_t signals, const Raw& raw);
+
+  // The state as one flat array of doubles (count, mean, m2, min, max), bit-exact, for moving
+  // statistics between processes and to checkpoints. read_flat overwrites this table in place (no
+  // allocation: the MPI and worker paths reuse one table per message).
+  static std::size_t flat_size(std::size_t steps, std::size_t signals) { return steps + 4 * steps * signals; }
+  void write_flat(std::span<double> out) const;
+  void read_flat(std::span<const double> in);
 
  private:
   std::size_t at(std::size_t step, std::size_t signal) const { return step * signals_ + signal; }
@@ -42,5 +48,9 @@ class StepStatistics {
   std::vector<std::size_t> count_;
   std::vector<double> mean_, m2_, min_, max_;
 };
+
+// The flat array of a table, and a table from one.
+std::vector<double> serialise(const StepStatistics& stats);
+StepStatistics deserialise(std::size_t steps, std::size_t signals, std::span<const double> data);
 
 }  // namespace ergopark::loop

@@ -60,11 +60,12 @@ void send(int fd, Message type, std::uint64_t value, const void* payload = nullp
                        const SignalLayout& layout, const EnsembleOptions& options) {
   try {
     const std::unique_ptr<Plant> plant = make_plant();
+    StepStatistics stats(options.steps, layout.size());
+    std::vector<double> data(StepStatistics::flat_size(options.steps, layout.size()));
     std::uint64_t b = 0;
     while (read_all(orders, &b, sizeof b)) {
-      const StepStatistics stats =
-          run_batch(loop, *plant, layout, options, b, [fd](std::size_t n) { send(fd, Message::steps, n); });
-      const std::vector<double> data = serialise(stats);
+      run_batch(loop, *plant, layout, options, b, stats, [fd](std::size_t n) { send(fd, Message::steps, n); });
+      stats.write_flat(data);
       send(fd, Message::batch, b, data.data(), data.size() * sizeof(double));
     }
     send(fd, Message::done, 0);
@@ -79,25 +80,6 @@ void send(int fd, Message type, std::uint64_t value, const void* payload = nullp
 }
 
 }  // namespace
-
-std::vector<double> serialise(const StepStatistics& stats) {
-  const StepStatistics::Raw raw = stats.raw();
-  std::vector<double> data;
-  for (const auto* part : {&raw.count, &raw.mean, &raw.m2, &raw.min, &raw.max}) data.insert(data.end(), part->begin(), part->end());
-  return data;
-}
-
-StepStatistics deserialise(std::size_t steps, std::size_t signals, std::span<const double> data) {
-  const std::size_t cells = steps * signals;
-  if (data.size() != steps + 4 * cells) throw std::invalid_argument("statistics of the wrong size");
-  StepStatistics::Raw raw;
-  std::size_t at = 0;
-  for (auto [part, n] : {std::pair{&raw.count, steps}, {&raw.mean, cells}, {&raw.m2, cells}, {&raw.min, cells}, {&raw.max, cells}}) {
-    part->assign(data.begin() + static_cast<std::ptrdiff_t>(at), data.begin() + static_cast<std::ptrdiff_t>(at + n));
-    at += n;
-  }
-  return StepStatistics::from_raw(steps, signals, raw);
-}
 
 std::exception_ptr run_in_worker_processes(const FeedbackLoop& loop, const PlantFactory& make_plant,
                                            const SignalLayout& layout, const EnsembleOptions& options,

@@ -15,8 +15,4 @@ std::exception_ptr run_in_worker_processes(const FeedbackLoop& loop, const Plant
                                            const SignalLayout& layout, const EnsembleOptions& options,
                                            OrderedMerge& merge);
 
-// StepStatistics as a flat array of doubles and back (count, mean, m2, min, max), bit-exact.
-std::vector<double> serialise(const StepStatistics& stats);
-StepStatistics deserialise(std::size_t steps, std::size_t signals, std::span<const double> data);
-
 }  // namespace ergopark::loop

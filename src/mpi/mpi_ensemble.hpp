@@ -1,7 +1,8 @@
 #pragma once
 // Ensembles over MPI ranks (OpenMPI; `mpirun -n P ergopark ensemble ...`, or Slurm's `srun`): rank r
-// runs the batches b with b % P == r and sends each batch's statistics to rank 0, which merges them in
-// batch order, exactly as one process would, so stats.csv is byte-identical to a single-process run.
+// runs the batches b with b % P == r and sends each batch's statistics to rank 0, which runs its own
+// share too and merges them all in batch order, exactly as one process would, so stats.csv is
+// byte-identical to a single-process run.
 #include "loop/ensemble.hpp"
 
 namespace ergopark::mpi {

@@ -162,20 +162,6 @@ TEST(EnsembleWorkers, ForkedWorkersGiveTheThreadedResultBitForBit) {
   EXPECT_EQ(csv(loop::run_ensemble(paper().feedback_loop(), abstract_plants(), paper().signal_layout(), o)), threaded);
 }
 
-TEST(EnsembleWorkers, SerialiseRoundTripIsBitExact) {
-  StepStatistics stats(3, 2);
-  for (int r = 0; r < 5; ++r)
-    for (std::size_t k = 0; k < 3; ++k)
-      stats.add(k, std::vector<double>{0.1 * r + static_cast<double>(k), 1e6 / (r + 1.0)});
-  const auto flat = loop::serialise(stats);
-  const StepStatistics back = loop::deserialise(3, 2, flat);
-  EXPECT_EQ(back.raw().count, stats.raw().count);
-  EXPECT_EQ(back.raw().mean, stats.raw().mean);
-  EXPECT_EQ(back.raw().m2, stats.raw().m2);
-  EXPECT_EQ(back.raw().min, stats.raw().min);
-  EXPECT_EQ(back.raw().max, stats.raw().max);
-}
-
 StepStatistics one_value(double x) {
   StepStatistics s(1, 1);
   s.add(0, std::vector<double>{x});

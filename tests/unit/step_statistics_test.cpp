@@ -12,6 +12,8 @@
 namespace {
 
 using ergopark::loop::StepStatistics;
+using ergopark::loop::deserialise;
+using ergopark::loop::serialise;
 
 constexpr std::size_t kSteps = 3, kSignals = 2, kRuns = 11;
 
@@ -158,19 +160,21 @@ TEST(StepStatistics, ClearResets) {
   expect_matches_direct(stats, 0, 3);
 }
 
-TEST(StepStatistics, RawRoundTripIsBitExact) {
+TEST(StepStatistics, FlatRoundTripIsBitExact) {
   const StepStatistics stats = over_runs(0, kRuns);
-  const StepStatistics copy = StepStatistics::from_raw(kSteps, kSignals, stats.raw());
+  StepStatistics copy(kSteps, kSignals);
+  copy.add(0, row_of(99, 0));  // read_flat overwrites whatever the table held
+  copy.read_flat(serialise(stats));
   EXPECT_EQ(copy.raw().count, stats.raw().count);
   EXPECT_EQ(copy.raw().mean, stats.raw().mean);
   EXPECT_EQ(copy.raw().m2, stats.raw().m2);
   EXPECT_EQ(copy.raw().min, stats.raw().min);
   EXPECT_EQ(copy.raw().max, stats.raw().max);
   for (std::size_t k = 0; k < kSteps; ++k) EXPECT_EQ(copy.stddev(k, 1), stats.stddev(k, 1));
-  StepStatistics::Raw bad = stats.raw();
-  bad.m2.pop_back();
-  EXPECT_THROW(StepStatistics::from_raw(kSteps, kSignals, bad), std::invalid_argument);
-  EXPECT_THROW(StepStatistics::from_raw(kSteps + 1, kSignals, stats.raw()), std::invalid_argument);
+  std::vector<double> bad = serialise(stats);
+  bad.pop_back();
+  EXPECT_THROW(copy.read_flat(bad), std::invalid_argument);
+  EXPECT_THROW(deserialise(kSteps + 1, kSignals, serialise(stats)), std::invalid_argument);
 }
 
 }  // namespace
