@@ -1,6 +1,7 @@
 # Day-to-day on the `city` network: 3000 commuters (20 % electric), a 5x5 CBD grid with 2400 spaces,
 # four suburbs with 800 park-and-ride spaces each. Suburbs 3 and 4 mirror suburbs 1 and 2 across
-# the city; references ask for 1700 commuters in the suburbs.
+# the city; references ask for 1700 commuters in the suburbs. A commuter who has searched 15 minutes
+# past its full chosen area gives up and leaves the network (counted in failed_parkings).
 name: city
 description: The paper's loop scaled to networks/city, one step per morning peak.
 plant:
@@ -12,6 +13,7 @@ plant:
   day_end_s: 7200
   vehicle_types: {electric: commuter_electric, combustion: commuter_combustion}
   fixed_incentive: {suburb1: 5, suburb2: 6, suburb3: 5, suburb4: 6}
+  search_limit_s: 900
   sumo_options: [--time-to-teleport, "300"]
 city: city
 suburbs:

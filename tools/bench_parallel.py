@@ -5,7 +5,8 @@
 
 Cases: the paper scenario (abstract plant) on --threads 1/2 and `mpirun -n 1/2`; scenarios/small.yaml
 (SUMO, 2 days a run) on --workers 1/2 and `mpirun -n 1/2`. Each repetition runs the 1 and the 2 side
-by side, so machine noise hits both. Reported (medians): the ensemble's own time, as ergopark logs it
+by side, so machine noise hits both. One process per rank, so the MPI cases pass --threads 1 / --workers 1
+(which a rank of several ignores: a rank is one process). Reported (medians): the ensemble's own time, as ergopark logs it
 ("N runs in T s", from the first batch to the merged result), its ratio 1 / 2 (the throughput gain),
 and the wall time of the whole command, mpirun's start-up included.
 """
@@ -66,14 +67,14 @@ def main():
         what = f"paper (abstract), {a.runs} runs x 1000 steps"
         case(f"{what}, threads", lambda o: paper + ["--out", o, "--threads", "1"],
              lambda o: paper + ["--out", o, "--threads", "2"], a.repeat, env)
-        case(f"{what}, MPI ranks", lambda o: MPIRUN + ["1"] + paper + ["--out", o],
-             lambda o: MPIRUN + ["2"] + paper + ["--out", o], a.repeat, env)
+        case(f"{what}, MPI ranks", lambda o: MPIRUN + ["1"] + paper + ["--out", o, "--threads", "1"],
+             lambda o: MPIRUN + ["2"] + paper + ["--out", o, "--threads", "1"], a.repeat, env)
     if a.only != "abstract":
         what = f"small (SUMO), {a.sumo_runs} runs x 2 days"
         case(f"{what}, worker processes", lambda o: small + ["--out", o, "--workers", "1"],
              lambda o: small + ["--out", o, "--workers", "2"], max(1, a.repeat // 2), env)
-        case(f"{what}, MPI ranks", lambda o: MPIRUN + ["1"] + small + ["--out", o],
-             lambda o: MPIRUN + ["2"] + small + ["--out", o], max(1, a.repeat // 2), env)
+        case(f"{what}, MPI ranks", lambda o: MPIRUN + ["1"] + small + ["--out", o, "--workers", "1"],
+             lambda o: MPIRUN + ["2"] + small + ["--out", o, "--workers", "1"], max(1, a.repeat // 2), env)
 
 
 if __name__ == "__main__":

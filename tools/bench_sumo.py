@@ -1,15 +1,19 @@
 #!/usr/bin/python3
-"""Wall time of a closed-loop ergopark day against plain `sumo` replaying the same vehicles on fixed
-routes and parking stops (the floor), side by side, plus ergopark's start-up cost.
+"""Wall time of a closed-loop ergopark day against SUMO replaying the same vehicles on fixed routes and
+parking stops (the floor, tools/replay_day.py), side by side, plus ergopark's start-up cost.
 
-  /usr/bin/python3 tools/bench_sumo.py [--scenarios small city] [--repeat 3] [--commuters N ...]
+  /usr/bin/python3 tools/bench_sumo.py [--scenarios small city] [--repeat 3]
+  /usr/bin/python3 tools/bench_sumo.py --scenarios city --commuters 100 1000 10000 [--keep-rate]
 
 For each scenario: `ergopark run SCENARIO --days 3` writes each day's demand (demand.rou.xml: every
-commuter with its realised departure, route and parking stop) and options (sumo_options.txt); `sumo`
-then replays days 1 and 2 with the same network, additional files, seed, outputs and end time. Per day:
-ergopark's time for days 1-2 (a 3-day run minus a 1-day run, which share day 0) over the two floors. Repetitions alternate the two so that machine
-noise hits both; the medians and their ratio are printed. --commuters rescales the scenario's classes
-(keeping their shares) to time one day against the number of commuters.
+commuter with its realised departure, route and parking stop, and when it gave up searching, if it
+did) and options (sumo_options.txt); the floor replays days 1 and 2 with the same network, additional
+files, seed, outputs and end time, taking out the commuters that gave up at the same second. Per day:
+ergopark's time for days 1-2 (a 3-day run minus a 1-day run, which share day 0) over the two floors.
+Repetitions alternate the two so that machine noise hits both; the medians and their ratio are printed.
+--commuters rescales the scenario's classes (keeping their shares) to time one day against the number
+of commuters; with --keep-rate the peak (and the day's end) stretch with them, so commuters arrive at
+the scenario's rate rather than the network's saturating.
 """
 import argparse
 import os
@@ -22,6 +26,7 @@ import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 ERGOPARK = os.path.join(ROOT, "build", "release", "src", "app", "ergopark")
+REPLAY = os.path.join(ROOT, "tools", "replay_day.py")
 
 
 def timed(cmd, **kw):
@@ -30,8 +35,9 @@ def timed(cmd, **kw):
     return time.perf_counter() - start
 
 
-def scaled_scenario(path, commuters, directory):
-    """The scenario with its class counts scaled to `commuters` in total (same shares)."""
+def scaled_scenario(path, commuters, directory, keep_rate=False):
+    """The scenario with its class counts scaled to `commuters` in total (same shares); with keep_rate
+    the peak and the day's end scaled alike (the time after the peak kept)."""
     text = open(path).read()
     counts = [int(c) for c in re.findall(r"^    count: (\d+)$", text, flags=re.M)]
     total = sum(counts)
@@ -43,32 +49,26 @@ def scaled_scenario(path, commuters, directory):
     text = re.sub(r"^    reference: (\d+)$",
                   lambda m: f"    reference: {min(int(m.group(1)), int(m.group(1)) * commuters // total)}",
                   text, flags=re.M)
+    if keep_rate:
+        peak = float(re.search(r"^  peak_duration_s: ([0-9.]+)$", text, flags=re.M).group(1))
+        end = float(re.search(r"^  day_end_s: ([0-9.]+)$", text, flags=re.M).group(1))
+        scaled = round(peak * commuters / total)
+        text = re.sub(r"^  peak_duration_s: [0-9.]+$", f"  peak_duration_s: {scaled}", text, flags=re.M)
+        text = re.sub(r"^  day_end_s: [0-9.]+$", f"  day_end_s: {round(end - peak + scaled)}", text, flags=re.M)
     text = text.replace("network: ../networks/", f"network: {ROOT}/networks/")
     out = os.path.join(directory, f"scenario_{commuters}.yaml")
     open(out, "w").write(text)
     return out
 
 
-def network_of(scenario):
-    return re.search(r"^\s+network: (\S+)", open(scenario).read(), flags=re.M).group(1).rstrip("/").split("/")[-1]
-
-
-def floor_command(day_dir):
-    """The day's own SUMO options (sumo_options.txt), with its demand added and its end time, outputs
-    renamed so they do not overwrite the day's."""
-    options = open(os.path.join(day_dir, "sumo_options.txt")).read().split("\n")[:-1]
-    end = max(float(t) for t in re.findall(r'<step time="([0-9.]+)"', open(os.path.join(day_dir, "summary.xml")).read()))
-    for i, o in enumerate(options[:-1]):
-        if o == "-r":
-            options[i + 1] += "," + os.path.join(day_dir, "demand.rou.xml")
-        elif o.endswith("-output"):
-            options[i + 1] = os.path.join(day_dir, "floor_" + os.path.basename(options[i + 1]))
-    return ["sumo"] + options + ["--end", str(end + 1)]
+def floor_seconds(day_dir, env):
+    """SUMO alone replaying the day (tools/replay_day.py), process start included."""
+    return timed([sys.executable, REPLAY, day_dir], env=env)
 
 
 def bench(scenario, repeat, label):
     """ergopark's marginal cost of days 1 and 2 (a 3-day run minus a 1-day run: the same day 0, since
-    runs are deterministic) against plain sumo replaying those two days' demand; and the process
+    runs are deterministic) against SUMO replaying those two days' demand; and the process
     start-up (the 1-day run minus its day's floor)."""
     env = dict(os.environ, SUMO_HOME="/usr/share/sumo")
     with tempfile.TemporaryDirectory() as tmp:
@@ -78,7 +78,7 @@ def bench(scenario, repeat, label):
             one.append(timed([ERGOPARK, "run", scenario, "--out", out1, "--days", "1", "--seed", "1", "-q"], env=env))
             three.append(timed([ERGOPARK, "run", scenario, "--out", out3, "--days", "3", "--seed", "1", "-q"], env=env))
             days = [os.path.join(out3, "sumo", "run0", f"day{d}") for d in (0, 1, 2)]
-            floors = [timed(floor_command(d), env=env) for d in days]
+            floors = [floor_seconds(d, env) for d in days]
             floor.append(floors[1] + floors[2])
             startup.append(one[-1] - floors[0])
         o = statistics.median(three) - statistics.median(one)
@@ -88,12 +88,12 @@ def bench(scenario, repeat, label):
 
 
 def bench_one_day(scenario, label):
-    """One day, start-up included, against plain sumo replaying it (for the commuter sweep)."""
+    """One day, start-up included, against SUMO replaying it (for the commuter sweep)."""
     env = dict(os.environ, SUMO_HOME="/usr/share/sumo")
     with tempfile.TemporaryDirectory() as tmp:
         out = os.path.join(tmp, "one")
         ours = timed([ERGOPARK, "run", scenario, "--out", out, "--days", "1", "--seed", "1", "-q"], env=env)
-        floor = timed(floor_command(os.path.join(out, "sumo", "run0", "day0")), env=env)
+        floor = floor_seconds(os.path.join(out, "sumo", "run0", "day0"), env)
         print(f"| {label} | {ours:.2f} s | {floor:.2f} s | {ours / floor:.3f} | (in the day) |", flush=True)
 
 
@@ -103,16 +103,19 @@ def main():
     p.add_argument("--repeat", type=int, default=3)
     p.add_argument("--commuters", type=int, nargs="*", default=[],
                    help="time one day of the first scenario at these numbers of commuters")
+    p.add_argument("--keep-rate", action="store_true",
+                   help="with --commuters: stretch the peak with the commuters (same arrival rate)")
     a = p.parse_args()
     if not os.path.exists(ERGOPARK):
         sys.exit(f"error: {ERGOPARK} not built (cmake --preset release && cmake --build --preset release)")
-    print("| scenario | ergopark, per day | plain sumo, same vehicles (floor), per day | ratio | ergopark start-up |")
+    print("| scenario | ergopark, per day | SUMO replaying the same vehicles (floor), per day | ratio | ergopark start-up |")
     print("|---|---:|---:|---:|---:|")
     if a.commuters:
         with tempfile.TemporaryDirectory() as tmp:
             for n in a.commuters:
-                scenario = scaled_scenario(os.path.join(ROOT, "scenarios", f"{a.scenarios[0]}.yaml"), n, tmp)
-                bench_one_day(scenario, f"{a.scenarios[0]}, {n} commuters, one day")
+                scenario = scaled_scenario(os.path.join(ROOT, "scenarios", f"{a.scenarios[0]}.yaml"), n, tmp, a.keep_rate)
+                rate = ", peak scaled" if a.keep_rate else ""
+                bench_one_day(scenario, f"{a.scenarios[0]}, {n} commuters{rate}, one day")
         return
     for name in a.scenarios:
         bench(os.path.join(ROOT, "scenarios", f"{name}.yaml"), a.repeat, name)

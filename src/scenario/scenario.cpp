@@ -337,6 +337,7 @@ std::optional<sumo::SumoSettings> parse_sumo(MapReader& pm, const std::filesyste
            fmt::format("a day end >= the end of the peak ({} s)", s.peak_start_s + s.peak_duration_s), s.day_end_s);
   s.control_period_s = positive_seconds(pm, "control_period_s", s.control_period_s);
   s.parking_duration_s = positive_seconds(pm, "parking_duration_s", s.parking_duration_s);
+  if (pm.has("search_limit_s")) s.search_limit_s = positive_seconds(pm, "search_limit_s", 0.0);
   if (YAML::Node types = pm.child("vehicle_types", true); types.IsDefined()) {
     MapReader tm(d, types, pm.key_path("vehicle_types"));
     for (const auto& c : classes)

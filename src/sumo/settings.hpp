@@ -43,6 +43,9 @@ struct SumoSettings {
   double day_end_s = 5400.0;          // a day ends here at the latest (or when every commuter parked)
   double control_period_s = 300.0;    // within_day only
   double parking_duration_s = 36000.0;
+  // A commuter who has searched this long since reaching its chosen (full) area gives up and leaves
+  // the network: it parks outside the model. None: searches until the day ends, as SUMO 1.15 does.
+  std::optional<double> search_limit_s;
   std::map<std::string, std::string> vehicle_types;  // class -> SUMO vType
   std::vector<std::string> sumo_options;             // passed through to SUMO
   std::optional<std::vector<double>> fixed_incentive;  // per suburb, for `compare`

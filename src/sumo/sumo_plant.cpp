@@ -65,9 +65,13 @@ void SumoPlant::write_demand(std::size_t day) const {
     fmt::format_to(std::back_inserter(xml),
                    "    <vehicle id=\"{}\" type=\"{}\" depart=\"{}\" departLane=\"best\" departSpeed=\"max\">\n"
                    "        <route edges=\"{}\"/>\n"
-                   "        <stop parkingArea=\"{}\" duration=\"{}\" parking=\"true\"/>\n    </vehicle>\n",
+                   "        <stop parkingArea=\"{}\" duration=\"{}\" parking=\"true\"/>\n",
                    c.vehicle, type, std::ceil(c.depart_s / settings_.step_length_s) * settings_.step_length_s,
                    fmt::join(route_edges_.at(c.route), " "), c.chosen_area, settings_.parking_duration_s);
+    // SUMO ignores this; a replay that wants the same day removes the vehicle then (tools/bench_sumo.py).
+    if (c.gave_up_s >= 0.0)
+      fmt::format_to(std::back_inserter(xml), "        <param key=\"ergopark.gave_up_s\" value=\"{}\"/>\n", c.gave_up_s);
+    fmt::format_to(std::back_inserter(xml), "    </vehicle>\n");
   }
   fmt::format_to(std::back_inserter(xml), "</routes>\n");
   const std::filesystem::path file = day_directory(day) / "demand.rou.xml";
@@ -198,7 +202,7 @@ void SumoPlant::observe(double dt, Totals& totals) {
   }
   for (const std::string& v : traffic_->arrived()) {
     const auto it = vehicle_index_.find(v);
-    if (it == vehicle_index_.end() || commuters_[it->second].parked) continue;
+    if (it == vehicle_index_.end() || !commuters_[it->second].en_route) continue;  // parked or gave up
     commuters_[it->second].en_route = false;  // left the network without parking (e.g. teleported past its stop)
     ++totals.failed;
   }
@@ -215,6 +219,9 @@ void SumoPlant::observe(double dt, Totals& totals) {
       if (road.empty()) continue;  // waiting for insertion
       c.inserted = true;
       if (road == area_edge_.at(c.chosen_area)) c.reached_target_s = now;
+    } else if (settings_.search_limit_s && now - c.reached_target_s >= *settings_.search_limit_s) {
+      give_up(c, now, totals);
+      continue;
     }
     if (sample_emissions && c.inserted) {
       totals.co2_mg += traffic_->co2_mg_per_s(c.vehicle) * dt * static_cast<double>(kEmissionSampleSteps);
@@ -229,6 +236,15 @@ void SumoPlant::observe(double dt, Totals& totals) {
     totals.cbd_vehicle_s += load.vehicles * dt;
     totals.cbd_halting_s += load.halting * dt;
   }
+}
+
+void SumoPlant::give_up(Commuter& c, double now, Totals& totals) {
+  totals.time_loss_s += traffic_->time_loss_s(c.vehicle);
+  totals.search_s += now - c.reached_target_s;
+  ++totals.failed;
+  traffic_->remove(c.vehicle);
+  c.en_route = false;
+  c.gave_up_s = now;
 }
 
 void SumoPlant::advance_until(double end_s, std::size_t k, std::span<const double> incentive, random::Rng& rng,

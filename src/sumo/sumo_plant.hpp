@@ -48,6 +48,7 @@ class SumoPlant final : public loop::Plant {
     std::string vehicle;       // SUMO ID, set at departure
     std::string route;         // SUMO route ID, set at departure
     double reached_target_s = -1.0;  // when it first reached its chosen area's edge
+    double gave_up_s = -1.0;         // when it gave up searching (left the network)
     bool parked = false;
     bool en_route = false;
     bool inserted = false;  // on the road (SUMO inserted it)
@@ -59,6 +60,7 @@ class SumoPlant final : public loop::Plant {
   void advance_until(double end_s, std::size_t k, std::span<const double> incentive, random::Rng& rng,
                      Totals& totals);
   void observe(double dt, Totals& totals);
+  void give_up(Commuter& c, double now, Totals& totals);  // settings_.search_limit_s reached
   // day_over: the day ends with this step, so commuters not parked by now failed to park.
   void finish_step(std::span<const double> incentive, Totals& totals, const loop::PlantOutput& out, bool day_over);
   std::vector<std::string> day_options(std::size_t day, std::uint64_t sumo_seed) const;
@@ -78,7 +80,6 @@ class SumoPlant final : public loop::Plant {
   std::vector<std::size_t> homes_;  // per driver
   std::map<std::string, std::string> area_edge_;
   std::map<std::string, std::size_t> area_location_;
-  std::vector<std::size_t> cbd_area_count_;
   std::map<std::pair<std::size_t, std::string>, std::string> route_ids_;  // (home, area) -> route, today
   std::map<std::string, std::vector<std::string>> route_edges_;           // route -> edges, this run
   std::vector<Commuter> commuters_;  // sorted by departure

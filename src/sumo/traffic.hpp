@@ -41,6 +41,9 @@ class Traffic {
   virtual void add_parking_vehicle(const std::string& id, const std::string& route_id, const std::string& type,
                                    const std::string& parking_area, double duration_s) = 0;
 
+  // Takes a vehicle out of the simulation now (a commuter who gave up the search).
+  virtual void remove(const std::string& vehicle) = 0;
+
   virtual std::vector<std::string> parking_started() = 0;   // vehicles that began parking this step
   virtual int teleports_started() = 0;                        // this step
   virtual std::vector<std::string> arrived() = 0;             // vehicles that left the network this step

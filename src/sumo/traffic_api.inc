@@ -97,6 +97,10 @@ class ApiTraffic : public Traffic {
     });
   }
 
+  void remove(const std::string& vehicle) override {
+    guarded("vehicle", [&] { SUMO_API::Vehicle::remove(vehicle, libsumo::REMOVE_VAPORIZED); });
+  }
+
   std::vector<std::string> parking_started() override {
     return guarded("events", [] { return SUMO_API::Simulation::getParkingStartingVehiclesIDList(); });
   }

@@ -40,11 +40,16 @@ struct Day {
   std::span<double> occupancy, choices, metrics;
 };
 
+sumo::SumoSettings with_search_limit(sumo::SumoSettings settings, std::optional<double> limit_s) {
+  settings.search_limit_s = limit_s;
+  return settings;
+}
+
 class SmallPlant : public ::testing::Test {
  protected:
-  SmallPlant()
+  explicit SmallPlant(std::optional<double> search_limit_s = std::nullopt)
       : s(small()), layout(s.signal_layout(sumo::metric_names())),
-        plant(*s.sumo, s.suburb_names(), s.city, s.classes, out) {}
+        plant(with_search_limit(*s.sumo, search_limit_s), s.suburb_names(), s.city, s.classes, out) {}
 
   Day run_day(std::size_t k, std::vector<double> incentive) {
     Day d{std::vector<double>(layout.size(), 0.0), {}, {}, {}};
@@ -109,6 +114,30 @@ TEST_F(SmallPlant, FullCbdMakesDriversSearchAndRealisedDiffersFromIntended) {
   EXPECT_LT(day.occupancy.back(), intended_city);
   EXPECT_GT(metric(day, "failed_parkings") + metric(day, "overflows"), 50.0);
   EXPECT_GT(metric(day, "search_time_h"), 1.0);
+}
+
+class SmallPlantWithSearchLimit : public SmallPlant {
+ protected:
+  static constexpr double kLimitS = 300.0;
+  SmallPlantWithSearchLimit() : SmallPlant(kLimitS) {}
+};
+
+TEST_F(SmallPlantWithSearchLimit, DriversWhoSearchTooLongLeaveAndCountAsFailed) {
+  plant.start_run(0, rng);
+  const Day day = run_day(1, {0.0, 0.0});  // ~290 commuters for the CBD's 150 spaces
+  // Those who gave up are marked in the day's demand and are gone from SUMO.
+  std::ifstream in(out / "run0" / "day1" / "demand.rou.xml");
+  const std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::regex gave_up(R"re(<vehicle id="(commuter\d+)"[^>]*>(?:(?!</vehicle>)[\s\S])*ergopark\.gave_up_s)re");
+  std::set<std::string> left;
+  for (auto it = std::sregex_iterator(xml.begin(), xml.end(), gave_up); it != std::sregex_iterator(); ++it)
+    left.insert((*it)[1].str());
+  EXPECT_GT(left.size(), 50U);
+  for (const std::string& v : libsumo::Vehicle::getIDList()) EXPECT_FALSE(left.count(v)) << v << " is still driving";
+  EXPECT_GE(metric(day, "failed_parkings"), static_cast<double>(left.size()));
+  // Nobody searched longer than the limit: without it, cars cruise until the day ends (~1 h each).
+  EXPECT_LE(metric(day, "search_time_h"), (metric(day, "failed_parkings") + metric(day, "overflows")) * kLimitS / 3600.0);
+  EXPECT_GT(metric(day, "search_time_h"), 0.0);
 }
 
 // The closed loop over days: suburban occupancy near the references on average. Tolerance: 25 % of

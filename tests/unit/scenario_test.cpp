@@ -359,6 +359,23 @@ TEST(ScenarioForms, CapacityBoundsTheReference) {
                      "a reference <= capacity 20");
 }
 
+// scenarios/small.yaml (a SUMO plant) with its network by absolute path and `extra` added to its plant.
+std::string small_sumo(const std::string& extra) {
+  std::ifstream in(ergopark::test_support::source_path("scenarios/small.yaml"));
+  std::stringstream text;
+  text << in.rdbuf();
+  return edited("  network: ../networks/small\n",
+                "  network: " + ergopark::test_support::source_path("networks/small").string() + "\n" + extra, text.str());
+}
+
+TEST(ScenarioForms, SumoSearchLimit) {
+  EXPECT_FALSE(parse_scenario(small_sumo(""), "test.yaml").sumo->search_limit_s.has_value());
+  const Scenario s = parse_scenario(small_sumo("  search_limit_s: 600\n"), "test.yaml");
+  ASSERT_TRUE(s.sumo->search_limit_s.has_value());
+  EXPECT_EQ(*s.sumo->search_limit_s, 600.0);
+  expect_one_problem(small_sumo("  search_limit_s: 0\n"), "plant.search_limit_s", 10, "a duration > 0");
+}
+
 TEST(ScenarioForms, UnknownPlantType) {
   expect_one_problem(edited("city: city\n", "city: city\nplant: {type: magic}\n"), "plant.type", 3,
                      "found 'magic'");

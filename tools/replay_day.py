@@ -1,0 +1,77 @@
+#!/usr/bin/python3
+"""Replays one day of an ergopark SUMO run without ergopark: the day's own SUMO options
+(sumo_options.txt) with its commuters (demand.rou.xml: fixed routes and parking stops) added, in
+libsumo, taking out at the same second each commuter that ergopark took out when it gave up searching
+(search_limit_s; the vehicle's `ergopark.gave_up_s` param). SUMO's outputs go to floor_*.xml beside
+the day's own. The floor of tools/bench_sumo.py; also a way to rerun a day under sumo-gui (--gui).
+
+  /usr/bin/python3 tools/replay_day.py OUT/sumo/run0/day1 [--end SECONDS] [--gui]
+"""
+import argparse
+import os
+import re
+import sys
+import xml.etree.ElementTree as ET
+
+sys.path.append(os.path.join(os.environ.get("SUMO_HOME", "/usr/share/sumo"), "tools"))
+
+
+def options_of(day_dir, end):
+    """The day's options, its demand added to -r, outputs renamed so they do not overwrite the day's."""
+    options = open(os.path.join(day_dir, "sumo_options.txt")).read().split("\n")[:-1]
+    for i, o in enumerate(options[:-1]):
+        if o == "-r":
+            options[i + 1] += "," + os.path.join(day_dir, "demand.rou.xml")
+        elif o.endswith("-output"):
+            options[i + 1] = os.path.join(day_dir, "floor_" + os.path.basename(options[i + 1]))
+    if end is not None:
+        options += ["--end", str(end)]
+    return options
+
+
+def day_end(day_dir):
+    """The last step the day's own summary recorded, plus one."""
+    text = open(os.path.join(day_dir, "summary.xml")).read()
+    return max(float(t) for t in re.findall(r'<step time="([0-9.]+)"', text)) + 1
+
+
+def removals(day_dir):
+    """time -> vehicles ergopark took out then."""
+    out = {}
+    for v in ET.parse(os.path.join(day_dir, "demand.rou.xml")).getroot().iter("vehicle"):
+        for p in v.iter("param"):
+            if p.get("key") == "ergopark.gave_up_s":
+                out.setdefault(float(p.get("value")), []).append(v.get("id"))
+    return out
+
+
+def replay(day_dir, end=None, gui=False):
+    end = day_end(day_dir) if end is None else end
+    remove_at = removals(day_dir)
+    if gui:
+        import traci as sumo
+        sumo.start(["sumo-gui"] + options_of(day_dir, end))
+    else:
+        import libsumo as sumo
+        sumo.start(["sumo"] + options_of(day_dir, end))
+    while sumo.simulation.getTime() < end - 1 and sumo.simulation.getMinExpectedNumber() > 0:
+        sumo.simulationStep()
+        for v in remove_at.get(sumo.simulation.getTime(), ()):
+            sumo.vehicle.remove(v, sumo.constants.REMOVE_VAPORIZED)
+    sumo.close()
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("day_dir")
+    p.add_argument("--end", type=float, help="simulation end, s (default: where the day's summary.xml ends)")
+    p.add_argument("--gui", action="store_true", help="in sumo-gui over TraCI")
+    a = p.parse_args()
+    for f in ("sumo_options.txt", "demand.rou.xml", "summary.xml"):
+        if not os.path.exists(os.path.join(a.day_dir, f)):
+            sys.exit(f"error: {a.day_dir}: no {f} (the day directory of an `ergopark run` with outputs)")
+    replay(a.day_dir, a.end, a.gui)
+
+
+if __name__ == "__main__":
+    main()
