@@ -62,8 +62,10 @@ def scaled_scenario(path, commuters, directory, keep_rate=False):
 
 
 def floor_seconds(day_dir, env):
-    """SUMO alone replaying the day (tools/replay_day.py), process start included."""
-    return timed([sys.executable, REPLAY, day_dir], env=env)
+    """SUMO alone replaying the day (tools/replay_day.py), from SUMO's start to its close: the Python
+    interpreter's own start-up is left out, so the floor is if anything low."""
+    p = subprocess.run([sys.executable, REPLAY, day_dir], check=True, capture_output=True, text=True, env=env)
+    return float(p.stdout.split()[-1])
 
 
 def bench(scenario, repeat, label):
@@ -87,14 +89,17 @@ def bench(scenario, repeat, label):
         print(f"| {label} | {o / 2:.2f} s | {f / 2:.2f} s | {o / f:.3f} | {s:.2f} s |", flush=True)
 
 
-def bench_one_day(scenario, label):
-    """One day, start-up included, against SUMO replaying it (for the commuter sweep)."""
+def bench_one_day(scenario, repeat, label):
+    """One day, start-up included, against SUMO replaying it (for the commuter sweep); medians."""
     env = dict(os.environ, SUMO_HOME="/usr/share/sumo")
     with tempfile.TemporaryDirectory() as tmp:
-        out = os.path.join(tmp, "one")
-        ours = timed([ERGOPARK, "run", scenario, "--out", out, "--days", "1", "--seed", "1", "-q"], env=env)
-        floor = floor_seconds(os.path.join(out, "sumo", "run0", "day0"), env)
-        print(f"| {label} | {ours:.2f} s | {floor:.2f} s | {ours / floor:.3f} | (in the day) |", flush=True)
+        ours, floor = [], []
+        for r in range(repeat):
+            out = os.path.join(tmp, f"one{r}")
+            ours.append(timed([ERGOPARK, "run", scenario, "--out", out, "--days", "1", "--seed", "1", "-q"], env=env))
+            floor.append(floor_seconds(os.path.join(out, "sumo", "run0", "day0"), env))
+        o, f = statistics.median(ours), statistics.median(floor)
+        print(f"| {label} | {o:.2f} s | {f:.2f} s | {o / f:.3f} | (in the day) |", flush=True)
 
 
 def main():
@@ -115,7 +120,7 @@ def main():
             for n in a.commuters:
                 scenario = scaled_scenario(os.path.join(ROOT, "scenarios", f"{a.scenarios[0]}.yaml"), n, tmp, a.keep_rate)
                 rate = ", peak scaled" if a.keep_rate else ""
-                bench_one_day(scenario, f"{a.scenarios[0]}, {n} commuters{rate}, one day")
+                bench_one_day(scenario, a.repeat, f"{a.scenarios[0]}, {n} commuters{rate}, one day")
         return
     for name in a.scenarios:
         bench(os.path.join(ROOT, "scenarios", f"{name}.yaml"), a.repeat, name)

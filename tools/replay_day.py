@@ -3,7 +3,8 @@
 (sumo_options.txt) with its commuters (demand.rou.xml: fixed routes and parking stops) added, in
 libsumo, taking out at the same second each commuter that ergopark took out when it gave up searching
 (search_limit_s; the vehicle's `ergopark.gave_up_s` param). SUMO's outputs go to floor_*.xml beside
-the day's own. The floor of tools/bench_sumo.py; also a way to rerun a day under sumo-gui (--gui).
+the day's own. Prints the replay's wall time, SUMO's start to its close, in seconds. The floor of
+tools/bench_sumo.py; also a way to rerun a day under sumo-gui (--gui).
 
   /usr/bin/python3 tools/replay_day.py OUT/sumo/run0/day1 [--end SECONDS] [--gui]
 """
@@ -11,6 +12,7 @@ import argparse
 import os
 import re
 import sys
+import time
 import xml.etree.ElementTree as ET
 
 sys.path.append(os.path.join(os.environ.get("SUMO_HOME", "/usr/share/sumo"), "tools"))
@@ -46,8 +48,10 @@ def removals(day_dir):
 
 
 def replay(day_dir, end=None, gui=False):
+    """Seconds from SUMO's start to its close."""
     end = day_end(day_dir) if end is None else end
     remove_at = removals(day_dir)
+    start = time.perf_counter()
     if gui:
         import traci as sumo
         sumo.start(["sumo-gui"] + options_of(day_dir, end))
@@ -59,6 +63,7 @@ def replay(day_dir, end=None, gui=False):
         for v in remove_at.get(sumo.simulation.getTime(), ()):
             sumo.vehicle.remove(v, sumo.constants.REMOVE_VAPORIZED)
     sumo.close()
+    return time.perf_counter() - start
 
 
 def main():
@@ -70,7 +75,7 @@ def main():
     for f in ("sumo_options.txt", "demand.rou.xml", "summary.xml"):
         if not os.path.exists(os.path.join(a.day_dir, f)):
             sys.exit(f"error: {a.day_dir}: no {f} (the day directory of an `ergopark run` with outputs)")
-    replay(a.day_dir, a.end, a.gui)
+    print(f"{replay(a.day_dir, a.end, a.gui):.3f}")
 
 
 if __name__ == "__main__":

@@ -1,12 +1,10 @@
 // Ensembles that stop and resume, run in worker processes, and merge batches in order
 // (loop/ensemble.hpp, loop/worker_processes.hpp, loop/interrupt.hpp).
 #include "abstract/abstract_plant.hpp"
-#include "app/output.hpp"
 #include "loop/ensemble.hpp"
 #include "loop/interrupt.hpp"
 #include "loop/worker_processes.hpp"
-#include "scenario/scenario.hpp"
-#include "support/test_support.hpp"
+#include "support/paper_ensemble.hpp"
 
 #include <gtest/gtest.h>
 
@@ -23,29 +21,14 @@ using ergopark::loop::StepStatistics;
 namespace loop = ergopark::loop;
 namespace scenario = ergopark::scenario;
 
-const scenario::Scenario& paper() {
-  static const scenario::Scenario s = scenario::load_scenario(ergopark::test_support::source_path("scenarios/paper.yaml"));
-  return s;
-}
-
-EnsembleOptions options(std::size_t runs, std::size_t steps, std::uint64_t seed, std::size_t threads) {
-  EnsembleOptions o;
-  o.runs = runs;
-  o.steps = steps;
-  o.seed = seed;
-  o.threads = threads;
-  return o;
-}
-
-loop::PlantFactory abstract_plants() {
-  return [] { return std::make_unique<AbstractPlant>(paper().classes); };
-}
-
-std::string csv(const StepStatistics& stats) { return ergopark::app::stats_csv(paper().signal_layout(), stats); }
+using ergopark::test_support::abstract_plants;
+using ergopark::test_support::csv;
+using ergopark::test_support::ensemble_options;
+using ergopark::test_support::paper;
 
 std::string full_csv(std::size_t runs, std::size_t steps, std::uint64_t seed) {
   return csv(loop::run_ensemble(paper().feedback_loop(), abstract_plants(), paper().signal_layout(),
-                                options(runs, steps, seed, 1)));
+                                ensemble_options(runs, steps, seed, 1)));
 }
 
 // The paper's drivers, except that starting run `fail_run` throws (or requests a stop, if `interrupt`).
@@ -73,7 +56,7 @@ class StoppingPlant final : public loop::Plant {
 TEST(EnsembleStop, FailureKeepsTheMergedPrefixAndResumes) {
   // 60 runs in batches of 16; run 37 (batch 2) fails on one thread: batches 0 and 1 are merged.
   const std::size_t runs = 60, steps = 15;
-  EnsembleOptions o = options(runs, steps, 9, 1);
+  EnsembleOptions o = ensemble_options(runs, steps, 9, 1);
   const EnsembleResult stopped = loop::run_ensemble_until_stopped(
       paper().feedback_loop(), [] { return std::make_unique<StoppingPlant>(37, false); }, paper().signal_layout(), o);
   ASSERT_TRUE(stopped.error);
@@ -100,7 +83,7 @@ TEST(EnsembleStop, StopRequestInterruptsCleanly) {
   loop::clear_stop();
   const EnsembleResult stopped = loop::run_ensemble_until_stopped(
       paper().feedback_loop(), [] { return std::make_unique<StoppingPlant>(20, true); }, paper().signal_layout(),
-      options(60, 10, 3, 1));
+      ensemble_options(60, 10, 3, 1));
   EXPECT_TRUE(loop::stop_requested());
   loop::clear_stop();
   EXPECT_FALSE(loop::stop_requested());
@@ -110,7 +93,7 @@ TEST(EnsembleStop, StopRequestInterruptsCleanly) {
   EXPECT_EQ(stopped.batches_merged, 1U);  // run 20 is in batch 1
   // The all-or-nothing form throws Interrupted.
   EXPECT_THROW(loop::run_ensemble(paper().feedback_loop(), [] { return std::make_unique<StoppingPlant>(5, true); },
-                                  paper().signal_layout(), options(20, 5, 3, 1)),
+                                  paper().signal_layout(), ensemble_options(20, 5, 3, 1)),
                loop::Interrupted);
   loop::clear_stop();
 }
@@ -120,7 +103,7 @@ TEST(EnsembleStop, InterruptedOnThreadsResumesToTheSameStatistics) {
   // resuming from it reproduces the uninterrupted ensemble bit for bit.
   loop::clear_stop();
   const std::size_t runs = 300, steps = 30;
-  EnsembleOptions o = options(runs, steps, 4, 2);
+  EnsembleOptions o = ensemble_options(runs, steps, 4, 2);
   const EnsembleResult stopped = loop::run_ensemble_until_stopped(
       paper().feedback_loop(), [] { return std::make_unique<StoppingPlant>(150, true); }, paper().signal_layout(), o);
   loop::clear_stop();
@@ -137,18 +120,18 @@ TEST(EnsembleStop, InterruptedOnThreadsResumesToTheSameStatistics) {
 }
 
 TEST(EnsembleStop, RejectsInconsistentOptions) {
-  EnsembleOptions o = options(20, 5, 1, 1);
+  EnsembleOptions o = ensemble_options(20, 5, 1, 1);
   o.runs_per_batch = 0;
   EXPECT_THROW(loop::run_ensemble(paper().feedback_loop(), abstract_plants(), paper().signal_layout(), o),
                std::invalid_argument);
-  o = options(20, 5, 1, 1);
+  o = ensemble_options(20, 5, 1, 1);
   o.resume = StepStatistics(6, paper().signal_layout().size());  // 6 steps, not 5
   EXPECT_THROW(loop::run_ensemble(paper().feedback_loop(), abstract_plants(), paper().signal_layout(), o),
                std::invalid_argument);
 }
 
 TEST(EnsembleBatches, ResultsDoNotDependOnThreadsButOnBatchComposition) {
-  EnsembleOptions o = options(40, 20, 5, 1);
+  EnsembleOptions o = ensemble_options(40, 20, 5, 1);
   o.runs_per_batch = 7;
   const std::string seven = csv(loop::run_ensemble(paper().feedback_loop(), abstract_plants(), paper().signal_layout(), o));
   o.threads = 3;
@@ -156,7 +139,7 @@ TEST(EnsembleBatches, ResultsDoNotDependOnThreadsButOnBatchComposition) {
 }
 
 TEST(EnsembleWorkers, ForkedWorkersGiveTheThreadedResultBitForBit) {
-  EnsembleOptions o = options(40, 20, 12, 1);
+  EnsembleOptions o = ensemble_options(40, 20, 12, 1);
   const std::string threaded = csv(loop::run_ensemble(paper().feedback_loop(), abstract_plants(), paper().signal_layout(), o));
   o.workers = 2;
   EXPECT_EQ(csv(loop::run_ensemble(paper().feedback_loop(), abstract_plants(), paper().signal_layout(), o)), threaded);

@@ -1,9 +1,7 @@
 // Monte Carlo ensembles: thread-count independence, seeding, replay and error propagation (loop/ensemble.hpp).
 #include "abstract/abstract_plant.hpp"
-#include "app/output.hpp"
 #include "loop/ensemble.hpp"
-#include "scenario/scenario.hpp"
-#include "support/test_support.hpp"
+#include "support/paper_ensemble.hpp"
 
 #include <gtest/gtest.h>
 
@@ -24,25 +22,14 @@ using ergopark::loop::run_ensemble;
 using ergopark::loop::StepStatistics;
 namespace scenario = ergopark::scenario;
 
-const scenario::Scenario& paper() {
-  static const scenario::Scenario s = scenario::load_scenario(ergopark::test_support::source_path("scenarios/paper.yaml"));
-  return s;
-}
-
-PlantFactory abstract_plants() {
-  return [] { return std::make_unique<AbstractPlant>(paper().classes); };
-}
+using ergopark::test_support::abstract_plants;
+using ergopark::test_support::csv;
+using ergopark::test_support::paper;
 
 StepStatistics run_paper(std::size_t runs, std::size_t steps, std::uint64_t seed, std::size_t threads) {
-  EnsembleOptions options;
-  options.runs = runs;
-  options.steps = steps;
-  options.seed = seed;
-  options.threads = threads;
-  return run_ensemble(paper().feedback_loop(), abstract_plants(), paper().signal_layout(), options);
+  return run_ensemble(paper().feedback_loop(), abstract_plants(), paper().signal_layout(),
+                      ergopark::test_support::ensemble_options(runs, steps, seed, threads));
 }
-
-std::string csv(const StepStatistics& stats) { return ergopark::app::stats_csv(paper().signal_layout(), stats); }
 
 TEST(Ensemble, BitIdenticalForAnyNumberOfThreads) {
   // 40 runs = batches of 16, 16 and 8: with 3 or 4 threads batches finish out of order.
