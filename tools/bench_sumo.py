@@ -3,7 +3,7 @@
 parking stops (the floor, tools/replay_day.py), side by side, plus ergopark's start-up cost.
 
   /usr/bin/python3 tools/bench_sumo.py [--scenarios small city] [--repeat 3]
-  /usr/bin/python3 tools/bench_sumo.py --scenarios city --commuters 100 1000 10000 [--keep-rate]
+  /usr/bin/python3 tools/bench_sumo.py --scenarios city --commuters 100 1000 10000 [--same-load]
 
 For each scenario: `ergopark run SCENARIO --days 3` writes each day's demand (demand.rou.xml: every
 commuter with its realised departure, route and parking stop, and when it gave up searching, if it
@@ -12,12 +12,15 @@ files, seed, outputs and end time, taking out the commuters that gave up at the 
 ergopark's time for days 1-2 (a 3-day run minus a 1-day run, which share day 0) over the two floors.
 Repetitions alternate the two so that machine noise hits both; the medians and their ratio are printed.
 --commuters rescales the scenario's classes (keeping their shares) to time one day against the number
-of commuters; with --keep-rate the peak (and the day's end) stretch with them, so commuters arrive at
-the scenario's rate rather than the network's saturating.
+of commuters; with --same-load the peak (and the day's end) stretch with them and a copy of the
+network has its parking capacities (and the scenario its references) scaled alike, so that each
+commuter meets the scenario's traffic and odds of finding a space, rather than a saturated network.
 """
 import argparse
+import json
 import os
 import re
+import shutil
 import statistics
 import subprocess
 import sys
@@ -35,27 +38,59 @@ def timed(cmd, **kw):
     return time.perf_counter() - start
 
 
-def scaled_scenario(path, commuters, directory, keep_rate=False):
-    """The scenario with its class counts scaled to `commuters` in total (same shares); with keep_rate
-    the peak and the day's end scaled alike (the time after the peak kept)."""
+def network_of(scenario):
+    """The name of the scenario's network (its folder under networks/)."""
+    return re.search(r"^  network: (\S+)$", open(scenario).read(), flags=re.M).group(1).rstrip("/").split("/")[-1]
+
+
+def same_load_network(network, factor, directory):
+    """A copy of networks/<network> with every parking area's capacity scaled by factor."""
+    out = os.path.join(directory, "networks", network)
+    shutil.copytree(os.path.join(ROOT, "networks", network), out)
+    shutil.copy(os.path.join(ROOT, "networks", "vtypes.add.xml"), os.path.join(directory, "networks"))
+    scale = lambda n: max(1, round(n * factor))
+    parking = os.path.join(out, "parking.add.xml")
+    text = re.sub(r'roadsideCapacity="(\d+)"', lambda m: f'roadsideCapacity="{scale(int(m.group(1)))}"', open(parking).read())
+    open(parking, "w").write(text)
+    layout_file = os.path.join(out, "layout.json")
+    layout = json.load(open(layout_file))
+    layout["capacities"] = {area: scale(n) for area, n in layout["capacities"].items()}
+    json.dump(layout, open(layout_file, "w"), indent=2)
+    return out
+
+
+def scaled_scenario(path, commuters, directory, same_load=False):
+    """The scenario with its class counts scaled to `commuters` in total (same shares). With same_load
+    the rest scales too, so that each commuter meets what it meets in the scenario: the peak and the
+    day's end stretch (the time after the peak kept: the same arrival rate on the same roads), the
+    parking areas' capacities and the references scale with the commuters, and the controllers' gains
+    against them."""
     text = open(path).read()
     counts = [int(c) for c in re.findall(r"^    count: (\d+)$", text, flags=re.M)]
     total = sum(counts)
-    new = [round(c * commuters / total) for c in counts]
+    factor = commuters / total
+    new = [round(c * factor) for c in counts]
     new[-1] = commuters - sum(new[:-1])
     it = iter(new)
     text = re.sub(r"^    count: \d+$", lambda m: f"    count: {next(it)}", text, flags=re.M)
-    # References must stay within N (and the suburbs' capacity): scale them down, never up.
+    # References must stay within N and the suburbs' capacity: scale them down, never up, unless the
+    # capacity scales too.
     text = re.sub(r"^    reference: (\d+)$",
-                  lambda m: f"    reference: {min(int(m.group(1)), int(m.group(1)) * commuters // total)}",
+                  lambda m: f"    reference: {round(int(m.group(1)) * factor) if same_load else min(int(m.group(1)), int(m.group(1)) * commuters // total)}",
                   text, flags=re.M)
-    if keep_rate:
+    network = network_of(path)
+    if same_load:
+        # The same incentive per driver of error: the errors grow with the commuters.
+        text = re.sub(r"kappa: ([0-9.e+-]+)", lambda m: f"kappa: {float(m.group(1)) / factor:.6g}", text)
         peak = float(re.search(r"^  peak_duration_s: ([0-9.]+)$", text, flags=re.M).group(1))
         end = float(re.search(r"^  day_end_s: ([0-9.]+)$", text, flags=re.M).group(1))
-        scaled = round(peak * commuters / total)
+        scaled = max(1, round(peak * factor))
         text = re.sub(r"^  peak_duration_s: [0-9.]+$", f"  peak_duration_s: {scaled}", text, flags=re.M)
         text = re.sub(r"^  day_end_s: [0-9.]+$", f"  day_end_s: {round(end - peak + scaled)}", text, flags=re.M)
-    text = text.replace("network: ../networks/", f"network: {ROOT}/networks/")
+        location = same_load_network(network, factor, os.path.join(directory, str(commuters)))
+    else:
+        location = os.path.join(ROOT, "networks", network)
+    text = re.sub(r"^  network: \S+$", f"  network: {location}", text, flags=re.M)
     out = os.path.join(directory, f"scenario_{commuters}.yaml")
     open(out, "w").write(text)
     return out
@@ -108,8 +143,9 @@ def main():
     p.add_argument("--repeat", type=int, default=3)
     p.add_argument("--commuters", type=int, nargs="*", default=[],
                    help="time one day of the first scenario at these numbers of commuters")
-    p.add_argument("--keep-rate", action="store_true",
-                   help="with --commuters: stretch the peak with the commuters (same arrival rate)")
+    p.add_argument("--same-load", action="store_true",
+                   help="with --commuters: stretch the peak and scale parking capacities and references "
+                        "with the commuters, so each meets the scenario's traffic and odds of a space")
     a = p.parse_args()
     if not os.path.exists(ERGOPARK):
         sys.exit(f"error: {ERGOPARK} not built (cmake --preset release && cmake --build --preset release)")
@@ -118,8 +154,8 @@ def main():
     if a.commuters:
         with tempfile.TemporaryDirectory() as tmp:
             for n in a.commuters:
-                scenario = scaled_scenario(os.path.join(ROOT, "scenarios", f"{a.scenarios[0]}.yaml"), n, tmp, a.keep_rate)
-                rate = ", peak scaled" if a.keep_rate else ""
+                scenario = scaled_scenario(os.path.join(ROOT, "scenarios", f"{a.scenarios[0]}.yaml"), n, tmp, a.same_load)
+                rate = ", same load" if a.same_load else ""
                 bench_one_day(scenario, a.repeat, f"{a.scenarios[0]}, {n} commuters{rate}, one day")
         return
     for name in a.scenarios:

@@ -51,17 +51,19 @@ def replay(day_dir, end=None, gui=False):
     """Seconds from SUMO's start to its close."""
     end = day_end(day_dir) if end is None else end
     remove_at = removals(day_dir)
-    start = time.perf_counter()
     if gui:
         import traci as sumo
-        sumo.start(["sumo-gui"] + options_of(day_dir, end))
     else:
         import libsumo as sumo
-        sumo.start(["sumo"] + options_of(day_dir, end))
+    start = time.perf_counter()
+    sumo.start(["sumo-gui" if gui else "sumo"] + options_of(day_dir, end))
     while sumo.simulation.getTime() < end - 1 and sumo.simulation.getMinExpectedNumber() > 0:
         sumo.simulationStep()
         for v in remove_at.get(sumo.simulation.getTime(), ()):
-            sumo.vehicle.remove(v, sumo.constants.REMOVE_VAPORIZED)
+            try:
+                sumo.vehicle.remove(v, sumo.constants.REMOVE_VAPORIZED)
+            except sumo.TraCIException:
+                pass  # the replay went another way: this vehicle has already left or parked
     sumo.close()
     return time.perf_counter() - start
 

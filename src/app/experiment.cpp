@@ -188,8 +188,13 @@ Outcome run_from(const scenario::Scenario& s, const std::string& scenario_path, 
   loop::EnsembleResult result = run_anywhere(loop, plant_factory(s, settings, out), layout, options);
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   progress.finish();
+  // Another rank's share: a failure or stop in it went to rank 0 in its messages; rank 0 writes what
+  // finished and ends the job.
   if (!writes_outputs()) {
-    if (!result.complete) throw loop::Interrupted();
+#ifdef ERGOPARK_WITH_MPI
+    if (result.error) mpi_session->wait_to_be_ended();
+#endif
+    if (result.interrupted) throw loop::Interrupted();
     return Outcome{layout, std::move(result.stats)};
   }
   if (result.runs_merged > 0) write_results(s, scenario_path, settings, out, layout, result, wall_s);
@@ -202,9 +207,6 @@ Outcome run_from(const scenario::Scenario& s, const std::string& scenario_path, 
   write_checkpoint(scenario_path, s, policy, settings, result, out);
   spdlog::warn("{} of {} runs finished and are in {}; continue with: ergopark ensemble --resume {}",
                result.runs_merged, settings.runs, out.string(), out.string());
-#ifdef ERGOPARK_WITH_MPI
-  if (on_mpi()) mpi_session->abort(result.error ? 1 : 130);  // other ranks may wait to send
-#endif
   if (result.error) std::rethrow_exception(result.error);
   throw loop::Interrupted();
 }
@@ -263,6 +265,22 @@ void use_mpi_if_launched([[maybe_unused]] int& argc, [[maybe_unused]] char**& ar
   mpi_session = std::make_unique<mpi::Session>(argc, argv);
   if (mpi_session->rank() != 0) spdlog::set_level(spdlog::level::off);
 #endif
+}
+
+int exit_code(int code) {
+#ifdef ERGOPARK_WITH_MPI
+  // Other ranks may be waiting on this one: a failure ends them all, and so does a stop that left one
+  // running. Bad input (2) is the same on every rank, and each returns by itself.
+  if (on_mpi() && (code == 1 || (code == 130 && mpi_session->unfinished()))) mpi_session->abort(code);
+#endif
+  return code;
+}
+
+std::string error_prefix() {
+#ifdef ERGOPARK_WITH_MPI
+  if (on_mpi() && mpi_session->rank() != 0) return fmt::format("MPI rank {}: ", mpi_session->rank());
+#endif
+  return "";
 }
 
 bool writes_outputs() {

@@ -54,5 +54,10 @@ void install_stop_handlers();
 // Call once from main, before run_cli; the session lives until main returns.
 void use_mpi_if_launched(int& argc, char**& argv);
 bool writes_outputs();  // false on MPI ranks other than 0
+// main's exit code; under MPI a failure (1) ends every rank here instead, as does a stop (130) that
+// left a rank running.
+int exit_code(int code);
+// What starts an error line: "" in one process, "MPI rank r: " on the other ranks.
+std::string error_prefix();
 
 }  // namespace ergopark::app

@@ -10,15 +10,19 @@ int main(int argc, char** argv) {
   ergopark::app::log_to_stderr();
   ergopark::app::use_mpi_if_launched(argc, argv);
   ergopark::app::install_stop_handlers();
+  int code = 0;
   try {
-    return ergopark::app::run_cli(argc, argv);
+    code = ergopark::app::run_cli(argc, argv);
   } catch (const ergopark::scenario::InputError& e) {
-    for (const auto& problem : e.problems()) std::fprintf(stderr, "error: %s\n", problem.to_string().c_str());
-    return 2;
+    // Every MPI rank reads the same input: rank 0 speaks for them.
+    if (ergopark::app::writes_outputs())
+      for (const auto& problem : e.problems()) std::fprintf(stderr, "error: %s\n", problem.to_string().c_str());
+    code = 2;
   } catch (const ergopark::loop::Interrupted&) {
-    return 130;  // the shell's convention for a process stopped by SIGINT
+    code = 130;  // the shell's convention for a process stopped by SIGINT
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return 1;
+    std::fprintf(stderr, "error: %s%s\n", ergopark::app::error_prefix().c_str(), e.what());
+    code = 1;
   }
+  return ergopark::app::exit_code(code);
 }

@@ -126,6 +126,7 @@ std::exception_ptr run_in_worker_processes(const FeedbackLoop& loop, const Plant
 
   std::exception_ptr error;
   std::size_t steps_done = first * options.runs_per_batch * options.steps;
+  StepStatistics received(options.steps, layout.size());  // each batch's table, read in place
   const auto fail = [&](std::exception_ptr e) {
     if (!error) error = e;
     next_batch = options.batches();
@@ -165,7 +166,8 @@ std::exception_ptr run_in_worker_processes(const FeedbackLoop& loop, const Plant
       } else {
         if (!error) {
           const std::span<const double> data(reinterpret_cast<const double*>(payload.data()), payload.size() / sizeof(double));
-          merge.offer(h.value, deserialise(options.steps, layout.size(), data));
+          received.read_flat(data);
+          merge.offer(h.value, received);
         }
         give_work(w);
       }

@@ -5,10 +5,15 @@
 
 #include <mpi.h>
 
+#include <algorithm>
 #include <array>
+#include <chrono>
 #include <cstdlib>
+#include <cstring>
 #include <functional>
 #include <stdexcept>
+#include <string>
+#include <thread>
 
 namespace ergopark::mpi {
 namespace {
@@ -31,6 +36,11 @@ Session::Session(int& argc, char**& argv) {
 
 Session::~Session() { MPI_Finalize(); }
 
+void Session::wait_to_be_ended() const {
+  MPI_Barrier(MPI_COMM_WORLD);  // rank 0 never comes: it ends every rank once it has written its results
+  std::abort();
+}
+
 void Session::abort(int code) const {
   MPI_Abort(MPI_COMM_WORLD, code);
   std::abort();
@@ -40,18 +50,63 @@ namespace {
 
 int tag_of(std::size_t batch) { return static_cast<int>(batch % 32768); }
 
-// Runs batch b into stats; what happened, as a message status.
-double compute(const loop::FeedbackLoop& loop, loop::Plant& plant, const loop::SignalLayout& layout,
-               const loop::EnsembleOptions& options, std::size_t b, loop::StepStatistics& stats,
-               const std::function<void(std::size_t)>& finished_steps) {
+// Runs batch b into stats: null, or why it stopped.
+std::exception_ptr compute(const loop::FeedbackLoop& loop, loop::Plant& plant, const loop::SignalLayout& layout,
+                           const loop::EnsembleOptions& options, std::size_t b, loop::StepStatistics& stats,
+                           const std::function<void(std::size_t)>& finished_steps) {
   try {
     loop::run_batch(loop, plant, layout, options, b, stats, finished_steps);
-    return kOk;
-  } catch (const loop::Interrupted&) {
-    return kInterrupted;
-  } catch (const std::exception&) {
-    return kFailed;
+    return nullptr;
+  } catch (...) {
+    return std::current_exception();
   }
+}
+
+// A stopped batch's message: its status, then for a failure the length and bytes of its message.
+void write_stop(const std::exception_ptr& why, std::span<double> message) {
+  std::string text;
+  try {
+    std::rethrow_exception(why);
+  } catch (const loop::Interrupted&) {
+    message[0] = kInterrupted;
+    return;
+  } catch (const std::exception& e) {
+    text = e.what();
+  } catch (...) {
+    text = "unknown error";
+  }
+  message[0] = kFailed;
+  const std::size_t bytes = std::min(text.size(), (std::max<std::size_t>(message.size(), 2) - 2) * sizeof(double));
+  message[1] = static_cast<double>(bytes);
+  std::memcpy(message.data() + 2, text.data(), bytes);
+}
+
+// What stopped a batch on another rank, from its message; null if it ran through.
+std::exception_ptr read_stop(std::span<const double> message, std::size_t rank) {
+  if (message[0] == kOk) return nullptr;
+  if (message[0] == kInterrupted) return std::make_exception_ptr(loop::Interrupted());
+  const std::string text(reinterpret_cast<const char*>(message.data() + 2), static_cast<std::size_t>(message[1]));
+  return std::make_exception_ptr(std::runtime_error(text + " (MPI rank " + std::to_string(rank) + ")"));
+}
+
+bool is_interrupt(const std::exception_ptr& e) {
+  try {
+    std::rethrow_exception(e);
+  } catch (const loop::Interrupted&) {
+    return true;
+  } catch (...) {
+    return false;
+  }
+}
+
+// Waits for `request` until `deadline`; false if it is still open then.
+bool wait_until(MPI_Request& request, std::chrono::steady_clock::time_point deadline) {
+  int done = 0;
+  while (MPI_Test(&request, &done, MPI_STATUS_IGNORE), !done) {
+    if (std::chrono::steady_clock::now() > deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  return true;
 }
 
 void cancel(std::vector<MPI_Request>& requests) {
@@ -64,7 +119,7 @@ void cancel(std::vector<MPI_Request>& requests) {
 
 }  // namespace
 
-loop::EnsembleResult run_ensemble(const Session& session, const loop::FeedbackLoop& loop,
+loop::EnsembleResult run_ensemble(Session& session, const loop::FeedbackLoop& loop,
                                   const loop::PlantFactory& make_plant, const loop::SignalLayout& layout,
                                   const loop::EnsembleOptions& options) {
   const auto ranks = static_cast<std::size_t>(session.size());
@@ -74,10 +129,12 @@ loop::EnsembleResult run_ensemble(const Session& session, const loop::FeedbackLo
   const int count = static_cast<int>(message);
   const std::unique_ptr<loop::Plant> plant = make_plant();
   loop::StepStatistics stats(options.steps, layout.size());
-  std::size_t steps_done = first * options.runs_per_batch * options.steps;
+  const std::size_t resumed_steps = first * options.runs_per_batch * options.steps;
+  std::size_t steps_done = 0;
   const auto finished_steps = [&](std::size_t n) {
     steps_done += n;
-    if (rank == 0 && options.on_progress) options.on_progress(steps_done * ranks);  // rank 0 sees its share
+    // Rank 0 sees its own share: the others', on equal shares, are as far.
+    if (rank == 0 && options.on_progress) options.on_progress(resumed_steps + steps_done * ranks);
   };
 
   if (rank != 0) {
@@ -85,45 +142,73 @@ loop::EnsembleResult run_ensemble(const Session& session, const loop::FeedbackLo
     std::array<std::vector<double>, 2> out{std::vector<double>(message), std::vector<double>(message)};
     std::array<MPI_Request, 2> sending{MPI_REQUEST_NULL, MPI_REQUEST_NULL};
     bool ok = true;
+    std::exception_ptr why;
     for (std::size_t b = first + rank, n = 0; b < batches && ok; b += ranks, ++n) {
       std::vector<double>& buffer = out[n % 2];
       MPI_Wait(&sending[n % 2], MPI_STATUS_IGNORE);
-      buffer[0] = compute(loop, *plant, layout, options, b, stats, finished_steps);
-      ok = buffer[0] == kOk;
-      if (ok) stats.write_flat(std::span(buffer).subspan(1));
+      why = compute(loop, *plant, layout, options, b, stats, finished_steps);
+      ok = !why;
+      if (ok) {
+        buffer[0] = kOk;
+        stats.write_flat(std::span(buffer).subspan(1));
+      } else {
+        write_stop(why, buffer);
+      }
       MPI_Isend(buffer.data(), count, MPI_DOUBLE, 0, tag_of(b), MPI_COMM_WORLD, &sending[n % 2]);
     }
     MPI_Waitall(2, sending.data(), MPI_STATUSES_IGNORE);
     loop::EnsembleResult share;
     share.complete = ok;
+    if (!ok && is_interrupt(why)) share.interrupted = true;
+    else if (!ok) share.error = why;
     return share;
   }
 
   // Rank 0: in rounds of one batch per rank, its own first; the other ranks' receives are posted before
   // it runs its own, so they can land meanwhile. Everything merges in batch order.
   loop::OrderedMerge merge(options.resume ? *options.resume : loop::StepStatistics(options.steps, layout.size()), first);
-  std::vector<std::vector<double>> in(ranks - 1, std::vector<double>(message));
-  std::vector<MPI_Request> receiving(ranks - 1, MPI_REQUEST_NULL);
-  std::exception_ptr error;
-  const auto take = [&](double status, std::size_t owner) {
-    if (status == kInterrupted) error = std::make_exception_ptr(loop::Interrupted());
-    if (status == kFailed) error = std::make_exception_ptr(std::runtime_error("a run failed on MPI rank " + std::to_string(owner)));
-    return !error;
+  std::vector<std::vector<double>> in(ranks, std::vector<double>(message));  // from rank q (q >= 1)
+  std::vector<MPI_Request> receiving(ranks, MPI_REQUEST_NULL);
+  std::vector<std::size_t> next(ranks);  // the batch of rank q's next message
+  std::vector<bool> stopped(ranks, false);
+  for (std::size_t q = 1; q < ranks; ++q) next[q] = first + q;
+  const auto post = [&](std::size_t q) {
+    MPI_Irecv(in[q].data(), count, MPI_DOUBLE, static_cast<int>(q), tag_of(next[q]), MPI_COMM_WORLD, &receiving[q]);
+    next[q] += ranks;
   };
+  std::exception_ptr error;
   for (std::size_t round = first; round < batches && !error; round += ranks) {
-    const std::size_t others = std::min(ranks, batches - round) - 1;
-    for (std::size_t q = 1; q <= others; ++q)
-      MPI_Irecv(in[q - 1].data(), count, MPI_DOUBLE, static_cast<int>(q), tag_of(round + q), MPI_COMM_WORLD,
-                &receiving[q - 1]);
-    if (take(compute(loop, *plant, layout, options, round, stats, finished_steps), 0)) merge.offer(round, stats);
-    for (std::size_t q = 1; q <= others && !error; ++q) {
-      MPI_Wait(&receiving[q - 1], MPI_STATUS_IGNORE);
-      if (!take(in[q - 1][0], q)) break;
-      stats.read_flat(std::span(in[q - 1]).subspan(1));
+    for (std::size_t q = 1; q < ranks && round + q < batches; ++q) post(q);
+    error = compute(loop, *plant, layout, options, round, stats, finished_steps);
+    if (!error) merge.offer(round, stats);
+    for (std::size_t q = 1; q < ranks && round + q < batches && !error; ++q) {
+      MPI_Wait(&receiving[q], MPI_STATUS_IGNORE);
+      stopped[q] = in[q][0] != kOk;
+      if ((error = read_stop(in[q], q))) break;
+      stats.read_flat(std::span(in[q]).subspan(1));
       merge.offer(round + q, stats);
     }
   }
-  cancel(receiving);  // after a stop: nothing may land in buffers about to go
+  // A stop reaches every rank (mpirun and srun pass signals on): each sends one last message, its
+  // batch in hand or that it stopped. Taking them lets every rank end by itself, with exit code 130.
+  // Batches that arrive now lie beyond the merged prefix and are dropped; a resume runs them again.
+  if (error && is_interrupt(error)) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+    for (std::size_t q = 1; q < ranks && !session.unfinished(); ++q) {
+      while (!stopped[q]) {
+        if (receiving[q] == MPI_REQUEST_NULL) {
+          if (next[q] >= batches) break;
+          post(q);
+        }
+        if (!wait_until(receiving[q], deadline)) {
+          session.mark_unfinished();  // a rank did not stop: exit_code ends them all
+          break;
+        }
+        stopped[q] = in[q][0] != kOk;
+      }
+    }
+  }
+  cancel(receiving);  // nothing may land in buffers about to go
   return loop::make_result(merge, options, error);
 }
 

@@ -22,14 +22,21 @@ class Session {
   int size() const { return size_; }
   // Ends every rank at once (after rank 0 wrote what finished).
   [[noreturn]] void abort(int code) const;
+  // A rank other than 0 whose run failed: it told rank 0, and waits here for rank 0 to end it (so that
+  // the failure's exit code, not this rank's, is the job's).
+  [[noreturn]] void wait_to_be_ended() const;
+  // Set when a stop left another rank running: the process must then end them all (abort).
+  void mark_unfinished() { unfinished_ = true; }
+  bool unfinished() const { return unfinished_; }
 
  private:
   int rank_ = 0, size_ = 1;
+  bool unfinished_ = false;
 };
 
-// The ensemble on all ranks; on rank 0 the merged result, on the others an empty one (complete
-// tells whether this rank's share ran through).
-loop::EnsembleResult run_ensemble(const Session& session, const loop::FeedbackLoop& loop,
+// The ensemble on all ranks; on rank 0 the merged result, on the others an empty one that tells
+// whether this rank's share ran through, was interrupted or failed (the failure also went to rank 0).
+loop::EnsembleResult run_ensemble(Session& session, const loop::FeedbackLoop& loop,
                                   const loop::PlantFactory& make_plant, const loop::SignalLayout& layout,
                                   const loop::EnsembleOptions& options);
 

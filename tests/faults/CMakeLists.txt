@@ -6,6 +6,9 @@ target_include_directories(faults_test PRIVATE "${PROJECT_SOURCE_DIR}/tests" "${
 target_link_libraries(faults_test PRIVATE Eigen3::Eigen PCG::pcg)
 target_compile_definitions(faults_test PRIVATE ERGOPARK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            ERGOPARK_BINARY="$<TARGET_FILE:ergopark>")
+if(ERGOPARK_MPI)
+  target_compile_definitions(faults_test PRIVATE ERGOPARK_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()
 add_dependencies(faults_test ergopark)
 gtest_discover_tests(faults_test TEST_FILTER "Interrupt.*:BadInput.*" PROPERTIES LABELS cli)
 gtest_discover_tests(faults_test TEST_FILTER "InterruptSumo.*:SumoFailure.*" PROPERTIES LABELS sumo

@@ -15,3 +15,9 @@ endfunction()
 ergopark_mpi_test(abstract "${PROJECT_SOURCE_DIR}/scenarios/paper.yaml" "mpi" "--runs|200|--steps|40|--seed|3")
 # SUMO: one run per batch, 3 runs over 2 ranks, 2 days each.
 ergopark_mpi_test(sumo "${PROJECT_SOURCE_DIR}/scenarios/small.yaml" "mpi;sumo" "--runs|3|--steps|2|--seed|5")
+
+add_test(NAME mpi.sumo_failure
+         COMMAND ${CMAKE_COMMAND} "-DERGOPARK=$<TARGET_FILE:ergopark>" "-DMPIEXEC=${MPIEXEC_EXECUTABLE}"
+                 "-DSOURCE=${PROJECT_SOURCE_DIR}" "-DOUT=${CMAKE_CURRENT_BINARY_DIR}/out/sumo_failure"
+                 -P "${CMAKE_CURRENT_SOURCE_DIR}/failure.cmake")
+set_tests_properties(mpi.sumo_failure PROPERTIES LABELS "mpi;sumo" ENVIRONMENT "SUMO_HOME=/usr/share/sumo" TIMEOUT 300)

@@ -135,6 +135,10 @@ TEST_F(SmallPlantWithSearchLimit, DriversWhoSearchTooLongLeaveAndCountAsFailed) 
   EXPECT_GT(left.size(), 50U);
   for (const std::string& v : libsumo::Vehicle::getIDList()) EXPECT_FALSE(left.count(v)) << v << " is still driving";
   EXPECT_GE(metric(day, "failed_parkings"), static_cast<double>(left.size()));
+  // Each commuter once: parked somewhere or failed (a give-up counted again on arrival would break it).
+  double parked = 0.0;
+  for (double y : day.occupancy) parked += y;
+  EXPECT_EQ(parked + metric(day, "failed_parkings"), static_cast<double>(s.num_drivers()));
   // Nobody searched longer than the limit: without it, cars cruise until the day ends (~1 h each).
   EXPECT_LE(metric(day, "search_time_h"), (metric(day, "failed_parkings") + metric(day, "overflows")) * kLimitS / 3600.0);
   EXPECT_GT(metric(day, "search_time_h"), 0.0);
