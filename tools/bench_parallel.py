@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Ensemble throughput on 1 and 2 threads, worker processes and MPI ranks, through the `ergopark` CLI.
 
-  /usr/bin/python3 tools/bench_parallel.py [--repeat 5] [--runs 8000] [--sumo-runs 8] [--only abstract|sumo]
+  /usr/bin/python3 tools/bench_parallel.py [--repeat 5] [--runs 8000] [--sumo-runs 16] [--only abstract|sumo]
 
 Cases: the paper scenario (abstract plant) on --threads 1/2 and `mpirun -n 1/2`; scenarios/small.yaml
 (SUMO, 2 days a run) on --workers 1/2 and `mpirun -n 1/2`. Each repetition runs the 1 and the 2 side
@@ -52,7 +52,7 @@ def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--repeat", type=int, default=5)
     p.add_argument("--runs", type=int, default=8000, help="runs of the abstract (paper) ensemble")
-    p.add_argument("--sumo-runs", type=int, default=8, help="runs of the SUMO (small) ensemble, 2 days each")
+    p.add_argument("--sumo-runs", type=int, default=16, help="runs of the SUMO (small) ensemble, 2 days each")
     p.add_argument("--only", choices=["abstract", "sumo"])
     a = p.parse_args()
     if not os.path.exists(ERGOPARK):

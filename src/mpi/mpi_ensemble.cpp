@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cassert>
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
@@ -109,7 +110,24 @@ bool wait_until(MPI_Request& request, std::chrono::steady_clock::time_point dead
   return true;
 }
 
-void cancel(std::vector<MPI_Request>& requests) {
+// Rank 0's receives from one other rank: two slots, as that rank sends two ahead.
+struct Inbox {
+  static constexpr std::size_t kNone = 2;
+  explicit Inbox(std::size_t message) : buffer{std::vector<double>(message), std::vector<double>(message)} {}
+  // The posted slot with the lower batch: messages from one rank arrive in the order it sent them.
+  std::size_t oldest() const {
+    const bool a = request[0] != MPI_REQUEST_NULL, b = request[1] != MPI_REQUEST_NULL;
+    if (a && b) return batch[0] < batch[1] ? 0 : 1;
+    return a ? 0 : b ? 1 : kNone;
+  }
+  std::array<std::vector<double>, 2> buffer;
+  std::array<MPI_Request, 2> request{MPI_REQUEST_NULL, MPI_REQUEST_NULL};
+  std::array<std::size_t, 2> batch{0, 0};
+  std::size_t next = 0;  // the batch of the next receive to post
+  bool stopped = false;  // it sent a stop
+};
+
+void cancel(std::array<MPI_Request, 2>& requests) {
   for (MPI_Request& r : requests) {
     if (r == MPI_REQUEST_NULL) continue;
     MPI_Cancel(&r);
@@ -164,51 +182,77 @@ loop::EnsembleResult run_ensemble(Session& session, const loop::FeedbackLoop& lo
     return share;
   }
 
-  // Rank 0: in rounds of one batch per rank, its own first; the other ranks' receives are posted before
-  // it runs its own, so they can land meanwhile. Everything merges in batch order.
+  // Rank 0 runs its own batches (first, first + P, ...) and between them takes what the other ranks have
+  // sent, with two receives posted per rank (they send two ahead), so no rank waits on another's pace.
+  // Everything merges in batch order; rank 0 runs ahead of the merge by at most `window` batches, which
+  // bounds the tables held for it.
+  const std::size_t window = 4 * ranks;
   loop::OrderedMerge merge(options.resume ? *options.resume : loop::StepStatistics(options.steps, layout.size()), first);
-  std::vector<std::vector<double>> in(ranks, std::vector<double>(message));  // from rank q (q >= 1)
-  std::vector<MPI_Request> receiving(ranks, MPI_REQUEST_NULL);
-  std::vector<std::size_t> next(ranks);  // the batch of rank q's next message
-  std::vector<bool> stopped(ranks, false);
-  for (std::size_t q = 1; q < ranks; ++q) next[q] = first + q;
-  const auto post = [&](std::size_t q) {
-    MPI_Irecv(in[q].data(), count, MPI_DOUBLE, static_cast<int>(q), tag_of(next[q]), MPI_COMM_WORLD, &receiving[q]);
-    next[q] += ranks;
+  std::vector<Inbox> inbox(ranks, Inbox(message));
+  const auto post = [&](std::size_t q, std::size_t slot) {
+    Inbox& box = inbox[q];
+    if (box.next >= batches) return;
+    box.batch[slot] = box.next;
+    MPI_Irecv(box.buffer[slot].data(), count, MPI_DOUBLE, static_cast<int>(q), tag_of(box.next), MPI_COMM_WORLD,
+              &box.request[slot]);
+    box.next += ranks;
   };
-  std::exception_ptr error;
-  for (std::size_t round = first; round < batches && !error; round += ranks) {
-    for (std::size_t q = 1; q < ranks && round + q < batches; ++q) post(q);
-    error = compute(loop, *plant, layout, options, round, stats, finished_steps);
-    if (!error) merge.offer(round, stats);
-    for (std::size_t q = 1; q < ranks && round + q < batches && !error; ++q) {
-      MPI_Wait(&receiving[q], MPI_STATUS_IGNORE);
-      stopped[q] = in[q][0] != kOk;
-      if ((error = read_stop(in[q], q))) break;
-      stats.read_flat(std::span(in[q]).subspan(1));
-      merge.offer(round + q, stats);
-    }
+  for (std::size_t q = 1; q < ranks; ++q) {
+    inbox[q].next = first + q;
+    post(q, 0);
+    post(q, 1);
   }
+  std::exception_ptr error;
+  // A message that arrived: merged (and its receive posted again), or the stop it tells of.
+  const auto take = [&](std::size_t q, std::size_t slot) {
+    Inbox& box = inbox[q];
+    box.stopped = box.buffer[slot][0] != kOk;
+    if ((error = read_stop(box.buffer[slot], q))) return;
+    stats.read_flat(std::span(box.buffer[slot]).subspan(1));
+    merge.offer(box.batch[slot], stats);
+    post(q, slot);
+  };
+  const auto take_arrived = [&] {
+    for (std::size_t q = 1; q < ranks && !error; ++q)
+      for (int done = 1; done && !error;) {
+        const std::size_t slot = inbox[q].oldest();
+        if (slot == Inbox::kNone) break;
+        MPI_Test(&inbox[q].request[slot], &done, MPI_STATUS_IGNORE);
+        if (done) take(q, slot);
+      }
+  };
+  const auto wait_for_next = [&] {  // merge.next() is another rank's
+    const std::size_t q = (merge.next() - first) % ranks, slot = inbox[q].oldest();
+    assert(q != 0 && slot != Inbox::kNone && inbox[q].batch[slot] == merge.next());
+    MPI_Wait(&inbox[q].request[slot], MPI_STATUS_IGNORE);
+    take(q, slot);
+  };
+  for (std::size_t b = first; b < batches && !error; b += ranks) {
+    while (!error && b >= merge.next() + window) wait_for_next();
+    if (error) break;
+    error = compute(loop, *plant, layout, options, b, stats, finished_steps);
+    if (!error) merge.offer(b, stats);
+    take_arrived();
+  }
+  while (!error && merge.next() < batches) wait_for_next();
+
   // A stop reaches every rank (mpirun and srun pass signals on): each sends one last message, its
   // batch in hand or that it stopped. Taking them lets every rank end by itself, with exit code 130.
   // Batches that arrive now lie beyond the merged prefix and are dropped; a resume runs them again.
   if (error && is_interrupt(error)) {
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
     for (std::size_t q = 1; q < ranks && !session.unfinished(); ++q) {
-      while (!stopped[q]) {
-        if (receiving[q] == MPI_REQUEST_NULL) {
-          if (next[q] >= batches) break;
-          post(q);
-        }
-        if (!wait_until(receiving[q], deadline)) {
+      for (std::size_t slot; !inbox[q].stopped && (slot = inbox[q].oldest()) != Inbox::kNone;) {
+        if (!wait_until(inbox[q].request[slot], deadline)) {
           session.mark_unfinished();  // a rank did not stop: exit_code ends them all
           break;
         }
-        stopped[q] = in[q][0] != kOk;
+        inbox[q].stopped = inbox[q].buffer[slot][0] != kOk;
+        if (!inbox[q].stopped) post(q, slot);
       }
     }
   }
-  cancel(receiving);  // nothing may land in buffers about to go
+  for (Inbox& box : inbox) cancel(box.request);  // nothing may land in buffers about to go
   return loop::make_result(merge, options, error);
 }
 
