@@ -124,8 +124,16 @@ def bench(scenario, repeat, label):
         print(f"| {label} | {o / 2:.2f} s | {f / 2:.2f} s | {o / f:.3f} | {s:.2f} s |", flush=True)
 
 
+def vehicle_steps(day_dir):
+    """Moving vehicles (running, less those stopped: parked cars, buses at stops) summed over the day's
+    steps in SUMO's summary.xml: the traffic simulated."""
+    text = open(os.path.join(day_dir, "summary.xml")).read()
+    return sum(int(r) - int(s) for r, s in re.findall(r'running="(\d+)".*?stopped="(\d+)"', text))
+
+
 def bench_one_day(scenario, repeat, label):
-    """One day, start-up included, against SUMO replaying it (for the commuter sweep); medians."""
+    """One day, start-up included, against SUMO replaying it (for the commuter sweep); medians, and
+    each per vehicle-step simulated."""
     env = dict(os.environ, SUMO_HOME="/usr/share/sumo")
     with tempfile.TemporaryDirectory() as tmp:
         ours, floor = [], []
@@ -133,8 +141,10 @@ def bench_one_day(scenario, repeat, label):
             out = os.path.join(tmp, f"one{r}")
             ours.append(timed([ERGOPARK, "run", scenario, "--out", out, "--days", "1", "--seed", "1", "-q"], env=env))
             floor.append(floor_seconds(os.path.join(out, "sumo", "run0", "day0"), env))
+        steps = vehicle_steps(os.path.join(tmp, "one0", "sumo", "run0", "day0"))
         o, f = statistics.median(ours), statistics.median(floor)
-        print(f"| {label} | {o:.2f} s | {f:.2f} s | {o / f:.3f} | (in the day) |", flush=True)
+        print(f"| {label} | {o:.2f} s | {f:.2f} s | {o / f:.3f} | {steps:.3g} | {o / steps * 1e6:.1f} us | {f / steps * 1e6:.1f} us |",
+              flush=True)
 
 
 def main():
@@ -149,15 +159,17 @@ def main():
     a = p.parse_args()
     if not os.path.exists(ERGOPARK):
         sys.exit(f"error: {ERGOPARK} not built (cmake --preset release && cmake --build --preset release)")
-    print("| scenario | ergopark, per day | SUMO replaying the same vehicles (floor), per day | ratio | ergopark start-up |")
-    print("|---|---:|---:|---:|---:|")
     if a.commuters:
+        print("| scenario | ergopark | SUMO alone (floor) | ratio | moving vehicle-steps | ergopark per vehicle-step | floor per vehicle-step |")
+        print("|---|---:|---:|---:|---:|---:|---:|")
         with tempfile.TemporaryDirectory() as tmp:
             for n in a.commuters:
                 scenario = scaled_scenario(os.path.join(ROOT, "scenarios", f"{a.scenarios[0]}.yaml"), n, tmp, a.same_load)
                 rate = ", same load" if a.same_load else ""
                 bench_one_day(scenario, a.repeat, f"{a.scenarios[0]}, {n} commuters{rate}, one day")
         return
+    print("| scenario | ergopark, per day | SUMO alone (floor), per day | ratio | ergopark start-up |")
+    print("|---|---:|---:|---:|---:|")
     for name in a.scenarios:
         bench(os.path.join(ROOT, "scenarios", f"{name}.yaml"), a.repeat, name)
 
