@@ -25,10 +25,12 @@ struct Header {
   std::uint64_t bytes;  // payload size
 };
 
-bool write_all(int fd, const void* data, std::size_t size) {
-  const char* p = static_cast<const char*>(data);
+// Moves `size` bytes through `io` (::read or ::write), resuming after partial transfers and signals;
+// false on end of file or an error before the last byte.
+template <class Io, class Byte>
+bool transfer_all(Io io, int fd, Byte* p, std::size_t size) {
   while (size > 0) {
-    const ssize_t n = ::write(fd, p, size);
+    const ssize_t n = io(fd, p, size);
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) return false;
     p += n;
@@ -37,18 +39,10 @@ bool write_all(int fd, const void* data, std::size_t size) {
   return true;
 }
 
-// false on end of file before `size` bytes.
-bool read_all(int fd, void* data, std::size_t size) {
-  char* p = static_cast<char*>(data);
-  while (size > 0) {
-    const ssize_t n = ::read(fd, p, size);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) return false;
-    p += n;
-    size -= static_cast<std::size_t>(n);
-  }
-  return true;
+bool write_all(int fd, const void* data, std::size_t size) {
+  return transfer_all(::write, fd, static_cast<const char*>(data), size);
 }
+bool read_all(int fd, void* data, std::size_t size) { return transfer_all(::read, fd, static_cast<char*>(data), size); }
 
 void send(int fd, Message type, std::uint64_t value, const void* payload = nullptr, std::size_t bytes = 0) {
   const Header h{type, value, bytes};
