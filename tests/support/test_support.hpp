@@ -1,5 +1,6 @@
 #pragma once
-// Helpers shared by ergopark's tests: the paper's driver classes and paths into the source tree.
+// Helpers shared by ergopark's tests: the paper's driver classes, its lag controller by hand, and
+// paths into the source tree.
 #include "choice/population.hpp"
 
 #include <filesystem>
@@ -19,6 +20,20 @@ inline std::vector<choice::DriverClass> paper_classes() {
       choice::DriverClass{"electric", 20, {10.0, 10.0}, {-62.28, -66.0, -53.12}, 35.0, {}},
       choice::DriverClass{"combustion", 80, {10.0, 10.0}, {-51.5, -61.0, -35.0}, 35.0, {}},
   };
+}
+
+// The paper's lag controller as a difference equation: pi[k] = beta pi[k-1] + kappa (e[k] - alpha e[k-1]),
+// with pi[-1] = e[-1] = 0.
+inline std::vector<double> lag_by_hand(double alpha, double beta, double kappa, const std::vector<double>& e) {
+  std::vector<double> pi;
+  double pi_previous = 0.0, e_previous = 0.0;
+  for (double ek : e) {
+    const double pik = beta * pi_previous + kappa * (ek - alpha * e_previous);
+    pi.push_back(pik);
+    pi_previous = pik;
+    e_previous = ek;
+  }
+  return pi;
 }
 
 }  // namespace ergopark::test_support

@@ -1,5 +1,6 @@
 // Controllers with optional incentive limits and anti-windup (control/controller.hpp).
 #include "control/controller.hpp"
+#include "support/test_support.hpp"
 
 #include <gtest/gtest.h>
 
@@ -18,6 +19,7 @@ using ergopark::control::Limits;
 using ergopark::control::moving_average;
 using ergopark::control::pi_controller;
 using ergopark::control::StateSpace;
+using ergopark::test_support::lag_by_hand;
 
 // Runs a controller on an error sequence from the zero state.
 std::vector<double> run(const Controller& controller, const std::vector<double>& errors) {
@@ -27,18 +29,6 @@ std::vector<double> run(const Controller& controller, const std::vector<double>&
     std::swap(x, x_next);
   }
   return out;
-}
-
-// pi[k] = beta pi[k-1] + kappa (e[k] - alpha e[k-1]) by hand.
-std::vector<double> lag_by_hand(double alpha, double beta, double kappa, const std::vector<double>& e) {
-  std::vector<double> pi;
-  double previous = 0.0, e_previous = 0.0;
-  for (double ek : e) {
-    previous = beta * previous + kappa * (ek - alpha * e_previous);
-    e_previous = ek;
-    pi.push_back(previous);
-  }
-  return pi;
 }
 
 std::vector<double> errors_with_sign_change(std::size_t positive, double high, std::size_t negative, double low) {

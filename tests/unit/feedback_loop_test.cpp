@@ -109,6 +109,14 @@ void expect_near_rel(double got, double expected, const char* what, std::size_t 
   EXPECT_NEAR(got, expected, 1e-10 * std::max(1.0, std::abs(expected))) << what << " at step " << k;
 }
 
+// A two-suburb row's incentives and errors (signals 0-3) against the hand computation.
+void expect_control_signals(const std::vector<double>& row, double pia, double pib, double ea, double eb, std::size_t k) {
+  expect_near_rel(row[0], pia, "incentive.a", k);
+  expect_near_rel(row[1], pib, "incentive.b", k);
+  expect_near_rel(row[2], ea, "error.a", k);
+  expect_near_rel(row[3], eb, "error.b", k);
+}
+
 TEST(FeedbackLoop, InitialStateIsAllZero) {
   const FeedbackLoop loop = two_suburb_loop();
   EXPECT_EQ(loop.num_suburbs(), 2U);
@@ -131,10 +139,7 @@ TEST(FeedbackLoop, StepsFollowTheHandIteratedClosedLoop) {
     loop.step(k, state, plant, rng, layout, row);
     const auto [ea, pia] = a.step();
     const auto [eb, pib] = b.step();
-    expect_near_rel(row[0], pia, "incentive.a", k);
-    expect_near_rel(row[1], pib, "incentive.b", k);
-    expect_near_rel(row[2], ea, "error.a", k);
-    expect_near_rel(row[3], eb, "error.b", k);
+    expect_control_signals(row, pia, pib, ea, eb, k);
     expect_near_rel(row[4], a.y.back(), "occupancy.a", k);
     expect_near_rel(row[5], b.y.back(), "occupancy.b", k);
     expect_near_rel(row[6], kDrivers - a.y.back() - b.y.back(), "occupancy.city", k);
@@ -169,10 +174,7 @@ TEST(FeedbackLoop, MovingAverageFilter) {
     loop.step(k, state, plant, rng, layout, row);
     const auto [ea, pia] = a.step();
     const auto [eb, pib] = b.step();
-    expect_near_rel(row[0], pia, "incentive.a", k);
-    expect_near_rel(row[1], pib, "incentive.b", k);
-    expect_near_rel(row[2], ea, "error.a", k);
-    expect_near_rel(row[3], eb, "error.b", k);
+    expect_control_signals(row, pia, pib, ea, eb, k);
     if (HasFailure()) return;
   }
 }

@@ -1,5 +1,6 @@
 // Discrete LTI systems, the lag / PI controllers and the filters (control/state_space.hpp).
 #include "control/state_space.hpp"
+#include "support/test_support.hpp"
 
 #include <gtest/gtest.h>
 
@@ -19,6 +20,7 @@ using ergopark::control::lag_controller;
 using ergopark::control::moving_average;
 using ergopark::control::pi_controller;
 using ergopark::control::StateSpace;
+using ergopark::test_support::lag_by_hand;
 
 // y[k] through the Eigen forms output(x, u) / next_state(x, u), from x[0] = 0.
 std::vector<double> simulate_eigen(const StateSpace& system, const std::vector<double>& u) {
@@ -41,20 +43,6 @@ std::vector<double> simulate_span(const StateSpace& system, const std::vector<do
     std::swap(x, x_next);
   }
   return y;
-}
-
-// The paper's lag controller as a difference equation: pi[k] = beta pi[k-1] + kappa (e[k] - alpha e[k-1]),
-// with pi[-1] = e[-1] = 0.
-std::vector<double> lag_by_hand(double alpha, double beta, double kappa, const std::vector<double>& e) {
-  std::vector<double> pi;
-  double pi_previous = 0.0, e_previous = 0.0;
-  for (double ek : e) {
-    const double pik = beta * pi_previous + kappa * (ek - alpha * e_previous);
-    pi.push_back(pik);
-    pi_previous = pik;
-    e_previous = ek;
-  }
-  return pi;
 }
 
 std::vector<double> impulse(std::size_t n) {
