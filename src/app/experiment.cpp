@@ -4,7 +4,7 @@
 #include "app/output.hpp"
 #include "app/progress.hpp"
 #include "loop/interrupt.hpp"
-#include "loop/worker_processes.hpp"
+#include "loop/step_statistics.hpp"
 #include "scenario/input_error.hpp"
 #include "sumo/plant_factory.hpp"
 

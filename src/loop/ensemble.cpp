@@ -65,15 +65,8 @@ EnsembleResult make_result(OrderedMerge& merge, const EnsembleOptions& options, 
   result.runs_merged = std::min(options.runs, merge.next() * options.runs_per_batch);
   result.complete = merge.next() == options.batches();
   result.stats = merge.take();
-  if (error) {
-    try {
-      std::rethrow_exception(error);
-    } catch (const Interrupted&) {
-      result.interrupted = true;
-    } catch (...) {
-      result.error = error;
-    }
-  }
+  if (error && is_interrupted(error)) result.interrupted = true;
+  else if (error) result.error = error;
   return result;
 }
 

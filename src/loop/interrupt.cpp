@@ -14,4 +14,14 @@ void request_stop() noexcept { stop.store(true, std::memory_order_relaxed); }
 void clear_stop() noexcept { stop.store(false, std::memory_order_relaxed); }
 bool stop_requested() noexcept { return stop.load(std::memory_order_relaxed); }
 
+bool is_interrupted(const std::exception_ptr& e) {
+  try {
+    std::rethrow_exception(e);
+  } catch (const Interrupted&) {
+    return true;
+  } catch (...) {
+    return false;
+  }
+}
+
 }  // namespace ergopark::loop

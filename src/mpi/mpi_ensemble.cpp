@@ -1,7 +1,6 @@
 #include "mpi/mpi_ensemble.hpp"
 
 #include "loop/interrupt.hpp"
-#include "loop/worker_processes.hpp"
 
 #include <mpi.h>
 
@@ -17,12 +16,6 @@
 #include <thread>
 
 namespace ergopark::mpi {
-namespace {
-
-// The first double of every batch message: what the sender has to say.
-constexpr double kOk = 0.0, kInterrupted = 1.0, kFailed = 2.0;
-
-}  // namespace
 
 bool launched_by_mpi() {
   return std::getenv("OMPI_COMM_WORLD_SIZE") != nullptr || std::getenv("PMI_SIZE") != nullptr ||
@@ -48,6 +41,9 @@ void Session::abort(int code) const {
 }
 
 namespace {
+
+// The first double of every batch message: what the sender has to say.
+constexpr double kOk = 0.0, kInterrupted = 1.0, kFailed = 2.0;
 
 int tag_of(std::size_t batch) { return static_cast<int>(batch % 32768); }
 
@@ -88,16 +84,6 @@ std::exception_ptr read_stop(std::span<const double> message, std::size_t rank) 
   if (message[0] == kInterrupted) return std::make_exception_ptr(loop::Interrupted());
   const std::string text(reinterpret_cast<const char*>(message.data() + 2), static_cast<std::size_t>(message[1]));
   return std::make_exception_ptr(std::runtime_error(text + " (MPI rank " + std::to_string(rank) + ")"));
-}
-
-bool is_interrupt(const std::exception_ptr& e) {
-  try {
-    std::rethrow_exception(e);
-  } catch (const loop::Interrupted&) {
-    return true;
-  } catch (...) {
-    return false;
-  }
 }
 
 // Waits for `request` until `deadline`; false if it is still open then.
@@ -159,26 +145,24 @@ loop::EnsembleResult run_ensemble(Session& session, const loop::FeedbackLoop& lo
     // Two send buffers: the next batch runs while the last one's message is still on its way.
     std::array<std::vector<double>, 2> out{std::vector<double>(message), std::vector<double>(message)};
     std::array<MPI_Request, 2> sending{MPI_REQUEST_NULL, MPI_REQUEST_NULL};
-    bool ok = true;
     std::exception_ptr why;
-    for (std::size_t b = first + rank, n = 0; b < batches && ok; b += ranks, ++n) {
+    for (std::size_t b = first + rank, n = 0; b < batches && !why; b += ranks, ++n) {
       std::vector<double>& buffer = out[n % 2];
       MPI_Wait(&sending[n % 2], MPI_STATUS_IGNORE);
       why = compute(loop, *plant, layout, options, b, stats, finished_steps);
-      ok = !why;
-      if (ok) {
+      if (why) {
+        write_stop(why, buffer);
+      } else {
         buffer[0] = kOk;
         stats.write_flat(std::span(buffer).subspan(1));
-      } else {
-        write_stop(why, buffer);
       }
       MPI_Isend(buffer.data(), count, MPI_DOUBLE, 0, tag_of(b), MPI_COMM_WORLD, &sending[n % 2]);
     }
     MPI_Waitall(2, sending.data(), MPI_STATUSES_IGNORE);
     loop::EnsembleResult share;
-    share.complete = ok;
-    if (!ok && is_interrupt(why)) share.interrupted = true;
-    else if (!ok) share.error = why;
+    share.complete = !why;
+    if (why && loop::is_interrupted(why)) share.interrupted = true;
+    else if (why) share.error = why;
     return share;
   }
 
@@ -239,7 +223,7 @@ loop::EnsembleResult run_ensemble(Session& session, const loop::FeedbackLoop& lo
   // A stop reaches every rank (mpirun and srun pass signals on): each sends one last message, its
   // batch in hand or that it stopped. Taking them lets every rank end by itself, with exit code 130.
   // Batches that arrive now lie beyond the merged prefix and are dropped; a resume runs them again.
-  if (error && is_interrupt(error)) {
+  if (error && loop::is_interrupted(error)) {
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
     for (std::size_t q = 1; q < ranks && !session.unfinished(); ++q) {
       for (std::size_t slot; !inbox[q].stopped && (slot = inbox[q].oldest()) != Inbox::kNone;) {

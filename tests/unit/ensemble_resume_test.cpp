@@ -1,9 +1,8 @@
 // Ensembles that stop and resume, run in worker processes, and merge batches in order
-// (loop/ensemble.hpp, loop/worker_processes.hpp, loop/interrupt.hpp).
+// (loop/ensemble.hpp, loop/interrupt.hpp; worker processes through EnsembleOptions::workers).
 #include "abstract/abstract_plant.hpp"
 #include "loop/ensemble.hpp"
 #include "loop/interrupt.hpp"
-#include "loop/worker_processes.hpp"
 #include "support/paper_ensemble.hpp"
 
 #include <gtest/gtest.h>
