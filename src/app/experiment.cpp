@@ -75,6 +75,11 @@ nlohmann::json versions() {
           {"compiler", __VERSION__}};
 }
 
+// The scenario's signals: a SUMO plant adds its congestion metrics.
+loop::SignalLayout layout_of(const scenario::Scenario& s) {
+  return s.signal_layout(s.sumo ? sumo::metric_names() : std::vector<std::string>{});
+}
+
 loop::PlantFactory plant_factory(const scenario::Scenario& s, const RunSettings& settings, const fs::path& out) {
   if (!s.sumo) return [&s] { return std::make_unique<abstract::AbstractPlant>(s.classes); };
   sumo::SumoSettings sumo = *s.sumo;
@@ -153,7 +158,7 @@ void write_checkpoint(const std::string& scenario_path, const scenario::Scenario
 Outcome run_from(const scenario::Scenario& s, const std::string& scenario_path, RunSettings settings,
                  const fs::path& out, Policy policy, std::optional<loop::StepStatistics> resume,
                  std::size_t resume_batches) {
-  const loop::SignalLayout layout = s.signal_layout(s.sumo ? sumo::metric_names() : std::vector<std::string>{});
+  const loop::SignalLayout layout = layout_of(s);
   const loop::FeedbackLoop loop = policy_loop(s, policy);
   loop::EnsembleOptions options;
   options.runs = settings.runs;
@@ -253,7 +258,7 @@ Outcome resume_experiment(const fs::path& out, bool quiet) {
   settings.quiet = quiet;
   const auto batches = j.at("batches_merged").get<std::size_t>();
   std::optional<loop::StepStatistics> stats;
-  const std::size_t signals = s.signal_layout(s.sumo ? sumo::metric_names() : std::vector<std::string>{}).size();
+  const std::size_t signals = layout_of(s).size();
   if (batches > 0) stats = loop::deserialise(settings.steps, signals, j.at("statistics").get<std::vector<double>>());
   spdlog::info("resuming {} after {} finished batches", out.string(), batches);
   return run_from(s, path, settings, out, policy_from(j.at("policy").get<std::string>()), std::move(stats), batches);
