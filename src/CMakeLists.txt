@@ -1,9 +1,10 @@
 # One library per block of the paper's Fig. 2; dependencies point one way:
-# random, choice, control <- loop <- abstract, sumo <- scenario <- app.
+# random, choice, control <- loop <- design, abstract, sumo <- scenario <- app.
 add_subdirectory(random)
 add_subdirectory(choice)
 add_subdirectory(control)
 add_subdirectory(loop)
+add_subdirectory(design)
 add_subdirectory(abstract)
 add_subdirectory(sumo)
 if(ERGOPARK_MPI)

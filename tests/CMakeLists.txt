@@ -7,7 +7,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 set(ERGOPARK_TEST_LIBRARIES
-    ergopark_choice ergopark_control ergopark_loop ergopark_abstract ergopark_scenario ergopark_app)
+    ergopark_choice ergopark_control ergopark_loop ergopark_design ergopark_abstract ergopark_scenario ergopark_app)
 
 # One executable per <thing>_test.cpp, its gtest cases discovered as ctest tests with the given label.
 function(ergopark_add_gtest source label)
@@ -31,7 +31,10 @@ foreach(source IN ITEMS
         unit/ensemble_test.cpp
         unit/ensemble_resume_test.cpp
         unit/scenario_test.cpp
-        unit/output_test.cpp)
+        unit/output_test.cpp
+        unit/response_test.cpp
+        unit/design_test.cpp
+        unit/tuner_test.cpp)
   ergopark_add_gtest(${source} unit)
 endforeach()
 

@@ -1,9 +1,9 @@
-add_library(ergopark_app output.cpp progress.cpp experiment.cpp commands.cpp)
+add_library(ergopark_app output.cpp progress.cpp experiment.cpp commands.cpp loop_analysis.cpp tune.cpp)
 target_include_directories(ergopark_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(ergopark_app PRIVATE ERGOPARK_VERSION="${PROJECT_VERSION}")
 target_link_libraries(ergopark_app
-  PUBLIC ergopark_scenario ergopark_abstract ergopark_sumo_settings ergopark_loop
-  PRIVATE ergopark_options CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog fmt::fmt)
+  PUBLIC ergopark_scenario ergopark_abstract ergopark_sumo_settings ergopark_loop ergopark_design nlohmann_json::nlohmann_json
+  PRIVATE ergopark_options CLI11::CLI11 spdlog::spdlog fmt::fmt)
 
 if(ERGOPARK_MPI)
   target_link_libraries(ergopark_app PUBLIC ergopark_mpi)

@@ -2,8 +2,10 @@
 
 #include "abstract/abstract_plant.hpp"
 #include "app/experiment.hpp"
+#include "app/loop_analysis.hpp"
 #include "app/output.hpp"
 #include "app/progress.hpp"
+#include "app/tune.hpp"
 #include "choice/logit.hpp"
 #include "loop/ensemble.hpp"
 #include "scenario/input_error.hpp"
@@ -59,11 +61,17 @@ std::string format_poles(const control::StateSpace& system) {
   return poles.empty() ? "none (static gain)" : fmt::format("{}", fmt::join(poles, ", "));
 }
 
-int command_check(const std::string& path) {
+// Theorem 1's precondition (the blocks alone) and the linearised closed loop (blocks + drivers),
+// reported apart: the first can hold while the second herds, as with the paper's gains.
+int command_check(const std::string& path, bool json) {
   const scenario::Scenario s = scenario::load_scenario(path);
+  const LoopReport report = analyse_loop(s);
+  if (json) {
+    fmt::print("{}\n", report_json(s, report).dump(2));
+    return 0;
+  }
   fmt::print("{}: scenario '{}' is valid: {} drivers in {} classes, {} suburbs and the city '{}'\n", path, s.name,
              s.num_drivers(), s.classes.size(), s.suburbs.size(), s.city);
-  bool theorem = true;
   for (const auto& sub : s.suburbs) {
     const auto& c = sub.control.controller.system();
     const auto& f = sub.control.filter;
@@ -74,7 +82,6 @@ int command_check(const std::string& path) {
                f.spectral_radius(), f.is_stable() ? "stable" : "NOT stable");
     for (const auto* block : {&c, &f}) {
       if (block->is_stable()) continue;
-      theorem = false;
       const bool marginal = block->spectral_radius() <= 1.0 + 1e-12;
       spdlog::warn("suburb {}: the {} {} spectral radius {:.6g}{}", sub.name, block == &c ? "controller" : "filter",
                    marginal ? "is only marginally stable:" : "is unstable:", block->spectral_radius(),
@@ -83,12 +90,11 @@ int command_check(const std::string& path) {
                        : "");
     }
   }
-  fmt::print("Theorem 1 precondition (every controller and filter stable): {}\n",
-             theorem ? "holds: the loop converges in distribution to a unique invariant measure"
-                     : "does NOT hold: convergence to a unique invariant measure is not guaranteed");
+  fmt::print("{}", format_report(s, report));
+  if (!report.loop.stable)
+    spdlog::warn("{}: the linearised closed loop is unstable; it herds instead of holding the references", path);
   return 0;
 }
-
 
 RunSettings settings_for(const scenario::Scenario& s, const RunArgs& args, std::size_t default_runs) {
   RunSettings r;
@@ -239,6 +245,7 @@ int run_cli(int argc, char** argv) {
   app.require_subcommand(1);
   app.footer("Examples:\n"
              "  ergopark check scenarios/paper.yaml\n"
+             "  ergopark tune scenarios/paper.yaml --out scenarios/paper-tuned.yaml\n"
              "  ergopark ensemble scenarios/paper.yaml --out out/paper\n"
              "  ergopark ensemble scenarios/paper.yaml --out out/quick --runs 100 --steps 200 --seed 7\n"
              "  ergopark run scenarios/small.yaml --out out/small --days 10\n"
@@ -246,9 +253,35 @@ int run_cli(int argc, char** argv) {
              "Exit codes: 0 success, 1 failure while running, 2 bad input (scenario or arguments).");
 
   std::string check_path;
-  CLI::App* check = app.add_subcommand("check", "Validate a scenario; print each controller's and filter's poles and "
-                                                "whether Theorem 1's stability precondition holds");
+  bool check_json = false;
+  CLI::App* check = app.add_subcommand(
+      "check", "Validate a scenario; print each controller's and filter's poles, whether Theorem 1's stability "
+               "precondition holds, and the closed loop linearised at the operating point pi*: its poles, "
+               "predicted spread against the binomial floor, and settling time (or the herding an unstable loop "
+               "falls into)");
   check->add_option("scenario", check_path, "Scenario file (YAML)")->required();
+  check->add_flag("--json", check_json, "Print the analysis as JSON instead");
+
+  TuneArgs tune_args;
+  std::size_t settle = 0;
+  CLI::App* tune = app.add_subcommand(
+      "tune", "Design every suburb's controller from the linearised closed loop: feedforward pi* plus a lag "
+              "controller whose gain gives the fastest settling within the stated spread; write the scenario "
+              "again with only the controllers changed and the design in a comment");
+  tune->add_option("scenario", tune_args.scenario, "Scenario file (YAML)")->required();
+  tune->add_option("--out", tune_args.out, "The tuned scenario file to write")->required();
+  tune->add_option("--spread", tune_args.goals.spread,
+                   "Largest stationary error std allowed, in times the binomial floor (the spread of the best "
+                   "constant incentive; no controller does better)")
+      ->capture_default_str();
+  tune->add_option("--settle", settle, "Settle (2 %) within this many steps if the spread allows; default: as fast "
+                                       "as the spread allows");
+  tune->add_option("--type", tune_args.type, "lag (keeps Theorem 1's precondition) or pi (an integrator, pole at 1)")
+      ->capture_default_str();
+  tune->add_option("--identify", tune_args.identify_days,
+                   "SUMO scenarios: measure the plant's sensitivity with this many probing days around pi* and "
+                   "design from that (capacity limits and overflows make it differ from the logit's)");
+  tune->add_option("--seed", tune_args.seed, "Seed of the probing run (default: the scenario's)");
 
   RunArgs ens, run, cmp;
   const auto add_run_options = [](CLI::App* sub, RunArgs& a, bool many_runs) {
@@ -295,6 +328,7 @@ int run_cli(int argc, char** argv) {
   probabilities->add_option("--max-incentive", prob.max_incentive, "Largest incentive on the grid")->capture_default_str();
   probabilities->add_option("--points", prob.points, "Grid points per incentive")->capture_default_str();
 
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -306,7 +340,11 @@ int run_cli(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     throw InputError({Problem{"command line", 0, 0, "", e.what()}});
   }
-  if (*check) return command_check(check_path);
+  if (*check) return command_check(check_path, check_json);
+  if (*tune) {
+    if (tune->count("--settle")) tune_args.goals.settle_steps = settle;
+    return command_tune(tune_args);
+  }
   if (*ensemble) return command_ensemble(ens, false);
   if (*run_cmd) return command_ensemble(run, true);
   if (*compare) return command_compare(cmp);

@@ -69,11 +69,20 @@ std::size_t Population::class_of_driver(std::size_t driver) const { return group
 
 void Population::driver_utilities(std::size_t driver, std::span<const double> incentive,
                                   std::span<double> out) const {
-  assert(incentive.size() == num_suburbs_ && out.size() == num_locations());
-  const auto g = static_cast<Eigen::Index>(group_of_driver(driver));
+  group_utilities(group_of_driver(driver), incentive, out);
+}
+
+void Population::group_utilities(std::size_t group, std::span<const double> incentive, std::span<double> out) const {
+  assert(group < group_size_.size() && incentive.size() == num_suburbs_ && out.size() == num_locations());
+  const auto g = static_cast<Eigen::Index>(group);
   for (std::size_t l = 0; l < num_locations(); ++l) out[l] = base_(g, static_cast<Eigen::Index>(l));
   for (std::size_t j = 0; j < num_suburbs_; ++j)
     out[j] += incentive_weight_(g, static_cast<Eigen::Index>(j)) * incentive[j];
+}
+
+double Population::group_incentive_weight(std::size_t group, std::size_t suburb) const {
+  assert(group < group_size_.size() && suburb < num_suburbs_);
+  return incentive_weight_(static_cast<Eigen::Index>(group), static_cast<Eigen::Index>(suburb));
 }
 
 Population::Workspace Population::make_workspace() const {

@@ -63,6 +63,13 @@ class Population {
   // Utilities U_l of one driver at the given incentives (size M), into out (size M + 1).
   void driver_utilities(std::size_t driver, std::span<const double> incentive, std::span<double> out) const;
 
+  // Groups of identical drivers, for computing with the logit's expectations rather than draws:
+  // group g has group_size(g) drivers of class group_class(g), utilities U_l and incentive weights gamma_gj.
+  std::size_t group_size(std::size_t g) const { return group_size_[g]; }
+  std::size_t group_class(std::size_t g) const { return group_class_[g]; }
+  void group_utilities(std::size_t g, std::span<const double> incentive, std::span<double> out) const;
+  double group_incentive_weight(std::size_t g, std::size_t suburb) const;
+
   // Scratch space for sample(); reused across steps so the hot loop never allocates.
   struct Workspace {
     Eigen::ArrayXXd weight;  // groups x locations

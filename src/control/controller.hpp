@@ -1,6 +1,8 @@
 #pragma once
 // A suburb authority's controller C_j: a StateSpace from error e to incentive pi, plus a constant
-// offset (a fixed scheme is a zero system with an offset), optionally limited to [min, max]. Limits use anti-windup by conditioning (Hanus): when the output saturates, the state is
+// offset (feedforward: the incentive offered at zero error; a fixed scheme is a zero system with an
+// offset), optionally limited to [min, max]. Limits use anti-windup by conditioning (Hanus): when the
+// output saturates, the state is
 // advanced with the error that would have produced the saturated output,
 //   e_c = e + (pi_sat - pi_raw) / D,
 // so the controller's memory stays consistent with the incentive actually offered and it leaves the
@@ -28,6 +30,7 @@ class Controller {
 
   const StateSpace& system() const { return system_; }
   const std::optional<Limits>& limits() const { return limits_; }
+  double offset() const { return offset_; }  // pi at zero error and rest: the feedforward incentive
   std::size_t nstates() const { return system_.nstates(); }
 
   // pi[k] for error e[k] from state x; writes x[k+1] into x_next (no overlap).

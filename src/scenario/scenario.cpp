@@ -144,9 +144,13 @@ std::optional<Suburb> parse_suburb(Diagnostics& d, const YAML::Node& node, const
   std::string controller_type, filter_type;
 
   std::optional<control::StateSpace> controller, filter;
+  double feedforward = 0.0;
   if (YAML::Node c = map.child("controller", true); c.IsDefined()) {
     MapReader cm(d, c, map.key_path("controller"));
-    if (cm.ok()) controller = controller_system(cm, controller_type);
+    if (cm.ok()) {
+      controller = controller_system(cm, controller_type);
+      feedforward = cm.number("feedforward", false).value_or(0.0);
+    }
     if (controller) check_stability(map, "controller", *controller, accept_unstable);
     cm.finish();
   }
@@ -171,7 +175,7 @@ std::optional<Suburb> parse_suburb(Diagnostics& d, const YAML::Node& node, const
   map.finish();
   if (d.size() != before || !reference || !controller || !filter) return std::nullopt;
   return Suburb{name, capacity, controller_type, filter_type, accept_unstable,
-                loop::SuburbControl{*reference, control::Controller(*controller, limits), *filter}};
+                loop::SuburbControl{*reference, control::Controller(*controller, limits, feedforward), *filter}};
 }
 
 // A per-location table {location: value}, every location present.

@@ -1,0 +1,137 @@
+#include "app/loop_analysis.hpp"
+
+#include "design/mean_field.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
+#include <complex>
+
+namespace ergopark::app {
+namespace {
+
+std::string format_poles(const Eigen::VectorXcd& poles) {
+  std::vector<std::string> out;
+  for (const std::complex<double>& p : poles)
+    out.push_back(std::abs(p.imag()) < 1e-12 ? fmt::format("{:.4g}", p.real()) : fmt::format("{:.4g}{:+.4g}i", p.real(), p.imag()));
+  return out.empty() ? "none (static gain)" : fmt::format("{}", fmt::join(out, ", "));
+}
+
+double max_of(const std::vector<double>& v) { return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end()); }
+
+}  // namespace
+
+choice::Population scenario_population(const scenario::Scenario& s) {
+  random::Rng taste = random::make_rng(s.ensemble.seed, 0);
+  return choice::Population(s.classes, taste);
+}
+
+std::vector<std::optional<control::Limits>> scenario_limits(const scenario::Scenario& s) {
+  std::vector<std::optional<control::Limits>> limits;
+  for (const auto& sub : s.suburbs) limits.push_back(sub.control.controller.limits());
+  return limits;
+}
+
+LoopReport analyse_loop(const scenario::Scenario& s) {
+  const choice::Population population = scenario_population(s);
+  std::vector<double> reference;
+  std::vector<loop::SuburbControl> controls;
+  bool theorem = true;
+  for (const auto& sub : s.suburbs) {
+    reference.push_back(sub.control.reference);
+    controls.push_back(sub.control);
+    theorem = theorem && sub.control.controller.system().is_stable() && sub.control.filter.is_stable();
+  }
+  LoopReport r{design::operating_point(population, reference, scenario_limits(s)), {}, {}, theorem};
+  r.loop = design::analyse(controls, r.point.jacobian(), r.point.covariance());
+  if (!r.loop.stable) r.swing = design::mean_field_swing(s.feedback_loop(), population);
+  return r;
+}
+
+std::string loop_verdict(const design::LoopAnalysis& a, const std::vector<double>& swing) {
+  if (!a.stable)
+    return fmt::format("UNSTABLE (spectral radius {:.3g}): the loop herds, all-or-nothing swings of about +-{:.0f} "
+                       "vehicles from step to step",
+                       a.spectral_radius, max_of(swing));
+  return fmt::format("stable, predicted spread {:.2f} times the floor, settling ~{} steps", a.spread_ratio(),
+                     *a.settling_steps);
+}
+
+std::string format_report(const scenario::Scenario& s, const LoopReport& r) {
+  std::string out;
+  const auto J = r.point.jacobian();
+  const std::vector<double> floor = r.point.binomial_floor();
+  out += "Closed loop, linearised at the operating point pi* (where the logit's expected occupancy meets every "
+         "reference):\n";
+  for (std::size_t j = 0; j < s.suburbs.size(); ++j) {
+    const auto jj = static_cast<Eigen::Index>(j);
+    const auto& sub = s.suburbs[j];
+    const double gain = sub.control.controller.system().feedthrough() * J(jj, jj);
+    const bool unreachable = std::find(r.point.unreachable.begin(), r.point.unreachable.end(), j) != r.point.unreachable.end();
+    out += fmt::format("  {}: pi* = {:.4g}{}; sensitivity dE[y]/dpi = {:.4g} vehicles per unit (row of J: {}); "
+                       "loop gain {:.3g}\n",
+                       sub.name, r.point.incentive[j],
+                       unreachable ? fmt::format(" (reference {} UNREACHABLE within the limits: E[y] = {:.4g})",
+                                                 sub.control.reference, r.point.response.expected(jj))
+                                   : "",
+                       J(jj, jj), fmt::format("{:.3g}", fmt::join(std::vector<double>(J.row(jj).begin(), J.row(jj).end()), ", ")),
+                       gain);
+    out += fmt::format("    binomial floor {:.3g} vehicles; predicted error std {}\n", floor[j],
+                       r.loop.stable ? fmt::format("{:.3g} ({:.2f}x the floor), occupancy std {:.3g}", r.loop.error_std[j],
+                                                   r.loop.error_std[j] / floor[j], r.loop.occupancy_std[j])
+                                     : fmt::format("unbounded in the linearisation; mean-field swing +-{:.3g}",
+                                                   r.swing[j]));
+  }
+  out += fmt::format("  closed-loop poles: {}\n", format_poles(r.loop.poles));
+  out += fmt::format("Theorem 1 precondition (every controller and filter stable): {}\n",
+                     r.theorem_precondition ? "holds: the loop converges in distribution to a unique invariant measure"
+                                            : "does NOT hold: convergence to a unique invariant measure is not guaranteed");
+  out += fmt::format("Linearised closed loop: {}\n", loop_verdict(r.loop, r.swing));
+  if (!r.loop.stable)
+    out += "  (Theorem 1's invariant measure is then a herding one; `ergopark tune` designs gains that hold the "
+           "references)\n";
+  return out;
+}
+
+nlohmann::json report_json(const scenario::Scenario& s, const LoopReport& r) {
+  nlohmann::json suburbs = nlohmann::json::array();
+  const auto J = r.point.jacobian();
+  const std::vector<double> floor = r.point.binomial_floor();
+  for (std::size_t j = 0; j < s.suburbs.size(); ++j) {
+    const auto jj = static_cast<Eigen::Index>(j);
+    const auto& sub = s.suburbs[j];
+    nlohmann::json e{{"name", sub.name},
+                     {"reference", sub.control.reference},
+                     {"operating_incentive", r.point.incentive[j]},
+                     {"expected_occupancy", r.point.response.expected(jj)},
+                     {"reachable", std::find(r.point.unreachable.begin(), r.point.unreachable.end(), j) ==
+                                       r.point.unreachable.end()},
+                     {"jacobian_row", std::vector<double>(J.row(jj).begin(), J.row(jj).end())},
+                     {"loop_gain", sub.control.controller.system().feedthrough() * J(jj, jj)},
+                     {"binomial_floor", floor[j]},
+                     {"controller_poles_stable", sub.control.controller.system().is_stable()},
+                     {"filter_stable", sub.control.filter.is_stable()}};
+    if (r.loop.stable) {
+      e["predicted_error_std"] = r.loop.error_std[j];
+      e["predicted_occupancy_std"] = r.loop.occupancy_std[j];
+      e["predicted_spread_ratio"] = r.loop.error_std[j] / floor[j];
+    } else {
+      e["mean_field_swing"] = r.swing[j];
+    }
+    suburbs.push_back(std::move(e));
+  }
+  nlohmann::json poles = nlohmann::json::array();
+  for (const std::complex<double>& p : r.loop.poles) poles.push_back({p.real(), p.imag()});
+  nlohmann::json loop{{"stable", r.loop.stable}, {"spectral_radius", r.loop.spectral_radius}, {"poles", poles}};
+  if (r.loop.stable) {
+    loop["spread_ratio"] = r.loop.spread_ratio();
+    loop["settling_steps"] = *r.loop.settling_steps;
+  }
+  return {{"scenario", s.name},
+          {"theorem1_precondition", r.theorem_precondition},
+          {"linearised_loop", loop},
+          {"suburbs", suburbs}};
+}
+
+}  // namespace ergopark::app

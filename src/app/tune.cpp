@@ -1,0 +1,188 @@
+#include "app/tune.hpp"
+
+#include "app/loop_analysis.hpp"
+#include "app/output.hpp"
+#include "scenario/input_error.hpp"
+#include "scenario/rewrite.hpp"
+#include "sumo/plant_factory.hpp"
+
+#include <Eigen/LU>
+#include <Eigen/QR>
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <filesystem>
+
+namespace ergopark::app {
+namespace {
+
+namespace fs = std::filesystem;
+using scenario::InputError;
+using scenario::Problem;
+
+[[noreturn]] void bad_argument(const std::string& option, const std::string& message) {
+  throw InputError({Problem{"command line", 0, 0, option, message}});
+}
+
+// What the design starts from: the plant's sensitivity and noise at its operating point.
+struct PlantModel {
+  std::vector<double> operating_incentive;  // pi*
+  Eigen::MatrixXd jacobian, covariance;      // M x M
+  std::string source;                        // how it was obtained, for the comment block
+};
+
+PlantModel logit_model(const LoopReport& r) {
+  return {r.point.incentive, r.point.jacobian(), r.point.covariance(), "the drivers' logit model"};
+}
+
+// Probes the SUMO plant: day 0 is the paper's random initial choice and is discarded; days 1..D offer
+// pi* + a_j s_jk with signs s_jk = +-1 from the binary digits of k (a full factorial for D = 2^M), and
+// a_j chosen to move suburb j by about three binomial floors (or 10 % of its reference). A least-squares
+// fit y_j = y0_j + sum_m J_jm (pi_m - pi*_m) gives the realised sensitivity; one Newton step on the fit
+// moves the operating point to where the plant, not the model, meets the references.
+PlantModel identify(const scenario::Scenario& s, const LoopReport& r, std::size_t days, std::uint64_t seed) {
+  const std::size_t m = s.suburbs.size();
+  if (days < m + 2)
+    bad_argument("--identify", fmt::format("expected at least {} probing days for {} suburbs (a slope each, an "
+                                           "intercept and one day to spare), found {}",
+                                           m + 2, m, days));
+  const Eigen::MatrixXd model_j = r.point.jacobian();
+  const std::vector<double> floor = r.point.binomial_floor();
+  std::vector<double> amplitude(m);
+  for (std::size_t j = 0; j < m; ++j) {
+    const auto jj = static_cast<Eigen::Index>(j);
+    const double move = std::max(3.0 * floor[j], 0.1 * s.suburbs[j].control.reference);
+    amplitude[j] = model_j(jj, jj) > 0.0 ? move / model_j(jj, jj) : 1.0;
+  }
+  const loop::SignalLayout layout = s.signal_layout(sumo::metric_names());
+  auto plant = sumo::make_sumo_plant(sumo::PlantRequest{*s.sumo, s.suburb_names(), s.city, s.classes, std::nullopt});
+  random::Rng rng = random::make_rng(seed, 0);
+  plant->start_run(0, rng);
+  std::vector<double> row(layout.size());
+  const auto run_day = [&](std::size_t k, const std::vector<double>& incentive) {
+    std::fill(row.begin(), row.end(), 0.0);
+    const std::span<double> all(row);
+    plant->step(k, incentive, rng, loop::PlantOutput{layout.occupancy(all), layout.choices(all), layout.metrics(all)});
+    return std::vector<double>(layout.occupancy(all).begin(), layout.occupancy(all).begin() + static_cast<long>(m));
+  };
+  spdlog::info("identifying the plant: day 0 (random initial choices) and {} probing days", days);
+  run_day(0, r.point.incentive);
+  Eigen::MatrixXd X(static_cast<Eigen::Index>(days), static_cast<Eigen::Index>(m + 1));
+  Eigen::MatrixXd Y(static_cast<Eigen::Index>(days), static_cast<Eigen::Index>(m));
+  for (std::size_t k = 0; k < days; ++k) {
+    std::vector<double> incentive = r.point.incentive;
+    const auto kk = static_cast<Eigen::Index>(k);
+    X(kk, 0) = 1.0;
+    for (std::size_t j = 0; j < m; ++j) {
+      const double sign = ((k >> j) & 1U) ? 1.0 : -1.0;
+      incentive[j] += sign * amplitude[j];
+      X(kk, static_cast<Eigen::Index>(j + 1)) = sign * amplitude[j];
+    }
+    const std::vector<double> y = run_day(k + 1, incentive);
+    for (std::size_t j = 0; j < m; ++j) Y(kk, static_cast<Eigen::Index>(j)) = y[j];
+    spdlog::info("  probe day {}/{}: incentives {:.3g} -> occupancy {}", k + 1, days, fmt::join(incentive, ", "),
+                 fmt::join(y, ", "));
+  }
+  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(X);
+  if (qr.rank() < static_cast<Eigen::Index>(m + 1))
+    bad_argument("--identify", fmt::format("{} probing days do not separate {} suburbs; use at least {}", days, m, 1U << m));
+  const Eigen::MatrixXd beta = qr.solve(Y);  // (M + 1) x M
+  PlantModel model;
+  model.jacobian = beta.bottomRows(static_cast<Eigen::Index>(m)).transpose();
+  model.covariance = r.point.covariance();  // the logit's floor; the fit's residuals are too few days to beat it
+  Eigen::VectorXd gap(static_cast<Eigen::Index>(m));
+  for (std::size_t j = 0; j < m; ++j)
+    gap(static_cast<Eigen::Index>(j)) = s.suburbs[j].control.reference - beta(0, static_cast<Eigen::Index>(j));
+  const Eigen::VectorXd step = model.jacobian.fullPivLu().solve(gap);
+  const auto limits = scenario_limits(s);
+  model.operating_incentive = r.point.incentive;
+  for (std::size_t j = 0; j < m; ++j) {
+    double& pi = model.operating_incentive[j];
+    pi += step(static_cast<Eigen::Index>(j));
+    if (limits[j]) pi = std::clamp(pi, limits[j]->min, limits[j]->max);
+  }
+  const Eigen::MatrixXd residual = Y - X * beta;
+  model.source = fmt::format("the plant, identified from {} probing days in SUMO (residual std {:.3g} vehicles)", days,
+                             std::sqrt(residual.squaredNorm() / static_cast<double>(residual.size())));
+  return model;
+}
+
+std::string controller_yaml(const design::SuburbDesign& d, design::ControllerForm form) {
+  if (d.kappa == 0.0) return fmt::format("{{type: lag, alpha: 0, beta: 0, kappa: 0, feedforward: {:.6g}}}", d.feedforward);
+  if (form == design::ControllerForm::pi)
+    return fmt::format("{{type: pi, kp: 0, ki: {:.6g}, feedforward: {:.6g}}}", d.kappa, d.feedforward);
+  return fmt::format("{{type: lag, alpha: 0, beta: {:.6g}, kappa: {:.6g}, feedforward: {:.6g}}}", d.beta, d.kappa,
+                     d.feedforward);
+}
+
+std::string design_comment(const scenario::Scenario& s, const PlantModel& model, const design::Design& d,
+                           const design::TuneGoals& goals) {
+  std::string c;
+  c += fmt::format("# Controllers designed by `ergopark tune` from {}, for a stationary error spread of at most\n"
+                   "# {:.3g}x the binomial floor{}. Each is pi[k] = pi* + {}, with feedforward pi* (the\n"
+                   "# incentive at which the plant meets the reference) and the same loop gain g = kappa J_jj = {:.3g}.\n",
+                   model.source, goals.spread,
+                   goals.settle_steps ? fmt::format(" and settling within {} steps", *goals.settle_steps) : "",
+                   d.form == design::ControllerForm::lag ? fmt::format("beta (pi[k-1] - pi*) + kappa e[k] (beta = {:.3g})",
+                                                                       design::kTunedBeta)
+                                                         : "(pi[k-1] - pi*) + ki e[k]",
+                   d.loop_gain);
+  for (std::size_t j = 0; j < s.suburbs.size(); ++j) {
+    const auto jj = static_cast<Eigen::Index>(j);
+    c += fmt::format("#   {}: pi* = {:.4g}, J = {:.4g} vehicles per unit, kappa = {:.4g}; predicted error std {:.3g} "
+                     "(floor {:.3g}, {:.2f}x)\n",
+                     s.suburbs[j].name, d.suburbs[j].feedforward, model.jacobian(jj, jj), d.suburbs[j].kappa,
+                     d.analysis.error_std[j], d.analysis.floor[j], d.analysis.error_std[j] / d.analysis.floor[j]);
+  }
+  c += fmt::format("# Linearised closed loop: {}.\n", loop_verdict(d.analysis, {}));
+  for (const auto& note : d.notes) c += fmt::format("# Note: {}.\n", note);
+  return c;
+}
+
+}  // namespace
+
+int command_tune(const TuneArgs& args) {
+  if (args.type != "lag" && args.type != "pi") bad_argument("--type", fmt::format("expected lag or pi, found '{}'", args.type));
+  if (!(args.goals.spread > 1.0))
+    bad_argument("--spread", fmt::format("expected a spread above 1 (times the binomial floor, the spread of the best "
+                                         "constant incentive), found {}",
+                                         args.goals.spread));
+  if (args.goals.settle_steps && *args.goals.settle_steps == 0) bad_argument("--settle", "expected at least 1 step, found 0");
+  if (args.out.empty()) bad_argument("--out", "expected the file to write the tuned scenario to");
+  const scenario::Scenario s = scenario::load_scenario(args.scenario);
+  if (args.identify_days && !s.sumo)
+    bad_argument("--identify", "expected a SUMO scenario (an abstract scenario's plant is its logit model)");
+  design::TuneGoals goals = args.goals;
+  goals.form = args.type == "pi" ? design::ControllerForm::pi : design::ControllerForm::lag;
+
+  const LoopReport before = analyse_loop(s);
+  if (!before.point.unreachable.empty()) {
+    std::vector<std::string> names;
+    for (std::size_t j : before.point.unreachable) names.push_back(s.suburbs[j].name);
+    spdlog::warn("references no incentive within the limits reaches: {}; their feedforward stays at the limit",
+                 fmt::join(names, ", "));
+  }
+  const PlantModel model =
+      args.identify_days ? identify(s, before, *args.identify_days, args.seed.value_or(s.ensemble.seed)) : logit_model(before);
+  std::vector<loop::SuburbControl> current;
+  for (const auto& sub : s.suburbs) current.push_back(sub.control);
+  const design::Design d = design::tune(current, model.jacobian, model.covariance, model.operating_incentive, goals);
+
+  std::vector<std::string> controllers;
+  for (const auto& sd : d.suburbs) controllers.push_back(controller_yaml(sd, d.form));
+  const std::string comment = design_comment(s, model, d, goals);
+  const std::string text = scenario::with_controllers(s.source, s.path.string(), controllers, comment);
+  scenario::parse_scenario(text, args.out);  // the file written must load: a failure here is ours, not the user's
+  const fs::path out(args.out);
+  if (out.has_parent_path()) fs::create_directories(out.parent_path());
+  write_atomically(out, text);
+  fmt::print("{}", comment);
+  if (goals.form == design::ControllerForm::pi)
+    spdlog::warn("a PI controller has its pole at 1: Theorem 1's precondition does not hold (use --type lag to keep it)");
+  spdlog::info("tuned scenario written to {}", out.string());
+  return 0;
+}
+
+}  // namespace ergopark::app
