@@ -13,6 +13,7 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <bit>
 #include <filesystem>
 
 namespace ergopark::app {
@@ -31,6 +32,7 @@ struct PlantModel {
   std::vector<double> operating_incentive;  // pi*
   Eigen::MatrixXd jacobian, covariance;      // M x M
   std::string source;                        // how it was obtained, for the comment block
+  std::vector<std::string> probes;           // identification: one line per probing day
 };
 
 PlantModel logit_model(const LoopReport& r) {
@@ -38,7 +40,8 @@ PlantModel logit_model(const LoopReport& r) {
 }
 
 // Probes the SUMO plant: day 0 is the paper's random initial choice and is discarded; days 1..D offer
-// pi* + a_j s_jk with signs s_jk = +-1 from the binary digits of k (a full factorial for D = 2^M), and
+// pi* + a_j s_jk with signs s_jk = (-1)^popcount(k & (j + 1)), columns 1..M of a Sylvester Hadamard
+// matrix (orthogonal for D a power of two, a full factorial of the signs for M = 2 and D = 4), and
 // a_j chosen to move suburb j by about three binomial floors (or 10 % of its reference). A least-squares
 // fit y_j = y0_j + sum_m J_jm (pi_m - pi*_m) gives the realised sensitivity; one Newton step on the fit
 // moves the operating point to where the plant, not the model, meets the references.
@@ -67,8 +70,8 @@ PlantModel identify(const scenario::Scenario& s, const LoopReport& r, std::size_
     plant->step(k, incentive, rng, loop::PlantOutput{layout.occupancy(all), layout.choices(all), layout.metrics(all)});
     return std::vector<double>(layout.occupancy(all).begin(), layout.occupancy(all).begin() + static_cast<long>(m));
   };
-  spdlog::info("identifying the plant: day 0 (random initial choices) and {} probing days", days);
   run_day(0, r.point.incentive);
+  PlantModel model;
   Eigen::MatrixXd X(static_cast<Eigen::Index>(days), static_cast<Eigen::Index>(m + 1));
   Eigen::MatrixXd Y(static_cast<Eigen::Index>(days), static_cast<Eigen::Index>(m));
   for (std::size_t k = 0; k < days; ++k) {
@@ -76,20 +79,19 @@ PlantModel identify(const scenario::Scenario& s, const LoopReport& r, std::size_
     const auto kk = static_cast<Eigen::Index>(k);
     X(kk, 0) = 1.0;
     for (std::size_t j = 0; j < m; ++j) {
-      const double sign = ((k >> j) & 1U) ? 1.0 : -1.0;
+      const double sign = std::popcount(k & (j + 1)) % 2 == 0 ? 1.0 : -1.0;
       incentive[j] += sign * amplitude[j];
       X(kk, static_cast<Eigen::Index>(j + 1)) = sign * amplitude[j];
     }
     const std::vector<double> y = run_day(k + 1, incentive);
     for (std::size_t j = 0; j < m; ++j) Y(kk, static_cast<Eigen::Index>(j)) = y[j];
-    spdlog::info("  probe day {}/{}: incentives {:.3g} -> occupancy {}", k + 1, days, fmt::join(incentive, ", "),
-                 fmt::join(y, ", "));
+    model.probes.push_back(fmt::format("probe day {}/{}: incentives {:.4g} -> occupancy {}", k + 1, days,
+                                       fmt::join(incentive, ", "), fmt::join(y, ", ")));
   }
   const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(X);
   if (qr.rank() < static_cast<Eigen::Index>(m + 1))
-    bad_argument("--identify", fmt::format("{} probing days do not separate {} suburbs; use at least {}", days, m, 1U << m));
+    bad_argument("--identify", fmt::format("{} probing days do not separate {} suburbs; use {}", days, m, std::bit_ceil(m + 1)));
   const Eigen::MatrixXd beta = qr.solve(Y);  // (M + 1) x M
-  PlantModel model;
   model.jacobian = beta.bottomRows(static_cast<Eigen::Index>(m)).transpose();
   model.covariance = r.point.covariance();  // the logit's floor; the fit's residuals are too few days to beat it
   Eigen::VectorXd gap(static_cast<Eigen::Index>(m));
@@ -117,23 +119,26 @@ std::string controller_yaml(const design::SuburbDesign& d, design::ControllerFor
                      d.feedforward);
 }
 
-std::string design_comment(const scenario::Scenario& s, const PlantModel& model, const design::Design& d,
-                           const design::TuneGoals& goals) {
+std::string design_comment(const scenario::Scenario& s, const LoopReport& logit, const PlantModel& model,
+                           const design::Design& d, const design::TuneGoals& goals) {
   std::string c;
-  c += fmt::format("# Controllers designed by `ergopark tune` from {}, for a stationary error spread of at most\n"
-                   "# {:.3g}x the binomial floor{}. Each is pi[k] = pi* + {}, with feedforward pi* (the\n"
-                   "# incentive at which the plant meets the reference) and the same loop gain g = kappa J_jj = {:.3g}.\n",
+  c += fmt::format("# Controllers designed by `ergopark tune` from {},\n"
+                   "# for a stationary error spread of at most {:.3g}x the binomial floor{}.\n"
+                   "# Each is {}: feedforward pi* (the incentive at\n"
+                   "# which the plant meets the reference) plus feedback with the same loop gain g = kappa J_jj = {:.3g}.\n",
                    model.source, goals.spread,
                    goals.settle_steps ? fmt::format(" and settling within {} steps", *goals.settle_steps) : "",
-                   d.form == design::ControllerForm::lag ? fmt::format("beta (pi[k-1] - pi*) + kappa e[k] (beta = {:.3g})",
-                                                                       design::kTunedBeta)
-                                                         : "(pi[k-1] - pi*) + ki e[k]",
+                   d.form == design::ControllerForm::lag
+                       ? fmt::format("pi[k] = pi* + {:.3g} (pi[k-1] - pi*) + kappa e[k]", design::kTunedBeta)
+                       : "pi[k] = pi* + (pi[k-1] - pi*) + ki e[k]",
                    d.loop_gain);
   for (std::size_t j = 0; j < s.suburbs.size(); ++j) {
     const auto jj = static_cast<Eigen::Index>(j);
-    c += fmt::format("#   {}: pi* = {:.4g}, J = {:.4g} vehicles per unit, kappa = {:.4g}; predicted error std {:.3g} "
+    const double model_j = logit.point.jacobian()(jj, jj);
+    c += fmt::format("#   {}: pi* = {:.4g}, J = {:.4g} vehicles per unit{}, kappa = {:.4g}; predicted error std {:.3g} "
                      "(floor {:.3g}, {:.2f}x)\n",
-                     s.suburbs[j].name, d.suburbs[j].feedforward, model.jacobian(jj, jj), d.suburbs[j].kappa,
+                     s.suburbs[j].name, d.suburbs[j].feedforward, model.jacobian(jj, jj),
+                     model.probes.empty() ? "" : fmt::format(" (logit: {:.4g})", model_j), d.suburbs[j].kappa,
                      d.analysis.error_std[j], d.analysis.floor[j], d.analysis.error_std[j] / d.analysis.floor[j]);
   }
   c += fmt::format("# Linearised closed loop: {}.\n", loop_verdict(d.analysis, {}));
@@ -164,18 +169,38 @@ int command_tune(const TuneArgs& args) {
     spdlog::warn("references no incentive within the limits reaches: {}; their feedforward stays at the limit",
                  fmt::join(names, ", "));
   }
+  if (args.identify_days)
+    spdlog::info("identifying the plant in SUMO: day 0 (random initial choices), then {} probing days",
+                 *args.identify_days);
   const PlantModel model =
       args.identify_days ? identify(s, before, *args.identify_days, args.seed.value_or(s.ensemble.seed)) : logit_model(before);
+  for (const auto& line : model.probes) spdlog::info("{}", line);
   std::vector<loop::SuburbControl> current;
   for (const auto& sub : s.suburbs) current.push_back(sub.control);
   const design::Design d = design::tune(current, model.jacobian, model.covariance, model.operating_incentive, goals);
 
   std::vector<std::string> controllers;
   for (const auto& sd : d.suburbs) controllers.push_back(controller_yaml(sd, d.form));
-  const std::string comment = design_comment(s, model, d, goals);
-  const std::string text = scenario::with_controllers(s.source, s.path.string(), controllers, comment);
-  scenario::parse_scenario(text, args.out);  // the file written must load: a failure here is ours, not the user's
+  const std::string comment = design_comment(s, before, model, d, goals);
+  // Only the controllers change, and each filter starts at the reference so that the loop starts at
+  // rest at its operating point (see design/tuner.hpp).
+  std::string text = scenario::with_suburb_values(s.source, s.path.string(), "controller",
+                                                  [&](std::size_t j, const YAML::Node&) { return controllers[j]; });
+  text = scenario::with_suburb_values(text, s.path.string(), "filter", [](std::size_t, const YAML::Node& filter) {
+    YAML::Node started = YAML::Clone(filter);
+    started["initial"] = "reference";
+    return scenario::flow_yaml(started);
+  });
+  text = scenario::with_design_comment(text, s.path.string(), comment);
   const fs::path out(args.out);
+  if (s.sumo) {
+    // The network is named relative to the scenario file: say where it is from where the tuned file goes.
+    const fs::path network = fs::weakly_canonical(fs::absolute(s.sumo->network.directory));
+    const fs::path out_dir = fs::weakly_canonical(fs::absolute(out).parent_path());
+    if (fs::weakly_canonical(fs::absolute(s.path).parent_path()) != out_dir)
+      text = scenario::with_scalar(text, s.path.string(), {"plant", "network"}, fs::relative(network, out_dir).string());
+  }
+  scenario::parse_scenario(text, out.string());  // the file written must load: a failure here is ours, not the user's
   if (out.has_parent_path()) fs::create_directories(out.parent_path());
   write_atomically(out, text);
   fmt::print("{}", comment);

@@ -32,8 +32,8 @@ Design design_for(std::span<const loop::SuburbControl> current, const Eigen::Mat
     s.beta = form == ControllerForm::lag ? kTunedBeta : 1.0;
     s.feedforward = feedforward[j];
     d.suburbs.push_back(s);
-    d.controls.push_back(
-        loop::SuburbControl{current[j].reference, make_controller(s, form, current[j].controller.limits()), current[j].filter});
+    d.controls.push_back(loop::SuburbControl{current[j].reference, make_controller(s, form, current[j].controller.limits()),
+                                             current[j].filter, loop::FilterStart::reference});
   }
   d.analysis = analyse(d.controls, jacobian, covariance);
   return d;

@@ -2,7 +2,9 @@
 // Designs every suburb's controller from the linearised loop (closed_loop.hpp) for a stated trade-off
 // between stationary spread and settling time, keeping Theorem 1's precondition (a lag controller's
 // pole beta < 1) and adding feedforward: the controller offers pi* (the model's best constant
-// incentive) at zero error, so feedback only corrects what the model gets wrong.
+// incentive) at zero error, so feedback only corrects what the model gets wrong; and each filter starts
+// at the reference (loop::FilterStart), so a run starts at rest at the operating point instead of
+// reacting to an empty filter.
 //
 // The family: C_j(z) = kappa_j z / (z - beta), i.e. pi[k] = pi* + beta (pi[k-1] - pi*) + kappa_j e[k]
 // (the paper's lag controller with alpha = 0), a leaky integrator; or, with `pi`, the integrator itself

@@ -2,6 +2,8 @@
 
 #include "loop/interrupt.hpp"
 
+#include <Eigen/LU>
+
 #include <algorithm>
 #include <cassert>
 #include <stdexcept>
@@ -22,7 +24,17 @@ FeedbackLoop::FeedbackLoop(std::vector<SuburbControl> suburbs) : suburbs_(std::m
 }
 
 LoopState FeedbackLoop::initial_state() const {
-  return LoopState{std::vector<double>(total_states_, 0.0), std::vector<double>(total_states_, 0.0)};
+  LoopState state{std::vector<double>(total_states_, 0.0), std::vector<double>(total_states_, 0.0),
+                  std::vector<double>(suburbs_.size(), 0.0)};
+  for (std::size_t j = 0; j < suburbs_.size(); ++j) {
+    const SuburbControl& s = suburbs_[j];
+    if (s.filter_start != FilterStart::reference || s.filter.nstates() == 0) continue;
+    // The steady state under a constant input r: x = (I - A)^-1 B r (filters are stable, so I - A is invertible).
+    const auto n = static_cast<Eigen::Index>(s.filter.nstates());
+    const Eigen::VectorXd x = (Eigen::MatrixXd::Identity(n, n) - s.filter.A()).fullPivLu().solve(s.filter.B() * s.reference);
+    std::copy(x.begin(), x.end(), state.x.begin() + static_cast<std::ptrdiff_t>(filter_offset_[j]));
+  }
+  return state;
 }
 
 void FeedbackLoop::step(std::size_t k, LoopState& state, Plant& plant, random::Rng& rng, const SignalLayout& layout,
@@ -42,11 +54,13 @@ void FeedbackLoop::step(std::size_t k, LoopState& state, Plant& plant, random::R
     incentive[j] = s.controller.step(x.subspan(controller_offset_[j], nc), error[j],
                                      x_next.subspan(controller_offset_[j], nc));
   }
-  const std::span<double> occupancy = layout.occupancy(row);
-  plant.step(k, incentive, rng, PlantOutput{occupancy, layout.choices(row), layout.metrics(row)});
+  const PlantOutput out{layout.occupancy(row), layout.choices(row), layout.metrics(row)};
+  plant.step(k, incentive, rng, out);
+  plant.measure(out, state.measured);
   for (std::size_t j = 0; j < suburbs_.size(); ++j) {
     const std::size_t nf = suburbs_[j].filter.nstates();
-    suburbs_[j].filter.next_state(x.subspan(filter_offset_[j], nf), occupancy[j], x_next.subspan(filter_offset_[j], nf));
+    suburbs_[j].filter.next_state(x.subspan(filter_offset_[j], nf), state.measured[j],
+                                  x_next.subspan(filter_offset_[j], nf));
   }
   std::swap(state.x, state.x_next);
 }

@@ -1,6 +1,7 @@
 #pragma once
 // The feedback loop of the paper's Fig. 2, one suburb authority per suburb j:
-//   yhat_j[k] = F_j(y_j)[k]         (strictly proper filter: delay, moving average, ...)
+//   yhat_j[k] = F_j(y_j)[k]         (strictly proper filter: delay, moving average, ...; y_j is what the
+//                                    plant measured of suburb j, its realised occupancy by default)
 //   e_j[k]    = r_j - yhat_j[k]
 //   pi_j[k]   = C_j(e_j)[k]         (lag controller, optionally limited)
 //   y[k]      = plant(pi[k])        (drivers choose; y_j = realised occupancy of suburb j)
@@ -17,15 +18,22 @@
 
 namespace ergopark::loop {
 
+// How a run's filter starts: empty (every state 0, the paper's), or as if it had measured the reference
+// for ever (yhat[0] = dcgain * r: no error before the first measurement, so a loop with feedforward
+// starts at rest at its operating point instead of reacting to an empty filter).
+enum class FilterStart { zero, reference };
+
 struct SuburbControl {
   double reference = 0.0;  // r_j, drivers wanted in suburb j
   control::Controller controller;
   control::StateSpace filter;
+  FilterStart filter_start = FilterStart::zero;
 };
 
 struct LoopState {
-  std::vector<double> x;       // controller states, then filter states
-  std::vector<double> x_next;  // scratch for the update
+  std::vector<double> x;         // controller states, then filter states
+  std::vector<double> x_next;    // scratch for the update
+  std::vector<double> measured;  // scratch: what the plant measured, per suburb
 };
 
 class FeedbackLoop {
@@ -36,7 +44,7 @@ class FeedbackLoop {
   std::size_t num_suburbs() const { return suburbs_.size(); }
   const std::vector<SuburbControl>& suburbs() const { return suburbs_; }
 
-  // All states zero: no incentive history, filters empty.
+  // Controllers at rest (state 0: no incentive history); filters empty or at the reference (FilterStart).
   LoopState initial_state() const;
 
   // One step k: writes incentive, error and the plant's outputs into `row` (laid out by `layout`) and

@@ -3,6 +3,7 @@
 // and returns what was realised: occupancy per location, each class's choices, plant metrics.
 #include "random/random.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <span>
 
@@ -21,6 +22,11 @@ class Plant {
   virtual void start_run(std::uint64_t run, random::Rng& rng) = 0;
   // Realises step k under incentives pi[k]. The outputs arrive zeroed.
   virtual void step(std::size_t k, std::span<const double> incentive, random::Rng& rng, const PlantOutput& out) = 0;
+  // What each suburb's authority observed of step k, into measured (M), after step(): by default the
+  // realised occupancy of each suburb. A plant may measure otherwise (e.g. committed choices within a day).
+  virtual void measure(const PlantOutput& out, std::span<double> measured) const {
+    std::copy_n(out.occupancy.begin(), measured.size(), measured.begin());
+  }
 };
 
 }  // namespace ergopark::loop

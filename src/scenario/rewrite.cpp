@@ -69,51 +69,86 @@ std::string without_design_block(std::string text) {
   return text;
 }
 
-}  // namespace
-
-std::string with_controllers(const std::string& original, const std::string& file,
-                             const std::vector<std::string>& controllers, const std::string& comment) {
-  std::string text = without_design_block(original);
-  YAML::Node root;
+YAML::Node load(const std::string& text, const std::string& file) {
   try {
-    root = YAML::Load(text);
+    return YAML::Load(text);
   } catch (const YAML::Exception& e) {
     fail(file, e.mark, "", "expected a YAML scenario: " + e.msg);
   }
+}
+
+}  // namespace
+
+std::string with_scalar(const std::string& original, const std::string& file, const std::vector<std::string>& key,
+                        const std::string& value) {
+  YAML::Node node = load(original, file);
+  for (const std::string& k : key) {
+    if (!node.IsMap() || !node[k]) return original;
+    node = node[k];
+  }
+  if (!node.IsScalar()) fail(file, node.Mark(), key.back(), "expected a single value");
+  const auto begin = static_cast<std::size_t>(node.Mark().pos);
+  std::size_t end = begin + node.Scalar().size();
+  if (original[begin] == '"' || original[begin] == '\'') {
+    end = original.find(original[begin], begin + 1);
+    if (end == std::string::npos) fail(file, node.Mark(), key.back(), "expected a closing quote");
+    ++end;
+  } else if (original.compare(begin, node.Scalar().size(), node.Scalar()) != 0) {
+    fail(file, node.Mark(), key.back(), "expected a plain or quoted single-line value");
+  }
+  std::string text = original;
+  text.replace(begin, end - begin, "\"" + value + "\"");
+  return text;
+}
+
+YAML::Mark suburbs_key(const YAML::Node& root, const std::string& file) {
+  for (auto it = root.begin(); root.IsMap() && it != root.end(); ++it)
+    if (it->first.IsScalar() && it->first.Scalar() == "suburbs" && it->second.IsSequence()) return it->first.Mark();
+  fail(file, YAML::Mark{}, "suburbs", "expected a list of suburbs");
+}
+
+std::string with_suburb_values(const std::string& original, const std::string& file, const std::string& key,
+                               const std::function<std::string(std::size_t, const YAML::Node&)>& edit) {
+  std::string text = original;
+  const YAML::Node root = load(text, file);
+  suburbs_key(root, file);
+  const YAML::Node suburbs = root["suburbs"];
   std::vector<Span> spans;
-  YAML::Mark suburbs_mark;
-  YAML::Node suburbs;
-  for (auto it = root.begin(); it != root.end(); ++it)
-    if (it->first.IsScalar() && it->first.Scalar() == "suburbs") {
-      suburbs_mark = it->first.Mark();
-      suburbs = it->second;
-    }
-  if (!suburbs || !suburbs.IsSequence() || suburbs.size() != controllers.size())
-    fail(file, suburbs_mark, "suburbs", "expected a list of " + std::to_string(controllers.size()) + " suburbs");
   for (std::size_t i = 0; i < suburbs.size(); ++i) {
     const YAML::Node suburb = suburbs[i];
     bool found = false;
     for (auto it = suburb.begin(); suburb.IsMap() && it != suburb.end(); ++it) {
-      if (!it->first.IsScalar() || it->first.Scalar() != "controller") continue;
+      if (!it->first.IsScalar() || it->first.Scalar() != key) continue;
       found = true;
-      const auto key = static_cast<std::size_t>(it->first.Mark().pos);
-      const std::size_t colon = text.find(':', key);
+      const auto at = static_cast<std::size_t>(it->first.Mark().pos);
+      const std::size_t colon = text.find(':', at);
       const auto value = static_cast<std::size_t>(it->second.Mark().pos);
       const bool flow = value < text.size() && text[value] == '{';
       const std::size_t end =
           flow ? flow_end(text, value) : block_end(text, colon, static_cast<std::size_t>(it->first.Mark().column));
       if (colon == std::string::npos || end == std::string::npos)
-        fail(file, it->first.Mark(), "controller", "expected a controller mapping");
-      spans.push_back(Span{colon + 1, end, " " + controllers[i]});
+        fail(file, it->first.Mark(), key, "expected a " + key + " mapping");
+      spans.push_back(Span{colon + 1, end, " " + edit(i, it->second)});
     }
-    if (!found) fail(file, suburb.Mark(), "controller", "expected a controller for every suburb");
+    if (!found) fail(file, suburb.Mark(), key, "expected a " + key + " for every suburb");
   }
   std::sort(spans.begin(), spans.end(), [](const Span& a, const Span& b) { return a.begin > b.begin; });
   for (const Span& s : spans) text.replace(s.begin, s.end - s.begin, s.replacement);
-  if (!comment.empty()) {
-    const std::size_t at = line_start(text, static_cast<std::size_t>(suburbs_mark.pos));
-    text.insert(at, std::string(kTunedBegin) + "\n" + comment + (comment.back() == '\n' ? "" : "\n") + kTunedEnd + "\n");
-  }
+  return text;
+}
+
+std::string flow_yaml(const YAML::Node& node) {
+  YAML::Emitter out;
+  out << YAML::Flow << node;
+  return out.c_str();
+}
+
+std::string with_design_comment(const std::string& original, const std::string& file, const std::string& comment) {
+  std::string text = without_design_block(original);
+  const YAML::Mark mark = suburbs_key(load(text, file), file);
+  const std::size_t at = line_start(text, static_cast<std::size_t>(mark.pos));
+  text.insert(at, std::string(kTunedBegin) + "\n" + comment + (comment.empty() || comment.back() == '\n' ? "" : "\n") +
+                      kTunedEnd + "\n");
   return text;
 }
 

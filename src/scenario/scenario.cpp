@@ -154,9 +154,14 @@ std::optional<Suburb> parse_suburb(Diagnostics& d, const YAML::Node& node, const
     if (controller) check_stability(map, "controller", *controller, accept_unstable);
     cm.finish();
   }
+  loop::FilterStart filter_start = loop::FilterStart::zero;
   if (YAML::Node f = map.child("filter", true); f.IsDefined()) {
     MapReader fm(d, f, map.key_path("filter"));
     if (fm.ok()) filter = filter_system(fm, filter_type);
+    if (auto start = fm.text("initial", false)) {
+      if (*start == "reference") filter_start = loop::FilterStart::reference;
+      else if (*start != "zero") fm.report("initial", "expected zero or reference, found '" + *start + "'");
+    }
     if (filter) check_stability(map, "filter", *filter, accept_unstable);
     fm.finish();
   }
@@ -175,7 +180,7 @@ std::optional<Suburb> parse_suburb(Diagnostics& d, const YAML::Node& node, const
   map.finish();
   if (d.size() != before || !reference || !controller || !filter) return std::nullopt;
   return Suburb{name, capacity, controller_type, filter_type, accept_unstable,
-                loop::SuburbControl{*reference, control::Controller(*controller, limits, feedforward), *filter}};
+                loop::SuburbControl{*reference, control::Controller(*controller, limits, feedforward), *filter, filter_start}};
 }
 
 // A per-location table {location: value}, every location present.
@@ -340,6 +345,13 @@ std::optional<sumo::SumoSettings> parse_sumo(MapReader& pm, const std::filesyste
   pm.check("day_end_s", s.day_end_s >= s.peak_start_s + s.peak_duration_s,
            fmt::format("a day end >= the end of the peak ({} s)", s.peak_start_s + s.peak_duration_s), s.day_end_s);
   s.control_period_s = positive_seconds(pm, "control_period_s", s.control_period_s);
+  if (auto feedback = pm.text("feedback", false)) {
+    if (*feedback == "committed") s.feedback = sumo::Feedback::committed;
+    else if (*feedback != "occupancy") pm.report("feedback", "expected occupancy or committed, found '" + *feedback + "'");
+    if (s.feedback == sumo::Feedback::committed && s.time_scale != sumo::TimeScale::within_day)
+      pm.report("feedback", "expected occupancy for a day_to_day plant (committed projects a morning's choices to "
+                            "its end: within_day only)");
+  }
   s.parking_duration_s = positive_seconds(pm, "parking_duration_s", s.parking_duration_s);
   if (pm.has("search_limit_s")) s.search_limit_s = positive_seconds(pm, "search_limit_s", 0.0);
   if (YAML::Node types = pm.child("vehicle_types", true); types.IsDefined()) {

@@ -12,6 +12,11 @@ namespace ergopark::sumo {
 // within_day: one run is one day; the controllers update every control_period_s.
 enum class TimeScale { day_to_day, within_day };
 enum class DepartureProfile { uniform, triangular };
+// What a suburb's authority feeds back: the vehicles parked there (occupancy), or, within a day, the
+// commuters committed to it so far projected to the whole day, N x (chose j) / (departed): the
+// end-of-day occupancy the morning is heading for, seen at decision time rather than a drive later, and
+// with a constant reference (occupancy itself only accumulates over a morning).
+enum class Feedback { occupancy, committed };
 
 // A network folder (see networks/README.md): the net, additional files and layout.json, which names the
 // parking areas of each location, the origin edges and the CBD edges.
@@ -42,6 +47,7 @@ struct SumoSettings {
   DepartureProfile profile = DepartureProfile::triangular;
   double day_end_s = 5400.0;          // a day ends here at the latest (or when every commuter parked)
   double control_period_s = 300.0;    // within_day only
+  Feedback feedback = Feedback::occupancy;  // committed: within_day only
   double parking_duration_s = 36000.0;
   // A commuter who has searched this long since reaching its chosen (full) area gives up and leaves
   // the network: it parks outside the model. None: searches until the day ends, as SUMO 1.15 does.

@@ -305,6 +305,18 @@ void SumoPlant::finish_step(std::span<const double> incentive, Totals& totals, c
   std::copy(std::begin(values), std::end(values), out.metrics.begin());
 }
 
+void SumoPlant::measure(const loop::PlantOutput& out, std::span<double> measured) const {
+  if (settings_.feedback == Feedback::occupancy || next_departure_ == 0) {
+    loop::Plant::measure(out, measured);  // nobody has committed yet: the (empty) occupancy is all there is
+    return;
+  }
+  std::fill(measured.begin(), measured.end(), 0.0);
+  for (std::size_t i = 0; i < next_departure_; ++i)
+    if (commuters_[i].chosen_location < measured.size()) measured[commuters_[i].chosen_location] += 1.0;
+  const double scale = static_cast<double>(commuters_.size()) / static_cast<double>(next_departure_);
+  for (double& m : measured) m *= scale;
+}
+
 void SumoPlant::step(std::size_t k, std::span<const double> incentive, random::Rng& rng, const loop::PlantOutput& out) {
   Totals totals(classes_.size(), locations_.size());
   bool day_over = true;

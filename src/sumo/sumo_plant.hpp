@@ -10,6 +10,8 @@
 //
 // day_to_day: step k is one morning peak, SUMO reloaded afresh; y[k] at the end of the day.
 // within_day: a run is one day; step k covers [k, k+1) x control_period_s; y at the period's end.
+// What is fed back is y, or with `feedback: committed` the choices of the commuters departed so far,
+// projected to the day (see Feedback).
 //
 // Metrics (per step: the day, or the period), defined in README.md "Congestion metrics".
 #include "choice/population.hpp"
@@ -37,6 +39,8 @@ class SumoPlant final : public loop::Plant {
   void start_run(std::uint64_t run, random::Rng& rng) override;
   void step(std::size_t k, std::span<const double> incentive, random::Rng& rng,
             const loop::PlantOutput& out) override;
+  // Occupancy, or with Feedback::committed the day's committed choices projected to all its commuters.
+  void measure(const loop::PlantOutput& out, std::span<double> measured) const override;
 
  private:
   struct Commuter {
