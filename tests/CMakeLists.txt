@@ -34,7 +34,8 @@ foreach(source IN ITEMS
         unit/output_test.cpp
         unit/response_test.cpp
         unit/design_test.cpp
-        unit/tuner_test.cpp)
+        unit/tuner_test.cpp
+        unit/rewrite_test.cpp)
   ergopark_add_gtest(${source} unit)
 endforeach()
 

@@ -17,8 +17,31 @@ ergopark_cli_test(version -DARGS=--version -DEXPECT_EXIT=0 "-DSTDOUT_EXACT=ergop
 ergopark_cli_test(no_subcommand -DARGS= -DEXPECT_EXIT=2 -DSTDERR_LINES=1)
 ergopark_cli_test(unknown_option "-DARGS=check|${ERGOPARK_PAPER}|--frobnicate" -DEXPECT_EXIT=2 -DSTDERR_LINES=1)
 
+# The paper's gains: Theorem 1's precondition holds, and the linearised closed loop is unstable (it herds).
 ergopark_cli_test(check_paper "-DARGS=check|${ERGOPARK_PAPER}" -DEXPECT_EXIT=0
-                  "-DSTDOUT_REGEX=is valid: 100 drivers in 2 classes, 2 suburbs@@Theorem 1 precondition.*: holds")
+                  "-DSTDOUT_REGEX=is valid: 100 drivers in 2 classes, 2 suburbs@@Theorem 1 precondition.*: holds@@loop gain 25.9@@Linearised closed loop: UNSTABLE.*swings of about"
+                  "-DSTDERR_REGEX=linearised closed loop is unstable")
+ergopark_cli_test(check_paper_tuned "-DARGS=check|${PROJECT_SOURCE_DIR}/scenarios/paper-tuned.yaml" -DEXPECT_EXIT=0
+                  "-DSTDOUT_REGEX=Theorem 1 precondition.*: holds@@Linearised closed loop: stable, predicted spread 1.1[0-9] times the floor")
+ergopark_cli_test(check_json "-DARGS=check|${ERGOPARK_PAPER}|--json" -DEXPECT_EXIT=0
+                  "-DSTDOUT_REGEX=\"theorem1_precondition\": true@@\"stable\": false@@\"operating_incentive\": 5.10")
+
+# tune writes the scenario with only the controllers (and the filters' start) changed; what it wrote
+# checks as stable. Bad goals fail before anything is written.
+set(tuned "${ERGOPARK_CLI_OUT}/tune/paper-tuned.yaml")
+ergopark_cli_test(tune "-DARGS=tune|${ERGOPARK_PAPER}|--out|${tuned}" -DEXPECT_EXIT=0 "-DREMOVE_FIRST=${tuned}"
+                  "-DSTDOUT_REGEX=loop gain g = kappa J_jj = 0.51@@stable, predicted spread 1.19"
+                  "-DFIRST_LINE=${tuned}=# The paper's Section IV (park-and-charge/-ride), exactly: N = 100 drivers (20 electric, 80 combustion),"
+                  "-DFILE_REGEX=${tuned}=controller: {type: lag, alpha: 0, beta: 0.98, kappa: 0.0029[0-9]+, feedforward: 5.10[0-9]+}")
+ergopark_cli_test(tune_pi "-DARGS=tune|${ERGOPARK_PAPER}|--out|${ERGOPARK_CLI_OUT}/tune/pi.yaml|--type|pi|--settle|5|--spread|1.4"
+                  -DEXPECT_EXIT=0 "-DSTDOUT_REGEX=settling within 5 steps" "-DSTDERR_REGEX=pole at 1"
+                  "-DFILE_REGEX=${ERGOPARK_CLI_OUT}/tune/pi.yaml=controller: {type: pi, kp: 0, ki: ")
+set(tune_bad "${ERGOPARK_CLI_OUT}/tune_bad/t.yaml")
+ergopark_cli_test(tune_bad_spread "-DARGS=tune|${ERGOPARK_PAPER}|--out|${tune_bad}|--spread|0.9" -DEXPECT_EXIT=2
+                  -DSTDERR_LINES=1 "-DSTDERR_REGEX=--spread: expected a spread above 1" "-DREMOVE_FIRST=${tune_bad}"
+                  "-DEXPECT_ABSENT=${tune_bad}")
+ergopark_cli_test(tune_identify_abstract "-DARGS=tune|${ERGOPARK_PAPER}|--out|${tune_bad}|--identify|8" -DEXPECT_EXIT=2
+                  -DSTDERR_LINES=1 "-DSTDERR_REGEX=--identify: expected a SUMO scenario" "-DEXPECT_ABSENT=${tune_bad}")
 
 # A bad scenario: exit 2 and one stderr line per problem, "error: file:line:col: key: message".
 ergopark_cli_test(check_unknown_key "-DARGS=check|${ERGOPARK_BAD}/unknown_key.yaml" -DEXPECT_EXIT=2 -DSTDERR_LINES=1
@@ -64,3 +87,4 @@ ergopark_cli_test(probabilities
                   "-DFIRST_LINE=${probabilities_out}=class,incentive.suburb1,incentive.suburb2,p.suburb1,p.suburb2,p.city"
                   # 2 classes x 3 x 3 grid points + the header
                   "-DFILE_LINES=${probabilities_out}=19")
+

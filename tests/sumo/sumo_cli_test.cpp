@@ -5,15 +5,19 @@
 // the random streams: ERGOPARK_UPDATE_EXPECTED=1 ctest --preset release -R SumoRegression, then review
 // and commit the diff.
 #include "app/commands.hpp"
+#include "app/experiment.hpp"
+#include "app/loop_analysis.hpp"
 #include "support/test_support.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <regex>
 #include <sstream>
 
 namespace ergopark {
@@ -94,6 +98,128 @@ TEST(SumoRegression, SmallThreeDaysMatchStoredSummary) {
       const double e = value.at(field).get<double>();
       EXPECT_NEAR(got.at(name).at(field).get<double>(), e, 1e-9 * std::max(1.0, std::abs(e))) << name << " " << field;
     }
+}
+
+
+// trace.csv as columns: signal -> value per step.
+std::map<std::string, std::vector<double>> read_trace(const fs::path& file) {
+  std::ifstream in(file);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> names;
+  std::stringstream header(line);
+  for (std::string name; std::getline(header, name, ',');) names.push_back(name);
+  std::map<std::string, std::vector<double>> columns;
+  while (std::getline(in, line)) {
+    std::stringstream fields(line);
+    std::string value;
+    for (std::size_t i = 0; std::getline(fields, value, ','); ++i) columns[names.at(i)].push_back(std::stod(value));
+  }
+  return columns;
+}
+
+// Issue 9's SUMO target for the tuned small.yaml, over days 10-29 of 2 runs: |mean error| <= 5 vehicles
+// and a day-to-day swing mean |y[k] - y[k-1]| <= 3x the binomial floor on both suburbs, and fewer failed
+// parkings than the fixed incentive. (The paper's gains scaled to small swung by +-150 vehicles: all or
+// none of the suburbs.) Tolerances are the issue's; with the design's 1.2x spread the swing of a
+// loop at the floor is about 1.13 x 1.2 = 1.4 floors, so 3 floors fails only a loop that herds.
+TEST(SumoTuned, SmallHoldsItsReferencesWithSmallDayToDaySwings) {
+  const fs::path path = test_support::source_path("scenarios/small.yaml");
+  const scenario::Scenario s = scenario::load_scenario(path);
+  const std::vector<double> floor = app::analyse_loop(s).point.binomial_floor();
+  std::vector<double> error_sum(2, 0.0), swing_sum(2, 0.0), controlled_failed;
+  std::size_t days_counted = 0;
+  for (const char* seed : {"1", "2"}) {
+    const fs::path out = fresh_directory(std::string("tuned_run") + seed);
+    ASSERT_EQ(cli({"run", path.string(), "--out", out.string(), "--days", "30", "--seed", seed, "-q"}), 0);
+    const auto trace = read_trace(out / "trace.csv");
+    for (std::size_t k = 10; k < 30; ++k) {
+      for (std::size_t j = 0; j < 2; ++j) {
+        const std::string suburb = "suburb" + std::to_string(j + 1);
+        error_sum[j] += trace.at("error." + suburb).at(k);
+        swing_sum[j] += std::abs(trace.at("occupancy." + suburb).at(k) - trace.at("occupancy." + suburb).at(k - 1));
+      }
+      controlled_failed.push_back(trace.at("metric.failed_parkings").at(k));
+    }
+    days_counted += 20;
+  }
+  for (std::size_t j = 0; j < 2; ++j) {
+    SCOPED_TRACE("suburb" + std::to_string(j + 1));
+    EXPECT_LE(std::abs(error_sum[j] / static_cast<double>(days_counted)), 5.0);
+    EXPECT_LE(swing_sum[j] / static_cast<double>(days_counted), 3.0 * floor[j]);
+  }
+  // The fixed incentive over 2 runs of the same 30 days.
+  app::RunSettings settings;
+  settings.runs = 2;
+  settings.steps = 30;
+  settings.seed = 1;
+  settings.workers = 2;
+  settings.quiet = true;
+  const app::Outcome fixed = app::run_experiment(s, path.string(), settings, fresh_directory("tuned_fixed"), app::Policy::fixed);
+  const auto& names = fixed.layout.names();
+  const std::size_t failed = static_cast<std::size_t>(std::find(names.begin(), names.end(), "metric.failed_parkings") - names.begin());
+  ASSERT_LT(failed, names.size());
+  double fixed_failed = 0.0, tuned_failed = 0.0;
+  for (std::size_t k = 10; k < 30; ++k) fixed_failed += fixed.stats.mean(k, failed) / 20.0;
+  for (double f : controlled_failed) tuned_failed += f / static_cast<double>(controlled_failed.size());
+  EXPECT_LT(tuned_failed, fixed_failed);
+}
+
+// Within a day, committed feedback and the tuned controllers reach the end-of-morning references with
+// the incentive never pinned at a limit (the paper's gains there wound up: incentive at its limit 8 for
+// 6-11 periods and 147 / 149 vehicles against references 75 / 105). 4 runs: the end-of-morning
+// occupancy varies by ~13 vehicles between runs (the first period's commuters choose at random, as in
+// the paper), so the mean of 4 is held within 20 (3 standard errors).
+TEST(SumoTuned, WithinDayTracksItsReferencesWithoutWindUp) {
+  const fs::path out = fresh_directory("tuned_within_day");
+  ASSERT_EQ(cli({"ensemble", test_support::source_path("scenarios/small-within-day.yaml").string(), "--out", out.string(),
+                 "--runs", "4", "--seed", "3", "-q"}),
+            0);
+  std::ifstream in(out / "stats.csv");
+  std::string line;
+  std::getline(in, line);
+  std::map<std::string, std::vector<std::array<double, 4>>> stats;  // signal -> per step (mean, std, min, max)
+  while (std::getline(in, line)) {
+    std::stringstream fields(line);
+    std::string step, signal, v[4];
+    std::getline(fields, step, ',');
+    std::getline(fields, signal, ',');
+    for (auto& x : v) std::getline(fields, x, ',');
+    stats[signal].push_back({std::stod(v[0]), std::stod(v[1]), std::stod(v[2]), std::stod(v[3])});
+  }
+  const double reference[] = {75.0, 105.0};
+  for (std::size_t j = 0; j < 2; ++j) {
+    const std::string suburb = "suburb" + std::to_string(j + 1);
+    SCOPED_TRACE(suburb);
+    EXPECT_NEAR(stats.at("occupancy." + suburb).back()[0], reference[j], 20.0);
+    for (const auto& step : stats.at("incentive." + suburb)) {
+      EXPECT_GT(step[2], 0.0);
+      EXPECT_LT(step[3], 8.0);
+    }
+  }
+}
+
+// tune --identify probes SUMO around pi* and designs from the sensitivity it measured, which on small
+// is close to the logit's (no capacity binds near the references): within 30 %.
+TEST(SumoTuned, IdentifyMeasuresThePlantsSensitivity) {
+  const fs::path out = fresh_directory("identify") / "small-identified.yaml";
+  ASSERT_EQ(cli({"tune", test_support::source_path("scenarios/small.yaml").string(), "--out", out.string(),
+                 "--identify", "8"}),
+            0);
+  std::ifstream in(out);
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string tuned = text.str();
+  EXPECT_NE(tuned.find("identified from 8 probing days in SUMO"), std::string::npos);
+  const std::regex sensitivity(R"(J = ([0-9.]+) vehicles per unit \(logit: ([0-9.]+)\))");
+  std::size_t found = 0;
+  for (auto it = std::sregex_iterator(tuned.begin(), tuned.end(), sensitivity); it != std::sregex_iterator(); ++it) {
+    ++found;
+    EXPECT_NEAR(std::stod((*it)[1]), std::stod((*it)[2]), 0.3 * std::stod((*it)[2])) << it->str();
+  }
+  EXPECT_EQ(found, 2U);
+  const scenario::Scenario s = scenario::load_scenario(out);  // the network path was re-pointed from /tmp
+  EXPECT_TRUE(app::analyse_loop(s).loop.stable);
 }
 
 }  // namespace

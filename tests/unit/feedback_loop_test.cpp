@@ -227,3 +227,46 @@ TEST(FeedbackLoop, RejectsFiltersThatAreNotStrictlyProper) {
 }
 
 }  // namespace
+
+namespace {
+
+// A plant that reports occupancy 10 + pi_j but whose authorities measure twice the occupancy.
+class DoublingPlant final : public Plant {
+ public:
+  void start_run(std::uint64_t /*run*/, Rng& /*rng*/) override {}
+  void step(std::size_t /*k*/, std::span<const double> incentive, Rng& /*rng*/, const PlantOutput& out) override {
+    for (std::size_t j = 0; j < 2; ++j) out.occupancy[j] = 10.0 + incentive[j];
+  }
+  void measure(const PlantOutput& out, std::span<double> measured) const override {
+    for (std::size_t j = 0; j < measured.size(); ++j) measured[j] = 2.0 * out.occupancy[j];
+  }
+};
+
+}  // namespace
+
+TEST(FeedbackLoop, FiltersStartingAtTheReferenceSeeNoErrorBeforeTheFirstMeasurement) {
+  // A moving average over 3 steps started at r: yhat = r until measurements replace the start.
+  const FeedbackLoop loop({SuburbControl{25.0, Controller(lag_controller(0.0, 0.5, 0.1), std::nullopt, 4.0), moving_average(3),
+                                         ergopark::loop::FilterStart::reference},
+                           SuburbControl{35.0, Controller(lag_controller(0.0, 0.5, 0.1), std::nullopt, 4.0), delay(2),
+                                         ergopark::loop::FilterStart::reference}});
+  const SignalLayout layout = two_suburb_layout();
+  LinearPlant plant({25.0 - 4.0, 35.0 - 4.0}, {1.0, 1.0});  // at pi = 4 the plant meets both references
+  Rng rng = make_rng(1, 0);
+  std::vector<std::vector<double>> rows;
+  loop.simulate(0, 6, plant, rng, layout, [&](std::size_t, std::span<const double> row) { rows.emplace_back(row.begin(), row.end()); });
+  for (std::size_t k = 0; k < 6; ++k) expect_control_signals(rows[k], 4.0, 4.0, 0.0, 0.0, k);  // at rest from the start
+}
+
+TEST(FeedbackLoop, FiltersSeeWhatThePlantMeasures) {
+  const FeedbackLoop loop({SuburbControl{25.0, Controller(lag_controller(0.0, 0.5, 0.1)), delay(1)},
+                           SuburbControl{35.0, Controller(lag_controller(0.0, 0.5, 0.1)), delay(1)}});
+  const SignalLayout layout = two_suburb_layout();
+  DoublingPlant plant;
+  Rng rng = make_rng(1, 0);
+  std::vector<std::vector<double>> rows;
+  loop.simulate(0, 2, plant, rng, layout, [&](std::size_t, std::span<const double> row) { rows.emplace_back(row.begin(), row.end()); });
+  // Step 0: e = r, pi = 0.1 r, occupancy 10 + pi, measured twice that; step 1's error uses the measurement.
+  expect_near_rel(rows[1][2], 25.0 - 2.0 * (10.0 + 2.5), "error.a", 1);
+  expect_near_rel(rows[1][3], 35.0 - 2.0 * (10.0 + 3.5), "error.b", 1);
+}

@@ -382,3 +382,26 @@ TEST(ScenarioForms, UnknownPlantType) {
 }
 
 }  // namespace
+
+TEST(ScenarioForms, FeedforwardAndFilterStart) {
+  const std::string text = read_text(ergopark::test_support::source_path("scenarios/paper.yaml"));
+  const std::string first = "kappa: 0.15}\n    filter: {type: delay, steps: 1}\n";
+  const Scenario s = parse_scenario(
+      edited(first, "kappa: 0.15, feedforward: 5.1}\n    filter: {type: delay, steps: 1, initial: reference}\n", text),
+      "test.yaml");
+  EXPECT_EQ(s.suburbs[0].control.controller.offset(), 5.1);
+  EXPECT_EQ(s.suburbs[1].control.controller.offset(), 0.0);
+  EXPECT_EQ(s.suburbs[0].control.filter_start, ergopark::loop::FilterStart::reference);
+  EXPECT_EQ(s.suburbs[1].control.filter_start, ergopark::loop::FilterStart::zero);
+  expect_one_problem(edited(first, "kappa: 0.15}\n    filter: {type: delay, steps: 1, initial: full}\n", text),
+                     "suburbs[0].filter.initial", 13, "expected zero or reference");
+}
+
+TEST(ScenarioForms, CommittedFeedbackIsWithinDayOnly) {
+  EXPECT_EQ(parse_scenario(small_sumo(""), "test.yaml").sumo->feedback, ergopark::sumo::Feedback::occupancy);
+  expect_one_problem(small_sumo("  feedback: committed\n"), "plant.feedback", 10, "within_day only");
+  expect_one_problem(small_sumo("  feedback: bookings\n"), "plant.feedback", 10, "expected occupancy or committed");
+  const Scenario s = parse_scenario(
+      edited("  time_scale: day_to_day\n", "  time_scale: within_day\n", small_sumo("  feedback: committed\n")), "test.yaml");
+  EXPECT_EQ(s.sumo->feedback, ergopark::sumo::Feedback::committed);
+}
