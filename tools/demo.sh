@@ -15,4 +15,12 @@ ergopark=build/release/src/app/ergopark
 "$ergopark" ensemble scenarios/paper.yaml --out "$out/paper"
 "$ergopark" probabilities scenarios/paper.yaml --out "$out/paper/probabilities.csv"
 /usr/bin/python3 tools/plot_ensemble.py "$out/paper"
-echo "demo: $out/small/comparison.md and $out/small/plots/ (SUMO); $out/paper/plots/ (the paper's figures)"
+# The paper's gains herd; its tuned twin holds the references: both, with one run each, in one figure.
+"$ergopark" check scenarios/paper.yaml > "$out/paper/check.txt"
+"$ergopark" run scenarios/paper.yaml --out "$out/paper/run" --steps 100
+"$ergopark" ensemble scenarios/paper-tuned.yaml --out "$out/paper-tuned"
+"$ergopark" check scenarios/paper-tuned.yaml > "$out/paper-tuned/check.txt"
+"$ergopark" run scenarios/paper-tuned.yaml --out "$out/paper-tuned/run" --steps 100
+/usr/bin/python3 tools/plot_tuning.py "$out/paper" "$out/paper-tuned"
+echo "demo: $out/small/comparison.md and $out/small/plots/ (SUMO); $out/paper/plots/ (the paper's figures);"
+echo "      $out/paper-tuned/plots/tuning.png (the paper's gains against tuned ones; check.txt says why)"
