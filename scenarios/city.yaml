@@ -14,7 +14,6 @@ plant:
   profile: triangular
   day_end_s: 7200
   vehicle_types: {electric: commuter_electric, combustion: commuter_combustion}
-  fixed_incentive: {suburb1: 5, suburb2: 6, suburb3: 5, suburb4: 6}
   search_limit_s: 900
   sumo_options: [--time-to-teleport, "300"]
 city: city
@@ -46,6 +45,9 @@ suburbs:
     reference: 400
     controller: {type: lag, alpha: 0, beta: 0.98, kappa: 0.000136723, feedforward: 5.84502}
     filter: {type: delay, steps: 1, initial: reference}
+# What a city without feedback might offer: a constant incentive (`compare` runs every policy).
+policies:
+  - {name: fixed, type: fixed, incentive: {suburb1: 5, suburb2: 6, suburb3: 5, suburb4: 6}}
 classes:
   - name: electric
     count: 600

@@ -12,7 +12,6 @@ plant:
   profile: triangular
   day_end_s: 5400
   vehicle_types: {electric: commuter_electric, combustion: commuter_combustion}
-  fixed_incentive: {suburb1: 5, suburb2: 6}
   sumo_options: [--time-to-teleport, "300"]
 city: city
 # --- designed by ergopark tune ---
@@ -33,6 +32,9 @@ suburbs:
     reference: 105
     controller: {type: lag, alpha: 0, beta: 0.98, kappa: 0.00154454, feedforward: 5.98593}
     filter: {type: delay, steps: 1, initial: reference}
+# What a city without feedback might offer: a constant incentive (`compare` runs every policy).
+policies:
+  - {name: fixed, type: fixed, incentive: {suburb1: 5, suburb2: 6}}
 classes:
   - name: electric
     count: 60

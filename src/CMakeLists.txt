@@ -1,8 +1,10 @@
 # One library per block of the paper's Fig. 2; dependencies point one way:
-# random, choice, control <- loop <- design, abstract, sumo <- scenario <- app.
+# random, choice, control <- policy <- loop <- design, abstract, sumo <- scenario <- app
+# (the YAML reader, ergopark_yaml in scenario/, sits under policy: policies read their own entries).
 add_subdirectory(random)
 add_subdirectory(choice)
 add_subdirectory(control)
+add_subdirectory(policy)
 add_subdirectory(loop)
 add_subdirectory(design)
 add_subdirectory(abstract)

@@ -35,7 +35,9 @@ foreach(source IN ITEMS
         unit/response_test.cpp
         unit/design_test.cpp
         unit/tuner_test.cpp
-        unit/rewrite_test.cpp)
+        unit/rewrite_test.cpp
+        unit/diagnose_statistics_test.cpp
+        unit/diagnose_test.cpp)
   ergopark_add_gtest(${source} unit)
 endforeach()
 

@@ -1,6 +1,8 @@
 #include "app/commands.hpp"
 
 #include "abstract/abstract_plant.hpp"
+#include "app/diagnose.hpp"
+#include "app/comparison.hpp"
 #include "app/experiment.hpp"
 #include "app/loop_analysis.hpp"
 #include "app/output.hpp"
@@ -52,6 +54,9 @@ struct RunArgs {
   std::vector<std::string> sumo_options;
   std::optional<std::size_t> workers;
   std::optional<std::string> resume;
+  std::string policy = "controlled";        // ensemble, run
+  std::vector<std::string> policies;        // compare (default: every policy of the scenario)
+  std::optional<std::size_t> from_step;     // compare's window
 };
 
 std::string format_poles(const control::StateSpace& system) {
@@ -133,7 +138,8 @@ int command_ensemble(const RunArgs& args, bool single_run) {
   RunSettings settings = settings_for(s, args, single_run ? 1 : s.ensemble.runs);
   settings.sumo_outputs = settings.sumo_outputs || single_run;
   settings.trace = single_run;
-  run_experiment(s, args.scenario, settings, args.out, Policy::controlled);
+  s.feedback_loop(args.policy);  // an unknown policy is bad input: say so before anything is created
+  run_experiment(s, args.scenario, settings, args.out, args.policy);
   return 0;
 }
 
@@ -142,44 +148,26 @@ int command_ensemble(const RunArgs& args, bool single_run) {
 int command_compare(const RunArgs& args) {
   if (args.out.empty()) bad_argument("--out", "expected an output directory");
   const scenario::Scenario s = load(args);
-  std::vector<std::pair<std::string, Policy>> policies{{"none", Policy::none}, {"controlled", Policy::controlled}};
-  if (s.sumo && s.sumo->fixed_incentive) policies.emplace_back("fixed", Policy::fixed);
+  // none first: every change is against it.
+  std::vector<std::string> policies{"none"};
+  for (const std::string& name : args.policies.empty() ? s.policy_names() : args.policies) {
+    s.feedback_loop(name);  // throws InputError for a policy the scenario does not have
+    if (std::find(policies.begin(), policies.end(), name) == policies.end()) policies.push_back(name);
+  }
+  const RunSettings settings = settings_for(s, args, s.ensemble.runs);
+  if (args.from_step && *args.from_step >= settings.steps)
+    bad_argument("--from-step", fmt::format("expected a step before the last ({}), found {}", settings.steps - 1,
+                                            *args.from_step));
+  const std::size_t from = args.from_step.value_or(settings.steps / 2);
   const fs::path out(args.out);
-  fmt::memory_buffer csv;
-  fmt::format_to(std::back_inserter(csv), "policy,metric,mean,std\n");
-  std::vector<std::vector<SignalSummary>> summaries;
-  for (const auto& [name, policy] : policies) {
-    const Outcome o = run_experiment(s, args.scenario, settings_for(s, args, s.ensemble.runs), out / name, policy);
-    summaries.push_back(summarise(o.layout, o.stats));
-    for (const SignalSummary& e : summaries.back())
-      fmt::format_to(std::back_inserter(csv), "{},{},{},{}\n", name, e.name, e.mean, e.std);
+  std::vector<PolicyOutcome> outcomes;
+  for (const std::string& name : policies) {
+    Outcome o = run_experiment(s, args.scenario, settings, out / name, name);
+    outcomes.push_back({name, std::move(o.layout), std::move(o.stats)});
   }
   if (!writes_outputs()) return 0;
-  write_atomically(out / "comparison.csv", fmt::to_string(csv));
-
-  fmt::memory_buffer md;
-  fmt::format_to(std::back_inserter(md), "# {}: what the incentives bought\n\n", s.name);
-  fmt::format_to(std::back_inserter(md), "Mean over runs and over the second half of the steps (+- the standard deviation "
-                                         "across runs). Change is relative to no incentives.\n\n| signal |");
-  for (const auto& p : policies) fmt::format_to(std::back_inserter(md), " {} |", p.first);
-  for (std::size_t i = 1; i < policies.size(); ++i) fmt::format_to(std::back_inserter(md), " change ({}) |", policies[i].first);
-  fmt::format_to(std::back_inserter(md), "\n|---|");
-  for (std::size_t i = 0; i < 2 * policies.size() - 1; ++i) fmt::format_to(std::back_inserter(md), "---:|");
-  fmt::format_to(std::back_inserter(md), "\n");
-  for (std::size_t k = 0; k < summaries.front().size(); ++k) {
-    const std::string& name = summaries.front()[k].name;
-    if (name.rfind("choices.", 0) == 0) continue;  // the table shows outcomes; choices are in the CSV
-    fmt::format_to(std::back_inserter(md), "| {} |", name);
-    for (const auto& sum : summaries) fmt::format_to(std::back_inserter(md), " {:.4g} +- {:.3g} |", sum[k].mean, sum[k].std);
-    const double base = summaries.front()[k].mean;
-    for (std::size_t i = 1; i < summaries.size(); ++i) {
-      const double v = summaries[i][k].mean;
-      if (base != 0.0) fmt::format_to(std::back_inserter(md), " {:+.1f}% |", 100.0 * (v - base) / std::abs(base));
-      else fmt::format_to(std::back_inserter(md), " {:+.4g} |", v - base);
-    }
-    fmt::format_to(std::back_inserter(md), "\n");
-  }
-  write_atomically(out / "comparison.md", fmt::to_string(md));
+  write_atomically(out / "comparison.csv", comparison_csv(s, outcomes, from));
+  write_atomically(out / "comparison.md", comparison_markdown(s, outcomes, from));
   spdlog::info("comparison of {} policies in {} (comparison.csv, comparison.md)", policies.size(), out.string());
   return 0;
 }
@@ -300,6 +288,9 @@ int run_cli(int argc, char** argv) {
                                           "checkpoint.json names scenario and settings); ends with the same "
                                           "results as an uninterrupted run");
     sub->add_flag("--quiet,-q", a.quiet, "No progress display");
+    if (!many_runs || sub->get_name() == "ensemble")
+      sub->add_option("--policy", a.policy, "The policy to follow: controlled (the suburbs' own controllers, the "
+                                            "default), none, or one of the scenario's `policies:`");
     sub->add_flag("--gui", a.gui, "SUMO scenarios: run in sumo-gui through libtraci, to watch");
     sub->add_option("--connect", a.connect, "SUMO scenarios: attach to a running `sumo --remote-port P` at HOST:P");
     sub->add_option("--sumo-option", a.sumo_options, "SUMO scenarios: extra SUMO option words, passed through "
@@ -318,6 +309,11 @@ int run_cli(int argc, char** argv) {
                                                     "(if it names one) a fixed incentive, on common random numbers; "
                                                     "write comparison.csv and comparison.md");
   add_run_options(compare, cmp, true);
+  compare->add_option("--policies", cmp.policies, "Policies to compare, besides none (default: all of the "
+                                                  "scenario's: controlled and its `policies:`)")
+      ->delimiter(',');
+  compare->add_option("--from-step", cmp.from_step, "First step of the window the tables summarise (default: the "
+                                                    "second half)");
 
   ProbabilityArgs prob;
   CLI::App* probabilities = app.add_subcommand(
@@ -328,6 +324,8 @@ int run_cli(int argc, char** argv) {
   probabilities->add_option("--max-incentive", prob.max_incentive, "Largest incentive on the grid")->capture_default_str();
   probabilities->add_option("--points", prob.points, "Grid points per incentive")->capture_default_str();
 
+  DiagnoseArgs diagnose_args;
+  const CLI::App* diagnose = add_diagnose_command(app, diagnose_args);
 
   try {
     app.parse(argc, argv);
@@ -348,6 +346,7 @@ int run_cli(int argc, char** argv) {
   if (*ensemble) return command_ensemble(ens, false);
   if (*run_cmd) return command_ensemble(run, true);
   if (*compare) return command_compare(cmp);
+  if (*diagnose) return command_diagnose(diagnose_args);
   return command_probabilities(prob);
 }
 

@@ -55,14 +55,6 @@ loop::EnsembleResult run_anywhere(const loop::FeedbackLoop& loop, const loop::Pl
   return loop::run_ensemble_until_stopped(loop, make_plant, layout, options);
 }
 
-const char* policy_name(Policy p) { return p == Policy::controlled ? "controlled" : p == Policy::none ? "none" : "fixed"; }
-
-Policy policy_from(const std::string& name) {
-  if (name == "none") return Policy::none;
-  if (name == "fixed") return Policy::fixed;
-  return Policy::controlled;
-}
-
 void on_signal(int) {
   loop::request_stop();
   std::signal(SIGINT, SIG_DFL);  // a second signal ends the process at once
@@ -81,14 +73,14 @@ loop::SignalLayout layout_of(const scenario::Scenario& s) {
 }
 
 loop::PlantFactory plant_factory(const scenario::Scenario& s, const RunSettings& settings, const fs::path& out) {
-  if (!s.sumo) return [&s] { return std::make_unique<abstract::AbstractPlant>(s.classes); };
+  if (!s.sumo) return [&s] { return std::make_unique<abstract::AbstractPlant>(s.classes, std::nullopt, s.events.classes); };
   sumo::SumoSettings sumo = *s.sumo;
   sumo.transport = settings.transport;
   sumo.sumo_options.insert(sumo.sumo_options.end(), settings.sumo_options.begin(), settings.sumo_options.end());
   std::optional<fs::path> sumo_dir;
   if (settings.sumo_outputs) sumo_dir = out / "sumo";
   return [&s, sumo, sumo_dir] {
-    return sumo::make_sumo_plant(sumo::PlantRequest{sumo, s.suburb_names(), s.city, s.classes, sumo_dir});
+    return sumo::make_sumo_plant(sumo::PlantRequest{sumo, s.suburb_names(), s.city, s.classes, sumo_dir, s.events.classes});
   };
 }
 
@@ -112,9 +104,9 @@ class Trace {
   fmt::memory_buffer text_;
 };
 
-void write_results(const scenario::Scenario& s, const std::string& scenario_path, const RunSettings& settings,
-                   const fs::path& out, const loop::SignalLayout& layout, const loop::EnsembleResult& result,
-                   double wall_s) {
+void write_results(const scenario::Scenario& s, const std::string& scenario_path, const std::string& policy,
+                   const RunSettings& settings, const fs::path& out, const loop::SignalLayout& layout,
+                   const loop::EnsembleResult& result, double wall_s) {
   write_atomically(out / "stats.csv", stats_csv(layout, result.stats));
   nlohmann::json references = nlohmann::json::object();
   for (const auto& sub : s.suburbs) references[sub.name] = sub.control.reference;
@@ -122,6 +114,8 @@ void write_results(const scenario::Scenario& s, const std::string& scenario_path
   for (const SignalSummary& e : summarise(layout, result.stats)) signals[e.name] = {{"mean", e.mean}, {"std", e.std}};
   const nlohmann::json summary = {{"scenario", {{"name", s.name}, {"path", scenario_path}, {"text", s.source}}},
                                   {"plant", s.sumo ? "sumo" : "abstract"},
+                                  {"policy", policy},
+                                  {"event_steps", s.events.steps},
                                   {"complete", result.complete},
                                   {"seed", settings.seed},
                                   {"runs", result.runs_merged},
@@ -135,12 +129,12 @@ void write_results(const scenario::Scenario& s, const std::string& scenario_path
   write_atomically(out / "summary.json", summary.dump(2) + "\n");
 }
 
-void write_checkpoint(const std::string& scenario_path, const scenario::Scenario& s, Policy policy,
+void write_checkpoint(const std::string& scenario_path, const scenario::Scenario& s, const std::string& policy,
                       const RunSettings& settings, const loop::EnsembleResult& result, const fs::path& out) {
   nlohmann::json j = {{"about", "ergopark checkpoint: continue with `ergopark ensemble --resume DIR`"},
                       {"scenario_path", scenario_path},
                       {"scenario_text", s.source},
-                      {"policy", policy_name(policy)},
+                      {"policy", policy},
                       {"runs", settings.runs},
                       {"steps", settings.steps},
                       {"seed", settings.seed},
@@ -156,10 +150,10 @@ void write_checkpoint(const std::string& scenario_path, const scenario::Scenario
 }
 
 Outcome run_from(const scenario::Scenario& s, const std::string& scenario_path, RunSettings settings,
-                 const fs::path& out, Policy policy, std::optional<loop::StepStatistics> resume,
+                 const fs::path& out, const std::string& policy, std::optional<loop::StepStatistics> resume,
                  std::size_t resume_batches) {
   const loop::SignalLayout layout = layout_of(s);
-  const loop::FeedbackLoop loop = policy_loop(s, policy);
+  const loop::FeedbackLoop loop = s.feedback_loop(policy);
   loop::EnsembleOptions options;
   options.runs = settings.runs;
   options.steps = settings.steps;
@@ -202,7 +196,7 @@ Outcome run_from(const scenario::Scenario& s, const std::string& scenario_path, 
     if (result.interrupted) throw loop::Interrupted();
     return Outcome{layout, std::move(result.stats)};
   }
-  if (result.runs_merged > 0) write_results(s, scenario_path, settings, out, layout, result, wall_s);
+  if (result.runs_merged > 0) write_results(s, scenario_path, policy, settings, out, layout, result, wall_s);
   if (result.complete) {
     fs::remove(out / "checkpoint.json");
     spdlog::info("{} runs in {:.3f} s; results in {} (stats.csv, summary.json{}{})", settings.runs, wall_s,
@@ -218,18 +212,8 @@ Outcome run_from(const scenario::Scenario& s, const std::string& scenario_path, 
 
 }  // namespace
 
-loop::FeedbackLoop policy_loop(const scenario::Scenario& s, Policy policy) {
-  if (policy == Policy::controlled) return s.feedback_loop();
-  std::vector<loop::SuburbControl> controls;
-  for (std::size_t j = 0; j < s.suburbs.size(); ++j) {
-    const double offset = policy == Policy::fixed ? s.sumo->fixed_incentive->at(j) : 0.0;
-    controls.push_back({s.suburbs[j].control.reference, control::Controller::constant(offset), s.suburbs[j].control.filter});
-  }
-  return loop::FeedbackLoop(std::move(controls));
-}
-
 Outcome run_experiment(const scenario::Scenario& s, const std::string& scenario_path, RunSettings settings,
-                       const fs::path& out, Policy policy) {
+                       const fs::path& out, const std::string& policy) {
   return run_from(s, scenario_path, std::move(settings), out, policy, std::nullopt, 0);
 }
 
@@ -261,7 +245,7 @@ Outcome resume_experiment(const fs::path& out, bool quiet) {
   const std::size_t signals = layout_of(s).size();
   if (batches > 0) stats = loop::deserialise(settings.steps, signals, j.at("statistics").get<std::vector<double>>());
   spdlog::info("resuming {} after {} finished batches", out.string(), batches);
-  return run_from(s, path, settings, out, policy_from(j.at("policy").get<std::string>()), std::move(stats), batches);
+  return run_from(s, path, settings, out, j.at("policy").get<std::string>(), std::move(stats), batches);
 }
 
 void use_mpi_if_launched([[maybe_unused]] int& argc, [[maybe_unused]] char**& argv) {

@@ -14,10 +14,6 @@
 
 namespace ergopark::app {
 
-// A policy of `compare`: the scenario's controllers, no incentives, or its fixed incentive.
-enum class Policy { controlled, none, fixed };
-loop::FeedbackLoop policy_loop(const scenario::Scenario& s, Policy policy);
-
 struct RunSettings {
   std::size_t runs = 1;
   std::size_t steps = 1;
@@ -36,10 +32,10 @@ struct Outcome {
   loop::StepStatistics stats;
 };
 
-// Runs and writes DIR/stats.csv and DIR/summary.json. If stopped by a signal, writes what finished plus
+// Runs under the named policy (one of s.policies) and writes DIR/stats.csv and DIR/summary.json. If stopped by a signal, writes what finished plus
 // DIR/checkpoint.json and throws loop::Interrupted; if a run fails, writes what finished and rethrows.
 Outcome run_experiment(const scenario::Scenario& s, const std::string& scenario_path, RunSettings settings,
-                       const std::filesystem::path& out, Policy policy);
+                       const std::filesystem::path& out, const std::string& policy = "controlled");
 
 // Continues the stopped experiment in DIR (its checkpoint.json names the scenario, policy and settings).
 Outcome resume_experiment(const std::filesystem::path& out, bool quiet);

@@ -22,28 +22,15 @@ double max_of(const std::vector<double>& v) { return v.empty() ? 0.0 : *std::max
 
 }  // namespace
 
-choice::Population scenario_population(const scenario::Scenario& s) {
-  random::Rng taste = random::make_rng(s.ensemble.seed, 0);
-  return choice::Population(s.classes, taste);
-}
-
-std::vector<std::optional<control::Limits>> scenario_limits(const scenario::Scenario& s) {
-  std::vector<std::optional<control::Limits>> limits;
-  for (const auto& sub : s.suburbs) limits.push_back(sub.control.controller.limits());
-  return limits;
-}
-
 LoopReport analyse_loop(const scenario::Scenario& s) {
-  const choice::Population population = scenario_population(s);
-  std::vector<double> reference;
+  const choice::Population population = s.population();
   std::vector<loop::SuburbControl> controls;
   bool theorem = true;
   for (const auto& sub : s.suburbs) {
-    reference.push_back(sub.control.reference);
     controls.push_back(sub.control);
     theorem = theorem && sub.control.controller.system().is_stable() && sub.control.filter.is_stable();
   }
-  LoopReport r{design::operating_point(population, reference, scenario_limits(s)), {}, {}, theorem};
+  LoopReport r{design::operating_point(population, s.references(), s.incentive_limits()), {}, {}, theorem};
   r.loop = design::analyse(controls, r.point.jacobian(), r.point.covariance());
   if (!r.loop.stable) r.swing = design::mean_field_swing(s.feedback_loop(), population);
   return r;
@@ -91,6 +78,12 @@ std::string format_report(const scenario::Scenario& s, const LoopReport& r) {
   if (!r.loop.stable)
     out += "  (Theorem 1's invariant measure is then a herding one; `ergopark tune` designs gains that hold the "
            "references)\n";
+  out += "Policies (ensemble/run --policy NAME; compare runs them all):\n";
+  for (const auto& p : s.policies)
+    out += fmt::format("  {}: {}; {}\n", p.name, p.policy->describe(),
+                       p.policy->linear_time_invariant() ? "LTI: Theorem 1 covers it (with stable blocks)"
+                                                         : "not LTI: Theorem 1 does not cover it");
+  if (!s.events.empty()) out += fmt::format("Events at steps {}\n", fmt::join(s.events.steps, ", "));
   return out;
 }
 
@@ -128,7 +121,12 @@ nlohmann::json report_json(const scenario::Scenario& s, const LoopReport& r) {
     loop["spread_ratio"] = r.loop.spread_ratio();
     loop["settling_steps"] = *r.loop.settling_steps;
   }
+  nlohmann::json policies = nlohmann::json::array();
+  for (const auto& p : s.policies)
+    policies.push_back({{"name", p.name}, {"describe", p.policy->describe()}, {"lti", p.policy->linear_time_invariant()}});
   return {{"scenario", s.name},
+          {"policies", policies},
+          {"event_steps", s.events.steps},
           {"theorem1_precondition", r.theorem_precondition},
           {"linearised_loop", loop},
           {"suburbs", suburbs}};

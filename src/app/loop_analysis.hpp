@@ -22,10 +22,6 @@ struct LoopReport {
   bool theorem_precondition = false;  // every controller and filter stable
 };
 
-// The scenario's drivers as one population (mixed-logit tastes drawn as run 0 of the seed draws them).
-choice::Population scenario_population(const scenario::Scenario& s);
-std::vector<std::optional<control::Limits>> scenario_limits(const scenario::Scenario& s);
-
 LoopReport analyse_loop(const scenario::Scenario& s);
 
 // The report as `check` prints it and as `check --json` writes it.

@@ -36,9 +36,10 @@ std::string stats_csv(const loop::SignalLayout& layout, const loop::StepStatisti
   return fmt::to_string(out);
 }
 
-std::vector<SignalSummary> summarise(const loop::SignalLayout& layout, const loop::StepStatistics& stats) {
+std::vector<SignalSummary> summarise(const loop::SignalLayout& layout, const loop::StepStatistics& stats,
+                                     std::optional<std::size_t> from_step) {
   std::vector<SignalSummary> summary;
-  const std::size_t first = stats.steps() / 2;
+  const std::size_t first = std::min(from_step.value_or(stats.steps() / 2), stats.steps() - 1);
   const double n = static_cast<double>(stats.steps() - first);
   for (std::size_t s = 0; s < layout.size(); ++s) {
     SignalSummary entry{layout.names()[s], 0.0, 0.0};

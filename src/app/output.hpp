@@ -5,6 +5,7 @@
 #include "loop/step_statistics.hpp"
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -15,13 +16,14 @@ void write_atomically(const std::filesystem::path& path, std::string_view conten
 // Long form: step,signal,mean,std,min,max; std is the sample standard deviation across runs.
 std::string stats_csv(const loop::SignalLayout& layout, const loop::StepStatistics& stats);
 
-// Per signal: mean over runs and steps K/2..K-1 of the per-step means, and the per-step standard
-// deviation across runs averaged over the same steps.
+// Per signal: mean over runs and steps K/2..K-1 (or from_step..K-1) of the per-step means, and the
+// per-step standard deviation across runs averaged over the same steps.
 struct SignalSummary {
   std::string name;
   double mean = 0.0;
   double std = 0.0;
 };
-std::vector<SignalSummary> summarise(const loop::SignalLayout& layout, const loop::StepStatistics& stats);
+std::vector<SignalSummary> summarise(const loop::SignalLayout& layout, const loop::StepStatistics& stats,
+                                     std::optional<std::size_t> from_step = std::nullopt);
 
 }  // namespace ergopark::app

@@ -98,7 +98,7 @@ PlantModel identify(const scenario::Scenario& s, const LoopReport& r, std::size_
   for (std::size_t j = 0; j < m; ++j)
     gap(static_cast<Eigen::Index>(j)) = s.suburbs[j].control.reference - beta(0, static_cast<Eigen::Index>(j));
   const Eigen::VectorXd step = model.jacobian.fullPivLu().solve(gap);
-  const auto limits = scenario_limits(s);
+  const auto limits = s.incentive_limits();
   model.operating_incentive = r.point.incentive;
   for (std::size_t j = 0; j < m; ++j) {
     double& pi = model.operating_incentive[j];

@@ -219,6 +219,11 @@ std::size_t Population::sample_driver(std::size_t driver, std::span<const double
   return draw_location(utility, rng);
 }
 
+const ClassesFrom* change_at(std::span<const ClassesFrom> changes, std::size_t k) {
+  const auto it = std::find_if(changes.begin(), changes.end(), [k](const ClassesFrom& c) { return c.step == k; });
+  return it == changes.end() ? nullptr : &*it;
+}
+
 std::vector<double> random_choice_probabilities(std::size_t classes, std::size_t locations, random::Rng& rng) {
   std::vector<double> p(classes * locations);
   for (std::size_t c = 0; c < classes; ++c) {

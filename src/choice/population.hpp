@@ -35,6 +35,16 @@ struct DriverClass {
   Taste taste;
 };
 
+// The classes in force from a step on (events: a fare rise, demand growth, ...). A run starts with its
+// initial classes; each change replaces them all from its step until the next change.
+struct ClassesFrom {
+  std::size_t step = 0;
+  std::vector<DriverClass> classes;
+};
+
+// The change that starts at step k, if any (changes sorted by step).
+const ClassesFrom* change_at(std::span<const ClassesFrom> changes, std::size_t k);
+
 // Random initial conditions (the paper's Section IV): for each class, choice probabilities drawn
 // uniformly on the simplex (Dirichlet(1, ..., 1)); classes x locations, row-major.
 std::vector<double> random_choice_probabilities(std::size_t classes, std::size_t locations, random::Rng& rng);

@@ -11,6 +11,7 @@ SignalLayout::SignalLayout(std::vector<std::string> suburbs, std::string city, s
   for (const auto& l : all) names_.push_back("occupancy." + l);
   for (const auto& c : classes_)
     for (const auto& l : all) names_.push_back("choices." + c + "." + l);
+  for (const auto& s : suburbs_) names_.push_back("swing." + s);
   for (const auto& m : metrics_) names_.push_back("metric." + m);
 }
 

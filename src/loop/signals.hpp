@@ -4,6 +4,7 @@
 //   error.<suburb>      (M)   e[k] = r - yhat[k], the controllers' inputs
 //   occupancy.<location>(M+1) y[k], realised occupancy per location (City last)
 //   choices.<class>.<location> (classes x (M+1)) drivers of each class choosing each location
+//   swing.<suburb>      (M)   |y_j[k] - y_j[k-1]|, the day-to-day swing of each suburb's occupancy (0 at k = 0)
 //   metric.<name>       plant-specific metrics (e.g. SUMO congestion figures)
 #include <span>
 #include <string>
@@ -33,6 +34,9 @@ class SignalLayout {
   std::span<double> occupancy(std::span<double> row) const { return row.subspan(2 * num_suburbs(), num_locations()); }
   std::span<double> choices(std::span<double> row) const {
     return row.subspan(2 * num_suburbs() + num_locations(), num_classes() * num_locations());
+  }
+  std::span<double> swing(std::span<double> row) const {
+    return row.subspan(2 * num_suburbs() + num_locations() * (1 + num_classes()), num_suburbs());
   }
   std::span<double> metrics(std::span<double> row) const { return row.subspan(size() - num_metrics()); }
 

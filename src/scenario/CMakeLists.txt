@@ -1,4 +1,10 @@
-add_library(ergopark_scenario input_error.cpp yaml_reader.cpp scenario.cpp rewrite.cpp)
+# The YAML reader (every problem at once, with positions) is its own library: policies read their own
+# entries with it, and the scenario depends on the policies.
+add_library(ergopark_yaml input_error.cpp yaml_reader.cpp)
+target_include_directories(ergopark_yaml PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(ergopark_yaml PUBLIC yaml-cpp fmt::fmt PRIVATE ergopark_options)
+
+add_library(ergopark_scenario scenario.cpp rewrite.cpp)
 target_include_directories(ergopark_scenario PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(ergopark_scenario PUBLIC ergopark_loop ergopark_choice ergopark_control ergopark_sumo_settings yaml-cpp fmt::fmt
+target_link_libraries(ergopark_scenario PUBLIC ergopark_yaml ergopark_loop ergopark_design ergopark_choice ergopark_control ergopark_sumo_settings yaml-cpp fmt::fmt
                       PRIVATE ergopark_options)

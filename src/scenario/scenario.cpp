@@ -1,8 +1,13 @@
 #include "scenario/scenario.hpp"
 
+#include "design/operating_point.hpp"
+#include "policy/fixed.hpp"
+#include "policy/lti.hpp"
+#include "policy/registry.hpp"
 #include "scenario/yaml_reader.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cmath>
@@ -365,8 +370,10 @@ std::optional<sumo::SumoSettings> parse_sumo(MapReader& pm, const std::filesyste
     else
       for (const auto& o : options) s.sumo_options.push_back(o.as<std::string>(""));
   }
-  if (YAML::Node fixed = pm.child("fixed_incentive", false); fixed.IsDefined()) {
-    if (auto values = location_values(pm, "fixed_incentive", suburbs, true)) s.fixed_incentive = *values;
+  if (pm.has("fixed_incentive")) {
+    pm.child("fixed_incentive", false);
+    pm.report("fixed_incentive", "a fixed incentive is a policy now, for every plant: "
+                                 "policies: [{name: fixed, type: fixed, incentive: {suburb: value} or auto}]");
   }
   if (d.size() != before) return std::nullopt;
   return s;
@@ -413,7 +420,142 @@ void check_unique_names(Diagnostics& d, const YAML::Node& root, const Scenario& 
                "expected a class name not used before, found '" + s.classes[i].name + "' again");
 }
 
+// `policies:`: each entry {name, type, ...parameters}, built by its type's registered parser.
+void parse_policies(MapReader& top, Scenario& s) {
+  Diagnostics& d = top.diagnostics();
+  std::vector<control::Controller> controllers;
+  for (const auto& sub : s.suburbs) controllers.push_back(sub.control.controller);
+  s.policies.push_back({"controlled", std::make_shared<policy::LtiPolicy>(std::move(controllers))});
+  s.policies.push_back({"none", std::make_shared<policy::FixedPolicy>(std::vector<double>(s.suburbs.size(), 0.0),
+                                                                      "no incentives")});
+  const YAML::Node list = top.child("policies", false);
+  if (!list.IsDefined()) return;
+  if (!list.IsSequence()) {
+    top.report("policies", "expected a list of {name, type, ...}, found " + describe(list));
+    return;
+  }
+  std::optional<std::vector<double>> operating;
+  const policy::Context context{s.suburb_names(), [&] {
+                                  if (!operating) operating = design::operating_point(s.population(), s.references(),
+                                                                                     s.incentive_limits()).incentive;
+                                  return *operating;
+                                }};
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    MapReader entry(d, list[i], fmt::format("policies[{}]", i));
+    if (!entry.ok()) continue;
+    const std::string name = name_of(entry).value_or("");
+    const bool taken = std::any_of(s.policies.begin(), s.policies.end(), [&](const auto& p) { return p.name == name; });
+    if (!name.empty() && taken)
+      entry.report("name", fmt::format("expected a policy name not used before ({} are built in), found '{}'",
+                                       "controlled and none", name));
+    const std::string type = entry.text("type", true).value_or("");
+    const auto registered = policy::registry();
+    const auto it = std::find_if(registered.begin(), registered.end(), [&](const auto& r) { return type == r.type; });
+    std::shared_ptr<const policy::Policy> built;
+    if (it != registered.end()) {
+      built = it->parse(entry, context);
+    } else if (entry.has("type")) {
+      std::vector<std::string> types;
+      for (const auto& r : registered) types.emplace_back(r.type);
+      entry.report("type", fmt::format("expected one of {}, found '{}'", fmt::join(types, ", "), type));
+    }
+    entry.finish();
+    if (built && !taken && !name.empty()) s.policies.push_back({name, std::move(built)});
+  }
+}
+
+// Overrides `over` laid onto `base`, key by key (maps merge, anything else replaces).
+YAML::Node merged(const YAML::Node& base, const YAML::Node& over) {
+  if (!base.IsDefined() || !base.IsMap() || !over.IsMap()) return YAML::Clone(over);
+  YAML::Node out = YAML::Clone(base);
+  for (const auto& entry : over) out[entry.first.Scalar()] = merged(base[entry.first.Scalar()], entry.second);
+  return out;
+}
+
+// `events:`: from `step` on, class keys ({class: {utility: ..., attributes: ..., count: ...}}) and
+// references ({suburb: {reference: r}}) change; changes accumulate in step order.
+void parse_events(MapReader& top, const YAML::Node& root, Scenario& s, const std::vector<std::string>& locations) {
+  Diagnostics& d = top.diagnostics();
+  const YAML::Node list = top.child("events", false);
+  if (!list.IsDefined()) return;
+  if (!list.IsSequence()) {
+    top.report("events", "expected a list of {step, classes, suburbs}, found " + describe(list));
+    return;
+  }
+  const std::vector<std::string> suburbs = s.suburb_names();
+  std::vector<YAML::Node> class_nodes;
+  for (const auto& c : root["classes"]) class_nodes.push_back(YAML::Clone(c));
+  std::vector<double> reference = s.references();
+  std::size_t previous = 0;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    MapReader event(d, list[i], fmt::format("events[{}]", i));
+    if (!event.ok()) continue;
+    const std::size_t before = d.size();
+    const long long step = event.integer("step", true).value_or(0);
+    event.check("step", step > static_cast<long long>(previous),
+                fmt::format("a step after {} (events come in step order, from step 1)", previous),
+                static_cast<double>(step));
+    previous = static_cast<std::size_t>(std::max(step, 0LL));
+    if (YAML::Node classes = event.child("classes", false); classes.IsDefined()) {
+      MapReader cm(d, classes, event.key_path("classes"));
+      for (std::size_t c = 0; c < s.classes.size(); ++c)
+        if (YAML::Node over = cm.child(s.classes[c].name, false); over.IsDefined()) {
+          if (s.sumo && over.IsMap() && over["count"])
+            cm.report(s.classes[c].name, "a count event needs an abstract plant (SUMO homes are drawn per run)");
+          class_nodes[c] = merged(class_nodes[c], over);
+        }
+      cm.finish();
+      std::vector<choice::DriverClass> changed;
+      for (std::size_t c = 0; c < class_nodes.size(); ++c)
+        if (auto parsed = parse_class(d, class_nodes[c], cm.key_path(s.classes[c].name), suburbs, locations))
+          changed.push_back(std::move(*parsed));
+      if (d.size() == before) s.events.classes.push_back({previous, std::move(changed)});
+    }
+    if (YAML::Node subs = event.child("suburbs", false); subs.IsDefined()) {
+      MapReader sm(d, subs, event.key_path("suburbs"));
+      for (std::size_t j = 0; j < suburbs.size(); ++j)
+        if (YAML::Node over = sm.child(suburbs[j], false); over.IsDefined()) {
+          MapReader om(d, over, sm.key_path(suburbs[j]));
+          if (auto r = om.number("reference", true)) {
+            om.check("reference", *r >= 0.0, "a reference >= 0 (drivers)", *r);
+            reference[j] = *r;
+          }
+          om.finish();
+        }
+      sm.finish();
+      if (d.size() == before) s.events.references.push_back({previous, reference});
+    }
+    event.finish();
+    if (d.size() == before) s.events.steps.push_back(previous);
+  }
+  if (!s.events.empty() && s.sumo && s.sumo->time_scale == sumo::TimeScale::within_day)
+    top.report("events", "expected events on an abstract or day_to_day plant (within a day they would need times)");
+}
+
 }  // namespace
+
+std::vector<double> Scenario::references() const {
+  std::vector<double> r;
+  for (const auto& sub : suburbs) r.push_back(sub.control.reference);
+  return r;
+}
+
+choice::Population Scenario::population() const {
+  random::Rng taste = random::make_rng(ensemble.seed, 0);
+  return choice::Population(classes, taste);
+}
+
+std::vector<std::optional<control::Limits>> Scenario::incentive_limits() const {
+  std::vector<std::optional<control::Limits>> limits;
+  for (const auto& sub : suburbs) limits.push_back(sub.control.controller.limits());
+  return limits;
+}
+
+std::vector<std::string> Scenario::policy_names() const {
+  std::vector<std::string> names;
+  for (const auto& p : policies) names.push_back(p.name);
+  return names;
+}
 
 std::size_t Scenario::num_drivers() const {
   std::size_t n = 0;
@@ -433,10 +575,15 @@ std::vector<std::string> Scenario::class_names() const {
   return names;
 }
 
-loop::FeedbackLoop Scenario::feedback_loop() const {
+loop::FeedbackLoop Scenario::feedback_loop(std::string_view policy) const {
   std::vector<loop::SuburbControl> controls;
   for (const auto& s : suburbs) controls.push_back(s.control);
-  return loop::FeedbackLoop(std::move(controls));
+  const auto it = std::find_if(policies.begin(), policies.end(), [&](const auto& p) { return p.name == policy; });
+  if (it == policies.end())
+    throw InputError({Problem{"command line", 0, 0, "--policy",
+                              fmt::format("expected one of the scenario's policies ({}), found '{}'",
+                                          fmt::join(policy_names(), ", "), policy)}});
+  return loop::FeedbackLoop(controls, it->policy, events.references);
 }
 
 loop::SignalLayout Scenario::signal_layout(std::vector<std::string> metrics) const {
@@ -497,6 +644,12 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
       s.ensemble.seed = static_cast<std::uint64_t>(std::max(0LL, *seed));
     }
     em.finish();
+  }
+  if (d.empty()) {
+    parse_policies(top, s);
+    parse_events(top, root, s, locations);
+  } else {
+    top.child("policies", false), top.child("events", false);  // known keys; parsed once the rest is valid
   }
   top.finish();
 

@@ -4,9 +4,12 @@
 #include "choice/population.hpp"
 #include "loop/feedback_loop.hpp"
 #include "loop/signals.hpp"
+#include "policy/policy.hpp"
 #include "sumo/settings.hpp"
 
 #include <cstdint>
+#include <memory>
+#include <string_view>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -23,6 +26,22 @@ struct Suburb {
   loop::SuburbControl control;
 };
 
+// A policy a run may follow (`--policy NAME`): `controlled` (the suburbs' own controllers), `none`,
+// and those the scenario's `policies:` list names.
+struct NamedPolicy {
+  std::string name;
+  std::shared_ptr<const policy::Policy> policy;
+};
+
+// What changes while a run goes on (`events:`), the same under every policy: from `step` on, the
+// driver classes and the references in force. Each change holds everything, not just what changed.
+struct Events {
+  std::vector<std::size_t> steps;                     // every step at which something changes, sorted
+  std::vector<choice::ClassesFrom> classes;           // class changes
+  std::vector<loop::ReferencesFrom> references;       // reference changes
+  bool empty() const { return steps.empty(); }
+};
+
 struct EnsembleDefaults {
   std::size_t runs = 100;
   std::size_t steps = 100;
@@ -36,14 +55,24 @@ struct Scenario {
   std::string description;
   std::string city;
   std::vector<Suburb> suburbs;
-  std::vector<choice::DriverClass> classes;
+  std::vector<choice::DriverClass> classes;  // at step 0
+  std::vector<NamedPolicy> policies;         // controlled, none, then the file's `policies:`
+  Events events;
   EnsembleDefaults ensemble;
   std::optional<sumo::SumoSettings> sumo;  // set when plant.type is sumo
 
-  std::size_t num_drivers() const;
+  std::size_t num_drivers() const;  // at step 0
+  std::vector<double> references() const;  // at step 0
+  // The drivers as one population (mixed-logit tastes drawn as run 0 of the seed draws them), and each
+  // suburb's incentive limits: what the logit model (pi*, the linearisation) is computed from.
+  choice::Population population() const;
+  std::vector<std::optional<control::Limits>> incentive_limits() const;
   std::vector<std::string> suburb_names() const;
   std::vector<std::string> class_names() const;
-  loop::FeedbackLoop feedback_loop() const;
+  // The loop under the named policy (default: the suburbs' own controllers), with the events'
+  // reference changes. Throws InputError naming the policies there are for an unknown name.
+  loop::FeedbackLoop feedback_loop(std::string_view policy = "controlled") const;
+  std::vector<std::string> policy_names() const;
   loop::SignalLayout signal_layout(std::vector<std::string> metrics = {}) const;
 };
 

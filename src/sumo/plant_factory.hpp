@@ -21,6 +21,7 @@ struct PlantRequest {
   std::string city;
   std::vector<choice::DriverClass> classes;
   std::optional<std::filesystem::path> outputs;  // where SUMO's outputs go, if kept
+  std::vector<choice::ClassesFrom> class_changes;  // events: the classes from a day on (counts fixed)
 };
 
 // A SumoPlant (see sumo_plant.hpp). Throws SumoError-like std::runtime_error if the plant library

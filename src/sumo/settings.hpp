@@ -54,7 +54,6 @@ struct SumoSettings {
   std::optional<double> search_limit_s;
   std::map<std::string, std::string> vehicle_types;  // class -> SUMO vType
   std::vector<std::string> sumo_options;             // passed through to SUMO
-  std::optional<std::vector<double>> fixed_incentive;  // per suburb, for `compare`
   Transport transport;
 };
 

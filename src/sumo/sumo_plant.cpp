@@ -38,9 +38,10 @@ struct SumoPlant::Totals {
 };
 
 SumoPlant::SumoPlant(SumoSettings settings, std::vector<std::string> suburbs, std::string city,
-                     std::vector<choice::DriverClass> classes, std::optional<std::filesystem::path> outputs)
+                     std::vector<choice::DriverClass> classes, std::optional<std::filesystem::path> outputs,
+                     std::vector<choice::ClassesFrom> class_changes)
     : settings_(std::move(settings)), locations_(std::move(suburbs)), classes_(std::move(classes)),
-      outputs_(std::move(outputs)) {
+      class_changes_(std::move(class_changes)), outputs_(std::move(outputs)) {
   locations_.push_back(std::move(city));
   for (std::size_t l = 0; l < locations_.size(); ++l)
     for (const auto& area : settings_.network.parking_areas.at(locations_[l])) area_location_[area] = l;
@@ -113,6 +114,7 @@ std::vector<std::string> SumoPlant::day_options(std::size_t day, std::uint64_t s
 void SumoPlant::start_run(std::uint64_t run, random::Rng& rng) {
   run_ = run;
   route_edges_.clear();  // routing results stay within a run, so runs do not depend on each other
+  taste_rng_ = rng;
   population_.emplace(classes_, rng);
   initial_probabilities_ =
       choice::random_choice_probabilities(population_->num_classes(), population_->num_locations(), rng);
@@ -124,6 +126,10 @@ void SumoPlant::start_run(std::uint64_t run, random::Rng& rng) {
 
 void SumoPlant::begin_day(std::size_t day, random::Rng& rng) {
   day_ = day;
+  if (const choice::ClassesFrom* change = choice::change_at(class_changes_, day)) {
+    random::Rng taste = *taste_rng_;  // the same drivers keep the same tastes
+    population_.emplace(change->classes, taste);
+  }
   traffic_->begin(day_options(day, sumo_seed_ + day));
   if (area_edge_.empty())
     for (const auto& [area, location] : area_location_) area_edge_[area] = traffic_->parking_area_edge(area);
@@ -338,5 +344,5 @@ void SumoPlant::step(std::size_t k, std::span<const double> incentive, random::R
 // The entry point plant_factory.cpp looks up after loading this library.
 extern "C" ergopark::loop::Plant* ergopark_make_sumo_plant(const ergopark::sumo::PlantRequest* request) {
   return new ergopark::sumo::SumoPlant(request->settings, request->suburbs, request->city, request->classes,
-                                       request->outputs);
+                                       request->outputs, request->class_changes);
 }

@@ -32,8 +32,11 @@ namespace ergopark::sumo {
 class SumoPlant final : public loop::Plant {
  public:
   // outputs: where SUMO's own outputs go (run<r>/day<k>/ or run<r>/), or none.
+  // class_changes (events, day_to_day only) replace the classes' tastes from their day on; the number
+  // of commuters per class stays, since homes are drawn once per run.
   SumoPlant(SumoSettings settings, std::vector<std::string> suburbs, std::string city,
-            std::vector<choice::DriverClass> classes, std::optional<std::filesystem::path> outputs);
+            std::vector<choice::DriverClass> classes, std::optional<std::filesystem::path> outputs,
+            std::vector<choice::ClassesFrom> class_changes = {});
   ~SumoPlant() override;
 
   void start_run(std::uint64_t run, random::Rng& rng) override;
@@ -77,6 +80,8 @@ class SumoPlant final : public loop::Plant {
   SumoSettings settings_;
   std::vector<std::string> locations_;  // suburbs then city
   std::vector<choice::DriverClass> classes_;
+  std::vector<choice::ClassesFrom> class_changes_;
+  std::optional<random::Rng> taste_rng_;  // the run's taste draws, replayed when classes change
   std::optional<std::filesystem::path> outputs_;
   std::unique_ptr<Traffic> traffic_;
   std::optional<choice::Population> population_;

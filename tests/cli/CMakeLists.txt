@@ -65,8 +65,8 @@ ergopark_cli_test(ensemble
                   -DEXPECT_EXIT=0 "-DREMOVE_FIRST=${ensemble_out}"
                   "-DEXPECT_FILES=${ensemble_out}/stats.csv|${ensemble_out}/summary.json"
                   "-DFIRST_LINE=${ensemble_out}/stats.csv=step,signal,mean,std,min,max"
-                  # 30 steps x 13 signals (2 incentives, 2 errors, 3 occupancies, 2 x 3 choices) + the header
-                  "-DFILE_LINES=${ensemble_out}/stats.csv=391"
+                  # 30 steps x 15 signals (2 incentives, 2 errors, 3 occupancies, 2 x 3 choices, 2 swings) + the header
+                  "-DFILE_LINES=${ensemble_out}/stats.csv=451"
                   "-DFILE_REGEX=${ensemble_out}/summary.json=\"runs\": 20,.*\"signals\": \\{.*\"occupancy.suburb1\": \\{")
 
 # Bad input must fail before anything is created.
@@ -88,3 +88,26 @@ ergopark_cli_test(probabilities
                   # 2 classes x 3 x 3 grid points + the header
                   "-DFILE_LINES=${probabilities_out}=19")
 
+# diagnose (reduced: 200 runs x 400 steps per start, a long run of 20000 steps; fixed seed). The paper's
+# gains converge in distribution (Theorem 1) to a herding law, ~9.7x the binomial floor (good below 1.5x,
+# herding above 3x); gentle ones (tests/data/gentle.yaml) stay within 1.3x of the floor (measured 1.1x
+# for seeds 1-6). SUMO scenarios and bad arguments fail before anything is created.
+set(diagnose_args "--runs|200|--steps|400|--long-steps|20000|--seed|1|--threads|2|--quiet")
+set(diagnose_out "${ERGOPARK_CLI_OUT}/diagnose")
+ergopark_cli_test(diagnose_paper_herds "-DARGS=diagnose|${ERGOPARK_PAPER}|--out|${diagnose_out}/paper|${diagnose_args}"
+                  -DEXPECT_EXIT=0 "-DREMOVE_FIRST=${diagnose_out}/paper"
+                  "-DSTDOUT_REGEX=verdict: converges \\(initial conditions forgotten by step [0-9]+\\); stationary spread ([3-9]|[1-9][0-9])\\.[0-9]x the binomial floor \\(suburb[12]\\): herding"
+                  "-DFILE_REGEX=${diagnose_out}/paper/diagnose.json=\"converges\": true,.*\"design\": \"herding\"")
+ergopark_cli_test(diagnose_gentle_good
+                  "-DARGS=diagnose|${PROJECT_SOURCE_DIR}/tests/data/gentle.yaml|--out|${diagnose_out}/gentle|${diagnose_args}"
+                  -DEXPECT_EXIT=0 "-DREMOVE_FIRST=${diagnose_out}/gentle"
+                  "-DSTDOUT_REGEX=verdict: converges \\(initial conditions forgotten by step [0-9]+\\); stationary spread 1\\.[0-2]x the binomial floor \\(suburb[12]\\): good; mean occupancies within the floor"
+                  "-DFILE_REGEX=${diagnose_out}/gentle/diagnose.json=\"design\": \"good\"")
+ergopark_cli_test(diagnose_sumo_refused
+                  "-DARGS=diagnose|${PROJECT_SOURCE_DIR}/scenarios/small.yaml|--out|${diagnose_out}/sumo|--quiet"
+                  -DEXPECT_EXIT=2 -DSTDERR_LINES=1 "-DSTDERR_REGEX=plant.type: diagnose needs an abstract plant"
+                  "-DREMOVE_FIRST=${diagnose_out}/sumo" "-DEXPECT_ABSENT=${diagnose_out}/sumo")
+ergopark_cli_test(diagnose_short_long_run
+                  "-DARGS=diagnose|${ERGOPARK_PAPER}|--out|${diagnose_out}/short|--steps|400|--long-steps|1000"
+                  -DEXPECT_EXIT=2 -DSTDERR_LINES=1 "-DSTDERR_REGEX=--long-steps: expected at least --steps \\+ 1000 = 1400"
+                  "-DREMOVE_FIRST=${diagnose_out}/short" "-DEXPECT_ABSENT=${diagnose_out}/short")

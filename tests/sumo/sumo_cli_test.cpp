@@ -155,7 +155,7 @@ TEST(SumoTuned, SmallHoldsItsReferencesWithSmallDayToDaySwings) {
   settings.seed = 1;
   settings.workers = 2;
   settings.quiet = true;
-  const app::Outcome fixed = app::run_experiment(s, path.string(), settings, fresh_directory("tuned_fixed"), app::Policy::fixed);
+  const app::Outcome fixed = app::run_experiment(s, path.string(), settings, fresh_directory("tuned_fixed"), "fixed");
   const auto& names = fixed.layout.names();
   const std::size_t failed = static_cast<std::size_t>(std::find(names.begin(), names.end(), "metric.failed_parkings") - names.begin());
   ASSERT_LT(failed, names.size());

@@ -203,4 +203,32 @@ TEST(AbstractPlant, FirstStepUsesRandomInitialProbabilitiesThenTheLogit) {
   for (std::size_t l = 0; l < 3; ++l) EXPECT_NEAR(mean_step0[3 + l], 80.0 / 3.0, 5.0 * 0.304) << l;
 }
 
+TEST(AbstractPlant, AGivenInitialTableReplacesTheRandomProbabilitiesAtStepZeroOnly) {
+  // Everyone in suburb2 at step 0 (the paper's classes: electric, combustion; locations suburb1, suburb2,
+  // city), then the logit: at pi = (0, 0) electric drivers park in the City (p = 1 - 7e-20).
+  const std::vector<double> all_in_suburb2{0, 1, 0, 0, 1, 0};
+  AbstractPlant plant(paper().classes, all_in_suburb2);
+  const std::vector<double> zero{0.0, 0.0};
+  for (std::size_t run = 0; run < 3; ++run) {
+    ergopark::random::Rng rng = ergopark::random::make_rng(17, run);
+    plant.start_run(run, rng);
+    std::vector<double> occupancy(3, 0.0), choices(6, 0.0);
+    plant.step(0, zero, rng, ergopark::loop::PlantOutput{occupancy, choices, {}});
+    EXPECT_EQ(occupancy, (std::vector<double>{0, 100, 0}));
+    EXPECT_EQ(choices, (std::vector<double>{0, 20, 0, 0, 80, 0}));
+    std::fill(occupancy.begin(), occupancy.end(), 0.0);
+    std::fill(choices.begin(), choices.end(), 0.0);
+    plant.step(1, zero, rng, ergopark::loop::PlantOutput{occupancy, choices, {}});
+    EXPECT_EQ(choices[2], 20.0);
+  }
+}
+
+TEST(AbstractPlant, RejectsAnInitialTableThatIsNotOneDistributionPerClass) {
+  const auto make = [](std::vector<double> p) { return AbstractPlant(paper().classes, std::move(p)); };
+  EXPECT_THROW(make({0, 0, 1}), std::invalid_argument);                  // one class's row only
+  EXPECT_THROW(make({0, 0, 1, 0.5, 0.4, 0.0}), std::invalid_argument);   // a row summing to 0.9
+  EXPECT_THROW(make({0, 0, 1, 1.5, -0.5, 0.0}), std::invalid_argument);  // a negative probability
+  EXPECT_NO_THROW(make({0.2, 0.3, 0.5, 0.0, 0.0, 1.0}));
+}
+
 }  // namespace

@@ -144,8 +144,11 @@ TEST(FeedbackLoop, StepsFollowTheHandIteratedClosedLoop) {
     expect_near_rel(row[5], b.y.back(), "occupancy.b", k);
     expect_near_rel(row[6], kDrivers - a.y.back() - b.y.back(), "occupancy.city", k);
     for (std::size_t l = 0; l < 3; ++l) EXPECT_EQ(row[7 + l], row[4 + l]) << "choices at step " << k;
-    EXPECT_EQ(row[10], static_cast<double>(k));
-    expect_near_rel(row[11], pia + pib, "metric.sum", k);
+    const auto swing = [k](const HandSuburb& h) { return k == 0 ? 0.0 : std::abs(h.y[k] - h.y[k - 1]); };
+    expect_near_rel(row[10], swing(a), "swing.a", k);
+    expect_near_rel(row[11], swing(b), "swing.b", k);
+    EXPECT_EQ(row[12], static_cast<double>(k));
+    expect_near_rel(row[13], pia + pib, "metric.sum", k);
     if (HasFailure()) return;
   }
   EXPECT_TRUE(plant.outputs_arrived_zeroed);

@@ -18,27 +18,28 @@ using ergopark::app::summarise;
 using ergopark::loop::SignalLayout;
 using ergopark::loop::StepStatistics;
 
-SignalLayout one_suburb() { return SignalLayout({"s"}, "c", {"k"}, {}); }  // 1 + 1 + 2 + 2 = 6 signals
+SignalLayout one_suburb() { return SignalLayout({"s"}, "c", {"k"}, {}); }  // 1 + 1 + 2 + 2 + 1 = 7 signals
 
 TEST(Output, StatsCsvLongForm) {
   const SignalLayout layout = one_suburb();
   StepStatistics stats(2, layout.size());
-  stats.add(0, std::vector<double>{1, 2, 3, 4, 5, 6});
-  stats.add(0, std::vector<double>{3, 2, 3, 4, 5, 6});
-  stats.add(1, std::vector<double>{0.5, 0, 0, 0, 0, 0});
-  stats.add(1, std::vector<double>{0.5, 0, 0, 0, 0, 0});
+  stats.add(0, std::vector<double>{1, 2, 3, 4, 5, 6, 7});
+  stats.add(0, std::vector<double>{3, 2, 3, 4, 5, 6, 7});
+  stats.add(1, std::vector<double>{0.5, 0, 0, 0, 0, 0, 0});
+  stats.add(1, std::vector<double>{0.5, 0, 0, 0, 0, 0, 0});
   const std::string csv = stats_csv(layout, stats);
   std::istringstream in(csv);
   std::vector<std::string> lines;
   for (std::string line; std::getline(in, line);) lines.push_back(line);
-  ASSERT_EQ(lines.size(), 1U + 2U * 6U);
+  ASSERT_EQ(lines.size(), 1U + 2U * 7U);
   EXPECT_EQ(lines[0], "step,signal,mean,std,min,max");
   // mean 2, sample std sqrt(2), min 1, max 3.
   EXPECT_EQ(lines[1].rfind("0,incentive.s,2,1.414213562373", 0), 0U) << lines[1];
   EXPECT_EQ(lines[1].substr(lines[1].size() - 4), ",1,3");
   EXPECT_EQ(lines[2], "0,error.s,2,0,2,2");
-  EXPECT_EQ(lines[7], "1,incentive.s,0.5,0,0.5,0.5");
-  EXPECT_EQ(lines[12].rfind("1,choices.k.c,", 0), 0U);
+  EXPECT_EQ(lines[8], "1,incentive.s,0.5,0,0.5,0.5");
+  EXPECT_EQ(lines[13].rfind("1,choices.k.c,", 0), 0U);
+  EXPECT_EQ(lines[14].rfind("1,swing.s,", 0), 0U);
 }
 
 TEST(Output, SummaryAveragesTheSecondHalfOfTheSteps) {
@@ -46,8 +47,8 @@ TEST(Output, SummaryAveragesTheSecondHalfOfTheSteps) {
   StepStatistics stats(5, layout.size());  // steps 2, 3, 4 are summarised
   for (std::size_t k = 0; k < 5; ++k) {
     const double v = static_cast<double>(k * k);
-    stats.add(k, std::vector<double>{v, -v, 1, 1, 1, 1});
-    stats.add(k, std::vector<double>{v + 2.0, -v, 1, 1, 1, 1});
+    stats.add(k, std::vector<double>{v, -v, 1, 1, 1, 1, 0});
+    stats.add(k, std::vector<double>{v + 2.0, -v, 1, 1, 1, 1, 0});
   }
   const auto summary = summarise(layout, stats);
   ASSERT_EQ(summary.size(), layout.size());

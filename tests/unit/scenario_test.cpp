@@ -84,7 +84,7 @@ TEST(Scenario, PaperFileGivesThePapersNumbers) {
   EXPECT_EQ(s.ensemble.steps, 1000U);
   EXPECT_EQ(s.ensemble.seed, 1U);
 
-  EXPECT_EQ(s.signal_layout().size(), 2U + 2U + 3U + 6U);
+  EXPECT_EQ(s.signal_layout().size(), 2U + 2U + 3U + 6U + 2U);
   EXPECT_EQ(s.signal_layout({"m"}).names().back(), "metric.m");
   EXPECT_EQ(s.feedback_loop().num_suburbs(), 2U);
 }

@@ -20,6 +20,7 @@ TEST(SignalLayout, NamesInBlockOrder) {
       "occupancy.north", "occupancy.south", "occupancy.centre",
       "choices.ev.north", "choices.ev.south", "choices.ev.centre",
       "choices.ice.north", "choices.ice.south", "choices.ice.centre",
+      "swing.north", "swing.south",
       "metric.queue", "metric.delay_s"};
   EXPECT_EQ(layout.names(), expected);
   EXPECT_EQ(layout.size(), expected.size());
@@ -53,6 +54,7 @@ TEST(SignalLayout, BlockSpansMatchTheNames) {
   expect_block(layout, row, layout.error(row), "error.", 2);
   expect_block(layout, row, layout.occupancy(row), "occupancy.", 3);
   expect_block(layout, row, layout.choices(row), "choices.", 6);
+  expect_block(layout, row, layout.swing(row), "swing.", 2);
   expect_block(layout, row, layout.metrics(row), "metric.", 2);
   // choices are classes x locations, row-major.
   EXPECT_EQ(layout.names()[static_cast<std::size_t>(layout.choices(row).data() - row.data()) + 1 * 3 + 2],
@@ -65,10 +67,10 @@ TEST(SignalLayout, BlockSpansMatchTheNames) {
 
 TEST(SignalLayout, WithoutMetrics) {
   const SignalLayout layout({"suburb1", "suburb2"}, "city", {"electric", "combustion"}, {});
-  EXPECT_EQ(layout.size(), 2U + 2U + 3U + 6U);
+  EXPECT_EQ(layout.size(), 2U + 2U + 3U + 6U + 2U);
   std::vector<double> storage(layout.size());
   EXPECT_TRUE(layout.metrics(storage).empty());
-  EXPECT_EQ(layout.names().back(), "choices.combustion.city");
+  EXPECT_EQ(layout.names().back(), "swing.suburb2");
 }
 
 }  // namespace

@@ -1,0 +1,151 @@
+#include "app/comparison.hpp"
+
+#include "app/output.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <optional>
+
+namespace ergopark::app {
+namespace {
+
+std::optional<std::size_t> signal_index(const loop::SignalLayout& layout, const std::string& name) {
+  const auto& names = layout.names();
+  const auto it = std::find(names.begin(), names.end(), name);
+  if (it == names.end()) return std::nullopt;
+  return static_cast<std::size_t>(it - names.begin());
+}
+
+// Mean over the window of a signal's per-step mean across runs.
+double window_mean(const PolicyOutcome& o, std::size_t signal, std::size_t from) {
+  double sum = 0.0;
+  for (std::size_t k = from; k < o.stats.steps(); ++k) sum += o.stats.mean(k, signal);
+  return sum / static_cast<double>(o.stats.steps() - from);
+}
+
+// The figures a planner ranks policies by, over the window.
+struct Ranking {
+  std::vector<double> rms_error, swing;  // per suburb, vehicles
+  double city = 0.0;                     // the City's occupancy
+  double paid = 0.0;                     // incentive paid per step
+  bool paid_measured = false;            // from the plant (SUMO) or from the means (abstract)
+};
+
+Ranking rank(const scenario::Scenario& s, const PolicyOutcome& o, std::size_t from) {
+  const loop::FeedbackLoop loop = s.feedback_loop();  // its references, events included, are every policy's
+  Ranking r;
+  const std::size_t m = s.suburbs.size();
+  const std::size_t steps = o.stats.steps() - from;
+  for (std::size_t j = 0; j < m; ++j) {
+    const std::size_t y = *signal_index(o.layout, "occupancy." + s.suburbs[j].name);
+    double squares = 0.0;
+    for (std::size_t k = from; k < o.stats.steps(); ++k) {
+      // E[(y - r)^2] over runs = (mean - r)^2 + the population variance across runs.
+      const double n = static_cast<double>(o.stats.count(k));
+      const double bias = o.stats.mean(k, y) - loop.references_at(k)[j];
+      const double sd = o.stats.stddev(k, y);
+      squares += bias * bias + (n > 1.0 ? sd * sd * (n - 1.0) / n : 0.0);
+    }
+    r.rms_error.push_back(std::sqrt(squares / static_cast<double>(steps)));
+    r.swing.push_back(window_mean(o, *signal_index(o.layout, "swing." + s.suburbs[j].name), from));
+  }
+  r.city = window_mean(o, *signal_index(o.layout, "occupancy." + s.city), from);
+  if (const auto paid = signal_index(o.layout, "metric.incentive_paid")) {
+    r.paid = window_mean(o, *paid, from);
+    r.paid_measured = true;
+  } else {
+    for (std::size_t j = 0; j < m; ++j)
+      r.paid += window_mean(o, *signal_index(o.layout, "incentive." + s.suburbs[j].name), from) *
+                window_mean(o, *signal_index(o.layout, "occupancy." + s.suburbs[j].name), from);
+  }
+  return r;
+}
+
+double mean_of(const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size()); }
+
+// "+12.3%" against a baseline far from zero (at least 1 and twice its spread across runs), else the
+// plain difference: a change from 0.1 failed parkings helps no one as a percentage.
+std::string change(double value, const SignalSummary& base) {
+  if (std::abs(base.mean) >= 1.0 && std::abs(base.mean) >= 2.0 * base.std)
+    return fmt::format("{:+.1f}%", 100.0 * (value - base.mean) / std::abs(base.mean));
+  return fmt::format("{:+.4g}", value - base.mean);
+}
+
+}  // namespace
+
+std::string comparison_csv(const scenario::Scenario& s, const std::vector<PolicyOutcome>& outcomes, std::size_t from_step) {
+  fmt::memory_buffer csv;
+  fmt::format_to(std::back_inserter(csv), "policy,metric,mean,std\n");
+  for (const PolicyOutcome& o : outcomes) {
+    for (const SignalSummary& e : summarise(o.layout, o.stats, from_step))
+      fmt::format_to(std::back_inserter(csv), "{},{},{},{}\n", o.name, e.name, e.mean, e.std);
+    const Ranking r = rank(s, o, from_step);
+    for (std::size_t j = 0; j < s.suburbs.size(); ++j) {
+      fmt::format_to(std::back_inserter(csv), "{},rms_error.{},{},\n", o.name, s.suburbs[j].name, r.rms_error[j]);
+    }
+    fmt::format_to(std::back_inserter(csv), "{},incentive_paid,{},\n", o.name, r.paid);
+  }
+  return fmt::to_string(csv);
+}
+
+std::string comparison_markdown(const scenario::Scenario& s, const std::vector<PolicyOutcome>& outcomes,
+                                std::size_t from_step) {
+  const PolicyOutcome& base = outcomes.front();  // none
+  const std::size_t steps = base.stats.steps();
+  fmt::memory_buffer md;
+  const auto out = std::back_inserter(md);
+  fmt::format_to(out, "# {}: what each policy bought\n\n", s.name);
+  fmt::format_to(out, "Steps {}..{} of {} runs on common random numbers", from_step, steps - 1, base.stats.count(0));
+  if (!s.events.empty()) fmt::format_to(out, "; events at steps {}", fmt::join(s.events.steps, ", "));
+  fmt::format_to(out, ". Ranked by the mean RMS error of the suburbs' occupancy to their references.\n\n");
+
+  std::vector<std::pair<const PolicyOutcome*, Ranking>> ranked;
+  for (const PolicyOutcome& o : outcomes) ranked.emplace_back(&o, rank(s, o, from_step));
+  std::stable_sort(ranked.begin(), ranked.end(),
+                   [](const auto& a, const auto& b) { return mean_of(a.second.rms_error) < mean_of(b.second.rms_error); });
+  const Ranking none = rank(s, base, from_step);
+  fmt::format_to(out, "| policy |");
+  for (const auto& sub : s.suburbs) fmt::format_to(out, " RMS error {} |", sub.name);
+  for (const auto& sub : s.suburbs) fmt::format_to(out, " swing {} |", sub.name);
+  fmt::format_to(out, " {} parked | incentive paid{} | paid per car kept out of the CBD |\n|---|", s.city,
+                 none.paid_measured ? "" : " (from the means)");
+  for (std::size_t i = 0; i < 2 * s.suburbs.size() + 3; ++i) fmt::format_to(out, "---:|");
+  fmt::format_to(out, "\n");
+  for (const auto& [o, r] : ranked) {
+    fmt::format_to(out, "| {} |", o->name);
+    for (double e : r.rms_error) fmt::format_to(out, " {:.3g} |", e);
+    for (double w : r.swing) fmt::format_to(out, " {:.3g} |", w);
+    const double kept_out = none.city - r.city;
+    fmt::format_to(out, " {:.4g} | {:.4g} | {} |\n", r.city, r.paid,
+                   kept_out >= 0.5 ? fmt::format("{:.3g}", (r.paid - none.paid) / kept_out) : std::string("-"));
+  }
+  fmt::format_to(out, "\nRMS error: sqrt of the mean over steps and runs of (y_j - r_j)^2, vehicles; swing: mean "
+                      "|y_j[k] - y_j[k-1]|; paid per car kept out: (paid - paid under none) / (cars in the {} under "
+                      "none - cars there now).\n\n",
+                 s.city);
+
+  std::vector<std::vector<SignalSummary>> summaries;
+  for (const PolicyOutcome& o : outcomes) summaries.push_back(summarise(o.layout, o.stats, from_step));
+  fmt::format_to(out, "Every signal: mean over the steps and runs (+- the standard deviation across runs); change "
+                      "against none, in % only where none is far from zero.\n\n| signal |");
+  for (const auto& o : outcomes) fmt::format_to(out, " {} |", o.name);
+  for (std::size_t i = 1; i < outcomes.size(); ++i) fmt::format_to(out, " change ({}) |", outcomes[i].name);
+  fmt::format_to(out, "\n|---|");
+  for (std::size_t i = 0; i < 2 * outcomes.size() - 1; ++i) fmt::format_to(out, "---:|");
+  fmt::format_to(out, "\n");
+  for (std::size_t k = 0; k < summaries.front().size(); ++k) {
+    const std::string& name = summaries.front()[k].name;
+    if (name.rfind("choices.", 0) == 0) continue;  // the table shows outcomes; choices are in the CSV
+    fmt::format_to(out, "| {} |", name);
+    for (const auto& sum : summaries) fmt::format_to(out, " {:.4g} +- {:.3g} |", sum[k].mean, sum[k].std);
+    for (std::size_t i = 1; i < summaries.size(); ++i) fmt::format_to(out, " {} |", change(summaries[i][k].mean, summaries.front()[k]));
+    fmt::format_to(out, "\n");
+  }
+  return fmt::to_string(md);
+}
+
+}  // namespace ergopark::app

@@ -1,0 +1,50 @@
+#pragma once
+// An occupancy-band rule in the manner of SFpark: each suburb's incentive steps by +-step when its
+// filtered occupancy leaves a band around the reference, at most once every `every` steps, within
+// limits. Below r (1 - band) the suburb is under-used and its incentive rises by `step`; above
+// r (1 + band) it falls by `step`; inside the band nothing changes. (SFpark itself raised meter prices by
+// 0.25/h above 80 % occupancy, lowered them by 0.25 in 30-60 % and by 0.50 below 30 %, about every two
+// months, capped at 8/h.) Nonlinear and time-varying: Theorem 1 does not cover it.
+#include "control/controller.hpp"
+#include "policy/policy.hpp"
+
+#include <memory>
+#include <vector>
+
+namespace ergopark::policy {
+
+struct BandRule {
+  double band = 0.1;           // half-width, a fraction of the reference
+  double step = 0.25;          // incentive change per adjustment
+  std::size_t every = 1;       // steps between adjustments, at least 1
+  control::Limits limits{0.0, 10.0};
+  std::vector<double> initial;  // the incentives it starts from, per suburb
+};
+
+class BandPolicy final : public Policy {
+ public:
+  // Throws std::invalid_argument for band < 0, step <= 0, every = 0 or limits with min > max.
+  explicit BandPolicy(BandRule rule);
+
+  // State: per suburb the incentive in force and the steps since it last changed.
+  std::size_t nstates() const override { return 2 * rule_.initial.size(); }
+  void initial_state(std::span<double> x) const override;
+  void act(std::size_t k, const Inputs& in, std::span<const double> x, std::span<double> x_next,
+           std::span<double> incentive) const override;
+  bool linear_time_invariant() const override { return false; }
+  std::string describe() const override;
+
+ private:
+  BandRule rule_;
+};
+
+}  // namespace ergopark::policy
+
+namespace ergopark::scenario {
+class MapReader;
+}
+namespace ergopark::policy {
+struct Context;
+// `{type: band, band: 0.1, step: 0.25, every: 1, limits: {min: 0, max: 10}, initial: auto}`
+std::shared_ptr<const Policy> parse_band(scenario::MapReader& entry, const Context& context);
+}  // namespace ergopark::policy

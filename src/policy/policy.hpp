@@ -1,0 +1,41 @@
+#pragma once
+// A policy: what each suburb's authority offers, given what it measured. The block between the filters
+// and the drivers in the paper's Fig. 2, which the paper fills with lag controllers; a city might
+// instead use a fixed incentive, an occupancy-band rule in the manner of SFpark, or nothing.
+//
+// Like every block here, a Policy is an immutable description and its state lives with the caller
+// (loop::LoopState), so one description serves every run of an ensemble. At step k the loop gives it
+// the references r_j, the filtered measurements yhat_j and the errors e_j = r_j - yhat_j, and it writes
+// the incentives pi_j[k] and its next state.
+//
+// Adding a policy: one file in src/policy/ with the class and its `parse_*` function, plus one line in
+// src/policy/registry.cpp, and its tests.
+#include <cstddef>
+#include <span>
+#include <string>
+
+namespace ergopark::policy {
+
+struct Inputs {
+  std::span<const double> reference;  // r_j[k]
+  std::span<const double> filtered;   // yhat_j[k]
+  std::span<const double> error;      // e_j[k] = r_j[k] - yhat_j[k]
+};
+
+class Policy {
+ public:
+  virtual ~Policy() = default;
+  virtual std::size_t nstates() const { return 0; }
+  // The state a run starts in (zeros unless the policy says otherwise); x has nstates() entries.
+  virtual void initial_state(std::span<double> x) const;
+  // pi[k] into incentive (M), from the state x; writes the next state into x_next (no overlap).
+  virtual void act(std::size_t k, const Inputs& in, std::span<const double> x, std::span<double> x_next,
+                   std::span<double> incentive) const = 0;
+  // Whether Theorem 1 covers it: a linear time-invariant system from errors to incentives (limits
+  // aside), whose stability `check` can then judge.
+  virtual bool linear_time_invariant() const = 0;
+  // One line for `check`: what the policy does.
+  virtual std::string describe() const = 0;
+};
+
+}  // namespace ergopark::policy
