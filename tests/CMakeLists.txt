@@ -36,6 +36,7 @@ foreach(source IN ITEMS
         unit/design_test.cpp
         unit/tuner_test.cpp
         unit/rewrite_test.cpp
+        unit/policy_test.cpp
         unit/diagnose_statistics_test.cpp
         unit/diagnose_test.cpp)
   ergopark_add_gtest(${source} unit)

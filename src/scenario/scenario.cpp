@@ -505,10 +505,13 @@ void parse_events(MapReader& top, const YAML::Node& root, Scenario& s, const std
           class_nodes[c] = merged(class_nodes[c], over);
         }
       cm.finish();
+      // The merged classes carry no positions of their own: their problems are the event's.
+      Diagnostics merged_problems(d.file());
       std::vector<choice::DriverClass> changed;
       for (std::size_t c = 0; c < class_nodes.size(); ++c)
-        if (auto parsed = parse_class(d, class_nodes[c], cm.key_path(s.classes[c].name), suburbs, locations))
+        if (auto parsed = parse_class(merged_problems, class_nodes[c], cm.key_path(s.classes[c].name), suburbs, locations))
           changed.push_back(std::move(*parsed));
+      for (const Problem& p : merged_problems.problems()) d.report(classes.Mark(), p.key, p.message);
       if (d.size() == before) s.events.classes.push_back({previous, std::move(changed)});
     }
     if (YAML::Node subs = event.child("suburbs", false); subs.IsDefined()) {

@@ -22,6 +22,7 @@ class Diagnostics {
   void report(const YAML::Mark& mark, std::string key, std::string message);
   bool empty() const { return problems_.empty(); }
   std::size_t size() const { return problems_.size(); }
+  const std::vector<Problem>& problems() const { return problems_; }
   // Throws InputError with every problem reported, if any.
   void throw_if_any() const;
 
