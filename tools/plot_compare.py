@@ -75,8 +75,9 @@ def legend(fig, axes):
     fig.tight_layout(rect=(0, 0, 1, 1 - 0.55 * inch))
 
 
-def plot_signals(stats, col, signals, titles, out, title, xlabel, runs, ylabel, references=None):
-    """A panel per signal with one band per policy that has it; references dashed where given."""
+def plot_signals(stats, col, signals, titles, out, title, xlabel, runs, ylabel, events, references=None):
+    """A panel per signal with one band per policy that has it; references dashed where given, the
+    scenario's events (the steps where something changed) dotted."""
     if not signals:
         return
     fig, axes = panels(len(signals), title, xlabel, runs)
@@ -86,6 +87,8 @@ def plot_signals(stats, col, signals, titles, out, title, xlabel, runs, ylabel, 
                 band(ax, *st[sig], label=p, color=col[p], alpha=0.15)
         if references and name in references:
             ax.axhline(float(references[name]), color="tab:red", linestyle="--", linewidth=1.2, label="reference")
+        for i, step in enumerate(events):
+            ax.axvline(step, color="gray", linestyle=":", linewidth=1.2, label="event" if i == 0 else None)
         ax.set(title=name, ylabel=ylabel)
     legend(fig, axes)
     save(fig, out)
@@ -93,7 +96,7 @@ def plot_signals(stats, col, signals, titles, out, title, xlabel, runs, ylabel, 
 
 def read_comparison(path):
     """comparison.csv -> (policies in display order, outcomes to chart in file order,
-    {(policy, metric): (mean, std)}); read before any figure so bad input writes nothing. The
+    {(policy, metric): (mean, std)}, the window's first step); read before any figure so bad input writes nothing. The
     outcomes are the metric.* rows, or the occupancies where the plant has no metrics (abstract)."""
     t = read_table(path, ["policy", "metric", "mean", "std"])
     mean, std = floats(path, t, "mean"), floats(path, t, "std")
@@ -102,13 +105,14 @@ def read_comparison(path):
     if not metrics:
         raise InputError(f"{path}: no metric.* or occupancy.* rows to summarise")
     value = {(p, m): (mu, sd) for p, m, mu, sd in zip(t["policy"], t["metric"], mean, std)}
-    return ordered(dict.fromkeys(t["policy"])), metrics, value
+    window = next((int(mu) for m, mu in zip(t["metric"], mean) if m == "window.from_step"), None)
+    return ordered(dict.fromkeys(t["policy"])), metrics, value, window
 
 
 def plot_summary(comparison, col, window, out):
     """Grouped horizontal bars, one group per metric, each policy's mean over the summary steps
     divided by the baseline's so different units share one axis; raw means annotated."""
-    policies, metrics, value = comparison
+    policies, metrics, value, _ = comparison
     base = policies[0]
     groups, zero = [], []
     for m in metrics:
@@ -164,6 +168,7 @@ def main():
     summaries = [read_json(args.dir / p / "summary.json") for p in policies]  # all read: each is validated
     summary = next((s for s in summaries if s), {})
     references = summary.get("references", {})
+    events = summary.get("event_steps", [])
     xlabel, runs = step_label(summary), summary.get("runs", "the")
     comparison = read_comparison(args.dir / "comparison.csv")
     col = policy_colors(ordered(set(policies) | set(comparison[0])))
@@ -175,13 +180,13 @@ def main():
     if not locations and not suburbs and not metrics:
         raise InputError(f"{args.dir}: no occupancy.*, incentive.* or metric.* signals in any stats.csv")
     plot_signals(stats, col, [f"occupancy.{l}" for l in locations], locations, out / "compare_occupancy.png",
-                 "Occupancy per location", xlabel, runs, "drivers", references)
+                 "Occupancy per location", xlabel, runs, "drivers", events, references)
     plot_signals(stats, col, [f"incentive.{s}" for s in suburbs], suburbs, out / "compare_incentives.png",
-                 "Incentive per suburb", xlabel, runs, "incentive")
+                 "Incentive per suburb", xlabel, runs, "incentive", events)
     congestion = [m for m in CONGESTION if m in metrics]
     plot_signals(stats, col, [f"metric.{m}" for m in congestion], congestion, out / "compare_congestion.png",
-                 "CBD congestion", xlabel, runs, "")  # the metric names carry the units
-    first, last = summary.get("summary_steps", (None, None))
+                 "CBD congestion", xlabel, runs, "", events)  # the metric names carry the units
+    first, last = comparison[3], summary.get("steps", 0) - 1
     window = f"\n(mean over {xlabel.split()[0]}s {first}-{last})" if first is not None else ""
     plot_summary(comparison, col, window, out / "compare_summary.png")
 

@@ -88,6 +88,7 @@ std::string comparison_csv(const scenario::Scenario& s, const std::vector<Policy
       fmt::format_to(std::back_inserter(csv), "{},rms_error.{},{},\n", o.name, s.suburbs[j].name, r.rms_error[j]);
     }
     fmt::format_to(std::back_inserter(csv), "{},incentive_paid,{},\n", o.name, r.paid);
+    fmt::format_to(std::back_inserter(csv), "{},window.from_step,{},\n", o.name, from_step);
   }
   return fmt::to_string(csv);
 }

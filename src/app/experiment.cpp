@@ -80,7 +80,7 @@ loop::PlantFactory plant_factory(const scenario::Scenario& s, const RunSettings&
   std::optional<fs::path> sumo_dir;
   if (settings.sumo_outputs) sumo_dir = out / "sumo";
   return [&s, sumo, sumo_dir] {
-    return sumo::make_sumo_plant(sumo::PlantRequest{sumo, s.suburb_names(), s.city, s.classes, sumo_dir, s.events.classes});
+    return sumo::make_sumo_plant(sumo::PlantRequest{sumo, s.suburb_names(), s.city, s.classes, sumo_dir, s.events.classes, s.events.capacities});
   };
 }
 

@@ -486,6 +486,7 @@ void parse_events(MapReader& top, const YAML::Node& root, Scenario& s, const std
   std::vector<YAML::Node> class_nodes;
   for (const auto& c : root["classes"]) class_nodes.push_back(YAML::Clone(c));
   std::vector<double> reference = s.references();
+  std::map<std::string, double> capacity_factor;  // location -> factor of the network's capacity, in force
   std::size_t previous = 0;
   for (std::size_t i = 0; i < list.size(); ++i) {
     MapReader event(d, list[i], fmt::format("events[{}]", i));
@@ -527,6 +528,23 @@ void parse_events(MapReader& top, const YAML::Node& root, Scenario& s, const std
         }
       sm.finish();
       if (d.size() == before) s.events.references.push_back({previous, reference});
+    }
+    if (YAML::Node caps = event.child("capacity", false); caps.IsDefined()) {
+      if (!s.sumo) event.report("capacity", "expected a SUMO plant (an abstract plant has no parking areas)");
+      MapReader cm(d, caps, event.key_path("capacity"));
+      for (const auto& l : locations)
+        if (auto f = cm.number(l, false)) {
+          cm.check(l, *f >= 0.0, "a factor >= 0 of the location's parking capacity (0 closes it)", *f);
+          capacity_factor[l] = *f;
+        }
+      cm.finish();
+      if (d.size() == before && s.sumo) {
+        sumo::CapacitiesFrom change{previous, s.sumo->network.capacities};
+        for (const auto& [location, factor] : capacity_factor)
+          for (const auto& area : s.sumo->network.parking_areas.at(location))
+            change.capacities[area] = static_cast<int>(std::floor(factor * s.sumo->network.capacities.at(area)));
+        s.events.capacities.push_back(std::move(change));
+      }
     }
     event.finish();
     if (d.size() == before) s.events.steps.push_back(previous);

@@ -39,6 +39,7 @@ struct Events {
   std::vector<std::size_t> steps;                     // every step at which something changes, sorted
   std::vector<choice::ClassesFrom> classes;           // class changes
   std::vector<loop::ReferencesFrom> references;       // reference changes
+  std::vector<sumo::CapacitiesFrom> capacities;       // SUMO: parking capacity changes
   bool empty() const { return steps.empty(); }
 };
 

@@ -22,6 +22,7 @@ struct PlantRequest {
   std::vector<choice::DriverClass> classes;
   std::optional<std::filesystem::path> outputs;  // where SUMO's outputs go, if kept
   std::vector<choice::ClassesFrom> class_changes;  // events: the classes from a day on (counts fixed)
+  std::vector<CapacitiesFrom> capacity_changes;    // events: parking capacities from a day on
 };
 
 // A SumoPlant (see sumo_plant.hpp). Throws SumoError-like std::runtime_error if the plant library

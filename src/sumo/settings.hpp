@@ -57,6 +57,13 @@ struct SumoSettings {
   Transport transport;
 };
 
+// Parking capacities from a day on (events: a car park closes, a suburb adds spaces): every parking
+// area's roadsideCapacity from `step` until the next change.
+struct CapacitiesFrom {
+  std::size_t step = 0;
+  std::map<std::string, int> capacities;  // parkingArea ID -> spaces
+};
+
 // The SUMO plant's metrics (signals metric.<name>), in order; see README.md "Congestion metrics".
 std::vector<std::string> metric_names();
 

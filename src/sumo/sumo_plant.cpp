@@ -6,7 +6,12 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <stdlib.h>  // mkdtemp
+
 #include <cstdio>
+#include <fstream>
+#include <regex>
+#include <sstream>
 
 #include <algorithm>
 #include <cmath>
@@ -39,9 +44,11 @@ struct SumoPlant::Totals {
 
 SumoPlant::SumoPlant(SumoSettings settings, std::vector<std::string> suburbs, std::string city,
                      std::vector<choice::DriverClass> classes, std::optional<std::filesystem::path> outputs,
-                     std::vector<choice::ClassesFrom> class_changes)
+                     std::vector<choice::ClassesFrom> class_changes, std::vector<CapacitiesFrom> capacity_changes)
     : settings_(std::move(settings)), locations_(std::move(suburbs)), classes_(std::move(classes)),
-      class_changes_(std::move(class_changes)), outputs_(std::move(outputs)) {
+      class_changes_(std::move(class_changes)), capacity_changes_(std::move(capacity_changes)),
+      capacities_(settings_.network.capacities), additional_files_(settings_.network.additional_files),
+      outputs_(std::move(outputs)) {
   locations_.push_back(std::move(city));
   for (std::size_t l = 0; l < locations_.size(); ++l)
     for (const auto& area : settings_.network.parking_areas.at(locations_[l])) area_location_[area] = l;
@@ -49,7 +56,48 @@ SumoPlant::SumoPlant(SumoSettings settings, std::vector<std::string> suburbs, st
   traffic_ = t.traci ? make_libtraci_traffic(t.binary, t.connect) : make_libsumo_traffic();
 }
 
-SumoPlant::~SumoPlant() = default;
+SumoPlant::~SumoPlant() {
+  std::error_code ignored;
+  if (scratch_) std::filesystem::remove_all(*scratch_, ignored);
+}
+
+void SumoPlant::apply_capacities(const CapacitiesFrom& change) {
+  // Kept with the day's outputs when there are any (sumo_options.txt names it, to replay the day).
+  std::filesystem::path directory;
+  if (outputs_) {
+    directory = day_directory(change.step);
+    std::filesystem::create_directories(directory);
+  } else if (!scratch_) {
+    std::string pattern = (std::filesystem::temp_directory_path() / "ergopark-capacities-XXXXXX").string();
+    if (!::mkdtemp(pattern.data())) throw std::runtime_error("cannot create a private directory for " + pattern);
+    scratch_ = pattern;
+  }
+  if (!outputs_) directory = *scratch_;
+  // parking.add.xml with each area's roadsideCapacity replaced; everything else as the network has it.
+  const std::filesystem::path& parking = settings_.network.additional_files.at(1);
+  std::ifstream in(parking, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string xml = text.str();
+  static const std::regex element(R"re(<parkingArea\b[^>]*>)re");
+  static const std::regex id(R"re(\bid="([^"]*)")re"), capacity(R"re(\broadsideCapacity="[^"]*")re");
+  std::string rewritten;
+  auto last = xml.cbegin();
+  for (std::sregex_iterator it(xml.begin(), xml.end(), element), end; it != end; ++it) {
+    std::string tag = it->str();
+    std::smatch match;
+    if (std::regex_search(tag, match, id) && change.capacities.count(match[1].str()))
+      tag = std::regex_replace(tag, capacity, fmt::format("roadsideCapacity=\"{}\"", change.capacities.at(match[1].str())));
+    rewritten.append(last, (*it)[0].first).append(tag);
+    last = (*it)[0].second;
+  }
+  rewritten.append(last, xml.cend());
+  const std::filesystem::path file = directory / fmt::format("parking-from-day{}.add.xml", change.step);
+  std::ofstream(file, std::ios::binary) << rewritten;
+  additional_files_ = settings_.network.additional_files;
+  additional_files_[1] = file;
+  for (const auto& [area, spaces] : change.capacities) capacities_[area] = spaces;
+}
 
 std::filesystem::path SumoPlant::day_directory(std::size_t day) const {
   std::filesystem::path dir = *outputs_ / fmt::format("run{}", run_);
@@ -85,7 +133,7 @@ void SumoPlant::write_demand(std::size_t day) const {
 
 std::vector<std::string> SumoPlant::day_options(std::size_t day, std::uint64_t sumo_seed) const {
   const NetworkLayout& n = settings_.network;
-  std::vector<std::string> options{"-n", n.net_file.string(), "-a", join(n.additional_files), "-r",
+  std::vector<std::string> options{"-n", n.net_file.string(), "-a", join(additional_files_), "-r",
                                    join(n.route_files), "--seed", std::to_string(sumo_seed), "--step-length",
                                    fmt::format("{}", settings_.step_length_s), "--no-step-log", "true",
                                    "--duration-log.disable", "true"};
@@ -126,6 +174,12 @@ void SumoPlant::start_run(std::uint64_t run, random::Rng& rng) {
 
 void SumoPlant::begin_day(std::size_t day, random::Rng& rng) {
   day_ = day;
+  if (day == 0 || settings_.time_scale == TimeScale::within_day) {  // a run starts with the network as it is
+    capacities_ = settings_.network.capacities;
+    additional_files_ = settings_.network.additional_files;
+  }
+  for (const CapacitiesFrom& change : capacity_changes_)
+    if (change.step == day) apply_capacities(change);
   if (const choice::ClassesFrom* change = choice::change_at(class_changes_, day)) {
     random::Rng taste = *taste_rng_;  // the same drivers keep the same tastes
     population_.emplace(change->classes, taste);
@@ -160,11 +214,15 @@ void SumoPlant::depart(Commuter& c, std::size_t k, std::span<const double> incen
   // One of the location's areas, in proportion to capacity.
   const auto& areas = settings_.network.parking_areas.at(locations_[c.chosen_location]);
   double total = 0.0;
-  for (const auto& a : areas) total += settings_.network.capacities.at(a);
+  for (const auto& a : areas) total += capacities_.at(a);
+  // A location whose every area closed still draws its commuters, who then find it full and search.
+  const bool closed = total <= 0.0;
+  if (closed)
+    for (const auto& a : areas) total += settings_.network.capacities.at(a);
   double u = random::uniform01(rng) * total;
   c.chosen_area = areas.back();
   for (const auto& a : areas)
-    if ((u -= settings_.network.capacities.at(a)) < 0.0) {
+    if ((u -= (closed ? settings_.network.capacities : capacities_).at(a)) < 0.0) {
       c.chosen_area = a;
       break;
     }
@@ -344,5 +402,5 @@ void SumoPlant::step(std::size_t k, std::span<const double> incentive, random::R
 // The entry point plant_factory.cpp looks up after loading this library.
 extern "C" ergopark::loop::Plant* ergopark_make_sumo_plant(const ergopark::sumo::PlantRequest* request) {
   return new ergopark::sumo::SumoPlant(request->settings, request->suburbs, request->city, request->classes,
-                                       request->outputs, request->class_changes);
+                                       request->outputs, request->class_changes, request->capacity_changes);
 }

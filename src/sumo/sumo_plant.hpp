@@ -34,9 +34,11 @@ class SumoPlant final : public loop::Plant {
   // outputs: where SUMO's own outputs go (run<r>/day<k>/ or run<r>/), or none.
   // class_changes (events, day_to_day only) replace the classes' tastes from their day on; the number
   // of commuters per class stays, since homes are drawn once per run.
+  // capacity_changes (day_to_day) load a copy of the network's parking.add.xml with the areas'
+  // roadsideCapacity rewritten, from their day on (commuters then pick areas by the new capacities).
   SumoPlant(SumoSettings settings, std::vector<std::string> suburbs, std::string city,
             std::vector<choice::DriverClass> classes, std::optional<std::filesystem::path> outputs,
-            std::vector<choice::ClassesFrom> class_changes = {});
+            std::vector<choice::ClassesFrom> class_changes = {}, std::vector<CapacitiesFrom> capacity_changes = {});
   ~SumoPlant() override;
 
   void start_run(std::uint64_t run, random::Rng& rng) override;
@@ -81,6 +83,11 @@ class SumoPlant final : public loop::Plant {
   std::vector<std::string> locations_;  // suburbs then city
   std::vector<choice::DriverClass> classes_;
   std::vector<choice::ClassesFrom> class_changes_;
+  std::vector<CapacitiesFrom> capacity_changes_;
+  std::map<std::string, int> capacities_;                 // in force today
+  std::vector<std::filesystem::path> additional_files_;   // in force today
+  std::optional<std::filesystem::path> scratch_;          // a private directory for rewritten files
+  void apply_capacities(const CapacitiesFrom& change);
   std::optional<random::Rng> taste_rng_;  // the run's taste draws, replayed when classes change
   std::optional<std::filesystem::path> outputs_;
   std::unique_ptr<Traffic> traffic_;

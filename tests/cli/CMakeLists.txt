@@ -111,3 +111,19 @@ ergopark_cli_test(diagnose_short_long_run
                   "-DARGS=diagnose|${ERGOPARK_PAPER}|--out|${diagnose_out}/short|--steps|400|--long-steps|1000"
                   -DEXPECT_EXIT=2 -DSTDERR_LINES=1 "-DSTDERR_REGEX=--long-steps: expected at least --steps \\+ 1000 = 1400"
                   "-DREMOVE_FIRST=${diagnose_out}/short" "-DEXPECT_ABSENT=${diagnose_out}/short")
+
+# compare ranks the policies of a scenario with events on common random numbers: after the fare rise the
+# tuned feedback leads, the fixed incentive set for the old conditions trails it, none comes last.
+set(compare_out "${ERGOPARK_CLI_OUT}/compare_events")
+ergopark_cli_test(compare_policies_events
+                  "-DARGS=compare|${PROJECT_SOURCE_DIR}/tests/data/fare_rise.yaml|--out|${compare_out}|--runs|64|--steps|500|--from-step|350|--quiet"
+                  -DEXPECT_EXIT=0 "-DREMOVE_FIRST=${compare_out}"
+                  "-DEXPECT_FILES=${compare_out}/none/stats.csv|${compare_out}/controlled/stats.csv|${compare_out}/fixed/stats.csv|${compare_out}/band/stats.csv|${compare_out}/comparison.csv"
+                  "-DFILE_REGEX=${compare_out}/comparison.md=Steps 350..499 of 64 runs.*events at steps 300.*\\| controlled \\|.*\\| band \\|.*\\| fixed \\|.*\\| none \\|")
+ergopark_cli_test(compare_unknown_policy
+                  "-DARGS=compare|${PROJECT_SOURCE_DIR}/tests/data/fare_rise.yaml|--out|${ERGOPARK_CLI_OUT}/compare_bad|--policies|fixed,magic|--quiet"
+                  -DEXPECT_EXIT=2 -DSTDERR_LINES=1 "-DSTDERR_REGEX=--policy: expected one of the scenario's policies \\(controlled, none, fixed, band\\), found 'magic'"
+                  "-DEXPECT_ABSENT=${ERGOPARK_CLI_OUT}/compare_bad")
+ergopark_cli_test(ensemble_policy
+                  "-DARGS=ensemble|${PROJECT_SOURCE_DIR}/tests/data/fare_rise.yaml|--out|${ERGOPARK_CLI_OUT}/ensemble_band|--policy|band|--runs|8|--steps|20|--quiet"
+                  -DEXPECT_EXIT=0 "-DFILE_REGEX=${ERGOPARK_CLI_OUT}/ensemble_band/summary.json=\"policy\": \"band\"")
