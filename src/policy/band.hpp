@@ -8,7 +8,6 @@
 #include "control/controller.hpp"
 #include "policy/policy.hpp"
 
-#include <memory>
 #include <vector>
 
 namespace ergopark::policy {
@@ -40,11 +39,3 @@ class BandPolicy final : public Policy {
 
 }  // namespace ergopark::policy
 
-namespace ergopark::scenario {
-class MapReader;
-}
-namespace ergopark::policy {
-struct Context;
-// `{type: band, band: 0.1, step: 0.25, every: 1, limits: {min: 0, max: 10}, initial: auto}`
-std::shared_ptr<const Policy> parse_band(scenario::MapReader& entry, const Context& context);
-}  // namespace ergopark::policy

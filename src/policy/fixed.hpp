@@ -4,7 +4,6 @@
 // computes them). The rule a city without feedback would use; exact only while the model is.
 #include "policy/policy.hpp"
 
-#include <memory>
 #include <vector>
 
 namespace ergopark::policy {
@@ -26,11 +25,3 @@ class FixedPolicy final : public Policy {
 
 }  // namespace ergopark::policy
 
-namespace ergopark::scenario {
-class MapReader;
-}
-namespace ergopark::policy {
-struct Context;
-// `{type: fixed, incentive: auto | number | {suburb: value}}`
-std::shared_ptr<const Policy> parse_fixed(scenario::MapReader& entry, const Context& context);
-}  // namespace ergopark::policy

@@ -1,8 +1,5 @@
 #include "policy/registry.hpp"
 
-#include "policy/band.hpp"
-#include "policy/fixed.hpp"
-
 #include <array>
 
 namespace ergopark::policy {

@@ -23,6 +23,10 @@ struct Context {
 // through the map's diagnostics and returns nullptr if there was one.
 using Parse = std::shared_ptr<const Policy> (*)(scenario::MapReader& entry, const Context& context);
 
+// The registered parsers, one per policy type (each defined beside its policy).
+std::shared_ptr<const Policy> parse_fixed(scenario::MapReader& entry, const Context& context);  // {type: fixed, incentive}
+std::shared_ptr<const Policy> parse_band(scenario::MapReader& entry, const Context& context);   // {type: band, band, step, ...}
+
 struct Registration {
   const char* type;
   Parse parse;
