@@ -31,6 +31,7 @@ double window_mean(const PolicyOutcome& o, std::size_t signal, std::size_t from)
 struct Ranking {
   std::vector<double> rms_error, swing;  // per suburb, vehicles
   double city = 0.0;                     // the City's occupancy
+  double to_city = 0.0;                  // commuters who chose the City (parked there or not)
   double paid = 0.0;                     // incentive paid per step
   bool paid_measured = false;            // from the plant (SUMO) or from the means (abstract)
 };
@@ -54,6 +55,7 @@ Ranking rank(const scenario::Scenario& s, const PolicyOutcome& o, std::size_t fr
     r.swing.push_back(window_mean(o, *signal_index(o.layout, "swing." + s.suburbs[j].name), from));
   }
   r.city = window_mean(o, *signal_index(o.layout, "occupancy." + s.city), from);
+  for (const auto& c : o.layout.classes()) r.to_city += window_mean(o, *signal_index(o.layout, "choices." + c + "." + s.city), from);
   if (const auto paid = signal_index(o.layout, "metric.incentive_paid")) {
     r.paid = window_mean(o, *paid, from);
     r.paid_measured = true;
@@ -112,21 +114,21 @@ std::string comparison_markdown(const scenario::Scenario& s, const std::vector<P
   fmt::format_to(out, "| policy |");
   for (const auto& sub : s.suburbs) fmt::format_to(out, " RMS error {} |", sub.name);
   for (const auto& sub : s.suburbs) fmt::format_to(out, " swing {} |", sub.name);
-  fmt::format_to(out, " {} parked | incentive paid{} | paid per car kept out of the CBD |\n|---|", s.city,
+  fmt::format_to(out, " to the {0} | {0} parked | incentive paid{1} | paid per car kept out of the {0} |\n|---|", s.city,
                  none.paid_measured ? "" : " (from the means)");
-  for (std::size_t i = 0; i < 2 * s.suburbs.size() + 3; ++i) fmt::format_to(out, "---:|");
+  for (std::size_t i = 0; i < 2 * s.suburbs.size() + 4; ++i) fmt::format_to(out, "---:|");
   fmt::format_to(out, "\n");
   for (const auto& [o, r] : ranked) {
     fmt::format_to(out, "| {} |", o->name);
     for (double e : r.rms_error) fmt::format_to(out, " {:.3g} |", e);
     for (double w : r.swing) fmt::format_to(out, " {:.3g} |", w);
-    const double kept_out = none.city - r.city;
-    fmt::format_to(out, " {:.4g} | {:.4g} | {} |\n", r.city, r.paid,
+    const double kept_out = none.to_city - r.to_city;
+    fmt::format_to(out, " {:.4g} | {:.4g} | {:.4g} | {} |\n", r.to_city, r.city, r.paid,
                    kept_out >= 0.5 ? fmt::format("{:.3g}", (r.paid - none.paid) / kept_out) : std::string("-"));
   }
   fmt::format_to(out, "\nRMS error: sqrt of the mean over steps and runs of (y_j - r_j)^2, vehicles; swing: mean "
-                      "|y_j[k] - y_j[k-1]|; paid per car kept out: (paid - paid under none) / (cars in the {} under "
-                      "none - cars there now).\n\n",
+                      "|y_j[k] - y_j[k-1]|; to the {0}: commuters who chose it, parked there or not; paid per car kept out: "
+                      "(paid - paid under none) / (commuters to the {0} under none - those now).\n\n",
                  s.city);
 
   std::vector<std::vector<SignalSummary>> summaries;

@@ -224,3 +224,40 @@ TEST(SumoTuned, IdentifyMeasuresThePlantsSensitivity) {
 
 }  // namespace
 }  // namespace ergopark
+
+namespace ergopark {
+namespace {
+
+// A capacity event closes half of every CBD area from day 1: with no incentives the CBD fills, and SUMO
+// then parks at most half the City's 150 spaces; the rewritten file is kept with the day's outputs.
+TEST(SumoEvents, CapacityEventsRewriteTheParkingAreasFromTheirDayOn) {
+  const fs::path dir = fresh_directory("capacity_event");
+  fs::create_directories(dir);
+  std::ifstream in(test_support::source_path("scenarios/small.yaml"));
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string scenario = text.str();
+  const std::string network = "  network: ../networks/small\n";
+  scenario.replace(scenario.find(network), network.size(),
+                   "  network: " + test_support::source_path("networks/small").string() + "\n");
+  scenario += "events:\n  - {step: 1, capacity: {city: 0.5}}\n";
+  std::ofstream(dir / "capacity.yaml") << scenario;
+  ASSERT_EQ(cli({"run", (dir / "capacity.yaml").string(), "--out", (dir / "out").string(), "--days", "2", "--seed", "3",
+                 "--policy", "none", "-q"}),
+            0);
+  const auto trace = read_trace(dir / "out" / "trace.csv");
+  EXPECT_GT(trace.at("occupancy.city").at(0), 6.0 * 12.0);  // day 0 (random initial choices) parks more
+  EXPECT_LE(trace.at("occupancy.city").at(1), 6.0 * 12.0);  // 6 areas of floor(0.5 x 25) = 12 spaces
+  EXPECT_GT(trace.at("metric.failed_parkings").at(1), trace.at("metric.failed_parkings").at(0));
+  const fs::path rewritten = dir / "out" / "sumo" / "run0" / "day1" / "parking-from-day1.add.xml";
+  ASSERT_TRUE(fs::exists(rewritten));
+  std::ifstream file(rewritten);
+  std::stringstream xml;
+  xml << file.rdbuf();
+  EXPECT_NE(xml.str().find(R"(id="pa_cbd_0" lane="cA0_cA1_0" startPos="10.00" endPos="173.20" roadsideCapacity="12")"),
+            std::string::npos);
+  EXPECT_NE(xml.str().find(R"(roadsideCapacity="250")"), std::string::npos);  // suburbs as they were
+}
+
+}  // namespace
+}  // namespace ergopark
