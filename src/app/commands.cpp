@@ -1,6 +1,7 @@
 #include "app/commands.hpp"
 
 #include "abstract/abstract_plant.hpp"
+#include "app/arguments.hpp"
 #include "app/experiment.hpp"
 #include "app/loop_analysis.hpp"
 #include "app/output.hpp"
@@ -105,10 +106,9 @@ RunSettings settings_for(const scenario::Scenario& s, const RunArgs& args, std::
   std::size_t default_steps = s.ensemble.steps;
   if (s.sumo && s.sumo->time_scale == sumo::TimeScale::within_day) default_steps = sumo::periods_per_day(*s.sumo);
   r.steps = args.steps.value_or(default_steps);
-  if (r.runs == 0) bad_argument("--runs", "expected at least 1 run, found 0");
-  if (r.steps == 0) bad_argument("--steps", "expected at least 1 step, found 0");
-  if (r.threads == 0) bad_argument("--threads", "expected at least 1 thread, found 0");
-  if (r.workers == 0) bad_argument("--workers", "expected at least 1 worker, found 0");
+  // The scenario's defaults face the same limits as the options.
+  check_count("--runs", r.runs, kRuns);
+  check_count("--steps", r.steps, kSteps);
   r.quiet = args.quiet;
   r.sumo_outputs = args.sumo_outputs;
   r.transport = sumo::Transport{args.gui || args.connect.has_value(), args.gui ? "sumo-gui" : "sumo", args.connect};
@@ -195,8 +195,6 @@ struct ProbabilityArgs {
 // incentives, the others held at 0: the data of the paper's Fig. 3.
 int command_probabilities(const ProbabilityArgs& args) {
   const scenario::Scenario s = scenario::load_scenario(args.scenario);
-  if (args.points < 2) bad_argument("--points", fmt::format("expected at least 2 points, found {}", args.points));
-  if (!(args.max_incentive > 0.0)) bad_argument("--max-incentive", fmt::format("expected > 0, found {}", args.max_incentive));
   const std::size_t grid_suburbs = std::min<std::size_t>(2, s.suburbs.size());
   const loop::SignalLayout layout = s.signal_layout();
   const std::vector<std::string> locations = layout.locations();
@@ -275,27 +273,32 @@ int run_cli(int argc, char** argv) {
                    "constant incentive; no controller does better)")
       ->capture_default_str();
   tune->add_option("--settle", settle, "Settle (2 %) within this many steps if the spread allows; default: as fast "
-                                       "as the spread allows");
+                                       "as the spread allows")
+      ->check(count_check(kSteps));
   tune->add_option("--type", tune_args.type, "lag (keeps Theorem 1's precondition) or pi (an integrator, pole at 1)")
       ->capture_default_str();
   tune->add_option("--identify", tune_args.identify_days,
                    "SUMO scenarios: measure the plant's sensitivity with this many probing days around pi* and "
-                   "design from that (capacity limits and overflows make it differ from the logit's)");
-  tune->add_option("--seed", tune_args.seed, "Seed of the probing run (default: the scenario's)");
+                   "design from that (capacity limits and overflows make it differ from the logit's)")
+      ->check(count_check(kSteps));
+  tune->add_option("--seed", tune_args.seed, "Seed of the probing run (default: the scenario's)")->check(count_check(kSeed));
 
   RunArgs ens, run, cmp;
   const auto add_run_options = [](CLI::App* sub, RunArgs& a, bool many_runs) {
     sub->add_option("scenario", a.scenario, "Scenario file (YAML)");
     sub->add_option("--out", a.out, "Output directory (created)");
-    if (many_runs) sub->add_option("--runs", a.runs, "Number of runs R (default: the scenario's ensemble.runs)");
+    if (many_runs) sub->add_option("--runs", a.runs, "Number of runs R (default: the scenario's ensemble.runs)")->check(count_check(kRuns));
     sub->add_option("--steps,--days", a.steps,
                     "Steps per run K; with a day-to-day SUMO scenario a step is a day (default: ensemble.steps; "
-                    "within-day: the periods of one day)");
-    sub->add_option("--seed", a.seed, "Seed; run r draws from a generator derived from (seed, r)");
+                    "within-day: the periods of one day)")
+        ->check(count_check(kSteps));
+    sub->add_option("--seed", a.seed, "Seed; run r draws from a generator derived from (seed, r)")->check(count_check(kSeed));
     if (many_runs) sub->add_option("--threads", a.threads, "Threads for abstract scenarios (default: all cores); "
-                                                           "results do not depend on it");
+                                                           "results do not depend on it")
+                       ->check(count_check(kThreads));
     if (many_runs) sub->add_option("--workers", a.workers, "Worker processes for SUMO scenarios (default: all cores); "
-                                                           "results do not depend on it");
+                                                           "results do not depend on it")
+                       ->check(count_check(kWorkers));
     sub->add_option("--resume", a.resume, "Continue the interrupted experiment in this directory (its "
                                           "checkpoint.json names scenario and settings); ends with the same "
                                           "results as an uninterrupted run");
@@ -325,8 +328,12 @@ int run_cli(int argc, char** argv) {
                        "(the paper's Fig. 3)");
   probabilities->add_option("scenario", prob.scenario, "Scenario file (YAML)")->required();
   probabilities->add_option("--out", prob.out, "Output CSV file")->required();
-  probabilities->add_option("--max-incentive", prob.max_incentive, "Largest incentive on the grid")->capture_default_str();
-  probabilities->add_option("--points", prob.points, "Grid points per incentive")->capture_default_str();
+  probabilities->add_option("--max-incentive", prob.max_incentive, "Largest incentive on the grid")
+      ->capture_default_str()
+      ->check(positive_check(1e6));
+  probabilities->add_option("--points", prob.points, "Grid points per incentive")
+      ->capture_default_str()
+      ->check(count_check(kPoints));
 
 
   try {

@@ -1,6 +1,7 @@
 #include "app/experiment.hpp"
 
 #include "abstract/abstract_plant.hpp"
+#include "app/arguments.hpp"
 #include "app/output.hpp"
 #include "app/progress.hpp"
 #include "loop/interrupt.hpp"
@@ -79,6 +80,9 @@ nlohmann::json versions() {
 loop::SignalLayout layout_of(const scenario::Scenario& s) {
   return s.signal_layout(s.sumo ? sumo::metric_names() : std::vector<std::string>{});
 }
+
+// A SUMO run is long: one run per batch, so a stop loses at most the runs in progress.
+std::size_t runs_per_batch(const scenario::Scenario& s) { return s.sumo ? 1 : loop::kRunsPerBatch; }
 
 loop::PlantFactory plant_factory(const scenario::Scenario& s, const RunSettings& settings, const fs::path& out) {
   if (!s.sumo) return [&s] { return std::make_unique<abstract::AbstractPlant>(s.classes); };
@@ -165,10 +169,10 @@ Outcome run_from(const scenario::Scenario& s, const std::string& scenario_path, 
   options.steps = settings.steps;
   options.seed = settings.seed;
   options.threads = settings.threads;
+  options.runs_per_batch = runs_per_batch(s);
   if (s.sumo) {
-    // libsumo runs one simulation per process: SUMO runs go to worker processes, one run per batch.
+    // libsumo runs one simulation per process: SUMO runs go to worker processes.
     options.workers = settings.workers;
-    options.runs_per_batch = 1;
     options.progress_every_step = true;
   }
   options.resume = std::move(resume);
@@ -247,16 +251,19 @@ Outcome resume_experiment(const fs::path& out, bool quiet) {
   const std::string path = j.at("scenario_path").get<std::string>();
   const scenario::Scenario s = scenario::parse_scenario(j.at("scenario_text").get<std::string>(), path);
   RunSettings settings;
-  settings.runs = j.at("runs").get<std::size_t>();
-  settings.steps = j.at("steps").get<std::size_t>();
-  settings.seed = j.at("seed").get<std::uint64_t>();
-  settings.threads = j.at("threads").get<std::size_t>();
-  settings.workers = j.at("workers").get<std::size_t>();
+  settings.runs = checkpoint_count(j, "runs", kRuns, file);
+  settings.steps = checkpoint_count(j, "steps", kSteps, file);
+  settings.seed = checkpoint_count(j, "seed", kSeed, file);
+  settings.threads = checkpoint_count(j, "threads", kThreads, file);
+  settings.workers = checkpoint_count(j, "workers", kWorkers, file);
   settings.sumo_outputs = j.at("sumo_outputs").get<bool>();
   settings.trace = j.at("trace").get<bool>();
   settings.sumo_options = j.at("sumo_options").get<std::vector<std::string>>();
   settings.quiet = quiet;
-  const auto batches = j.at("batches_merged").get<std::size_t>();
+  loop::EnsembleOptions shape;
+  shape.runs = settings.runs;
+  shape.runs_per_batch = runs_per_batch(s);
+  const auto batches = checkpoint_count(j, "batches_merged", {0, shape.batches(), "batches"}, file);
   std::optional<loop::StepStatistics> stats;
   const std::size_t signals = layout_of(s).size();
   if (batches > 0) stats = loop::deserialise(settings.steps, signals, j.at("statistics").get<std::vector<double>>());

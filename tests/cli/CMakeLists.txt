@@ -77,7 +77,7 @@ ergopark_cli_test(ensemble_bad_scenario
 set(zero_out "${ERGOPARK_CLI_OUT}/zero_runs")
 ergopark_cli_test(ensemble_zero_runs
                   "-DARGS=ensemble|${ERGOPARK_PAPER}|--out|${zero_out}|--runs|0|--steps|3|--quiet"
-                  -DEXPECT_EXIT=2 "-DSTDERR_REGEX=--runs: expected at least 1 run" "-DREMOVE_FIRST=${zero_out}"
+                  -DEXPECT_EXIT=2 "-DSTDERR_REGEX=--runs: expected 1 to 1000000000 runs, found 0" "-DREMOVE_FIRST=${zero_out}"
                   "-DEXPECT_ABSENT=${zero_out}")
 
 set(probabilities_out "${ERGOPARK_CLI_OUT}/probabilities/p.csv")
@@ -88,3 +88,31 @@ ergopark_cli_test(probabilities
                   # 2 classes x 3 x 3 grid points + the header
                   "-DFILE_LINES=${probabilities_out}=19")
 
+
+# Counts and seeds are range-checked before anything is created: a negative number (which CLI11 would
+# read into an unsigned as 2^64-1), an overflowing one, a fraction, a count beyond what a machine holds.
+set(count_out "${ERGOPARK_CLI_OUT}/bad_count")
+foreach(bad IN ITEMS "--runs|-1" "--runs|18446744073709551616" "--steps|-1" "--steps|1000000000000" "--seed|-1"
+                     "--seed|18446744073709551616" "--seed|1.5" "--threads|0" "--threads|-2" "--workers|0"
+                     "--workers|99999999999999999999" "--days|+3" "--runs|1e3")
+  string(MAKE_C_IDENTIFIER "${bad}" id)
+  ergopark_cli_test(ensemble_bad_count${id}
+                    "-DARGS=ensemble|${ERGOPARK_PAPER}|--out|${count_out}|--runs|2|--steps|3|--quiet|${bad}"
+                    -DEXPECT_EXIT=2 -DSTDERR_LINES=1 "-DSTDERR_REGEX=^error: command line: --(runs|steps|seed|threads|workers): expected"
+                    "-DREMOVE_FIRST=${count_out}" "-DEXPECT_ABSENT=${count_out}")
+endforeach()
+foreach(bad IN ITEMS "--runs|-1" "--seed|-1" "--steps|0")
+  string(MAKE_C_IDENTIFIER "${bad}" id)
+  ergopark_cli_test(compare_bad_count${id}
+                    "-DARGS=compare|${ERGOPARK_PAPER}|--out|${count_out}|--quiet|${bad}"
+                    -DEXPECT_EXIT=2 -DSTDERR_LINES=1 "-DSTDERR_REGEX=command line: --(runs|steps|seed): expected"
+                    "-DREMOVE_FIRST=${count_out}" "-DEXPECT_ABSENT=${count_out}")
+endforeach()
+set(prob_bad "${ERGOPARK_CLI_OUT}/bad_probabilities/p.csv")
+foreach(bad IN ITEMS "--points|-1" "--points|1" "--points|99999999999" "--max-incentive|-1" "--max-incentive|nan"
+                     "--max-incentive|inf" "--max-incentive|0")
+  string(MAKE_C_IDENTIFIER "${bad}" id)
+  ergopark_cli_test(probabilities_bad${id} "-DARGS=probabilities|${ERGOPARK_PAPER}|--out|${prob_bad}|${bad}"
+                    -DEXPECT_EXIT=2 -DSTDERR_LINES=1 "-DSTDERR_REGEX=command line: --(points|max-incentive): expected"
+                    "-DREMOVE_FIRST=${prob_bad}" "-DEXPECT_ABSENT=${prob_bad}")
+endforeach()

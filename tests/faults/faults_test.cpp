@@ -4,6 +4,7 @@
 #include "support/test_support.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <fcntl.h>
 #include <signal.h>
@@ -44,9 +45,16 @@ struct Process {
 };
 
 // Starts ergopark with args (under `launcher`, e.g. mpiexec and its options, if given), its stderr to a
-// file.
-Process start(const std::vector<std::string>& args, const std::string& name, const std::vector<std::string>& launcher = {}) {
+// file; with own_group in a process group of its own (its id the pid), as a shell starts a job.
+Process start(const std::vector<std::string>& args, const std::string& name, const std::vector<std::string>& launcher = {},
+              bool own_group = false) {
   Process p;
+  posix_spawnattr_t attributes;
+  posix_spawnattr_init(&attributes);
+  if (own_group) {
+    posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP);
+    posix_spawnattr_setpgroup(&attributes, 0);
+  }
   p.stderr_file = fs::temp_directory_path() / ("ergopark_faults_" + name + ".stderr");
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
@@ -58,8 +66,9 @@ Process start(const std::vector<std::string>& args, const std::string& name, con
   std::vector<char*> argv;
   for (auto& a : argv_text) argv.push_back(a.data());
   argv.push_back(nullptr);
-  EXPECT_EQ(posix_spawn(&p.pid, argv[0], &actions, nullptr, argv.data(), environ), 0);
+  EXPECT_EQ(posix_spawn(&p.pid, argv[0], &actions, &attributes, argv.data(), environ), 0);
   posix_spawn_file_actions_destroy(&actions);
+  posix_spawnattr_destroy(&attributes);
   return p;
 }
 
@@ -188,6 +197,29 @@ TEST(BadInput, NetworkLackingANamedParkingAreaIsRefusedWithoutOutput) {
   EXPECT_NE(err.find("small.yaml:"), std::string::npos) << err;
   EXPECT_NE(err.find("parking area 'pa_s2' is not defined"), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+// A checkpoint is input too: its counts face the command line's limits, and a missing key is named.
+TEST(BadInput, CheckpointWithCountsOutOfRangeIsRefused) {
+  const std::string scenario = read(test_support::source_path("scenarios/paper.yaml"));
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"\"workers\": 0", "workers"}, {"\"workers\": -1", "workers"}, {"\"runs\": 0", "runs"},
+      {"\"runs\": 18446744073709551615", "runs"}, {"\"steps\": 1.5", "steps"}, {"\"batches_merged\": 9", "batches_merged"}};
+  for (const auto& [field, key] : cases) {
+    const fs::path dir = fresh("badcheckpoint");
+    fs::create_directories(dir);
+    nlohmann::json j = {{"scenario_path", test_support::source_path("scenarios/paper.yaml").string()},
+                        {"scenario_text", scenario}, {"policy", "controlled"}, {"runs", 2}, {"steps", 3}, {"seed", 1},
+                        {"threads", 1}, {"workers", 1}, {"sumo_outputs", false}, {"trace", false},
+                        {"sumo_options", nlohmann::json::array()}, {"batches_merged", 0}};
+    j.merge_patch(nlohmann::json::parse("{" + field + "}"));
+    std::ofstream(dir / "checkpoint.json") << j.dump();
+    const Process p = start({"ensemble", "--resume", dir.string(), "-q"}, "badcheckpoint");
+    EXPECT_EQ(wait_exit(p), 2) << field;
+    const std::string err = read(p.stderr_file);
+    EXPECT_NE(err.find("checkpoint.json: " + key + ": expected"), std::string::npos) << field << ": " << err;
+    EXPECT_FALSE(fs::exists(dir / "stats.csv")) << field;
+  }
 }
 
 }  // namespace

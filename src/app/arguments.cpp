@@ -1,0 +1,67 @@
+#include "app/arguments.hpp"
+
+#include "scenario/input_error.hpp"
+
+#include <fmt/format.h>
+
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
+
+namespace ergopark::app {
+namespace {
+
+// "" when value is within range, else what was expected.
+std::string range_problem(std::uint64_t value, CountRange range) {
+  if (value >= range.min && value <= range.max) return "";
+  return fmt::format("expected {} to {} {}, found {}", range.min, range.max, range.units, value);
+}
+
+}  // namespace
+
+CLI::Validator count_check(CountRange range) {
+  return CLI::Validator(
+      [range](std::string& text) -> std::string {
+        std::uint64_t value = 0;
+        // from_chars into an unsigned type takes no sign and reports overflow, unlike strtoull.
+        const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+        if (text.empty() || error == std::errc::invalid_argument || end != text.data() + text.size())
+          return fmt::format("expected a whole number from {} to {}, found '{}'", range.min, range.max, text);
+        if (error == std::errc::result_out_of_range)
+          return fmt::format("expected a whole number from {} to {}, found {} (too large)", range.min, range.max, text);
+        return range_problem(value, range);
+      },
+      "");
+}
+
+CLI::Validator positive_check(double max) {
+  return CLI::Validator(
+      [max](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double value = std::strtod(text.c_str(), &end);
+        if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(value) || !(value > 0.0) || value > max)
+          return fmt::format("expected a number above 0 and at most {}, found '{}'", max, text);
+        return "";
+      },
+      "");
+}
+
+void check_count(const std::string& option, std::uint64_t value, CountRange range) {
+  if (std::string problem = range_problem(value, range); !problem.empty())
+    throw scenario::InputError({scenario::Problem{"command line", 0, 0, option, problem}});
+}
+
+std::uint64_t checkpoint_count(const nlohmann::json& j, const std::string& key, CountRange range,
+                               const std::filesystem::path& file) {
+  const auto refuse = [&](const std::string& message) {
+    throw scenario::InputError({scenario::Problem{file.string(), 0, 0, key, message}});
+  };
+  if (!j.contains(key)) refuse("missing (not a checkpoint ergopark wrote?)");
+  const nlohmann::json& v = j.at(key);
+  if (!v.is_number_unsigned()) refuse(fmt::format("expected a whole number from {} to {}, found {}", range.min, range.max, v.dump()));
+  const auto value = v.get<std::uint64_t>();
+  if (std::string problem = range_problem(value, range); !problem.empty()) refuse(problem);
+  return value;
+}
+
+}  // namespace ergopark::app

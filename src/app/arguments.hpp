@@ -1,0 +1,45 @@
+#pragma once
+// Counts and seeds, range-checked at the door. CLI11 converts "-1" into a std::size_t as 2^64-1 and
+// "18446744073709551616" as 2^64-1 too, and a checkpoint is only JSON: both are read here from their
+// text (or JSON number) and refused with exit 2 unless they are whole numbers within their range.
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace ergopark::app {
+
+// The values a count may take, and what it counts (for messages: "runs", "steps", ...).
+struct CountRange {
+  std::uint64_t min;
+  std::uint64_t max;
+  const char* units;
+};
+
+// The largest values are what one machine can hold: stats.csv keeps every step of every signal, and a
+// process or thread count beyond these only thrashes.
+inline constexpr CountRange kRuns{1, 1'000'000'000, "runs"};
+inline constexpr CountRange kSteps{1, 100'000, "steps"};
+inline constexpr CountRange kThreads{1, 1024, "threads"};
+inline constexpr CountRange kWorkers{1, 1024, "workers"};
+inline constexpr CountRange kPoints{2, 1001, "points"};
+inline constexpr CountRange kSeed{0, UINT64_MAX, "seeds"};
+
+// A CLI11 check on the option's text, before CLI11 converts it: decimal digits only, within range.
+CLI::Validator count_check(CountRange range);
+// The same for a real number: finite and in (0, max].
+CLI::Validator positive_check(double max);
+
+// A value that did not come from the option's text (a default from the scenario): exit 2 naming
+// the option unless within range.
+void check_count(const std::string& option, std::uint64_t value, CountRange range);
+
+// j[key] of the checkpoint `file`, which must be an unsigned integer within range (exit 2 naming file
+// and key otherwise, also when the key is missing).
+std::uint64_t checkpoint_count(const nlohmann::json& j, const std::string& key, CountRange range,
+                               const std::filesystem::path& file);
+
+}  // namespace ergopark::app
