@@ -64,11 +64,10 @@ Policy policy_from(const std::string& name) {
   return Policy::controlled;
 }
 
-void on_signal(int) {
-  loop::request_stop();
-  std::signal(SIGINT, SIG_DFL);  // a second signal ends the process at once
-  std::signal(SIGTERM, SIG_DFL);
-}
+// A repeated signal only repeats the request: restoring the default action would let a second Ctrl-C
+// end the process while it writes what finished (SIGKILL still ends it, and the checkpoint written as
+// batches merge keeps their results).
+void on_signal(int) { loop::request_stop(); }
 
 nlohmann::json versions() {
   return {{"ergopark", kVersion},
@@ -140,7 +139,8 @@ void write_results(const scenario::Scenario& s, const std::string& scenario_path
 }
 
 void write_checkpoint(const std::string& scenario_path, const scenario::Scenario& s, Policy policy,
-                      const RunSettings& settings, const loop::EnsembleResult& result, const fs::path& out) {
+                      const RunSettings& settings, std::size_t batches_merged, const loop::StepStatistics& stats,
+                      const fs::path& out) {
   nlohmann::json j = {{"about", "ergopark checkpoint: continue with `ergopark ensemble --resume DIR`"},
                       {"scenario_path", scenario_path},
                       {"scenario_text", s.source},
@@ -153,9 +153,9 @@ void write_checkpoint(const std::string& scenario_path, const scenario::Scenario
                       {"sumo_outputs", settings.sumo_outputs},
                       {"trace", settings.trace},
                       {"sumo_options", settings.sumo_options},
-                      {"batches_merged", result.batches_merged}};
+                      {"batches_merged", batches_merged}};
   // Merged statistics, bit-exact (JSON numbers round-trip doubles); none before the first batch.
-  if (result.batches_merged > 0) j["statistics"] = loop::serialise(result.stats);
+  if (batches_merged > 0) j["statistics"] = loop::serialise(stats);
   write_atomically(out / "checkpoint.json", j.dump() + "\n");
 }
 
@@ -183,6 +183,17 @@ Outcome run_from(const scenario::Scenario& s, const std::string& scenario_path, 
   if (trace) options.on_row = [&trace](std::size_t run, std::size_t k, std::span<const double> row) {
     if (run == 0) trace->add(k, row);
   };
+
+  // The checkpoint follows the merged runs, so a SIGKILL loses only the runs in progress. Abstract
+  // batches finish many times a second: for them it is rewritten at most once a second.
+  if (writes_outputs())
+    options.on_merged = [&, last = std::chrono::steady_clock::time_point{}](std::size_t merged,
+                                                                           const loop::StepStatistics& stats) mutable {
+      const auto now = std::chrono::steady_clock::now();
+      if (!s.sumo && now - last < std::chrono::seconds(1)) return;
+      last = now;
+      write_checkpoint(scenario_path, s, policy, settings, merged, stats, out);
+    };
 
   const bool days = s.sumo && s.sumo->time_scale == sumo::TimeScale::day_to_day;
   spdlog::info("{}: {} runs x {} {}, {} drivers, seed {}, {}", s.name, settings.runs, settings.steps,
@@ -213,7 +224,7 @@ Outcome run_from(const scenario::Scenario& s, const std::string& scenario_path, 
                  out.string(), settings.trace ? ", trace.csv" : "", settings.sumo_outputs && s.sumo ? ", sumo/" : "");
     return Outcome{layout, std::move(result.stats)};
   }
-  write_checkpoint(scenario_path, s, policy, settings, result, out);
+  write_checkpoint(scenario_path, s, policy, settings, result.batches_merged, result.stats, out);
   spdlog::warn("{} of {} runs finished and are in {}; continue with: ergopark ensemble --resume {}",
                result.runs_merged, settings.runs, out.string(), out.string());
   if (result.error) std::rethrow_exception(result.error);

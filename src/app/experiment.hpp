@@ -47,7 +47,7 @@ Outcome resume_experiment(const std::filesystem::path& out, bool quiet);
 // Progress and log lines go to stderr (stdout stays for data such as `check`'s report).
 void log_to_stderr();
 
-// SIGINT and SIGTERM request a cooperative stop (a second signal ends the process at once).
+// SIGINT and SIGTERM request a cooperative stop; a repeated signal changes nothing.
 void install_stop_handlers();
 
 // Under mpirun/srun (built with MPI): ensembles spread over the ranks and only rank 0 writes.

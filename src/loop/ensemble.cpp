@@ -31,6 +31,7 @@ void run_batch(const FeedbackLoop& loop, Plant& plant, const SignalLayout& layou
 
 template <class Stats>
 void OrderedMerge::take_in(std::size_t batch, Stats&& stats) {
+  const std::size_t before = next_;
   if (batch == next_) {
     total_.merge(stats);
     ++next_;
@@ -42,6 +43,7 @@ void OrderedMerge::take_in(std::size_t batch, Stats&& stats) {
     pending_.erase(it);
     ++next_;
   }
+  if (next_ != before && on_merged_) on_merged_(next_, total_);
 }
 
 void OrderedMerge::offer(std::size_t batch, const StepStatistics& stats) { take_in(batch, stats); }
@@ -128,7 +130,7 @@ EnsembleResult run_ensemble_until_stopped(const FeedbackLoop& loop, const PlantF
                                           const SignalLayout& layout, const EnsembleOptions& options) {
   check(options, layout);
   OrderedMerge merge(options.resume ? *options.resume : StepStatistics(options.steps, layout.size()),
-                     options.resume_batches);
+                     options.resume_batches, options.on_merged);
   if (merge.next() == options.batches()) return make_result(merge, options, nullptr);
   if (options.workers > 0) {
     const std::exception_ptr error = run_in_worker_processes(loop, make_plant, layout, options, merge);

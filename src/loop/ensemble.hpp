@@ -21,6 +21,8 @@ namespace ergopark::loop {
 inline constexpr std::size_t kRunsPerBatch = 16;
 
 using PlantFactory = std::function<std::unique_ptr<Plant>()>;
+// Hears of the merged statistics of batches [0, merged) each time that prefix grows.
+using MergeListener = std::function<void(std::size_t merged, const StepStatistics& stats)>;
 
 struct EnsembleOptions {
   std::size_t runs = 0;
@@ -35,6 +37,9 @@ struct EnsembleOptions {
   bool progress_every_step = false;
   // Called with every finished step's signals (in the process that ran it).
   std::function<void(std::size_t run, std::size_t step, std::span<const double> row)> on_row;
+  // Called in the process that merges, one call at a time (a checkpoint written as batches finish
+  // survives a SIGKILL of that process).
+  MergeListener on_merged;
   // Resume: the merged statistics of batches [0, resume_batches) of an earlier, stopped ensemble.
   std::optional<StepStatistics> resume;
   std::size_t resume_batches = 0;
@@ -62,7 +67,8 @@ void run_batch(const FeedbackLoop& loop, Plant& plant, const SignalLayout& layou
 // Merges batch results in batch order, holding early arrivals until their predecessors come.
 class OrderedMerge {
  public:
-  OrderedMerge(StepStatistics start, std::size_t first_batch) : total_(std::move(start)), next_(first_batch) {}
+  OrderedMerge(StepStatistics start, std::size_t first_batch, MergeListener on_merged = {})
+      : total_(std::move(start)), next_(first_batch), on_merged_(std::move(on_merged)) {}
   // Merges at once when batch is the next one (no copy), else keeps a copy (or the moved table).
   void offer(std::size_t batch, const StepStatistics& stats);
   void offer(std::size_t batch, StepStatistics&& stats);
@@ -75,6 +81,7 @@ class OrderedMerge {
   StepStatistics total_;
   std::size_t next_;
   std::map<std::size_t, StepStatistics> pending_;
+  MergeListener on_merged_;
 
   template <class Stats>
   void take_in(std::size_t batch, Stats&& stats);

@@ -4,6 +4,7 @@
 
 #include <poll.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -73,6 +74,21 @@ void send(int fd, Message type, std::uint64_t value, const void* payload = nullp
   ::_exit(0);
 }
 
+// Why worker w (reaped with `status`) ended without a last message: a stop that killed it (SUMO may
+// have put back the default action of SIGINT/SIGTERM) is the stop, anything else a failure that names
+// its signal or exit status.
+std::exception_ptr death_of(std::size_t w, pid_t pid, int status) {
+  const std::string who = "worker process " + std::to_string(w) + " (pid " + std::to_string(pid) + ")";
+  if (WIFSIGNALED(status)) {
+    const int sig = WTERMSIG(status);
+    if (stop_requested() && (sig == SIGINT || sig == SIGTERM)) return std::make_exception_ptr(Interrupted());
+    return std::make_exception_ptr(std::runtime_error(who + " was killed by signal " + std::to_string(sig) + " (" +
+                                                      ::strsignal(sig) + ")"));
+  }
+  return std::make_exception_ptr(
+      std::runtime_error(who + " exited with status " + std::to_string(WEXITSTATUS(status)) + " before reporting"));
+}
+
 }  // namespace
 
 std::exception_ptr run_in_worker_processes(const FeedbackLoop& loop, const PlantFactory& make_plant,
@@ -81,6 +97,7 @@ std::exception_ptr run_in_worker_processes(const FeedbackLoop& loop, const Plant
   const std::size_t first = merge.next();
   const std::size_t workers = std::min(options.workers, options.batches() - first);
   std::signal(SIGPIPE, SIG_IGN);  // a worker that died: the failed write says so, no signal needed
+  const pid_t parent = ::getpid();
   std::vector<pid_t> pids;
   std::vector<pollfd> fds;      // results, worker -> parent
   std::vector<int> orders;      // batch indices, parent -> worker
@@ -91,6 +108,13 @@ std::exception_ptr run_in_worker_processes(const FeedbackLoop& loop, const Plant
     const pid_t pid = ::fork();
     if (pid < 0) throw std::runtime_error(std::string("cannot start a worker process: ") + std::strerror(errno));
     if (pid == 0) {
+      // A worker ends with its parent, even one SIGKILLed (nothing else would tell it); if the parent
+      // died before this took effect, getppid already names another process.
+      ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+      if (::getppid() != parent) ::_exit(1);
+      // Ctrl-C reaches the whole process group: the parent alone decides, and stops the workers with
+      // SIGTERM once it has heard what they finished.
+      std::signal(SIGINT, SIG_IGN);
       ::close(results[0]);
       ::close(commands[1]);
       for (const pollfd& other : fds) ::close(other.fd);
@@ -124,7 +148,8 @@ std::exception_ptr run_in_worker_processes(const FeedbackLoop& loop, const Plant
   const auto fail = [&](std::exception_ptr e) {
     if (!error) error = e;
     next_batch = options.batches();
-    for (pid_t pid : pids) ::kill(pid, SIGTERM);  // the others stop at their next step
+    for (pid_t pid : pids)
+      if (pid > 0) ::kill(pid, SIGTERM);  // the others stop at their next step
   };
   std::size_t open = fds.size();
   bool forwarded = false;
@@ -132,7 +157,8 @@ std::exception_ptr run_in_worker_processes(const FeedbackLoop& loop, const Plant
     if (::poll(fds.data(), fds.size(), 100) < 0 && errno != EINTR) break;
     if (stop_requested() && !forwarded) {
       // A signal that reached only this process (kill PID rather than the terminal's process group).
-      for (pid_t pid : pids) ::kill(pid, SIGTERM);
+      for (pid_t pid : pids)
+        if (pid > 0) ::kill(pid, SIGTERM);
       forwarded = true;
     }
     for (std::size_t w = 0; w < fds.size(); ++w) {
@@ -146,7 +172,13 @@ std::exception_ptr run_in_worker_processes(const FeedbackLoop& loop, const Plant
         ok = read_all(f.fd, payload.data(), payload.size());
       }
       if (!ok || h.type == Message::done || h.type == Message::interrupted || h.type == Message::failed) {
-        if (!ok) fail(std::make_exception_ptr(std::runtime_error("worker process " + std::to_string(w) + " died")));
+        if (!ok) {
+          const pid_t pid = pids[w];
+          int status = 0;
+          ::waitpid(pid, &status, 0);
+          pids[w] = -1;  // reaped: never signalled or waited for again
+          fail(death_of(w, pid, status));
+        }
         if (ok && h.type == Message::interrupted) fail(std::make_exception_ptr(Interrupted()));
         if (ok && h.type == Message::failed) fail(std::make_exception_ptr(std::runtime_error(std::string(payload.begin(), payload.end()))));
         ::close(f.fd);
@@ -169,7 +201,8 @@ std::exception_ptr run_in_worker_processes(const FeedbackLoop& loop, const Plant
   }
   for (int o : orders)
     if (o >= 0) ::close(o);
-  for (pid_t pid : pids) ::waitpid(pid, nullptr, 0);
+  for (pid_t pid : pids)
+    if (pid > 0) ::waitpid(pid, nullptr, 0);
   return error;
 }
 

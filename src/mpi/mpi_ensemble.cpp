@@ -171,7 +171,8 @@ loop::EnsembleResult run_ensemble(Session& session, const loop::FeedbackLoop& lo
   // Everything merges in batch order; rank 0 runs ahead of the merge by at most `window` batches, which
   // bounds the tables held for it.
   const std::size_t window = 4 * ranks;
-  loop::OrderedMerge merge(options.resume ? *options.resume : loop::StepStatistics(options.steps, layout.size()), first);
+  loop::OrderedMerge merge(options.resume ? *options.resume : loop::StepStatistics(options.steps, layout.size()), first,
+                           options.on_merged);
   std::vector<Inbox> inbox(ranks, Inbox(message));
   const auto post = [&](std::size_t q, std::size_t slot) {
     Inbox& box = inbox[q];

@@ -12,6 +12,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -123,6 +124,55 @@ void interrupt_and_resume(const std::vector<std::string>& args, std::chrono::mil
   EXPECT_EQ(read(cut / "stats.csv"), read(whole / "stats.csv"));
 }
 
+// batches_merged of DIR/checkpoint.json, 0 while there is none.
+std::size_t checkpointed_batches(const fs::path& dir) {
+  if (!fs::exists(dir / "checkpoint.json")) return 0;
+  return nlohmann::json::parse(read(dir / "checkpoint.json")).at("batches_merged").get<std::size_t>();
+}
+
+// Waits (up to a minute) until the checkpoint in dir holds a finished batch.
+void wait_for_checkpoint(const fs::path& dir) {
+  for (int i = 0; i < 6000 && checkpointed_batches(dir) == 0; ++i) std::this_thread::sleep_for(10ms);
+  ASSERT_GT(checkpointed_batches(dir), 0U) << "no checkpoint was written while running";
+}
+
+// The checkpoint is written as batches merge: a SIGKILL, which nothing can catch, loses only the runs in
+// progress, and the resumption ends where an uninterrupted run does.
+TEST(Interrupt, SigkillKeepsTheCheckpointOfWhatFinished) {
+  const std::vector<std::string> args{"ensemble", test_support::source_path("scenarios/paper.yaml").string(), "--runs",
+                                      "3000", "--steps", "1000", "--seed", "5", "-q", "--out"};
+  const fs::path whole = fresh("sigkill_whole"), cut = fresh("sigkill_cut");
+  std::vector<std::string> a = args, b = args;
+  a.push_back(whole.string());
+  b.push_back(cut.string());
+  ASSERT_EQ(run(a), 0);
+  const Process p = start(b, "sigkill");
+  wait_for_checkpoint(cut);
+  kill(p.pid, SIGKILL);
+  wait_exit(p);
+  ASSERT_EQ(run({"ensemble", "--resume", cut.string(), "-q"}, "sigkill_resume"), 0)
+      << read(fs::temp_directory_path() / "ergopark_faults_sigkill_resume.stderr");
+  EXPECT_EQ(read(cut / "stats.csv"), read(whole / "stats.csv"));
+}
+
+// Signals repeated while the stop is under way (timeout, an impatient Ctrl-C, to the whole process
+// group) change nothing: exit 130, the finished results and the checkpoint.
+TEST(Interrupt, RepeatedSignalsToTheProcessGroupKeepWhatFinished) {
+  const fs::path cut = fresh("repeated");
+  const Process p = start({"ensemble", test_support::source_path("scenarios/paper.yaml").string(), "--runs", "100000000",
+                           "--steps", "100", "-q", "--out", cut.string()},
+                          "repeated", {}, true);
+  wait_for_checkpoint(cut);
+  for (int i = 0; i < 20; ++i) {
+    kill(-p.pid, i % 2 == 0 ? SIGINT : SIGTERM);
+    std::this_thread::sleep_for(1ms);
+  }
+  ASSERT_EQ(wait_exit(p), 130) << read(p.stderr_file);
+  EXPECT_GT(checkpointed_batches(cut), 0U);
+  EXPECT_NE(read(cut / "summary.json").find("\"complete\": false"), std::string::npos);
+  EXPECT_FALSE(has_temporaries(cut));
+}
+
 TEST(Interrupt, AbstractEnsembleResumesToTheSameStatistics) {
   interrupt_and_resume({"ensemble", test_support::source_path("scenarios/paper.yaml").string(), "--runs", "3000",
                         "--steps", "1000", "--seed", "4", "-q"},
@@ -143,6 +193,62 @@ TEST(InterruptSumo, SumoEnsembleResumesToTheSameStatistics) {
   interrupt_and_resume({"ensemble", test_support::source_path("scenarios/small.yaml").string(), "--runs", "4", "--days",
                         "3", "--workers", "2", "--seed", "4", "-q"},
                        5s, "sumo");
+}
+
+// The pids of pid's children.
+std::vector<pid_t> children_of(pid_t pid) {
+  std::vector<pid_t> children;
+  for (const auto& e : fs::directory_iterator("/proc")) {
+    const std::string name = e.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::istringstream stat(read(e.path() / "stat"));
+    std::string pid_text, command, state;
+    pid_t ppid = 0;
+    // pid (comm) state ppid: ergopark's workers have no ')' or space in their comm
+    if (stat >> pid_text >> command >> state >> ppid && ppid == pid) children.push_back(std::stoi(pid_text));
+  }
+  return children;
+}
+
+// Ctrl-C on a terminal signals the whole process group, workers included: the parent stops them and
+// exits 130 with a checkpoint (not "worker process 0 died").
+TEST(InterruptSumo, CtrlCToTheProcessGroupStopsWithACheckpoint) {
+  const fs::path cut = fresh("sumo_group");
+  const Process p = start({"ensemble", test_support::source_path("scenarios/small.yaml").string(), "--runs", "6", "--days",
+                           "3", "--workers", "2", "-q", "--out", cut.string()},
+                          "sumo_group", {}, true);
+  for (int i = 0; i < 1000 && !fs::exists(cut); ++i) std::this_thread::sleep_for(10ms);
+  std::this_thread::sleep_for(3s);
+  kill(-p.pid, SIGINT);
+  ASSERT_EQ(wait_exit(p), 130) << read(p.stderr_file);
+  EXPECT_TRUE(fs::exists(cut / "checkpoint.json"));
+  EXPECT_EQ(read(p.stderr_file).find("died"), std::string::npos) << read(p.stderr_file);
+}
+
+// Worker processes die with their parent, even a SIGKILLed one.
+TEST(InterruptSumo, WorkersEndWithAKilledParent) {
+  const fs::path cut = fresh("sumo_orphans");
+  const Process p = start({"ensemble", test_support::source_path("scenarios/small.yaml").string(), "--runs", "6", "--days",
+                           "3", "--workers", "2", "-q", "--out", cut.string()},
+                          "sumo_orphans");
+  std::vector<pid_t> workers;
+  for (int i = 0; i < 1000 && workers.size() < 2; ++i) {
+    std::this_thread::sleep_for(10ms);
+    workers = children_of(p.pid);
+  }
+  ASSERT_EQ(workers.size(), 2U);
+  kill(p.pid, SIGKILL);
+  wait_exit(p);
+  // A zombie is dead too (a container's init may never reap it).
+  const auto alive = [&] {
+    return std::any_of(workers.begin(), workers.end(), [](pid_t w) {
+      const std::string stat = read(fs::path("/proc") / std::to_string(w) / "stat");
+      const std::size_t state = stat.rfind(')');
+      return state != std::string::npos && stat.compare(state, 3, ") Z") != 0;
+    });
+  };
+  for (int i = 0; i < 1000 && alive(); ++i) std::this_thread::sleep_for(10ms);
+  EXPECT_FALSE(alive()) << "worker processes outlived their parent";
 }
 
 TEST(SumoFailure, RejectedNetworkGivesOneLineAndExitCodeOne) {
