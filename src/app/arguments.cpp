@@ -1,6 +1,7 @@
 #include "app/arguments.hpp"
 
 #include "scenario/input_error.hpp"
+#include "sumo/option_policy.hpp"
 
 #include <fmt/format.h>
 
@@ -49,6 +50,13 @@ CLI::Validator positive_check(double max) {
 void check_count(const std::string& option, std::uint64_t value, CountRange range) {
   if (std::string problem = range_problem(value, range); !problem.empty())
     throw scenario::InputError({scenario::Problem{"command line", 0, 0, option, problem}});
+}
+
+void check_sumo_options(const std::string& where, const std::vector<std::string>& words) {
+  std::vector<scenario::Problem> problems;
+  for (std::string& problem : sumo::sumo_option_problems(words))
+    problems.push_back(scenario::Problem{where, 0, 0, "--sumo-option", std::move(problem)});
+  if (!problems.empty()) throw scenario::InputError(std::move(problems));
 }
 
 std::uint64_t checkpoint_count(const nlohmann::json& j, const std::string& key, CountRange range,

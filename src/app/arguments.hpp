@@ -37,6 +37,10 @@ CLI::Validator positive_check(double max);
 // the option unless within range.
 void check_count(const std::string& option, std::uint64_t value, CountRange range);
 
+// --sumo-option words (from the command line or a checkpoint's record of it) face the scenario's rule
+// (sumo/option_policy.hpp): exit 2 with one line per refused word.
+void check_sumo_options(const std::string& where, const std::vector<std::string>& words);
+
 // j[key] of the checkpoint `file`, which must be an unsigned integer within range (exit 2 naming file
 // and key otherwise, also when the key is missing).
 std::uint64_t checkpoint_count(const nlohmann::json& j, const std::string& key, CountRange range,

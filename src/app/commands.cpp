@@ -112,6 +112,7 @@ RunSettings settings_for(const scenario::Scenario& s, const RunArgs& args, std::
   r.quiet = args.quiet;
   r.sumo_outputs = args.sumo_outputs;
   r.transport = sumo::Transport{args.gui || args.connect.has_value(), args.gui ? "sumo-gui" : "sumo", args.connect};
+  check_sumo_options("command line", args.sumo_options);
   r.sumo_options = args.sumo_options;
   return r;
 }

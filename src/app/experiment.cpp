@@ -270,6 +270,7 @@ Outcome resume_experiment(const fs::path& out, bool quiet) {
   settings.sumo_outputs = j.at("sumo_outputs").get<bool>();
   settings.trace = j.at("trace").get<bool>();
   settings.sumo_options = j.at("sumo_options").get<std::vector<std::string>>();
+  check_sumo_options(file.string(), settings.sumo_options);
   settings.quiet = quiet;
   loop::EnsembleOptions shape;
   shape.runs = settings.runs;

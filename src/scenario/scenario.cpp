@@ -1,6 +1,7 @@
 #include "scenario/scenario.hpp"
 
 #include "scenario/yaml_reader.hpp"
+#include "sumo/option_policy.hpp"
 
 #include <fmt/format.h>
 
@@ -362,8 +363,15 @@ std::optional<sumo::SumoSettings> parse_sumo(MapReader& pm, const std::filesyste
   }
   if (YAML::Node options = pm.child("sumo_options", false); options.IsDefined()) {
     if (!options.IsSequence()) pm.report("sumo_options", "expected a list of SUMO command-line words, found " + describe(options));
-    else
-      for (const auto& o : options) s.sumo_options.push_back(o.as<std::string>(""));
+    else {
+      for (std::size_t i = 0; i < options.size(); ++i) {
+        if (!options[i].IsScalar())
+          d.report(options[i].Mark(), fmt::format("{}[{}]", pm.key_path("sumo_options"), i),
+                   "expected a SUMO command-line word, found " + describe(options[i]));
+        else s.sumo_options.push_back(options[i].as<std::string>());
+      }
+      for (std::string& problem : sumo::sumo_option_problems(s.sumo_options)) pm.report("sumo_options", std::move(problem));
+    }
   }
   if (YAML::Node fixed = pm.child("fixed_incentive", false); fixed.IsDefined()) {
     if (auto values = location_values(pm, "fixed_incentive", suburbs, true)) s.fixed_incentive = *values;

@@ -305,6 +305,50 @@ TEST(BadInput, NetworkLackingANamedParkingAreaIsRefusedWithoutOutput) {
   EXPECT_FALSE(fs::exists(dir / "out"));
 }
 
+// small.yaml in dir/scenarios/ with its sumo_options line replaced by `options` (the network by path).
+fs::path small_with_options(const fs::path& dir, const std::string& options) {
+  std::string text = read(test_support::source_path("scenarios/small.yaml"));
+  const std::size_t at = text.find("sumo_options:");
+  text.replace(at, text.find('\n', at) - at, "sumo_options: " + options);
+  text.replace(text.find("network: ../networks/small"), 26, "network: " + test_support::source_path("networks/small").string());
+  fs::create_directories(dir);
+  std::ofstream(dir / "options.yaml") << text;
+  return dir / "options.yaml";
+}
+
+// Only simulation options reach SUMO: one that writes files, opens a port, replaces what ergopark
+// loads or ends SUMO early is refused by name, by `check` as by `run`, in the scenario as on the
+// command line, before anything is created.
+TEST(BadInput, SumoOptionsOutsideTheAllowListAreRefusedByName) {
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"[--save-configuration, /tmp/x.cfg]", "--save-configuration"}, {"[--tripinfo-output, /tmp/t.xml]", "--tripinfo-output"},
+      {"[--output-prefix, /tmp/]", "--output-prefix"}, {"[--log, /tmp/l]", "--log"}, {"[--remote-port, \"8813\"]", "--remote-port"},
+      {"[--version]", "--version"}, {"[--help]", "--help"}, {"[-c, x.sumocfg]", "-c"}, {"[--net-file=x.net.xml]", "--net-file"},
+      {"[--end, \"10\"]", "--end"}, {"[--seed, \"3\"]", "--seed"}, {"[--time-to-teleport]", "--time-to-teleport"},
+      {"[--no-warnings, \"1\"]", "'1'"}, {"[{a: b}]", "sumo_options[0]"}};
+  for (const auto& [options, named] : cases) {
+    const fs::path dir = fresh("sumooption");
+    const fs::path scenario = small_with_options(dir, options);
+    for (const std::string command : {"check", "run"}) {
+      std::vector<std::string> args{command, scenario.string()};
+      if (command == "run") args.insert(args.end(), {"--out", (dir / "out").string()});
+      const Process p = start(args, "sumooption");
+      EXPECT_EQ(wait_exit(p), 2) << command << " " << options;
+      EXPECT_NE(read(p.stderr_file).find(named), std::string::npos) << options << ": " << read(p.stderr_file);
+      EXPECT_FALSE(fs::exists(dir / "out")) << options;
+    }
+  }
+  const fs::path dir = fresh("sumooption_cli");
+  const fs::path scenario = small_with_options(dir, "[--time-to-teleport, \"300\", --eager-insert]");
+  EXPECT_EQ(run({"check", scenario.string()}, "sumooption_ok"), 0) << read(fs::temp_directory_path() / "ergopark_faults_sumooption_ok.stderr");
+  const Process p = start({"run", scenario.string(), "--out", (dir / "out").string(), "--sumo-option=--remote-port",
+                           "--sumo-option=8813"}, "sumooption_cli");
+  EXPECT_EQ(wait_exit(p), 2);
+  EXPECT_NE(read(p.stderr_file).find("--sumo-option: SUMO option '--remote-port' is not allowed"), std::string::npos)
+      << read(p.stderr_file);
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
 // A checkpoint is input too: its counts face the command line's limits, and a missing key is named.
 TEST(BadInput, CheckpointWithCountsOutOfRangeIsRefused) {
   const std::string scenario = read(test_support::source_path("scenarios/paper.yaml"));
