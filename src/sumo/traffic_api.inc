@@ -8,18 +8,23 @@ namespace {
 
 // SUMO reports the cause of a failure on its standard error, not in the exception ("Process Error").
 // While a Traffic exists, this process's stderr goes to a file of its own (SUMO's chatter stays off the
-// terminal), and a failure's message quotes SUMO's "Error:" lines from it.
+// terminal), and a failure's message quotes SUMO's "Error:" lines from it. The file is created by
+// mkstemp (O_EXCL: no planted name or symlink is followed) in a directory of mode 0700 from mkdtemp, and
+// both are unlinked at once: the open descriptor is the only way to the file, and a worker that crashes
+// or is killed leaves nothing behind.
 class StderrCapture {
  public:
-  StderrCapture()
-      : path_((std::filesystem::temp_directory_path() / ("ergopark-sumo-" + std::to_string(::getpid()) + ".log")).string()) {
+  StderrCapture() {
+    std::string dir = (std::filesystem::temp_directory_path() / "ergopark-sumo-XXXXXX").string();
+    if (::mkdtemp(dir.data()) == nullptr) return;  // SUMO's messages then stay on stderr
+    std::string file = dir + "/stderr-XXXXXX";
+    fd_ = ::mkstemp(file.data());
+    if (fd_ >= 0) ::unlink(file.c_str());
+    ::rmdir(dir.c_str());
+    if (fd_ < 0) return;
     std::fflush(stderr);
     saved_ = ::dup(STDERR_FILENO);
-    const int fd = ::open(path_.c_str(), O_CREAT | O_TRUNC | O_WRONLY, 0600);
-    if (fd >= 0) {
-      ::dup2(fd, STDERR_FILENO);
-      ::close(fd);
-    }
+    ::dup2(fd_, STDERR_FILENO);
   }
   ~StderrCapture() {
     std::fflush(stderr);
@@ -27,7 +32,7 @@ class StderrCapture {
       ::dup2(saved_, STDERR_FILENO);
       ::close(saved_);
     }
-    std::remove(path_.c_str());
+    if (fd_ >= 0) ::close(fd_);
   }
   StderrCapture(const StderrCapture&) = delete;
   StderrCapture& operator=(const StderrCapture&) = delete;
@@ -35,7 +40,16 @@ class StderrCapture {
   // SUMO's error messages so far, on one line.
   std::string errors() const {
     std::cerr.flush();
-    std::ifstream in(path_);
+    std::fflush(stderr);
+    std::string all;
+    char buffer[4096];
+    for (off_t at = 0;;) {
+      const ssize_t n = fd_ < 0 ? 0 : ::pread(fd_, buffer, sizeof buffer, at);
+      if (n <= 0) break;
+      all.append(buffer, static_cast<std::size_t>(n));
+      at += n;
+    }
+    std::istringstream in(all);
     std::string line, text;
     bool in_error = false;
     while (std::getline(in, line)) {
@@ -49,8 +63,8 @@ class StderrCapture {
   }
 
  private:
-  std::string path_;
-  int saved_ = -1;
+  int fd_ = -1;     // the capture file
+  int saved_ = -1;  // the stderr it replaced
 };
 
 class ApiTraffic : public Traffic {

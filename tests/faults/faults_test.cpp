@@ -263,9 +263,15 @@ TEST(SumoFailure, RejectedNetworkGivesOneLineAndExitCodeOne) {
   fs::create_directories(dir / "scenarios");
   fs::copy(test_support::source_path("scenarios/small.yaml"), dir / "scenarios/small.yaml");
 
+  // SUMO's stderr is captured in a private file, unlinked at once: nothing is left in TMPDIR.
+  const fs::path tmp = dir / "tmp";
+  fs::create_directories(tmp);
+  setenv("TMPDIR", tmp.c_str(), 1);
   const Process p = start({"run", (dir / "scenarios/small.yaml").string(), "--out", (dir / "out").string(), "--days", "2", "-q"},
                           "badnet");
+  unsetenv("TMPDIR");
   EXPECT_EQ(wait_exit(p), 1);
+  EXPECT_TRUE(fs::is_empty(tmp));
   const std::string err = read(p.stderr_file);
   const auto error_line = err.find("error: ");
   ASSERT_NE(error_line, std::string::npos) << err;
