@@ -346,6 +346,10 @@ std::optional<sumo::SumoSettings> parse_sumo(MapReader& pm, const std::filesyste
   pm.check("day_end_s", s.day_end_s >= s.peak_start_s + s.peak_duration_s,
            fmt::format("a day end >= the end of the peak ({} s)", s.peak_start_s + s.peak_duration_s), s.day_end_s);
   s.control_period_s = positive_seconds(pm, "control_period_s", s.control_period_s);
+  // SUMO counts time in whole milliseconds, and a step longer than the day would skip every departure.
+  pm.check("step_length_s", s.step_length_s >= 0.001 && s.step_length_s <= s.day_end_s - s.peak_start_s,
+           fmt::format("a step of 0.001 s to the day's {} s (day_end_s - peak_start_s)", s.day_end_s - s.peak_start_s),
+           s.step_length_s);
   if (auto feedback = pm.text("feedback", false)) {
     if (*feedback == "committed") s.feedback = sumo::Feedback::committed;
     else if (*feedback != "occupancy") pm.report("feedback", "expected occupancy or committed, found '" + *feedback + "'");
@@ -513,6 +517,10 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
       double spaces = 0.0;
       for (const auto& area : s.sumo->network.parking_areas.at(s.suburbs[i].name)) spaces += s.sumo->network.capacities.at(area);
       Suburb& sub = s.suburbs[i];
+      if (sub.capacity && *sub.capacity > spaces)
+        d.report(root["suburbs"][i]["capacity"].Mark(), fmt::format("suburbs[{}].capacity", i),
+                 fmt::format("expected at most the {} parking spaces the network gives {}, found {}", spaces, sub.name,
+                             *sub.capacity));
       if (!sub.capacity) sub.capacity = spaces;
       if (sub.control.reference > *sub.capacity)
         d.report(root["suburbs"][i]["reference"].Mark(), fmt::format("suburbs[{}].reference", i),
@@ -526,6 +534,12 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
         d.report(root["suburbs"][i]["reference"].Mark(), fmt::format("suburbs[{}].reference", i),
                  fmt::format("expected a reference <= the number of drivers {}, found {}", drivers,
                              s.suburbs[i].control.reference));
+  // Wanted occupancies the drivers cannot all fill wind the incentives up without end.
+  double wanted = 0.0;
+  for (const auto& sub : s.suburbs) wanted += sub.control.reference;
+  if (!s.classes.empty() && d.empty() && wanted > drivers)
+    d.report(root["suburbs"].Mark(), "suburbs",
+             fmt::format("expected references summing to at most the number of drivers {}, found {}", drivers, wanted));
   if (d.empty()) check_unique_names(d, root, s);
   d.throw_if_any();
   return s;

@@ -3,6 +3,8 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <cstdlib>
+#include <map>
 #include <fstream>
 #include <iterator>
 #include <set>
@@ -24,6 +26,40 @@ std::set<std::string> element_ids(const std::filesystem::path& file, const std::
     if (end != std::string::npos && id < text.find('>', at)) ids.insert(text.substr(id + 4, end - id - 4));
   }
   return ids;
+}
+
+std::string join(const std::vector<std::string>& problems) {
+  std::string text;
+  for (const auto& p : problems) text += (text.empty() ? "" : "; ") + p;
+  return text;
+}
+
+// The capacity SUMO gives each <parkingArea> of an additional file: roadsideCapacity plus its <space>
+// children (the same plain scan as element_ids).
+std::map<std::string, int> parking_capacities(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::map<std::string, int> capacities;
+  const std::string open = "<parkingArea ";
+  for (std::size_t at = text.find(open); at != std::string::npos; at = text.find(open, at + 1)) {
+    const std::size_t tag_end = text.find('>', at);
+    if (tag_end == std::string::npos) break;
+    const std::string tag = text.substr(at, tag_end - at);
+    const auto attribute = [&tag](const std::string& name) -> std::string {
+      const std::size_t v = tag.find(" " + name + "=\"");
+      if (v == std::string::npos) return "";
+      const std::size_t begin = v + name.size() + 3;
+      return tag.substr(begin, tag.find('"', begin) - begin);
+    };
+    const std::string id = attribute("id"), roadside = attribute("roadsideCapacity");
+    int capacity = roadside.empty() ? 0 : std::atoi(roadside.c_str());
+    if (tag.back() != '/') {
+      const std::size_t close = text.find("</parkingArea>", tag_end);
+      for (std::size_t s = text.find("<space", tag_end); s < close; s = text.find("<space", s + 1)) ++capacity;
+    }
+    capacities[id] = capacity;
+  }
+  return capacities;
 }
 
 }  // namespace
@@ -54,10 +90,23 @@ NetworkLayout load_network_layout(const std::filesystem::path& directory) {
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(layout_file.string() + ": " + e.what());
   }
-  for (const auto& [location, areas] : layout.parking_areas)
-    for (const auto& area : areas)
+  // Every problem at once, on one line: a run would crash on an empty list (no origin to draw a home
+  // from, no area to park in) or count an area listed twice for neither location correctly.
+  std::vector<std::string> problems;
+  if (layout.origins.empty()) problems.push_back("origins: expected at least one edge where commuters start, found none");
+  std::map<std::string, std::string> location_of;
+  for (const auto& [location, areas] : layout.parking_areas) {
+    if (areas.empty()) problems.push_back("locations." + location + ": expected at least one parking area, found none");
+    for (const auto& area : areas) {
       if (!layout.capacities.count(area))
-        throw std::runtime_error(layout_file.string() + ": capacities: no entry for parking area '" + area + "' of " + location);
+        problems.push_back("capacities: no entry for parking area '" + area + "' of " + location);
+      if (const auto [it, fresh] = location_of.emplace(area, location); !fresh)
+        problems.push_back("locations." + location + ": parking area '" + area + "' is already listed under " + it->second);
+    }
+  }
+  for (const auto& [area, capacity] : layout.capacities)
+    if (capacity < 1) problems.push_back("capacities." + area + ": expected at least 1 space, found " + std::to_string(capacity));
+  if (!problems.empty()) throw std::runtime_error(layout_file.string() + ": " + join(problems));
   const std::string name = directory.filename().string();
   layout.net_file = directory / (name + ".net.xml");
   layout.additional_files = {directory.parent_path() / "vtypes.add.xml", directory / "parking.add.xml",
@@ -65,13 +114,21 @@ NetworkLayout load_network_layout(const std::filesystem::path& directory) {
   layout.route_files = {directory / "buses.rou.xml"};
   for (const auto& file : {layout.net_file, layout.additional_files[0], layout.additional_files[1],
                            layout.additional_files[2], layout.route_files[0]})
-    if (!fs::exists(file)) throw std::runtime_error(file.string() + ": missing from the network folder");
-  // Every ID that layout.json names must exist in SUMO's files.
-  const std::set<std::string> areas = element_ids(layout.additional_files[1], "parkingArea");
-  for (const auto& [area, capacity] : layout.capacities)
-    if (!areas.count(area))
-      throw std::runtime_error(layout_file.string() + ": parking area '" + area + "' is not defined in " +
-                               layout.additional_files[1].string());
+    if (!fs::exists(file))
+      problems.push_back(file.string() + ": missing" + (file.parent_path() == directory ? " from the network folder"
+                                                                                          : " (it sits beside the network folder)"));
+  if (!problems.empty()) throw std::runtime_error(join(problems));
+  // Every ID that layout.json names must exist in SUMO's files, with the capacity SUMO will give it.
+  const std::map<std::string, int> areas = parking_capacities(layout.additional_files[1]);
+  for (const auto& [area, capacity] : layout.capacities) {
+    const auto it = areas.find(area);
+    if (it == areas.end())
+      problems.push_back("parking area '" + area + "' is not defined in " + layout.additional_files[1].string());
+    else if (it->second != capacity)
+      problems.push_back("capacities." + area + ": " + std::to_string(capacity) + " spaces, but " +
+                         layout.additional_files[1].string() + " gives it " + std::to_string(it->second));
+  }
+  if (!problems.empty()) throw std::runtime_error(layout_file.string() + ": " + join(problems));
   const std::set<std::string> edges = element_ids(layout.net_file, "edge");
   for (const auto* list : {&layout.origins, &layout.cbd_edges})
     for (const auto& edge : *list)

@@ -51,7 +51,7 @@ class Traffic {
   virtual std::string next_parking_area(const std::string& vehicle) = 0;  // "" when none
   virtual double time_loss_s(const std::string& vehicle) = 0;
   virtual double co2_mg_per_s(const std::string& vehicle) = 0;
-  virtual double fuel_per_s(const std::string& vehicle) = 0;  // SUMO 1.15: mg/s
+  virtual double fuel_per_s(const std::string& vehicle) = 0;  // SUMO 1.15: mg/s; both 0 while teleporting
 
   virtual int parked(const std::string& parking_area) = 0;
   virtual int capacity(const std::string& parking_area) = 0;

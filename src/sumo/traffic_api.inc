@@ -67,6 +67,10 @@ class StderrCapture {
   int saved_ = -1;  // the stderr it replaced
 };
 
+// SUMO answers INVALID_DOUBLE_VALUE (-2^30) for a vehicle off the road (teleporting): it emits
+// nothing, and summing that value gave negative CO2 per day.
+double emission(double rate) { return rate < 0.0 ? 0.0 : rate; }
+
 class ApiTraffic : public Traffic {
  public:
   ~ApiTraffic() override { end(); }
@@ -137,10 +141,10 @@ class ApiTraffic : public Traffic {
     return guarded("vehicle", [&] { return SUMO_API::Vehicle::getTimeLoss(vehicle); });
   }
   double co2_mg_per_s(const std::string& vehicle) override {
-    return guarded("vehicle", [&] { return SUMO_API::Vehicle::getCO2Emission(vehicle); });
+    return emission(guarded("vehicle", [&] { return SUMO_API::Vehicle::getCO2Emission(vehicle); }));
   }
   double fuel_per_s(const std::string& vehicle) override {
-    return guarded("vehicle", [&] { return SUMO_API::Vehicle::getFuelConsumption(vehicle); });
+    return emission(guarded("vehicle", [&] { return SUMO_API::Vehicle::getFuelConsumption(vehicle); }));
   }
 
   int parked(const std::string& parking_area) override {

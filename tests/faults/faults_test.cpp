@@ -16,6 +16,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <thread>
 
@@ -353,6 +354,60 @@ TEST(BadInput, SumoOptionsOutsideTheAllowListAreRefusedByName) {
   EXPECT_NE(read(p.stderr_file).find("--sumo-option: SUMO option '--remote-port' is not allowed"), std::string::npos)
       << read(p.stderr_file);
   EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+// A copy of networks/small (and vtypes.add.xml) with scenarios/small.yaml beside it, in dir; edit(layout)
+// changes the copy's layout.json, and the scenario's text has `from` replaced by `to`.
+fs::path small_copy(const fs::path& dir, const std::function<void(nlohmann::json&)>& edit, const std::string& from = "",
+                    const std::string& to = "") {
+  fs::create_directories(dir / "networks");
+  fs::copy(test_support::source_path("networks/small"), dir / "networks/small", fs::copy_options::recursive);
+  fs::copy(test_support::source_path("networks/vtypes.add.xml"), dir / "networks/vtypes.add.xml");
+  nlohmann::json layout = nlohmann::json::parse(read(dir / "networks/small/layout.json"));
+  edit(layout);
+  std::ofstream(dir / "networks/small/layout.json", std::ios::trunc) << layout.dump(1);
+  fs::create_directories(dir / "scenarios");
+  std::string text = read(test_support::source_path("scenarios/small.yaml"));
+  if (!from.empty()) text.replace(text.find(from), from.size(), to);
+  std::ofstream(dir / "scenarios/small.yaml") << text;
+  return dir / "scenarios/small.yaml";
+}
+
+// Inputs that crashed a run (an empty list to draw from) or gave silently wrong results (an area
+// counted twice, capacities SUMO does not have, references no population can meet, a step longer than
+// the day) are refused by `check` as by `run`: exit 2, the key named, nothing created.
+TEST(BadInput, NetworksAndScenariosThatCrashedOrMisledAreRefused) {
+  const auto keep = [](nlohmann::json&) {};
+  struct Case {
+    std::string name;
+    std::function<void(nlohmann::json&)> edit;
+    std::string from, to, message;
+  };
+  const std::vector<Case> cases{
+      {"no_origins", [](nlohmann::json& j) { j["origins"] = nlohmann::json::array(); }, "", "", "origins: expected at least one edge"},
+      {"empty_city", [](nlohmann::json& j) { j["locations"]["city"] = nlohmann::json::array(); }, "", "",
+       "locations.city: expected at least one parking area"},
+      {"area_twice", [](nlohmann::json& j) { j["locations"]["suburb2"].push_back("pa_s1"); }, "", "",
+       "parking area 'pa_s1' is already listed under suburb1"},
+      {"capacity_contradicts", [](nlohmann::json& j) { j["capacities"]["pa_s1"] = 400; }, "", "",
+       "capacities.pa_s1: 400 spaces, but"},
+      {"capacity_above_network", keep, "reference: 75\n", "reference: 75\n    capacity: 600\n",
+       "suburbs[0].capacity: expected at most the 250 parking spaces"},
+      {"references_above_n", keep, "reference: 105", "reference: 240", "expected references summing to at most the number of drivers 300"},
+      {"step_longer_than_day", keep, "day_end_s: 5400", "day_end_s: 5400\n  step_length_s: 6000", "step_length_s: expected a step"},
+      {"step_too_short", keep, "day_end_s: 5400", "day_end_s: 5400\n  step_length_s: 0.0001", "step_length_s: expected a step"}};
+  for (const Case& c : cases) {
+    const fs::path dir = fresh("misled_" + c.name);
+    const fs::path scenario = small_copy(dir, c.edit, c.from, c.to);
+    for (const std::string command : {"check", "run"}) {
+      std::vector<std::string> args{command, scenario.string()};
+      if (command == "run") args.insert(args.end(), {"--out", (dir / "out").string()});
+      const Process p = start(args, "misled");
+      EXPECT_EQ(wait_exit(p), 2) << c.name << " " << command << ": " << read(p.stderr_file);
+      EXPECT_NE(read(p.stderr_file).find(c.message), std::string::npos) << c.name << ": " << read(p.stderr_file);
+      EXPECT_FALSE(fs::exists(dir / "out")) << c.name;
+    }
+  }
 }
 
 // A checkpoint is input too: its counts face the command line's limits, and a missing key is named.
