@@ -47,6 +47,21 @@ CLI::Validator positive_check(double max) {
       "");
 }
 
+CLI::Validator host_port_check() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        const std::size_t colon = text.rfind(':');
+        std::uint64_t port = 0;
+        const char* digits = colon == std::string::npos ? text.data() + text.size() : text.data() + colon + 1;
+        const auto [end, error] = std::from_chars(digits, text.data() + text.size(), port);
+        if (colon == 0 || colon == std::string::npos || error != std::errc() || end != text.data() + text.size() ||
+            port < 1 || port > 65535)
+          return "expected HOST:PORT (a port from 1 to 65535), found '" + text + "'";
+        return "";
+      },
+      "");
+}
+
 void check_count(const std::string& option, std::uint64_t value, CountRange range) {
   if (std::string problem = range_problem(value, range); !problem.empty())
     throw scenario::InputError({scenario::Problem{"command line", 0, 0, option, problem}});
@@ -59,11 +74,13 @@ void check_sumo_options(const std::string& where, const std::vector<std::string>
   if (!problems.empty()) throw scenario::InputError(std::move(problems));
 }
 
+void refuse_checkpoint(const std::filesystem::path& file, const std::string& key, const std::string& message) {
+  throw scenario::InputError({scenario::Problem{file.string(), 0, 0, key, message}});
+}
+
 std::uint64_t checkpoint_count(const nlohmann::json& j, const std::string& key, CountRange range,
                                const std::filesystem::path& file) {
-  const auto refuse = [&](const std::string& message) {
-    throw scenario::InputError({scenario::Problem{file.string(), 0, 0, key, message}});
-  };
+  const auto refuse = [&](const std::string& message) { refuse_checkpoint(file, key, message); };
   if (!j.contains(key)) refuse("missing (not a checkpoint ergopark wrote?)");
   const nlohmann::json& v = j.at(key);
   if (!v.is_number_unsigned()) refuse(fmt::format("expected a whole number from {} to {}, found {}", range.min, range.max, v.dump()));

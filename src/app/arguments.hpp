@@ -33,6 +33,9 @@ CLI::Validator count_check(CountRange range);
 // The same for a real number: finite and in (0, max].
 CLI::Validator positive_check(double max);
 
+// --connect's HOST:PORT: a host, then a port from 1 to 65535.
+CLI::Validator host_port_check();
+
 // A value that did not come from the option's text (a default from the scenario): exit 2 naming
 // the option unless within range.
 void check_count(const std::string& option, std::uint64_t value, CountRange range);
@@ -45,5 +48,20 @@ void check_sumo_options(const std::string& where, const std::vector<std::string>
 // and key otherwise, also when the key is missing).
 std::uint64_t checkpoint_count(const nlohmann::json& j, const std::string& key, CountRange range,
                                const std::filesystem::path& file);
+
+// Exit 2: the checkpoint `file` is unusable at `key`.
+[[noreturn]] void refuse_checkpoint(const std::filesystem::path& file, const std::string& key, const std::string& message);
+
+// j[key] of the checkpoint `file` as a T (`expected` says what that is, for the message).
+template <class T>
+T checkpoint_value(const nlohmann::json& j, const std::string& key, const char* expected,
+                   const std::filesystem::path& file) {
+  if (!j.contains(key)) refuse_checkpoint(file, key, "missing (not a checkpoint ergopark wrote?)");
+  try {
+    return j.at(key).get<T>();
+  } catch (const nlohmann::json::exception&) {
+    refuse_checkpoint(file, key, std::string("expected ") + expected + ", found " + j.at(key).dump().substr(0, 60));
+  }
+}
 
 }  // namespace ergopark::app

@@ -305,7 +305,8 @@ int run_cli(int argc, char** argv) {
                                           "results as an uninterrupted run");
     sub->add_flag("--quiet,-q", a.quiet, "No progress display");
     sub->add_flag("--gui", a.gui, "SUMO scenarios: run in sumo-gui through libtraci, to watch");
-    sub->add_option("--connect", a.connect, "SUMO scenarios: attach to a running `sumo --remote-port P` at HOST:P");
+    sub->add_option("--connect", a.connect, "SUMO scenarios: attach to a running `sumo --remote-port P` at HOST:P")
+        ->check(host_port_check());
     sub->add_option("--sumo-option", a.sumo_options, "SUMO scenarios: extra SUMO option words, passed through "
                                                       "(repeat: --sumo-option=--time-to-teleport --sumo-option=120)")
         ->allow_extra_args(false);

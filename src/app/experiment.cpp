@@ -259,17 +259,18 @@ Outcome resume_experiment(const fs::path& out, bool quiet) {
   } catch (const nlohmann::json::exception& e) {
     throw scenario::InputError({scenario::Problem{file.string(), 0, 0, "", std::string("not a valid checkpoint: ") + e.what()}});
   }
-  const std::string path = j.at("scenario_path").get<std::string>();
-  const scenario::Scenario s = scenario::parse_scenario(j.at("scenario_text").get<std::string>(), path);
+  const auto path = checkpoint_value<std::string>(j, "scenario_path", "a path", file);
+  const scenario::Scenario s =
+      scenario::parse_scenario(checkpoint_value<std::string>(j, "scenario_text", "a scenario's text", file), path);
   RunSettings settings;
   settings.runs = checkpoint_count(j, "runs", kRuns, file);
   settings.steps = checkpoint_count(j, "steps", kSteps, file);
   settings.seed = checkpoint_count(j, "seed", kSeed, file);
   settings.threads = checkpoint_count(j, "threads", kThreads, file);
   settings.workers = checkpoint_count(j, "workers", kWorkers, file);
-  settings.sumo_outputs = j.at("sumo_outputs").get<bool>();
-  settings.trace = j.at("trace").get<bool>();
-  settings.sumo_options = j.at("sumo_options").get<std::vector<std::string>>();
+  settings.sumo_outputs = checkpoint_value<bool>(j, "sumo_outputs", "true or false", file);
+  settings.trace = checkpoint_value<bool>(j, "trace", "true or false", file);
+  settings.sumo_options = checkpoint_value<std::vector<std::string>>(j, "sumo_options", "a list of words", file);
   check_sumo_options(file.string(), settings.sumo_options);
   settings.quiet = quiet;
   loop::EnsembleOptions shape;
@@ -278,9 +279,9 @@ Outcome resume_experiment(const fs::path& out, bool quiet) {
   const auto batches = checkpoint_count(j, "batches_merged", {0, shape.batches(), "batches"}, file);
   std::optional<loop::StepStatistics> stats;
   const std::size_t signals = layout_of(s).size();
-  if (batches > 0) stats = loop::deserialise(settings.steps, signals, j.at("statistics").get<std::vector<double>>());
+  if (batches > 0) stats = loop::deserialise(settings.steps, signals, checkpoint_value<std::vector<double>>(j, "statistics", "a list of numbers", file));
   spdlog::info("resuming {} after {} finished batches", out.string(), batches);
-  return run_from(s, path, settings, out, policy_from(j.at("policy").get<std::string>()), std::move(stats), batches);
+  return run_from(s, path, settings, out, policy_from(checkpoint_value<std::string>(j, "policy", "a policy name", file)), std::move(stats), batches);
 }
 
 void use_mpi_if_launched([[maybe_unused]] int& argc, [[maybe_unused]] char**& argv) {

@@ -81,15 +81,21 @@ NetworkLayout load_network_layout(const std::filesystem::path& directory) {
   if (!in) throw std::runtime_error(layout_file.string() + ": cannot read the network layout (does it exist?)");
   NetworkLayout layout;
   layout.directory = directory;
-  try {
-    const nlohmann::json j = nlohmann::json::parse(in);
-    layout.parking_areas = j.at("locations").get<std::map<std::string, std::vector<std::string>>>();
-    layout.capacities = j.at("capacities").get<std::map<std::string, int>>();
-    layout.origins = j.at("origins").get<std::vector<std::string>>();
-    layout.cbd_edges = j.at("cbd_edges").get<std::vector<std::string>>();
-  } catch (const nlohmann::json::exception& e) {
-    throw std::runtime_error(layout_file.string() + ": " + e.what());
-  }
+  // Messages name the key, not nlohmann's "[json.exception.out_of_range.403] ...".
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  if (j.is_discarded()) throw std::runtime_error(layout_file.string() + ": not valid JSON");
+  const auto read = [&](const char* key, auto& value, const char* expected) {
+    if (!j.contains(key)) throw std::runtime_error(layout_file.string() + ": " + key + ": missing (required)");
+    try {
+      j.at(key).get_to(value);
+    } catch (const nlohmann::json::exception&) {
+      throw std::runtime_error(layout_file.string() + ": " + key + ": expected " + expected);
+    }
+  };
+  read("locations", layout.parking_areas, "a map from location to a list of parking area ids");
+  read("capacities", layout.capacities, "a map from parking area id to a whole number of spaces");
+  read("origins", layout.origins, "a list of edge ids");
+  read("cbd_edges", layout.cbd_edges, "a list of edge ids");
   // Every problem at once, on one line: a run would crash on an empty list (no origin to draw a home
   // from, no area to park in) or count an area listed twice for neither location correctly.
   std::vector<std::string> problems;

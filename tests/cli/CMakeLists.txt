@@ -116,3 +116,12 @@ foreach(bad IN ITEMS "--points|-1" "--points|1" "--points|99999999999" "--max-in
                     -DEXPECT_EXIT=2 -DSTDERR_LINES=1 "-DSTDERR_REGEX=command line: --(points|max-incentive): expected"
                     "-DREMOVE_FIRST=${prob_bad}" "-DEXPECT_ABSENT=${prob_bad}")
 endforeach()
+
+# --connect is HOST:PORT, refused at the door (not a "send failed" after SUMO was started).
+foreach(bad IN ITEMS "nonsense" "host:0" "host:65536" ":8813" "host:88x")
+  string(MAKE_C_IDENTIFIER "${bad}" id)
+  ergopark_cli_test(run_bad_connect_${id}
+                    "-DARGS=run|${PROJECT_SOURCE_DIR}/scenarios/small.yaml|--out|${count_out}|--connect|${bad}"
+                    -DEXPECT_EXIT=2 -DSTDERR_LINES=1 "-DSTDERR_REGEX=--connect: expected HOST:PORT"
+                    "-DREMOVE_FIRST=${count_out}" "-DEXPECT_ABSENT=${count_out}")
+endforeach()

@@ -385,6 +385,8 @@ TEST(BadInput, NetworksAndScenariosThatCrashedOrMisledAreRefused) {
   };
   const std::vector<Case> cases{
       {"no_origins", [](nlohmann::json& j) { j["origins"] = nlohmann::json::array(); }, "", "", "origins: expected at least one edge"},
+      {"origins_missing", [](nlohmann::json& j) { j.erase("origins"); }, "", "", "layout.json: origins: missing"},
+      {"origins_not_a_list", [](nlohmann::json& j) { j["origins"] = 3; }, "", "", "layout.json: origins: expected a list"},
       {"empty_city", [](nlohmann::json& j) { j["locations"]["city"] = nlohmann::json::array(); }, "", "",
        "locations.city: expected at least one parking area"},
       {"area_twice", [](nlohmann::json& j) { j["locations"]["suburb2"].push_back("pa_s1"); }, "", "",
@@ -410,12 +412,15 @@ TEST(BadInput, NetworksAndScenariosThatCrashedOrMisledAreRefused) {
   }
 }
 
-// A checkpoint is input too: its counts face the command line's limits, and a missing key is named.
+// A checkpoint is input too: its counts face the command line's limits, and a missing or mistyped key
+// is named (not nlohmann's exception text).
 TEST(BadInput, CheckpointWithCountsOutOfRangeIsRefused) {
   const std::string scenario = read(test_support::source_path("scenarios/paper.yaml"));
   const std::vector<std::pair<std::string, std::string>> cases{
       {"\"workers\": 0", "workers"}, {"\"workers\": -1", "workers"}, {"\"runs\": 0", "runs"},
-      {"\"runs\": 18446744073709551615", "runs"}, {"\"steps\": 1.5", "steps"}, {"\"batches_merged\": 9", "batches_merged"}};
+      {"\"runs\": 18446744073709551615", "runs"}, {"\"steps\": 1.5", "steps"}, {"\"batches_merged\": 9", "batches_merged"},
+      {"\"policy\": null", "policy"}, {"\"scenario_text\": null", "scenario_text"}, {"\"sumo_options\": 3", "sumo_options"},
+      {"\"trace\": \"yes\"", "trace"}};
   for (const auto& [field, key] : cases) {
     const fs::path dir = fresh("badcheckpoint");
     fs::create_directories(dir);
@@ -428,7 +433,8 @@ TEST(BadInput, CheckpointWithCountsOutOfRangeIsRefused) {
     const Process p = start({"ensemble", "--resume", dir.string(), "-q"}, "badcheckpoint");
     EXPECT_EQ(wait_exit(p), 2) << field;
     const std::string err = read(p.stderr_file);
-    EXPECT_NE(err.find("checkpoint.json: " + key + ": expected"), std::string::npos) << field << ": " << err;
+    EXPECT_NE(err.find("checkpoint.json: " + key + ": "), std::string::npos) << field << ": " << err;
+    EXPECT_EQ(err.find("json.exception"), std::string::npos) << field << ": " << err;
     EXPECT_FALSE(fs::exists(dir / "stats.csv")) << field;
   }
 }
