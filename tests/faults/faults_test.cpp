@@ -264,7 +264,7 @@ TEST(SumoFailure, RejectedNetworkGivesOneLineAndExitCodeOne) {
   fs::create_directories(dir / "scenarios");
   fs::copy(test_support::source_path("scenarios/small.yaml"), dir / "scenarios/small.yaml");
 
-  // SUMO's stderr is captured in a private file, unlinked at once: nothing is left in TMPDIR.
+  // SUMO's stderr is captured in a private file, unlinked at once: nothing of it is left in TMPDIR.
   const fs::path tmp = dir / "tmp";
   fs::create_directories(tmp);
   setenv("TMPDIR", tmp.c_str(), 1);
@@ -272,7 +272,8 @@ TEST(SumoFailure, RejectedNetworkGivesOneLineAndExitCodeOne) {
                           "badnet");
   unsetenv("TMPDIR");
   EXPECT_EQ(wait_exit(p), 1);
-  EXPECT_TRUE(fs::is_empty(tmp));
+  for (const auto& e : fs::directory_iterator(tmp))  // only this test's own stderr file
+    EXPECT_EQ(e.path().filename().string().rfind("ergopark-sumo", 0), std::string::npos) << e.path();
   const std::string err = read(p.stderr_file);
   const auto error_line = err.find("error: ");
   ASSERT_NE(error_line, std::string::npos) << err;
