@@ -62,6 +62,10 @@ CLI::Validator host_port_check() {
       "");
 }
 
+sumo::Transport transport_for(bool gui, const std::optional<std::string>& connect) {
+  return sumo::Transport{gui || connect.has_value(), gui ? "sumo-gui" : "sumo", connect};
+}
+
 void check_count(const std::string& option, std::uint64_t value, CountRange range) {
   if (std::string problem = range_problem(value, range); !problem.empty())
     throw scenario::InputError({scenario::Problem{"command line", 0, 0, option, problem}});

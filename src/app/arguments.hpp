@@ -2,11 +2,14 @@
 // Counts and seeds, range-checked at the door. CLI11 converts "-1" into a std::size_t as 2^64-1 and
 // "18446744073709551616" as 2^64-1 too, and a checkpoint is only JSON: both are read here from their
 // text (or JSON number) and refused with exit 2 unless they are whole numbers within their range.
+#include "sumo/settings.hpp"
+
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -35,6 +38,9 @@ CLI::Validator positive_check(double max);
 
 // --connect's HOST:PORT: a host, then a port from 1 to 65535.
 CLI::Validator host_port_check();
+
+// How SUMO is reached: in-process libsumo, or libtraci to sumo-gui (gui) or to a running server.
+sumo::Transport transport_for(bool gui, const std::optional<std::string>& connect);
 
 // A value that did not come from the option's text (a default from the scenario): exit 2 naming
 // the option unless within range.

@@ -111,7 +111,7 @@ RunSettings settings_for(const scenario::Scenario& s, const RunArgs& args, std::
   check_count("--steps", r.steps, kSteps);
   r.quiet = args.quiet;
   r.sumo_outputs = args.sumo_outputs;
-  r.transport = sumo::Transport{args.gui || args.connect.has_value(), args.gui ? "sumo-gui" : "sumo", args.connect};
+  r.transport = transport_for(args.gui, args.connect);
   check_sumo_options("command line", args.sumo_options);
   r.sumo_options = args.sumo_options;
   return r;
@@ -122,10 +122,30 @@ scenario::Scenario load(const RunArgs& args) {
   return scenario::load_scenario(args.scenario);
 }
 
+// --resume continues what the checkpoint records; other settings would be silently ignored, so they
+// are refused (only --quiet is the caller's).
+void refuse_with_resume(const RunArgs& args) {
+  std::vector<std::string> given;
+  if (!args.scenario.empty()) given.push_back("a scenario (" + args.scenario + ")");
+  if (!args.out.empty()) given.push_back("--out");
+  if (args.runs) given.push_back("--runs");
+  if (args.steps) given.push_back("--steps");
+  if (args.seed) given.push_back("--seed");
+  if (args.threads) given.push_back("--threads");
+  if (args.workers) given.push_back("--workers");
+  if (args.sumo_outputs) given.push_back("--sumo-outputs");
+  if (args.gui) given.push_back("--gui");
+  if (args.connect) given.push_back("--connect");
+  if (!args.sumo_options.empty()) given.push_back("--sumo-option");
+  if (!given.empty())
+    bad_argument("--resume", fmt::format("the checkpoint fixes scenario and settings; found also {}", fmt::join(given, ", ")));
+}
+
 // `ensemble`, or with single_run `run` (one run, every finished step in DIR/trace.csv, SUMO's outputs
 // under DIR/sumo/); either continues an interrupted experiment with --resume.
 int command_ensemble(const RunArgs& args, bool single_run) {
   if (args.resume) {
+    refuse_with_resume(args);
     resume_experiment(*args.resume, args.quiet);
     return 0;
   }

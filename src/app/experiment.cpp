@@ -2,6 +2,7 @@
 
 #include "abstract/abstract_plant.hpp"
 #include "app/arguments.hpp"
+#include "app/inputs.hpp"
 #include "app/output.hpp"
 #include "app/progress.hpp"
 #include "loop/interrupt.hpp"
@@ -139,10 +140,13 @@ void write_results(const scenario::Scenario& s, const std::string& scenario_path
 }
 
 void write_checkpoint(const std::string& scenario_path, const scenario::Scenario& s, Policy policy,
-                      const RunSettings& settings, std::size_t batches_merged, const loop::StepStatistics& stats,
-                      const fs::path& out) {
+                      const RunSettings& settings, const nlohmann::json& inputs, std::size_t batches_merged,
+                      const loop::StepStatistics& stats, const fs::path& out) {
   nlohmann::json j = {{"about", "ergopark checkpoint: continue with `ergopark ensemble --resume DIR`"},
-                      {"scenario_path", scenario_path},
+                      {"scenario_path", fs::absolute(scenario_path).lexically_normal().string()},
+                      {"inputs", inputs},
+                      {"gui", settings.transport.binary == "sumo-gui"},
+                      {"connect", settings.transport.connect.value_or("")},  // "": none
                       {"scenario_text", s.source},
                       {"policy", policy_name(policy)},
                       {"runs", settings.runs},
@@ -186,13 +190,14 @@ Outcome run_from(const scenario::Scenario& s, const std::string& scenario_path, 
 
   // The checkpoint follows the merged runs, so a SIGKILL loses only the runs in progress. Abstract
   // batches finish many times a second: for them it is rewritten at most once a second.
+  const nlohmann::json inputs = input_fingerprints(s, scenario_path);
   if (writes_outputs())
     options.on_merged = [&, last = std::chrono::steady_clock::time_point{}](std::size_t merged,
                                                                            const loop::StepStatistics& stats) mutable {
       const auto now = std::chrono::steady_clock::now();
       if (!s.sumo && now - last < std::chrono::seconds(1)) return;
       last = now;
-      write_checkpoint(scenario_path, s, policy, settings, merged, stats, out);
+      write_checkpoint(scenario_path, s, policy, settings, inputs, merged, stats, out);
     };
 
   const bool days = s.sumo && s.sumo->time_scale == sumo::TimeScale::day_to_day;
@@ -224,7 +229,7 @@ Outcome run_from(const scenario::Scenario& s, const std::string& scenario_path, 
                  out.string(), settings.trace ? ", trace.csv" : "", settings.sumo_outputs && s.sumo ? ", sumo/" : "");
     return Outcome{layout, std::move(result.stats)};
   }
-  write_checkpoint(scenario_path, s, policy, settings, result.batches_merged, result.stats, out);
+  write_checkpoint(scenario_path, s, policy, settings, inputs, result.batches_merged, result.stats, out);
   spdlog::warn("{} of {} runs finished and are in {}; continue with: ergopark ensemble --resume {}",
                result.runs_merged, settings.runs, out.string(), out.string());
   if (result.error) std::rethrow_exception(result.error);
@@ -259,6 +264,9 @@ Outcome resume_experiment(const fs::path& out, bool quiet) {
   } catch (const nlohmann::json::exception& e) {
     throw scenario::InputError({scenario::Problem{file.string(), 0, 0, "", std::string("not a valid checkpoint: ") + e.what()}});
   }
+  // Inputs first: a changed network would otherwise fail later with a misleading message, or mix runs.
+  check_inputs_unchanged(
+      checkpoint_value<std::map<std::string, std::string>>(j, "inputs", "a map from input file to fingerprint", file), file);
   const auto path = checkpoint_value<std::string>(j, "scenario_path", "a path", file);
   const scenario::Scenario s =
       scenario::parse_scenario(checkpoint_value<std::string>(j, "scenario_text", "a scenario's text", file), path);
@@ -272,6 +280,10 @@ Outcome resume_experiment(const fs::path& out, bool quiet) {
   settings.trace = checkpoint_value<bool>(j, "trace", "true or false", file);
   settings.sumo_options = checkpoint_value<std::vector<std::string>>(j, "sumo_options", "a list of words", file);
   check_sumo_options(file.string(), settings.sumo_options);
+  // The interrupted run's transport is kept: a --gui run resumes in sumo-gui.
+  const auto connect = checkpoint_value<std::string>(j, "connect", "HOST:PORT or \"\"", file);
+  settings.transport = transport_for(checkpoint_value<bool>(j, "gui", "true or false", file),
+                                     connect.empty() ? std::nullopt : std::optional(connect));
   settings.quiet = quiet;
   loop::EnsembleOptions shape;
   shape.runs = settings.runs;

@@ -174,6 +174,47 @@ TEST(Interrupt, RepeatedSignalsToTheProcessGroupKeepWhatFinished) {
   EXPECT_FALSE(has_temporaries(cut));
 }
 
+// Interrupts `args` (with --out dir) once its checkpoint holds a finished batch; expects exit 130.
+void interrupt_after_a_batch(std::vector<std::string> args, const fs::path& dir, const std::string& name) {
+  args.insert(args.end(), {"--out", dir.string()});
+  const Process p = start(args, name);
+  wait_for_checkpoint(dir);
+  kill(p.pid, SIGINT);
+  ASSERT_EQ(wait_exit(p), 130) << read(p.stderr_file);
+}
+
+// A resume checks the fingerprints of what the interrupted run read (here the scenario file, by its
+// absolute path, so resuming from elsewhere finds it) and refuses a changed input by name.
+TEST(Interrupt, ResumeRefusesAChangedScenarioFile) {
+  const fs::path dir = fresh("changed_scenario");
+  fs::create_directories(dir);
+  fs::copy(test_support::source_path("scenarios/paper.yaml"), dir / "paper.yaml");
+  ASSERT_NO_FATAL_FAILURE(interrupt_after_a_batch(
+      {"ensemble", (dir / "paper.yaml").string(), "--runs", "100000000", "--steps", "100", "-q"}, dir / "out", "changed"));
+  const nlohmann::json checkpoint = nlohmann::json::parse(read(dir / "out/checkpoint.json"));
+  EXPECT_TRUE(checkpoint.at("inputs").contains((dir / "paper.yaml").string())) << checkpoint.at("inputs").dump();
+  std::ofstream(dir / "paper.yaml", std::ios::app) << "# edited\n";
+  const Process p = start({"ensemble", "--resume", (dir / "out").string(), "-q"}, "changed_resume");
+  EXPECT_EQ(wait_exit(p), 2);
+  EXPECT_NE(read(p.stderr_file).find("paper.yaml: changed since the interrupted run"), std::string::npos)
+      << read(p.stderr_file);
+}
+
+// --resume takes its settings from the checkpoint; others given with it are refused, not ignored.
+TEST(Interrupt, ResumeRefusesOtherSettings) {
+  const fs::path dir = fresh("resume_args");
+  for (const std::vector<std::string>& extra :
+       {std::vector<std::string>{"--runs", "5"}, {"--seed", "3"}, {test_support::source_path("scenarios/paper.yaml").string()},
+        {"--gui"}, {"--sumo-option=--eager-insert"}}) {
+    std::vector<std::string> args{"ensemble", "--resume", dir.string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const Process p = start(args, "resume_args");
+    EXPECT_EQ(wait_exit(p), 2) << extra.front();
+    EXPECT_NE(read(p.stderr_file).find("--resume: the checkpoint fixes scenario and settings"), std::string::npos)
+        << read(p.stderr_file);
+  }
+}
+
 TEST(Interrupt, AbstractEnsembleResumesToTheSameStatistics) {
   interrupt_and_resume({"ensemble", test_support::source_path("scenarios/paper.yaml").string(), "--runs", "3000",
                         "--steps", "1000", "--seed", "4", "-q"},
@@ -421,14 +462,15 @@ TEST(BadInput, CheckpointWithCountsOutOfRangeIsRefused) {
       {"\"workers\": 0", "workers"}, {"\"workers\": -1", "workers"}, {"\"runs\": 0", "runs"},
       {"\"runs\": 18446744073709551615", "runs"}, {"\"steps\": 1.5", "steps"}, {"\"batches_merged\": 9", "batches_merged"},
       {"\"policy\": null", "policy"}, {"\"scenario_text\": null", "scenario_text"}, {"\"sumo_options\": 3", "sumo_options"},
-      {"\"trace\": \"yes\"", "trace"}};
+      {"\"trace\": \"yes\"", "trace"}, {"\"inputs\": null", "inputs"}, {"\"gui\": 1", "gui"}};
   for (const auto& [field, key] : cases) {
     const fs::path dir = fresh("badcheckpoint");
     fs::create_directories(dir);
     nlohmann::json j = {{"scenario_path", test_support::source_path("scenarios/paper.yaml").string()},
                         {"scenario_text", scenario}, {"policy", "controlled"}, {"runs", 2}, {"steps", 3}, {"seed", 1},
                         {"threads", 1}, {"workers", 1}, {"sumo_outputs", false}, {"trace", false},
-                        {"sumo_options", nlohmann::json::array()}, {"batches_merged", 0}};
+                        {"sumo_options", nlohmann::json::array()}, {"batches_merged", 0},
+                        {"inputs", nlohmann::json::object()}, {"gui", false}, {"connect", ""}};
     j.merge_patch(nlohmann::json::parse("{" + field + "}"));
     std::ofstream(dir / "checkpoint.json") << j.dump();
     const Process p = start({"ensemble", "--resume", dir.string(), "-q"}, "badcheckpoint");
@@ -438,6 +480,20 @@ TEST(BadInput, CheckpointWithCountsOutOfRangeIsRefused) {
     EXPECT_EQ(err.find("json.exception"), std::string::npos) << field << ": " << err;
     EXPECT_FALSE(fs::exists(dir / "stats.csv")) << field;
   }
+}
+
+// Every file of the network folder and vtypes.add.xml beside it is fingerprinted: a resume after one
+// changed would mix runs of two networks.
+TEST(InterruptSumo, ResumeRefusesAChangedNetworkFile) {
+  const fs::path dir = fresh("changed_network");
+  const fs::path scenario = small_copy(dir, [](nlohmann::json&) {});
+  ASSERT_NO_FATAL_FAILURE(interrupt_after_a_batch(
+      {"ensemble", scenario.string(), "--runs", "4", "--days", "2", "--workers", "1", "-q"}, dir / "out", "changed_network"));
+  std::ofstream(dir / "networks/vtypes.add.xml", std::ios::app) << "<!-- edited -->\n";
+  const Process p = start({"ensemble", "--resume", (dir / "out").string(), "-q"}, "changed_network_resume");
+  EXPECT_EQ(wait_exit(p), 2);
+  EXPECT_NE(read(p.stderr_file).find("vtypes.add.xml: changed since the interrupted run"), std::string::npos)
+      << read(p.stderr_file);
 }
 
 }  // namespace
