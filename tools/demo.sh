@@ -10,15 +10,15 @@ export SUMO_HOME=${SUMO_HOME:-/usr/share/sumo}
 cmake --preset release
 cmake --build --preset release -j "$(nproc)"
 ergopark=build/release/src/app/ergopark
-"$ergopark" compare scenarios/small.yaml --out "$out/small"
+"$ergopark" compare scenarios/small.yaml --out "$out/small" --overwrite
 /usr/bin/python3 tools/plot_compare.py "$out/small"
-"$ergopark" ensemble scenarios/paper.yaml --out "$out/paper"
+"$ergopark" ensemble scenarios/paper.yaml --out "$out/paper" --overwrite
 "$ergopark" probabilities scenarios/paper.yaml --out "$out/paper/probabilities.csv"
 /usr/bin/python3 tools/plot_ensemble.py "$out/paper"
 # The paper's gains herd; its tuned twin holds the references: both, with one run each, in one figure.
 "$ergopark" check scenarios/paper.yaml > "$out/paper/check.txt"
 "$ergopark" run scenarios/paper.yaml --out "$out/paper/run" --steps 100
-"$ergopark" ensemble scenarios/paper-tuned.yaml --out "$out/paper-tuned"
+"$ergopark" ensemble scenarios/paper-tuned.yaml --out "$out/paper-tuned" --overwrite
 "$ergopark" check scenarios/paper-tuned.yaml > "$out/paper-tuned/check.txt"
 "$ergopark" run scenarios/paper-tuned.yaml --out "$out/paper-tuned/run" --steps 100
 /usr/bin/python3 tools/plot_tuning.py "$out/paper" "$out/paper-tuned"

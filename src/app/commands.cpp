@@ -47,6 +47,7 @@ struct RunArgs {
   std::optional<std::size_t> runs, steps, threads;
   std::optional<std::uint64_t> seed;
   bool quiet = false;
+  bool overwrite = false;     // replace a non-empty --out
   bool sumo_outputs = false;  // keep SUMO's own outputs under DIR/sumo/
   bool gui = false;
   std::optional<std::string> connect;
@@ -128,6 +129,7 @@ void refuse_with_resume(const RunArgs& args) {
   std::vector<std::string> given;
   if (!args.scenario.empty()) given.push_back("a scenario (" + args.scenario + ")");
   if (!args.out.empty()) given.push_back("--out");
+  if (args.overwrite) given.push_back("--overwrite");
   if (args.runs) given.push_back("--runs");
   if (args.steps) given.push_back("--steps");
   if (args.seed) given.push_back("--seed");
@@ -152,6 +154,7 @@ int command_ensemble(const RunArgs& args, bool single_run) {
   if (args.out.empty()) bad_argument("--out", "expected an output directory");
   const scenario::Scenario s = load(args);
   RunSettings settings = settings_for(s, args, single_run ? 1 : s.ensemble.runs);
+  if (writes_outputs()) claim_output_directory(args.out, args.overwrite, args.scenario);
   settings.sumo_outputs = settings.sumo_outputs || single_run;
   settings.trace = single_run;
   run_experiment(s, args.scenario, settings, args.out, Policy::controlled);
@@ -166,11 +169,13 @@ int command_compare(const RunArgs& args) {
   std::vector<std::pair<std::string, Policy>> policies{{"none", Policy::none}, {"controlled", Policy::controlled}};
   if (s.sumo && s.sumo->fixed_incentive) policies.emplace_back("fixed", Policy::fixed);
   const fs::path out(args.out);
+  const RunSettings settings = settings_for(s, args, s.ensemble.runs);
+  if (writes_outputs()) claim_output_directory(out, args.overwrite, args.scenario);
   fmt::memory_buffer csv;
   fmt::format_to(std::back_inserter(csv), "policy,metric,mean,std\n");
   std::vector<std::vector<SignalSummary>> summaries;
   for (const auto& [name, policy] : policies) {
-    const Outcome o = run_experiment(s, args.scenario, settings_for(s, args, s.ensemble.runs), out / name, policy);
+    const Outcome o = run_experiment(s, args.scenario, settings, out / name, policy);
     summaries.push_back(summarise(o.layout, o.stats));
     for (const SignalSummary& e : summaries.back())
       fmt::format_to(std::back_inserter(csv), "{},{},{},{}\n", name, e.name, e.mean, e.std);
@@ -307,7 +312,8 @@ int run_cli(int argc, char** argv) {
   RunArgs ens, run, cmp;
   const auto add_run_options = [](CLI::App* sub, RunArgs& a, bool many_runs) {
     sub->add_option("scenario", a.scenario, "Scenario file (YAML)");
-    sub->add_option("--out", a.out, "Output directory (created)");
+    sub->add_option("--out", a.out, "Output directory (created; refused if not empty, unless --overwrite)");
+    sub->add_flag("--overwrite", a.overwrite, "Replace a non-empty --out wholly (its old files are removed first)");
     if (many_runs) sub->add_option("--runs", a.runs, "Number of runs R (default: the scenario's ensemble.runs)")->check(count_check(kRuns));
     sub->add_option("--steps,--days", a.steps,
                     "Steps per run K; with a day-to-day SUMO scenario a step is a day (default: ensemble.steps; "

@@ -125,3 +125,16 @@ foreach(bad IN ITEMS "nonsense" "host:0" "host:65536" ":8813" "host:88x")
                     -DEXPECT_EXIT=2 -DSTDERR_LINES=1 "-DSTDERR_REGEX=--connect: expected HOST:PORT"
                     "-DREMOVE_FIRST=${count_out}" "-DEXPECT_ABSENT=${count_out}")
 endforeach()
+
+# A non-empty --out (an earlier result) is refused, so no stale file sits beside the new ones; with
+# --overwrite it is replaced wholly (the planted file is gone).
+set(used_out "${ERGOPARK_CLI_OUT}/used")
+ergopark_cli_test(ensemble_non_empty_out "-DARGS=ensemble|${ERGOPARK_PAPER}|--out|${used_out}|--runs|2|--steps|3|--quiet"
+                  -DEXPECT_EXIT=2 -DSTDERR_LINES=1 "-DSTDERR_REGEX=--out: .*used: is not empty" "-DREMOVE_FIRST=${used_out}"
+                  "-DWRITE_FIRST=${used_out}/trace.csv=stale" "-DFILE_REGEX=${used_out}/trace.csv=stale")
+set(replaced_out "${ERGOPARK_CLI_OUT}/replaced")
+ergopark_cli_test(ensemble_overwrite "-DARGS=ensemble|${ERGOPARK_PAPER}|--out|${replaced_out}|--runs|2|--steps|3|--quiet|--overwrite"
+                  -DEXPECT_EXIT=0 "-DREMOVE_FIRST=${replaced_out}" "-DWRITE_FIRST=${replaced_out}/trace.csv=stale"
+                  "-DEXPECT_FILES=${replaced_out}/stats.csv" "-DEXPECT_ABSENT=${replaced_out}/trace.csv")
+ergopark_cli_test(ensemble_overwrite_refuses_cwd "-DARGS=ensemble|${ERGOPARK_PAPER}|--out|.|--runs|2|--steps|3|--overwrite"
+                  "-DWORKING_DIR=${CMAKE_CURRENT_BINARY_DIR}" -DEXPECT_EXIT=2 "-DSTDERR_REGEX=--overwrite would remove it")

@@ -7,6 +7,7 @@
 #   STDERR_REGEX     regex stderr must match
 #   STDERR_LINES     exact number of lines on stderr (e.g. one per scenario problem)
 #   REMOVE_FIRST     path removed before running (a fresh output directory)
+#   WRITE_FIRST      FILE=TEXT: FILE written before running (after REMOVE_FIRST)
 #   EXPECT_ABSENT    path that must not exist afterwards
 #   EXPECT_FILES     '|'-separated files that must exist afterwards
 #   FIRST_LINE       FILE=LINE: the first line of FILE must be exactly LINE
@@ -23,6 +24,13 @@ if(NOT DEFINED WORKING_DIR)
 endif()
 if(DEFINED REMOVE_FIRST)
   file(REMOVE_RECURSE "${REMOVE_FIRST}")
+endif()
+if(DEFINED WRITE_FIRST)
+  string(FIND "${WRITE_FIRST}" "=" at)
+  string(SUBSTRING "${WRITE_FIRST}" 0 ${at} planted)
+  math(EXPR at "${at} + 1")
+  string(SUBSTRING "${WRITE_FIRST}" ${at} -1 text)
+  file(WRITE "${planted}" "${text}\n")
 endif()
 
 execute_process(COMMAND "${ERGOPARK}" ${args}
