@@ -23,6 +23,7 @@
 #include <chrono>
 #include <complex>
 #include <filesystem>
+#include <fstream>
 #include <thread>
 
 namespace ergopark::app {
@@ -161,34 +162,23 @@ int command_ensemble(const RunArgs& args, bool single_run) {
   return 0;
 }
 
-// The same demand and random numbers under each policy (common random numbers: run r of every policy
-// draws from make_rng(seed, r), and every decision consumes the same draws whatever its outcome).
-int command_compare(const RunArgs& args) {
-  if (args.out.empty()) bad_argument("--out", "expected an output directory");
-  const scenario::Scenario s = load(args);
-  std::vector<std::pair<std::string, Policy>> policies{{"none", Policy::none}, {"controlled", Policy::controlled}};
-  if (s.sumo && s.sumo->fixed_incentive) policies.emplace_back("fixed", Policy::fixed);
-  const fs::path out(args.out);
-  const RunSettings settings = settings_for(s, args, s.ensemble.runs);
-  if (writes_outputs()) claim_output_directory(out, args.overwrite, args.scenario);
+// Writes DIR/comparison.csv and DIR/comparison.md from each policy's summary, then drops what let an
+// interrupted comparison resume (compare.json and the policies' checkpoints).
+void write_comparison(const fs::path& out, const std::string& title, const std::vector<std::string>& policies,
+                      const std::vector<std::vector<SignalSummary>>& summaries) {
   fmt::memory_buffer csv;
   fmt::format_to(std::back_inserter(csv), "policy,metric,mean,std\n");
-  std::vector<std::vector<SignalSummary>> summaries;
-  for (const auto& [name, policy] : policies) {
-    const Outcome o = run_experiment(s, args.scenario, settings, out / name, policy);
-    summaries.push_back(summarise(o.layout, o.stats));
-    for (const SignalSummary& e : summaries.back())
-      fmt::format_to(std::back_inserter(csv), "{},{},{},{}\n", name, e.name, e.mean, e.std);
-  }
-  if (!writes_outputs()) return 0;
+  for (std::size_t i = 0; i < policies.size(); ++i)
+    for (const SignalSummary& e : summaries[i])
+      fmt::format_to(std::back_inserter(csv), "{},{},{},{}\n", policies[i], e.name, e.mean, e.std);
   write_atomically(out / "comparison.csv", fmt::to_string(csv));
 
   fmt::memory_buffer md;
-  fmt::format_to(std::back_inserter(md), "# {}: what the incentives bought\n\n", s.name);
+  fmt::format_to(std::back_inserter(md), "# {}: what the incentives bought\n\n", title);
   fmt::format_to(std::back_inserter(md), "Mean over runs and over the second half of the steps (+- the standard deviation "
                                          "across runs). Change is relative to no incentives.\n\n| signal |");
-  for (const auto& p : policies) fmt::format_to(std::back_inserter(md), " {} |", p.first);
-  for (std::size_t i = 1; i < policies.size(); ++i) fmt::format_to(std::back_inserter(md), " change ({}) |", policies[i].first);
+  for (const auto& p : policies) fmt::format_to(std::back_inserter(md), " {} |", p);
+  for (std::size_t i = 1; i < policies.size(); ++i) fmt::format_to(std::back_inserter(md), " change ({}) |", policies[i]);
   fmt::format_to(std::back_inserter(md), "\n|---|");
   for (std::size_t i = 0; i < 2 * policies.size() - 1; ++i) fmt::format_to(std::back_inserter(md), "---:|");
   fmt::format_to(std::back_inserter(md), "\n");
@@ -206,7 +196,60 @@ int command_compare(const RunArgs& args) {
     fmt::format_to(std::back_inserter(md), "\n");
   }
   write_atomically(out / "comparison.md", fmt::to_string(md));
+  for (const auto& p : policies) fs::remove(out / p / "checkpoint.json");
+  fs::remove(out / "compare.json");
   spdlog::info("comparison of {} policies in {} (comparison.csv, comparison.md)", policies.size(), out.string());
+}
+
+// `compare --resume DIR`: every policy continues from its checkpoint (a finished one returns at once,
+// one not begun starts), then the comparison is written, as by an uninterrupted compare.
+int finish_comparison(const fs::path& out, bool quiet) {
+  const fs::path file = out / "compare.json";
+  std::ifstream in(file);
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  if (!in || j.is_discarded() || !j.contains("name") || !j.contains("policies"))
+    throw InputError({Problem{file.string(), 0, 0, "", "no interrupted comparison to resume (not written by compare?)"}});
+  const auto title = checkpoint_value<std::string>(j, "name", "the scenario's name", file);
+  const auto policies = checkpoint_value<std::vector<std::string>>(j, "policies", "a list of policy names", file);
+  std::vector<std::vector<SignalSummary>> summaries;
+  for (const auto& p : policies) {
+    const Outcome o = resume_experiment(out / p, quiet);
+    summaries.push_back(summarise(o.layout, o.stats));
+  }
+  if (writes_outputs()) write_comparison(out, title, policies, summaries);
+  return 0;
+}
+
+// The same demand and random numbers under each policy (common random numbers: run r of every policy
+// draws from make_rng(seed, r), and every decision consumes the same draws whatever its outcome).
+// Every policy is planned (a checkpoint with nothing finished) before the first runs, so that an
+// interrupted comparison resumes with `compare --resume DIR`.
+int command_compare(const RunArgs& args) {
+  if (args.resume) {
+    refuse_with_resume(args);
+    return finish_comparison(*args.resume, args.quiet);
+  }
+  if (args.out.empty()) bad_argument("--out", "expected an output directory");
+  const scenario::Scenario s = load(args);
+  std::vector<std::pair<std::string, Policy>> policies{{"none", Policy::none}, {"controlled", Policy::controlled}};
+  if (s.sumo && s.sumo->fixed_incentive) policies.emplace_back("fixed", Policy::fixed);
+  const fs::path out(args.out);
+  RunSettings settings = settings_for(s, args, s.ensemble.runs);
+  if (writes_outputs()) claim_output_directory(out, args.overwrite, args.scenario);
+  settings.keep_checkpoint = true;
+  settings.resume_command = "ergopark compare --resume " + out.string();
+  std::vector<std::string> names;
+  for (const auto& p : policies) names.push_back(p.first);
+  if (writes_outputs()) {
+    for (const auto& [name, policy] : policies) plan_experiment(s, args.scenario, settings, out / name, policy);
+    write_atomically(out / "compare.json", nlohmann::json{{"name", s.name}, {"policies", names}}.dump(2) + "\n");
+  }
+  std::vector<std::vector<SignalSummary>> summaries;
+  for (const auto& [name, policy] : policies) {
+    const Outcome o = run_experiment(s, args.scenario, settings, out / name, policy);
+    summaries.push_back(summarise(o.layout, o.stats));
+  }
+  if (writes_outputs()) write_comparison(out, s.name, names, summaries);
   return 0;
 }
 

@@ -139,10 +139,16 @@ void write_results(const scenario::Scenario& s, const std::string& scenario_path
   write_atomically(out / "summary.json", summary.dump(2) + "\n");
 }
 
+std::string resume_command(const RunSettings& settings, const fs::path& out) {
+  return settings.resume_command.empty() ? "ergopark ensemble --resume " + out.string() : settings.resume_command;
+}
+
 void write_checkpoint(const std::string& scenario_path, const scenario::Scenario& s, Policy policy,
                       const RunSettings& settings, const nlohmann::json& inputs, std::size_t batches_merged,
                       const loop::StepStatistics& stats, const fs::path& out) {
-  nlohmann::json j = {{"about", "ergopark checkpoint: continue with `ergopark ensemble --resume DIR`"},
+  nlohmann::json j = {{"about", "ergopark checkpoint: continue with `" + resume_command(settings, out) + "`"},
+                      {"keep_checkpoint", settings.keep_checkpoint},
+                      {"resume_command", settings.resume_command},
                       {"scenario_path", fs::absolute(scenario_path).lexically_normal().string()},
                       {"inputs", inputs},
                       {"gui", settings.transport.binary == "sumo-gui"},
@@ -224,14 +230,16 @@ Outcome run_from(const scenario::Scenario& s, const std::string& scenario_path, 
   }
   if (result.runs_merged > 0) write_results(s, scenario_path, settings, out, layout, result, wall_s);
   if (result.complete) {
-    fs::remove(out / "checkpoint.json");
+    if (settings.keep_checkpoint)
+      write_checkpoint(scenario_path, s, policy, settings, inputs, result.batches_merged, result.stats, out);
+    else fs::remove(out / "checkpoint.json");
     spdlog::info("{} runs in {:.3f} s; results in {} (stats.csv, summary.json{}{})", settings.runs, wall_s,
                  out.string(), settings.trace ? ", trace.csv" : "", settings.sumo_outputs && s.sumo ? ", sumo/" : "");
     return Outcome{layout, std::move(result.stats)};
   }
   write_checkpoint(scenario_path, s, policy, settings, inputs, result.batches_merged, result.stats, out);
-  spdlog::warn("{} of {} runs finished and are in {}; continue with: ergopark ensemble --resume {}",
-               result.runs_merged, settings.runs, out.string(), out.string());
+  spdlog::warn("{} of {} runs finished and are in {}; continue with: {}", result.runs_merged, settings.runs,
+               out.string(), resume_command(settings, out));
   if (result.error) std::rethrow_exception(result.error);
   throw loop::Interrupted();
 }
@@ -246,6 +254,13 @@ loop::FeedbackLoop policy_loop(const scenario::Scenario& s, Policy policy) {
     controls.push_back({s.suburbs[j].control.reference, control::Controller::constant(offset), s.suburbs[j].control.filter});
   }
   return loop::FeedbackLoop(std::move(controls));
+}
+
+void plan_experiment(const scenario::Scenario& s, const std::string& scenario_path, const RunSettings& settings,
+                     const fs::path& out, Policy policy) {
+  fs::create_directories(out);
+  write_checkpoint(scenario_path, s, policy, settings, input_fingerprints(s, scenario_path), 0,
+                   loop::StepStatistics(settings.steps, layout_of(s).size()), out);
 }
 
 Outcome run_experiment(const scenario::Scenario& s, const std::string& scenario_path, RunSettings settings,
@@ -284,6 +299,8 @@ Outcome resume_experiment(const fs::path& out, bool quiet) {
   const auto connect = checkpoint_value<std::string>(j, "connect", "HOST:PORT or \"\"", file);
   settings.transport = transport_for(checkpoint_value<bool>(j, "gui", "true or false", file),
                                      connect.empty() ? std::nullopt : std::optional(connect));
+  settings.keep_checkpoint = checkpoint_value<bool>(j, "keep_checkpoint", "true or false", file);
+  settings.resume_command = checkpoint_value<std::string>(j, "resume_command", "a command line", file);
   settings.quiet = quiet;
   loop::EnsembleOptions shape;
   shape.runs = settings.runs;

@@ -29,6 +29,10 @@ struct RunSettings {
   bool trace = false;         // write every step of run 0 to DIR/trace.csv as it finishes
   sumo::Transport transport;
   std::vector<std::string> sumo_options;
+  // compare: a finished policy keeps its checkpoint (until the comparison is written), and a stop
+  // suggests `resume_command` instead of `ergopark ensemble --resume DIR`.
+  bool keep_checkpoint = false;
+  std::string resume_command;
 };
 
 struct Outcome {
@@ -40,6 +44,11 @@ struct Outcome {
 // DIR/checkpoint.json and throws loop::Interrupted; if a run fails, writes what finished and rethrows.
 Outcome run_experiment(const scenario::Scenario& s, const std::string& scenario_path, RunSettings settings,
                        const std::filesystem::path& out, Policy policy);
+
+// Writes DIR/checkpoint.json of an experiment with nothing finished yet, so that a resume can start
+// it (compare plans every policy before running the first).
+void plan_experiment(const scenario::Scenario& s, const std::string& scenario_path, const RunSettings& settings,
+                     const std::filesystem::path& out, Policy policy);
 
 // Continues the stopped experiment in DIR (its checkpoint.json names the scenario, policy and settings).
 Outcome resume_experiment(const std::filesystem::path& out, bool quiet);

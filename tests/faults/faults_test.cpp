@@ -215,6 +215,30 @@ TEST(Interrupt, ResumeRefusesOtherSettings) {
   }
 }
 
+// An interrupted compare names `compare --resume DIR`, which finishes every policy and writes the same
+// comparison as an uninterrupted compare, leaving no checkpoint behind.
+TEST(Interrupt, CompareResumesToTheSameComparison) {
+  const std::vector<std::string> args{"compare", test_support::source_path("scenarios/paper.yaml").string(), "--runs",
+                                      "3000", "--steps", "1000", "--seed", "6", "-q", "--out"};
+  const fs::path whole = fresh("compare_whole"), cut = fresh("compare_cut");
+  std::vector<std::string> a = args, b = args;
+  a.push_back(whole.string());
+  b.push_back(cut.string());
+  ASSERT_EQ(run(a), 0);
+  const Process p = start(b, "compare_cut");
+  wait_for_checkpoint(cut / "none");
+  kill(p.pid, SIGINT);
+  ASSERT_EQ(wait_exit(p), 130) << read(p.stderr_file);
+  EXPECT_NE(read(p.stderr_file).find("ergopark compare --resume " + cut.string()), std::string::npos) << read(p.stderr_file);
+  ASSERT_EQ(run({"compare", "--resume", cut.string(), "-q"}, "compare_resume"), 0)
+      << read(fs::temp_directory_path() / "ergopark_faults_compare_resume.stderr");
+  EXPECT_EQ(read(cut / "comparison.csv"), read(whole / "comparison.csv"));
+  EXPECT_EQ(read(cut / "controlled/stats.csv"), read(whole / "controlled/stats.csv"));
+  EXPECT_FALSE(fs::exists(cut / "none/checkpoint.json"));
+  EXPECT_FALSE(fs::exists(cut / "controlled/checkpoint.json"));
+  EXPECT_FALSE(fs::exists(cut / "compare.json"));
+}
+
 TEST(Interrupt, AbstractEnsembleResumesToTheSameStatistics) {
   interrupt_and_resume({"ensemble", test_support::source_path("scenarios/paper.yaml").string(), "--runs", "3000",
                         "--steps", "1000", "--seed", "4", "-q"},
@@ -470,7 +494,8 @@ TEST(BadInput, CheckpointWithCountsOutOfRangeIsRefused) {
                         {"scenario_text", scenario}, {"policy", "controlled"}, {"runs", 2}, {"steps", 3}, {"seed", 1},
                         {"threads", 1}, {"workers", 1}, {"sumo_outputs", false}, {"trace", false},
                         {"sumo_options", nlohmann::json::array()}, {"batches_merged", 0},
-                        {"inputs", nlohmann::json::object()}, {"gui", false}, {"connect", ""}};
+                        {"inputs", nlohmann::json::object()}, {"gui", false}, {"connect", ""},
+                        {"keep_checkpoint", false}, {"resume_command", ""}};
     j.merge_patch(nlohmann::json::parse("{" + field + "}"));
     std::ofstream(dir / "checkpoint.json") << j.dump();
     const Process p = start({"ensemble", "--resume", dir.string(), "-q"}, "badcheckpoint");
