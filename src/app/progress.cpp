@@ -8,7 +8,7 @@
 namespace ergopark::app {
 
 Progress::Progress(std::string unit, std::size_t total, bool quiet)
-    : unit_(std::move(unit)), total_(total), enabled_(!quiet && ::isatty(STDERR_FILENO) != 0),
+    : unit_(std::move(unit)), total_(total), enabled_(!quiet), terminal_(::isatty(STDERR_FILENO) != 0),
       start_(std::chrono::steady_clock::now()), last_(start_) {}
 
 Progress::~Progress() { finish(); }
@@ -23,7 +23,7 @@ void Progress::update(std::size_t done) {
   if (!enabled_) return;
   std::lock_guard lock(mutex_);
   const auto now = std::chrono::steady_clock::now();
-  if (done < total_ && now - last_ < std::chrono::milliseconds(100)) return;
+  if (done < total_ && now - last_ < (terminal_ ? std::chrono::milliseconds(100) : std::chrono::seconds(1))) return;
   last_ = now;
   draw(done);
 }
@@ -32,6 +32,10 @@ void Progress::draw(std::size_t done) {
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   const double rate = elapsed > 0.0 ? static_cast<double>(done) / elapsed : 0.0;
   const double left = rate > 0.0 ? static_cast<double>(total_ - done) / rate : 0.0;
+  if (!terminal_) {
+    fmt::print(stderr, "progress: {}/{} {}, {:.1f} {}/s, {:.0f} s left\n", done, total_, unit_, rate, unit_, left);
+    return;
+  }
   fmt::print(stderr, "\r{}/{} {}  {:.1f} {}/s  {:.0f} s left   ", done, total_, unit_, rate, unit_, left);
   std::fflush(stderr);
   drawn_ = true;

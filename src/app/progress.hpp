@@ -1,6 +1,7 @@
 #pragma once
-// Progress of a long run on a terminal: done/total, rate and time left, redrawn at most 10 times a
-// second on stderr. Silent when stderr is not a terminal or when quiet.
+// Progress of a long run: done/total, rate and time left on stderr; silent when quiet. On a terminal
+// one line redrawn at most 10 times a second; otherwise (a log file, a batch job) a line of its own
+// at most once a second and at the end, so that a crawling SUMO day still shows a sign of life.
 #include <chrono>
 #include <mutex>
 #include <string>
@@ -23,6 +24,7 @@ class Progress {
   std::string unit_;
   std::size_t total_;
   bool enabled_;
+  bool terminal_;
   bool drawn_ = false;
   std::chrono::steady_clock::time_point start_, last_;
   std::mutex mutex_;

@@ -138,3 +138,8 @@ ergopark_cli_test(ensemble_overwrite "-DARGS=ensemble|${ERGOPARK_PAPER}|--out|${
                   "-DEXPECT_FILES=${replaced_out}/stats.csv" "-DEXPECT_ABSENT=${replaced_out}/trace.csv")
 ergopark_cli_test(ensemble_overwrite_refuses_cwd "-DARGS=ensemble|${ERGOPARK_PAPER}|--out|.|--runs|2|--steps|3|--overwrite"
                   "-DWORKING_DIR=${CMAKE_CURRENT_BINARY_DIR}" -DEXPECT_EXIT=2 "-DSTDERR_REGEX=--overwrite would remove it")
+
+# With stderr not a terminal (here a pipe), progress is logged as lines of its own, the last one at the end.
+set(progress_out "${ERGOPARK_CLI_OUT}/progress")
+ergopark_cli_test(ensemble_progress_lines "-DARGS=ensemble|${ERGOPARK_PAPER}|--out|${progress_out}|--runs|2|--steps|3"
+                  -DEXPECT_EXIT=0 "-DREMOVE_FIRST=${progress_out}" "-DSTDERR_REGEX=progress: 6/6 steps, ")
