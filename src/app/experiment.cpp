@@ -308,9 +308,12 @@ Outcome resume_experiment(const fs::path& out, bool quiet) {
   const auto batches = checkpoint_count(j, "batches_merged", {0, shape.batches(), "batches"}, file);
   std::optional<loop::StepStatistics> stats;
   const std::size_t signals = layout_of(s).size();
-  if (batches > 0) stats = loop::deserialise(settings.steps, signals, checkpoint_value<std::vector<double>>(j, "statistics", "a list of numbers", file));
+  if (batches > 0)
+    stats = loop::deserialise(settings.steps, signals,
+                              checkpoint_value<std::vector<double>>(j, "statistics", "a list of numbers", file));
   spdlog::info("resuming {} after {} finished batches", out.string(), batches);
-  return run_from(s, path, settings, out, policy_from(checkpoint_value<std::string>(j, "policy", "a policy name", file)), std::move(stats), batches);
+  const Policy policy = policy_from(checkpoint_value<std::string>(j, "policy", "a policy name", file));
+  return run_from(s, path, settings, out, policy, std::move(stats), batches);
 }
 
 void use_mpi_if_launched([[maybe_unused]] int& argc, [[maybe_unused]] char**& argv) {
