@@ -8,7 +8,7 @@ namespace {
 enum class Takes { value, nothing };
 
 // Options that change how SUMO simulates and nothing else (the README's list, "SUMO options"): a value
-// option is "--name V" or "--name=V", a flag "--name" or "--name=true|false".
+// option is "--name V" or "--name=V", a flag "--name", "--name true|false" or "--name=true|false".
 const std::map<std::string, Takes>& allowed() {
   static const std::map<std::string, Takes> options{
       {"--time-to-teleport", Takes::value},
@@ -57,6 +57,11 @@ std::vector<std::string> sumo_option_problems(const std::vector<std::string>& wo
       continue;
     }
     if (it->second == Takes::nothing) {
+      // SUMO also reads a flag's value from the next word ("--no-step-log true", as ergopark passes it).
+      if (equals == std::string::npos && i + 1 < words.size() && (words[i + 1] == "true" || words[i + 1] == "false")) {
+        ++i;
+        continue;
+      }
       const std::string value = equals == std::string::npos ? "true" : word.substr(equals + 1);
       if (value != "true" && value != "false")
         problems.push_back("SUMO option '" + name + "' is a flag: expected no value, or =true or =false, found '" + value + "'");

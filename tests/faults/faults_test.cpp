@@ -412,7 +412,7 @@ TEST(BadInput, SumoOptionsOutsideTheAllowListAreRefusedByName) {
     }
   }
   const fs::path dir = fresh("sumooption_cli");
-  const fs::path scenario = small_with_options(dir, "[--time-to-teleport, \"300\", --eager-insert]");
+  const fs::path scenario = small_with_options(dir, "[--time-to-teleport, \"300\", --eager-insert, --no-warnings, \"true\"]");
   EXPECT_EQ(run({"check", scenario.string()}, "sumooption_ok"), 0) << read(fs::temp_directory_path() / "ergopark_faults_sumooption_ok.stderr");
   const Process p = start({"run", scenario.string(), "--out", (dir / "out").string(), "--sumo-option=--remote-port",
                            "--sumo-option=8813"}, "sumooption_cli");
