@@ -1,8 +1,9 @@
 #include "app/commands.hpp"
 
 #include "abstract/abstract_plant.hpp"
-#include "app/diagnose.hpp"
+#include "app/arguments.hpp"
 #include "app/comparison.hpp"
+#include "app/diagnose.hpp"
 #include "app/experiment.hpp"
 #include "app/loop_analysis.hpp"
 #include "app/output.hpp"
@@ -24,6 +25,7 @@
 #include <chrono>
 #include <complex>
 #include <filesystem>
+#include <fstream>
 #include <thread>
 
 namespace ergopark::app {
@@ -35,12 +37,6 @@ using scenario::Problem;
 
 constexpr const char* kVersion = ERGOPARK_VERSION;
 
-[[noreturn]] void bad_argument(const std::string& option, const std::string& message) {
-  throw InputError({Problem{"command line", 0, 0, option, message}});
-}
-
-std::size_t default_threads() { return std::max(1U, std::thread::hardware_concurrency()); }
-
 // What every running command shares: how much to run and how to reach SUMO.
 struct RunArgs {
   std::string scenario;
@@ -48,6 +44,7 @@ struct RunArgs {
   std::optional<std::size_t> runs, steps, threads;
   std::optional<std::uint64_t> seed;
   bool quiet = false;
+  bool overwrite = false;     // replace a non-empty --out
   bool sumo_outputs = false;  // keep SUMO's own outputs under DIR/sumo/
   bool gui = false;
   std::optional<std::string> connect;
@@ -110,13 +107,13 @@ RunSettings settings_for(const scenario::Scenario& s, const RunArgs& args, std::
   std::size_t default_steps = s.ensemble.steps;
   if (s.sumo && s.sumo->time_scale == sumo::TimeScale::within_day) default_steps = sumo::periods_per_day(*s.sumo);
   r.steps = args.steps.value_or(default_steps);
-  if (r.runs == 0) bad_argument("--runs", "expected at least 1 run, found 0");
-  if (r.steps == 0) bad_argument("--steps", "expected at least 1 step, found 0");
-  if (r.threads == 0) bad_argument("--threads", "expected at least 1 thread, found 0");
-  if (r.workers == 0) bad_argument("--workers", "expected at least 1 worker, found 0");
+  // The scenario's defaults face the same limits as the options.
+  check_count("--runs", r.runs, kRuns);
+  check_count("--steps", r.steps, kSteps);
   r.quiet = args.quiet;
   r.sumo_outputs = args.sumo_outputs;
-  r.transport = sumo::Transport{args.gui || args.connect.has_value(), args.gui ? "sumo-gui" : "sumo", args.connect};
+  r.transport = transport_for(args.gui, args.connect);
+  check_sumo_options("command line", args.sumo_options);
   r.sumo_options = args.sumo_options;
   return r;
 }
@@ -126,16 +123,38 @@ scenario::Scenario load(const RunArgs& args) {
   return scenario::load_scenario(args.scenario);
 }
 
+// --resume continues what the checkpoint records; other settings would be silently ignored, so they
+// are refused (only --quiet is the caller's).
+void refuse_with_resume(const RunArgs& args) {
+  std::vector<std::string> given;
+  if (!args.scenario.empty()) given.push_back("a scenario (" + args.scenario + ")");
+  if (!args.out.empty()) given.push_back("--out");
+  if (args.overwrite) given.push_back("--overwrite");
+  if (args.runs) given.push_back("--runs");
+  if (args.steps) given.push_back("--steps");
+  if (args.seed) given.push_back("--seed");
+  if (args.threads) given.push_back("--threads");
+  if (args.workers) given.push_back("--workers");
+  if (args.sumo_outputs) given.push_back("--sumo-outputs");
+  if (args.gui) given.push_back("--gui");
+  if (args.connect) given.push_back("--connect");
+  if (!args.sumo_options.empty()) given.push_back("--sumo-option");
+  if (!given.empty())
+    bad_argument("--resume", fmt::format("the checkpoint fixes scenario and settings; found also {}", fmt::join(given, ", ")));
+}
+
 // `ensemble`, or with single_run `run` (one run, every finished step in DIR/trace.csv, SUMO's outputs
 // under DIR/sumo/); either continues an interrupted experiment with --resume.
 int command_ensemble(const RunArgs& args, bool single_run) {
   if (args.resume) {
+    refuse_with_resume(args);
     resume_experiment(*args.resume, args.quiet);
     return 0;
   }
   if (args.out.empty()) bad_argument("--out", "expected an output directory");
   const scenario::Scenario s = load(args);
   RunSettings settings = settings_for(s, args, single_run ? 1 : s.ensemble.runs);
+  if (writes_outputs()) claim_output_directory(args.out, args.overwrite, args.scenario);
   settings.sumo_outputs = settings.sumo_outputs || single_run;
   settings.trace = single_run;
   s.feedback_loop(args.policy);  // an unknown policy is bad input: say so before anything is created
@@ -143,9 +162,48 @@ int command_ensemble(const RunArgs& args, bool single_run) {
   return 0;
 }
 
+// Writes DIR/comparison.csv and DIR/comparison.md, then drops what let an interrupted comparison
+// resume (compare.json and the policies' checkpoints).
+void write_comparison(const fs::path& out, const scenario::Scenario& s, const std::vector<PolicyOutcome>& outcomes,
+                      std::size_t from_step) {
+  write_atomically(out / "comparison.csv", comparison_csv(s, outcomes, from_step));
+  write_atomically(out / "comparison.md", comparison_markdown(s, outcomes, from_step));
+  for (const auto& o : outcomes) fs::remove(out / o.name / "checkpoint.json");
+  fs::remove(out / "compare.json");
+  spdlog::info("comparison of {} policies in {} (comparison.csv, comparison.md)", outcomes.size(), out.string());
+}
+
+// `compare --resume DIR`: every policy continues from its checkpoint (a finished one returns at once,
+// one not begun starts), then the comparison is written, as by an uninterrupted compare.
+int finish_comparison(const fs::path& out, bool quiet) {
+  const fs::path file = out / "compare.json";
+  std::ifstream in(file);
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  if (!in || j.is_discarded() || !j.contains("scenario_text") || !j.contains("policies"))
+    throw InputError({Problem{file.string(), 0, 0, "", "no interrupted comparison to resume (not written by compare?)"}});
+  const auto path = checkpoint_value<std::string>(j, "scenario_path", "a path", file);
+  const scenario::Scenario s =
+      scenario::parse_scenario(checkpoint_value<std::string>(j, "scenario_text", "a scenario's text", file), path);
+  const auto policies = checkpoint_value<std::vector<std::string>>(j, "policies", "a list of policy names", file);
+  const auto from_step = checkpoint_count(j, "from_step", kSteps, file);
+  std::vector<PolicyOutcome> outcomes;
+  for (const auto& p : policies) {
+    Outcome o = resume_experiment(out / p, quiet);
+    outcomes.push_back({p, std::move(o.layout), std::move(o.stats)});
+  }
+  if (writes_outputs()) write_comparison(out, s, outcomes, from_step);
+  return 0;
+}
+
 // The same demand and random numbers under each policy (common random numbers: run r of every policy
 // draws from make_rng(seed, r), and every decision consumes the same draws whatever its outcome).
+// Every policy is planned (a checkpoint with nothing finished) before the first runs, so that an
+// interrupted comparison resumes with `compare --resume DIR`.
 int command_compare(const RunArgs& args) {
+  if (args.resume) {
+    refuse_with_resume(args);
+    return finish_comparison(*args.resume, args.quiet);
+  }
   if (args.out.empty()) bad_argument("--out", "expected an output directory");
   const scenario::Scenario s = load(args);
   // none first: every change is against it.
@@ -154,21 +212,31 @@ int command_compare(const RunArgs& args) {
     s.feedback_loop(name);  // throws InputError for a policy the scenario does not have
     if (std::find(policies.begin(), policies.end(), name) == policies.end()) policies.push_back(name);
   }
-  const RunSettings settings = settings_for(s, args, s.ensemble.runs);
+  RunSettings settings = settings_for(s, args, s.ensemble.runs);
   if (args.from_step && *args.from_step >= settings.steps)
     bad_argument("--from-step", fmt::format("expected a step before the last ({}), found {}", settings.steps - 1,
                                             *args.from_step));
   const std::size_t from = args.from_step.value_or(settings.steps / 2);
   const fs::path out(args.out);
+  if (writes_outputs()) claim_output_directory(out, args.overwrite, args.scenario);
+  settings.keep_checkpoint = true;
+  settings.resume_command = "ergopark compare --resume " + out.string();
+  if (writes_outputs()) {
+    for (const auto& name : policies) plan_experiment(s, args.scenario, settings, out / name, name);
+    write_atomically(out / "compare.json",
+                     nlohmann::json{{"scenario_path", fs::absolute(args.scenario).lexically_normal().string()},
+                                    {"scenario_text", s.source},
+                                    {"policies", policies},
+                                    {"from_step", from}}
+                             .dump(2) +
+                         "\n");
+  }
   std::vector<PolicyOutcome> outcomes;
-  for (const std::string& name : policies) {
+  for (const auto& name : policies) {
     Outcome o = run_experiment(s, args.scenario, settings, out / name, name);
     outcomes.push_back({name, std::move(o.layout), std::move(o.stats)});
   }
-  if (!writes_outputs()) return 0;
-  write_atomically(out / "comparison.csv", comparison_csv(s, outcomes, from));
-  write_atomically(out / "comparison.md", comparison_markdown(s, outcomes, from));
-  spdlog::info("comparison of {} policies in {} (comparison.csv, comparison.md)", policies.size(), out.string());
+  if (writes_outputs()) write_comparison(out, s, outcomes, from);
   return 0;
 }
 
@@ -183,8 +251,6 @@ struct ProbabilityArgs {
 // incentives, the others held at 0: the data of the paper's Fig. 3.
 int command_probabilities(const ProbabilityArgs& args) {
   const scenario::Scenario s = scenario::load_scenario(args.scenario);
-  if (args.points < 2) bad_argument("--points", fmt::format("expected at least 2 points, found {}", args.points));
-  if (!(args.max_incentive > 0.0)) bad_argument("--max-incentive", fmt::format("expected > 0, found {}", args.max_incentive));
   const std::size_t grid_suburbs = std::min<std::size_t>(2, s.suburbs.size());
   const loop::SignalLayout layout = s.signal_layout();
   const std::vector<std::string> locations = layout.locations();
@@ -263,27 +329,33 @@ int run_cli(int argc, char** argv) {
                    "constant incentive; no controller does better)")
       ->capture_default_str();
   tune->add_option("--settle", settle, "Settle (2 %) within this many steps if the spread allows; default: as fast "
-                                       "as the spread allows");
+                                       "as the spread allows")
+      ->check(count_check(kSteps));
   tune->add_option("--type", tune_args.type, "lag (keeps Theorem 1's precondition) or pi (an integrator, pole at 1)")
       ->capture_default_str();
   tune->add_option("--identify", tune_args.identify_days,
                    "SUMO scenarios: measure the plant's sensitivity with this many probing days around pi* and "
-                   "design from that (capacity limits and overflows make it differ from the logit's)");
-  tune->add_option("--seed", tune_args.seed, "Seed of the probing run (default: the scenario's)");
+                   "design from that (capacity limits and overflows make it differ from the logit's)")
+      ->check(count_check(kSteps));
+  tune->add_option("--seed", tune_args.seed, "Seed of the probing run (default: the scenario's)")->check(count_check(kSeed));
 
   RunArgs ens, run, cmp;
   const auto add_run_options = [](CLI::App* sub, RunArgs& a, bool many_runs) {
     sub->add_option("scenario", a.scenario, "Scenario file (YAML)");
-    sub->add_option("--out", a.out, "Output directory (created)");
-    if (many_runs) sub->add_option("--runs", a.runs, "Number of runs R (default: the scenario's ensemble.runs)");
+    sub->add_option("--out", a.out, "Output directory (created; refused if not empty, unless --overwrite)");
+    sub->add_flag("--overwrite", a.overwrite, "Replace a non-empty --out wholly (its old files are removed first)");
+    if (many_runs) sub->add_option("--runs", a.runs, "Number of runs R (default: the scenario's ensemble.runs)")->check(count_check(kRuns));
     sub->add_option("--steps,--days", a.steps,
                     "Steps per run K; with a day-to-day SUMO scenario a step is a day (default: ensemble.steps; "
-                    "within-day: the periods of one day)");
-    sub->add_option("--seed", a.seed, "Seed; run r draws from a generator derived from (seed, r)");
+                    "within-day: the periods of one day)")
+        ->check(count_check(kSteps));
+    sub->add_option("--seed", a.seed, "Seed; run r draws from a generator derived from (seed, r)")->check(count_check(kSeed));
     if (many_runs) sub->add_option("--threads", a.threads, "Threads for abstract scenarios (default: all cores); "
-                                                           "results do not depend on it");
+                                                           "results do not depend on it")
+                       ->check(count_check(kThreads));
     if (many_runs) sub->add_option("--workers", a.workers, "Worker processes for SUMO scenarios (default: all cores); "
-                                                           "results do not depend on it");
+                                                           "results do not depend on it")
+                       ->check(count_check(kWorkers));
     sub->add_option("--resume", a.resume, "Continue the interrupted experiment in this directory (its "
                                           "checkpoint.json names scenario and settings); ends with the same "
                                           "results as an uninterrupted run");
@@ -292,7 +364,8 @@ int run_cli(int argc, char** argv) {
       sub->add_option("--policy", a.policy, "The policy to follow: controlled (the suburbs' own controllers, the "
                                             "default), none, or one of the scenario's `policies:`");
     sub->add_flag("--gui", a.gui, "SUMO scenarios: run in sumo-gui through libtraci, to watch");
-    sub->add_option("--connect", a.connect, "SUMO scenarios: attach to a running `sumo --remote-port P` at HOST:P");
+    sub->add_option("--connect", a.connect, "SUMO scenarios: attach to a running `sumo --remote-port P` at HOST:P")
+        ->check(host_port_check());
     sub->add_option("--sumo-option", a.sumo_options, "SUMO scenarios: extra SUMO option words, passed through "
                                                       "(repeat: --sumo-option=--time-to-teleport --sumo-option=120)")
         ->allow_extra_args(false);
@@ -321,8 +394,12 @@ int run_cli(int argc, char** argv) {
                        "(the paper's Fig. 3)");
   probabilities->add_option("scenario", prob.scenario, "Scenario file (YAML)")->required();
   probabilities->add_option("--out", prob.out, "Output CSV file")->required();
-  probabilities->add_option("--max-incentive", prob.max_incentive, "Largest incentive on the grid")->capture_default_str();
-  probabilities->add_option("--points", prob.points, "Grid points per incentive")->capture_default_str();
+  probabilities->add_option("--max-incentive", prob.max_incentive, "Largest incentive on the grid")
+      ->capture_default_str()
+      ->check(positive_check(1e6));
+  probabilities->add_option("--points", prob.points, "Grid points per incentive")
+      ->capture_default_str()
+      ->check(count_check(kPoints));
 
   DiagnoseArgs diagnose_args;
   const CLI::App* diagnose = add_diagnose_command(app, diagnose_args);

@@ -1,5 +1,7 @@
 #include "app/diagnose.hpp"
 
+#include "app/arguments.hpp"
+
 #include "abstract/abstract_plant.hpp"
 #include "app/diagnose_statistics.hpp"
 #include "app/experiment.hpp"
@@ -34,10 +36,6 @@ using json = nlohmann::ordered_json;
 constexpr std::size_t kMinSteadySteps = 1000;  // of the long run after burn-in, for batch means
 constexpr std::array<double, 7> kQuantiles = {0.01, 0.05, 0.25, 0.5, 0.75, 0.95, 0.99};
 
-[[noreturn]] void bad_argument(const std::string& option, const std::string& message) {
-  throw scenario::InputError({scenario::Problem{"command line", 0, 0, option, message}});
-}
-
 struct Settings {
   std::size_t runs = 0, steps = 0, long_steps = 0, threads = 1;
   std::uint64_t seed = 0;
@@ -51,7 +49,7 @@ Settings settings_for(const scenario::Scenario& s, const DiagnoseArgs& args) {
   r.runs = args.runs.value_or(kDefaultRuns);
   r.steps = args.steps.value_or(kDefaultSteps);
   r.long_steps = args.long_steps.value_or(kDefaultLongSteps);
-  r.threads = args.threads.value_or(std::max(1U, std::thread::hardware_concurrency()));
+  r.threads = args.threads.value_or(default_threads());
   r.seed = args.seed.value_or(s.ensemble.seed);
   r.quiet = args.quiet;
   if (r.runs < 2) bad_argument("--runs", fmt::format("expected at least 2 runs, found {}", r.runs));

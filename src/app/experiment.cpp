@@ -1,6 +1,8 @@
 #include "app/experiment.hpp"
 
 #include "abstract/abstract_plant.hpp"
+#include "app/arguments.hpp"
+#include "app/inputs.hpp"
 #include "app/output.hpp"
 #include "app/progress.hpp"
 #include "loop/interrupt.hpp"
@@ -55,11 +57,10 @@ loop::EnsembleResult run_anywhere(const loop::FeedbackLoop& loop, const loop::Pl
   return loop::run_ensemble_until_stopped(loop, make_plant, layout, options);
 }
 
-void on_signal(int) {
-  loop::request_stop();
-  std::signal(SIGINT, SIG_DFL);  // a second signal ends the process at once
-  std::signal(SIGTERM, SIG_DFL);
-}
+// A repeated signal only repeats the request: restoring the default action would let a second Ctrl-C
+// end the process while it writes what finished (SIGKILL still ends it, and the checkpoint written as
+// batches merge keeps their results).
+void on_signal(int) { loop::request_stop(); }
 
 nlohmann::json versions() {
   return {{"ergopark", kVersion},
@@ -71,6 +72,9 @@ nlohmann::json versions() {
 loop::SignalLayout layout_of(const scenario::Scenario& s) {
   return s.signal_layout(s.sumo ? sumo::metric_names() : std::vector<std::string>{});
 }
+
+// A SUMO run is long: one run per batch, so a stop loses at most the runs in progress.
+std::size_t runs_per_batch(const scenario::Scenario& s) { return s.sumo ? 1 : loop::kRunsPerBatch; }
 
 loop::PlantFactory plant_factory(const scenario::Scenario& s, const RunSettings& settings, const fs::path& out) {
   if (!s.sumo) return [&s] { return std::make_unique<abstract::AbstractPlant>(s.classes, std::nullopt, s.events.classes); };
@@ -129,10 +133,20 @@ void write_results(const scenario::Scenario& s, const std::string& scenario_path
   write_atomically(out / "summary.json", summary.dump(2) + "\n");
 }
 
+std::string resume_command(const RunSettings& settings, const fs::path& out) {
+  return settings.resume_command.empty() ? "ergopark ensemble --resume " + out.string() : settings.resume_command;
+}
+
 void write_checkpoint(const std::string& scenario_path, const scenario::Scenario& s, const std::string& policy,
-                      const RunSettings& settings, const loop::EnsembleResult& result, const fs::path& out) {
-  nlohmann::json j = {{"about", "ergopark checkpoint: continue with `ergopark ensemble --resume DIR`"},
-                      {"scenario_path", scenario_path},
+                      const RunSettings& settings, const nlohmann::json& inputs, std::size_t batches_merged,
+                      const loop::StepStatistics& stats, const fs::path& out) {
+  nlohmann::json j = {{"about", "ergopark checkpoint: continue with `" + resume_command(settings, out) + "`"},
+                      {"keep_checkpoint", settings.keep_checkpoint},
+                      {"resume_command", settings.resume_command},
+                      {"scenario_path", fs::absolute(scenario_path).lexically_normal().string()},
+                      {"inputs", inputs},
+                      {"gui", settings.transport.binary == "sumo-gui"},
+                      {"connect", settings.transport.connect.value_or("")},  // "": none
                       {"scenario_text", s.source},
                       {"policy", policy},
                       {"runs", settings.runs},
@@ -143,9 +157,9 @@ void write_checkpoint(const std::string& scenario_path, const scenario::Scenario
                       {"sumo_outputs", settings.sumo_outputs},
                       {"trace", settings.trace},
                       {"sumo_options", settings.sumo_options},
-                      {"batches_merged", result.batches_merged}};
+                      {"batches_merged", batches_merged}};
   // Merged statistics, bit-exact (JSON numbers round-trip doubles); none before the first batch.
-  if (result.batches_merged > 0) j["statistics"] = loop::serialise(result.stats);
+  if (batches_merged > 0) j["statistics"] = loop::serialise(stats);
   write_atomically(out / "checkpoint.json", j.dump() + "\n");
 }
 
@@ -159,10 +173,10 @@ Outcome run_from(const scenario::Scenario& s, const std::string& scenario_path, 
   options.steps = settings.steps;
   options.seed = settings.seed;
   options.threads = settings.threads;
+  options.runs_per_batch = runs_per_batch(s);
   if (s.sumo) {
-    // libsumo runs one simulation per process: SUMO runs go to worker processes, one run per batch.
+    // libsumo runs one simulation per process: SUMO runs go to worker processes.
     options.workers = settings.workers;
-    options.runs_per_batch = 1;
     options.progress_every_step = true;
   }
   options.resume = std::move(resume);
@@ -173,6 +187,18 @@ Outcome run_from(const scenario::Scenario& s, const std::string& scenario_path, 
   if (trace) options.on_row = [&trace](std::size_t run, std::size_t k, std::span<const double> row) {
     if (run == 0) trace->add(k, row);
   };
+
+  // The checkpoint follows the merged runs, so a SIGKILL loses only the runs in progress. Abstract
+  // batches finish many times a second: for them it is rewritten at most once a second.
+  const nlohmann::json inputs = input_fingerprints(s, scenario_path);
+  if (writes_outputs())
+    options.on_merged = [&, last = std::chrono::steady_clock::time_point{}](std::size_t merged,
+                                                                           const loop::StepStatistics& stats) mutable {
+      const auto now = std::chrono::steady_clock::now();
+      if (!s.sumo && now - last < std::chrono::seconds(1)) return;
+      last = now;
+      write_checkpoint(scenario_path, s, policy, settings, inputs, merged, stats, out);
+    };
 
   const bool days = s.sumo && s.sumo->time_scale == sumo::TimeScale::day_to_day;
   spdlog::info("{}: {} runs x {} {}, {} drivers, seed {}, {}", s.name, settings.runs, settings.steps,
@@ -198,19 +224,28 @@ Outcome run_from(const scenario::Scenario& s, const std::string& scenario_path, 
   }
   if (result.runs_merged > 0) write_results(s, scenario_path, policy, settings, out, layout, result, wall_s);
   if (result.complete) {
-    fs::remove(out / "checkpoint.json");
+    if (settings.keep_checkpoint)
+      write_checkpoint(scenario_path, s, policy, settings, inputs, result.batches_merged, result.stats, out);
+    else fs::remove(out / "checkpoint.json");
     spdlog::info("{} runs in {:.3f} s; results in {} (stats.csv, summary.json{}{})", settings.runs, wall_s,
                  out.string(), settings.trace ? ", trace.csv" : "", settings.sumo_outputs && s.sumo ? ", sumo/" : "");
     return Outcome{layout, std::move(result.stats)};
   }
-  write_checkpoint(scenario_path, s, policy, settings, result, out);
-  spdlog::warn("{} of {} runs finished and are in {}; continue with: ergopark ensemble --resume {}",
-               result.runs_merged, settings.runs, out.string(), out.string());
+  write_checkpoint(scenario_path, s, policy, settings, inputs, result.batches_merged, result.stats, out);
+  spdlog::warn("{} of {} runs finished and are in {}; continue with: {}", result.runs_merged, settings.runs,
+               out.string(), resume_command(settings, out));
   if (result.error) std::rethrow_exception(result.error);
   throw loop::Interrupted();
 }
 
 }  // namespace
+
+void plan_experiment(const scenario::Scenario& s, const std::string& scenario_path, const RunSettings& settings,
+                     const fs::path& out, const std::string& policy) {
+  fs::create_directories(out);
+  write_checkpoint(scenario_path, s, policy, settings, input_fingerprints(s, scenario_path), 0,
+                   loop::StepStatistics(settings.steps, layout_of(s).size()), out);
+}
 
 Outcome run_experiment(const scenario::Scenario& s, const std::string& scenario_path, RunSettings settings,
                        const fs::path& out, const std::string& policy) {
@@ -228,24 +263,42 @@ Outcome resume_experiment(const fs::path& out, bool quiet) {
   } catch (const nlohmann::json::exception& e) {
     throw scenario::InputError({scenario::Problem{file.string(), 0, 0, "", std::string("not a valid checkpoint: ") + e.what()}});
   }
-  const std::string path = j.at("scenario_path").get<std::string>();
-  const scenario::Scenario s = scenario::parse_scenario(j.at("scenario_text").get<std::string>(), path);
+  // Inputs first: a changed network would otherwise fail later with a misleading message, or mix runs.
+  check_inputs_unchanged(
+      checkpoint_value<std::map<std::string, std::string>>(j, "inputs", "a map from input file to fingerprint", file), file);
+  const auto path = checkpoint_value<std::string>(j, "scenario_path", "a path", file);
+  const scenario::Scenario s =
+      scenario::parse_scenario(checkpoint_value<std::string>(j, "scenario_text", "a scenario's text", file), path);
   RunSettings settings;
-  settings.runs = j.at("runs").get<std::size_t>();
-  settings.steps = j.at("steps").get<std::size_t>();
-  settings.seed = j.at("seed").get<std::uint64_t>();
-  settings.threads = j.at("threads").get<std::size_t>();
-  settings.workers = j.at("workers").get<std::size_t>();
-  settings.sumo_outputs = j.at("sumo_outputs").get<bool>();
-  settings.trace = j.at("trace").get<bool>();
-  settings.sumo_options = j.at("sumo_options").get<std::vector<std::string>>();
+  settings.runs = checkpoint_count(j, "runs", kRuns, file);
+  settings.steps = checkpoint_count(j, "steps", kSteps, file);
+  settings.seed = checkpoint_count(j, "seed", kSeed, file);
+  settings.threads = checkpoint_count(j, "threads", kThreads, file);
+  settings.workers = checkpoint_count(j, "workers", kWorkers, file);
+  settings.sumo_outputs = checkpoint_value<bool>(j, "sumo_outputs", "true or false", file);
+  settings.trace = checkpoint_value<bool>(j, "trace", "true or false", file);
+  settings.sumo_options = checkpoint_value<std::vector<std::string>>(j, "sumo_options", "a list of words", file);
+  check_sumo_options(file.string(), settings.sumo_options);
+  // The interrupted run's transport is kept: a --gui run resumes in sumo-gui.
+  const auto connect = checkpoint_value<std::string>(j, "connect", "HOST:PORT or \"\"", file);
+  settings.transport = transport_for(checkpoint_value<bool>(j, "gui", "true or false", file),
+                                     connect.empty() ? std::nullopt : std::optional(connect));
+  settings.keep_checkpoint = checkpoint_value<bool>(j, "keep_checkpoint", "true or false", file);
+  settings.resume_command = checkpoint_value<std::string>(j, "resume_command", "a command line", file);
   settings.quiet = quiet;
-  const auto batches = j.at("batches_merged").get<std::size_t>();
+  loop::EnsembleOptions shape;
+  shape.runs = settings.runs;
+  shape.runs_per_batch = runs_per_batch(s);
+  const auto batches = checkpoint_count(j, "batches_merged", {0, shape.batches(), "batches"}, file);
   std::optional<loop::StepStatistics> stats;
   const std::size_t signals = layout_of(s).size();
-  if (batches > 0) stats = loop::deserialise(settings.steps, signals, j.at("statistics").get<std::vector<double>>());
+  if (batches > 0)
+    stats = loop::deserialise(settings.steps, signals,
+                              checkpoint_value<std::vector<double>>(j, "statistics", "a list of numbers", file));
   spdlog::info("resuming {} after {} finished batches", out.string(), batches);
-  return run_from(s, path, settings, out, j.at("policy").get<std::string>(), std::move(stats), batches);
+  const auto policy = checkpoint_value<std::string>(j, "policy", "a policy name", file);
+  s.feedback_loop(policy);  // a policy the scenario does not have is the checkpoint's fault
+  return run_from(s, path, settings, out, policy, std::move(stats), batches);
 }
 
 void use_mpi_if_launched([[maybe_unused]] int& argc, [[maybe_unused]] char**& argv) {

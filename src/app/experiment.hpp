@@ -25,6 +25,10 @@ struct RunSettings {
   bool trace = false;         // write every step of run 0 to DIR/trace.csv as it finishes
   sumo::Transport transport;
   std::vector<std::string> sumo_options;
+  // compare: a finished policy keeps its checkpoint (until the comparison is written), and a stop
+  // suggests `resume_command` instead of `ergopark ensemble --resume DIR`.
+  bool keep_checkpoint = false;
+  std::string resume_command;
 };
 
 struct Outcome {
@@ -32,10 +36,16 @@ struct Outcome {
   loop::StepStatistics stats;
 };
 
-// Runs under the named policy (one of s.policies) and writes DIR/stats.csv and DIR/summary.json. If stopped by a signal, writes what finished plus
-// DIR/checkpoint.json and throws loop::Interrupted; if a run fails, writes what finished and rethrows.
+// Runs under the named policy (one of s.policies) and writes DIR/stats.csv and DIR/summary.json. If
+// stopped by a signal, writes what finished plus DIR/checkpoint.json and throws loop::Interrupted; if a
+// run fails, writes what finished and rethrows.
 Outcome run_experiment(const scenario::Scenario& s, const std::string& scenario_path, RunSettings settings,
                        const std::filesystem::path& out, const std::string& policy = "controlled");
+
+// Writes DIR/checkpoint.json of an experiment with nothing finished yet, so that a resume can start
+// it (compare plans every policy before running the first).
+void plan_experiment(const scenario::Scenario& s, const std::string& scenario_path, const RunSettings& settings,
+                     const std::filesystem::path& out, const std::string& policy);
 
 // Continues the stopped experiment in DIR (its checkpoint.json names the scenario, policy and settings).
 Outcome resume_experiment(const std::filesystem::path& out, bool quiet);
@@ -43,7 +53,7 @@ Outcome resume_experiment(const std::filesystem::path& out, bool quiet);
 // Progress and log lines go to stderr (stdout stays for data such as `check`'s report).
 void log_to_stderr();
 
-// SIGINT and SIGTERM request a cooperative stop (a second signal ends the process at once).
+// SIGINT and SIGTERM request a cooperative stop; a repeated signal changes nothing.
 void install_stop_handlers();
 
 // Under mpirun/srun (built with MPI): ensembles spread over the ranks and only rank 0 writes.

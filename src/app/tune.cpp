@@ -1,5 +1,6 @@
 #include "app/tune.hpp"
 
+#include "app/arguments.hpp"
 #include "app/loop_analysis.hpp"
 #include "app/output.hpp"
 #include "scenario/input_error.hpp"
@@ -22,10 +23,6 @@ namespace {
 namespace fs = std::filesystem;
 using scenario::InputError;
 using scenario::Problem;
-
-[[noreturn]] void bad_argument(const std::string& option, const std::string& message) {
-  throw InputError({Problem{"command line", 0, 0, option, message}});
-}
 
 // What the design starts from: the plant's sensitivity and noise at its operating point.
 struct PlantModel {

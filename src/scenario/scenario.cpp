@@ -5,6 +5,7 @@
 #include "policy/lti.hpp"
 #include "policy/registry.hpp"
 #include "scenario/yaml_reader.hpp"
+#include "sumo/option_policy.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -350,6 +351,10 @@ std::optional<sumo::SumoSettings> parse_sumo(MapReader& pm, const std::filesyste
   pm.check("day_end_s", s.day_end_s >= s.peak_start_s + s.peak_duration_s,
            fmt::format("a day end >= the end of the peak ({} s)", s.peak_start_s + s.peak_duration_s), s.day_end_s);
   s.control_period_s = positive_seconds(pm, "control_period_s", s.control_period_s);
+  // SUMO counts time in whole milliseconds, and a step longer than the day would skip every departure.
+  pm.check("step_length_s", s.step_length_s >= 0.001 && s.step_length_s <= s.day_end_s - s.peak_start_s,
+           fmt::format("a step of 0.001 s to the day's {} s (day_end_s - peak_start_s)", s.day_end_s - s.peak_start_s),
+           s.step_length_s);
   if (auto feedback = pm.text("feedback", false)) {
     if (*feedback == "committed") s.feedback = sumo::Feedback::committed;
     else if (*feedback != "occupancy") pm.report("feedback", "expected occupancy or committed, found '" + *feedback + "'");
@@ -367,8 +372,15 @@ std::optional<sumo::SumoSettings> parse_sumo(MapReader& pm, const std::filesyste
   }
   if (YAML::Node options = pm.child("sumo_options", false); options.IsDefined()) {
     if (!options.IsSequence()) pm.report("sumo_options", "expected a list of SUMO command-line words, found " + describe(options));
-    else
-      for (const auto& o : options) s.sumo_options.push_back(o.as<std::string>(""));
+    else {
+      for (std::size_t i = 0; i < options.size(); ++i) {
+        if (!options[i].IsScalar())
+          d.report(options[i].Mark(), fmt::format("{}[{}]", pm.key_path("sumo_options"), i),
+                   "expected a SUMO command-line word, found " + describe(options[i]));
+        else s.sumo_options.push_back(options[i].as<std::string>());
+      }
+      for (std::string& problem : sumo::sumo_option_problems(s.sumo_options)) pm.report("sumo_options", std::move(problem));
+    }
   }
   if (pm.has("fixed_incentive")) {
     pm.child("fixed_incentive", false);
@@ -679,6 +691,10 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
       double spaces = 0.0;
       for (const auto& area : s.sumo->network.parking_areas.at(s.suburbs[i].name)) spaces += s.sumo->network.capacities.at(area);
       Suburb& sub = s.suburbs[i];
+      if (sub.capacity && *sub.capacity > spaces)
+        d.report(root["suburbs"][i]["capacity"].Mark(), fmt::format("suburbs[{}].capacity", i),
+                 fmt::format("expected at most the {} parking spaces the network gives {}, found {}", spaces, sub.name,
+                             *sub.capacity));
       if (!sub.capacity) sub.capacity = spaces;
       if (sub.control.reference > *sub.capacity)
         d.report(root["suburbs"][i]["reference"].Mark(), fmt::format("suburbs[{}].reference", i),
@@ -692,6 +708,12 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
         d.report(root["suburbs"][i]["reference"].Mark(), fmt::format("suburbs[{}].reference", i),
                  fmt::format("expected a reference <= the number of drivers {}, found {}", drivers,
                              s.suburbs[i].control.reference));
+  // Wanted occupancies the drivers cannot all fill wind the incentives up without end.
+  double wanted = 0.0;
+  for (const auto& sub : s.suburbs) wanted += sub.control.reference;
+  if (!s.classes.empty() && d.empty() && wanted > drivers)
+    d.report(root["suburbs"].Mark(), "suburbs",
+             fmt::format("expected references summing to at most the number of drivers {}, found {}", drivers, wanted));
   if (d.empty()) check_unique_names(d, root, s);
   d.throw_if_any();
   return s;

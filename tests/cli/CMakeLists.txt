@@ -77,7 +77,7 @@ ergopark_cli_test(ensemble_bad_scenario
 set(zero_out "${ERGOPARK_CLI_OUT}/zero_runs")
 ergopark_cli_test(ensemble_zero_runs
                   "-DARGS=ensemble|${ERGOPARK_PAPER}|--out|${zero_out}|--runs|0|--steps|3|--quiet"
-                  -DEXPECT_EXIT=2 "-DSTDERR_REGEX=--runs: expected at least 1 run" "-DREMOVE_FIRST=${zero_out}"
+                  -DEXPECT_EXIT=2 "-DSTDERR_REGEX=--runs: expected 1 to 1000000000 runs, found 0" "-DREMOVE_FIRST=${zero_out}"
                   "-DEXPECT_ABSENT=${zero_out}")
 
 set(probabilities_out "${ERGOPARK_CLI_OUT}/probabilities/p.csv")
@@ -126,4 +126,59 @@ ergopark_cli_test(compare_unknown_policy
                   "-DEXPECT_ABSENT=${ERGOPARK_CLI_OUT}/compare_bad")
 ergopark_cli_test(ensemble_policy
                   "-DARGS=ensemble|${PROJECT_SOURCE_DIR}/tests/data/fare_rise.yaml|--out|${ERGOPARK_CLI_OUT}/ensemble_band|--policy|band|--runs|8|--steps|20|--quiet"
-                  -DEXPECT_EXIT=0 "-DFILE_REGEX=${ERGOPARK_CLI_OUT}/ensemble_band/summary.json=\"policy\": \"band\"")
+                  -DEXPECT_EXIT=0 "-DREMOVE_FIRST=${ERGOPARK_CLI_OUT}/ensemble_band" "-DFILE_REGEX=${ERGOPARK_CLI_OUT}/ensemble_band/summary.json=\"policy\": \"band\"")
+
+# Counts and seeds are range-checked before anything is created: a negative number (which CLI11 would
+# read into an unsigned as 2^64-1), an overflowing one, a fraction, a count beyond what a machine holds.
+set(count_out "${ERGOPARK_CLI_OUT}/bad_count")
+foreach(bad IN ITEMS "--runs|-1" "--runs|18446744073709551616" "--steps|-1" "--steps|1000000000000" "--seed|-1"
+                     "--seed|18446744073709551616" "--seed|1.5" "--threads|0" "--threads|-2" "--workers|0"
+                     "--workers|99999999999999999999" "--days|+3" "--runs|1e3")
+  string(MAKE_C_IDENTIFIER "${bad}" id)
+  ergopark_cli_test(ensemble_bad_count${id}
+                    "-DARGS=ensemble|${ERGOPARK_PAPER}|--out|${count_out}|--runs|2|--steps|3|--quiet|${bad}"
+                    -DEXPECT_EXIT=2 -DSTDERR_LINES=1 "-DSTDERR_REGEX=^error: command line: --(runs|steps|seed|threads|workers): expected"
+                    "-DREMOVE_FIRST=${count_out}" "-DEXPECT_ABSENT=${count_out}")
+endforeach()
+foreach(bad IN ITEMS "--runs|-1" "--seed|-1" "--steps|0")
+  string(MAKE_C_IDENTIFIER "${bad}" id)
+  ergopark_cli_test(compare_bad_count${id}
+                    "-DARGS=compare|${ERGOPARK_PAPER}|--out|${count_out}|--quiet|${bad}"
+                    -DEXPECT_EXIT=2 -DSTDERR_LINES=1 "-DSTDERR_REGEX=command line: --(runs|steps|seed): expected"
+                    "-DREMOVE_FIRST=${count_out}" "-DEXPECT_ABSENT=${count_out}")
+endforeach()
+set(prob_bad "${ERGOPARK_CLI_OUT}/bad_probabilities/p.csv")
+foreach(bad IN ITEMS "--points|-1" "--points|1" "--points|99999999999" "--max-incentive|-1" "--max-incentive|nan"
+                     "--max-incentive|inf" "--max-incentive|0")
+  string(MAKE_C_IDENTIFIER "${bad}" id)
+  ergopark_cli_test(probabilities_bad${id} "-DARGS=probabilities|${ERGOPARK_PAPER}|--out|${prob_bad}|${bad}"
+                    -DEXPECT_EXIT=2 -DSTDERR_LINES=1 "-DSTDERR_REGEX=command line: --(points|max-incentive): expected"
+                    "-DREMOVE_FIRST=${prob_bad}" "-DEXPECT_ABSENT=${prob_bad}")
+endforeach()
+
+# --connect is HOST:PORT, refused at the door (not a "send failed" after SUMO was started).
+foreach(bad IN ITEMS "nonsense" "host:0" "host:65536" ":8813" "host:88x")
+  string(MAKE_C_IDENTIFIER "${bad}" id)
+  ergopark_cli_test(run_bad_connect_${id}
+                    "-DARGS=run|${PROJECT_SOURCE_DIR}/scenarios/small.yaml|--out|${count_out}|--connect|${bad}"
+                    -DEXPECT_EXIT=2 -DSTDERR_LINES=1 "-DSTDERR_REGEX=--connect: expected HOST:PORT"
+                    "-DREMOVE_FIRST=${count_out}" "-DEXPECT_ABSENT=${count_out}")
+endforeach()
+
+# A non-empty --out (an earlier result) is refused, so no stale file sits beside the new ones; with
+# --overwrite it is replaced wholly (the planted file is gone).
+set(used_out "${ERGOPARK_CLI_OUT}/used")
+ergopark_cli_test(ensemble_non_empty_out "-DARGS=ensemble|${ERGOPARK_PAPER}|--out|${used_out}|--runs|2|--steps|3|--quiet"
+                  -DEXPECT_EXIT=2 -DSTDERR_LINES=1 "-DSTDERR_REGEX=--out: .*used: is not empty" "-DREMOVE_FIRST=${used_out}"
+                  "-DWRITE_FIRST=${used_out}/trace.csv=stale" "-DFILE_REGEX=${used_out}/trace.csv=stale")
+set(replaced_out "${ERGOPARK_CLI_OUT}/replaced")
+ergopark_cli_test(ensemble_overwrite "-DARGS=ensemble|${ERGOPARK_PAPER}|--out|${replaced_out}|--runs|2|--steps|3|--quiet|--overwrite"
+                  -DEXPECT_EXIT=0 "-DREMOVE_FIRST=${replaced_out}" "-DWRITE_FIRST=${replaced_out}/trace.csv=stale"
+                  "-DEXPECT_FILES=${replaced_out}/stats.csv" "-DEXPECT_ABSENT=${replaced_out}/trace.csv")
+ergopark_cli_test(ensemble_overwrite_refuses_cwd "-DARGS=ensemble|${ERGOPARK_PAPER}|--out|.|--runs|2|--steps|3|--overwrite"
+                  "-DWORKING_DIR=${CMAKE_CURRENT_BINARY_DIR}" -DEXPECT_EXIT=2 "-DSTDERR_REGEX=--overwrite would remove it")
+
+# With stderr not a terminal (here a pipe), progress is logged as lines of its own, the last one at the end.
+set(progress_out "${ERGOPARK_CLI_OUT}/progress")
+ergopark_cli_test(ensemble_progress_lines "-DARGS=ensemble|${ERGOPARK_PAPER}|--out|${progress_out}|--runs|2|--steps|3"
+                  -DEXPECT_EXIT=0 "-DREMOVE_FIRST=${progress_out}" "-DSTDERR_REGEX=progress: 6/6 steps, ")

@@ -4,6 +4,7 @@
 #include "support/test_support.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <fcntl.h>
 #include <signal.h>
@@ -11,9 +12,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <thread>
 
@@ -44,9 +47,16 @@ struct Process {
 };
 
 // Starts ergopark with args (under `launcher`, e.g. mpiexec and its options, if given), its stderr to a
-// file.
-Process start(const std::vector<std::string>& args, const std::string& name, const std::vector<std::string>& launcher = {}) {
+// file; with own_group in a process group of its own (its id the pid), as a shell starts a job.
+Process start(const std::vector<std::string>& args, const std::string& name, const std::vector<std::string>& launcher = {},
+              bool own_group = false) {
   Process p;
+  posix_spawnattr_t attributes;
+  posix_spawnattr_init(&attributes);
+  if (own_group) {
+    posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP);
+    posix_spawnattr_setpgroup(&attributes, 0);
+  }
   p.stderr_file = fs::temp_directory_path() / ("ergopark_faults_" + name + ".stderr");
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
@@ -58,8 +68,9 @@ Process start(const std::vector<std::string>& args, const std::string& name, con
   std::vector<char*> argv;
   for (auto& a : argv_text) argv.push_back(a.data());
   argv.push_back(nullptr);
-  EXPECT_EQ(posix_spawn(&p.pid, argv[0], &actions, nullptr, argv.data(), environ), 0);
+  EXPECT_EQ(posix_spawn(&p.pid, argv[0], &actions, &attributes, argv.data(), environ), 0);
   posix_spawn_file_actions_destroy(&actions);
+  posix_spawnattr_destroy(&attributes);
   return p;
 }
 
@@ -114,6 +125,120 @@ void interrupt_and_resume(const std::vector<std::string>& args, std::chrono::mil
   EXPECT_EQ(read(cut / "stats.csv"), read(whole / "stats.csv"));
 }
 
+// batches_merged of DIR/checkpoint.json, 0 while there is none.
+std::size_t checkpointed_batches(const fs::path& dir) {
+  if (!fs::exists(dir / "checkpoint.json")) return 0;
+  return nlohmann::json::parse(read(dir / "checkpoint.json")).at("batches_merged").get<std::size_t>();
+}
+
+// Waits (up to a minute) until the checkpoint in dir holds a finished batch.
+void wait_for_checkpoint(const fs::path& dir) {
+  for (int i = 0; i < 6000 && checkpointed_batches(dir) == 0; ++i) std::this_thread::sleep_for(10ms);
+  ASSERT_GT(checkpointed_batches(dir), 0U) << "no checkpoint was written while running";
+}
+
+// The checkpoint is written as batches merge: a SIGKILL, which nothing can catch, loses only the runs in
+// progress, and the resumption ends where an uninterrupted run does.
+TEST(Interrupt, SigkillKeepsTheCheckpointOfWhatFinished) {
+  const std::vector<std::string> args{"ensemble", test_support::source_path("scenarios/paper.yaml").string(), "--runs",
+                                      "3000", "--steps", "1000", "--seed", "5", "-q", "--out"};
+  const fs::path whole = fresh("sigkill_whole"), cut = fresh("sigkill_cut");
+  std::vector<std::string> a = args, b = args;
+  a.push_back(whole.string());
+  b.push_back(cut.string());
+  ASSERT_EQ(run(a), 0);
+  const Process p = start(b, "sigkill");
+  wait_for_checkpoint(cut);
+  kill(p.pid, SIGKILL);
+  wait_exit(p);
+  ASSERT_EQ(run({"ensemble", "--resume", cut.string(), "-q"}, "sigkill_resume"), 0)
+      << read(fs::temp_directory_path() / "ergopark_faults_sigkill_resume.stderr");
+  EXPECT_EQ(read(cut / "stats.csv"), read(whole / "stats.csv"));
+}
+
+// Signals repeated while the stop is under way (timeout, an impatient Ctrl-C, to the whole process
+// group) change nothing: exit 130, the finished results and the checkpoint.
+TEST(Interrupt, RepeatedSignalsToTheProcessGroupKeepWhatFinished) {
+  const fs::path cut = fresh("repeated");
+  const Process p = start({"ensemble", test_support::source_path("scenarios/paper.yaml").string(), "--runs", "100000000",
+                           "--steps", "100", "-q", "--out", cut.string()},
+                          "repeated", {}, true);
+  wait_for_checkpoint(cut);
+  for (int i = 0; i < 20; ++i) {
+    kill(-p.pid, i % 2 == 0 ? SIGINT : SIGTERM);
+    std::this_thread::sleep_for(1ms);
+  }
+  ASSERT_EQ(wait_exit(p), 130) << read(p.stderr_file);
+  EXPECT_GT(checkpointed_batches(cut), 0U);
+  EXPECT_NE(read(cut / "summary.json").find("\"complete\": false"), std::string::npos);
+  EXPECT_FALSE(has_temporaries(cut));
+}
+
+// Interrupts `args` (with --out dir) once its checkpoint holds a finished batch; expects exit 130.
+void interrupt_after_a_batch(std::vector<std::string> args, const fs::path& dir, const std::string& name) {
+  args.insert(args.end(), {"--out", dir.string()});
+  const Process p = start(args, name);
+  wait_for_checkpoint(dir);
+  kill(p.pid, SIGINT);
+  ASSERT_EQ(wait_exit(p), 130) << read(p.stderr_file);
+}
+
+// A resume checks the fingerprints of what the interrupted run read (here the scenario file, by its
+// absolute path, so resuming from elsewhere finds it) and refuses a changed input by name.
+TEST(Interrupt, ResumeRefusesAChangedScenarioFile) {
+  const fs::path dir = fresh("changed_scenario");
+  fs::create_directories(dir);
+  fs::copy(test_support::source_path("scenarios/paper.yaml"), dir / "paper.yaml");
+  ASSERT_NO_FATAL_FAILURE(interrupt_after_a_batch(
+      {"ensemble", (dir / "paper.yaml").string(), "--runs", "100000000", "--steps", "100", "-q"}, dir / "out", "changed"));
+  const nlohmann::json checkpoint = nlohmann::json::parse(read(dir / "out/checkpoint.json"));
+  EXPECT_TRUE(checkpoint.at("inputs").contains((dir / "paper.yaml").string())) << checkpoint.at("inputs").dump();
+  std::ofstream(dir / "paper.yaml", std::ios::app) << "# edited\n";
+  const Process p = start({"ensemble", "--resume", (dir / "out").string(), "-q"}, "changed_resume");
+  EXPECT_EQ(wait_exit(p), 2);
+  EXPECT_NE(read(p.stderr_file).find("paper.yaml: changed since the interrupted run"), std::string::npos)
+      << read(p.stderr_file);
+}
+
+// --resume takes its settings from the checkpoint; others given with it are refused, not ignored.
+TEST(Interrupt, ResumeRefusesOtherSettings) {
+  const fs::path dir = fresh("resume_args");
+  for (const std::vector<std::string>& extra :
+       {std::vector<std::string>{"--runs", "5"}, {"--seed", "3"}, {test_support::source_path("scenarios/paper.yaml").string()},
+        {"--gui"}, {"--sumo-option=--eager-insert"}}) {
+    std::vector<std::string> args{"ensemble", "--resume", dir.string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const Process p = start(args, "resume_args");
+    EXPECT_EQ(wait_exit(p), 2) << extra.front();
+    EXPECT_NE(read(p.stderr_file).find("--resume: the checkpoint fixes scenario and settings"), std::string::npos)
+        << read(p.stderr_file);
+  }
+}
+
+// An interrupted compare names `compare --resume DIR`, which finishes every policy and writes the same
+// comparison as an uninterrupted compare, leaving no checkpoint behind.
+TEST(Interrupt, CompareResumesToTheSameComparison) {
+  const std::vector<std::string> args{"compare", test_support::source_path("scenarios/paper.yaml").string(), "--runs",
+                                      "3000", "--steps", "1000", "--seed", "6", "-q", "--out"};
+  const fs::path whole = fresh("compare_whole"), cut = fresh("compare_cut");
+  std::vector<std::string> a = args, b = args;
+  a.push_back(whole.string());
+  b.push_back(cut.string());
+  ASSERT_EQ(run(a), 0);
+  const Process p = start(b, "compare_cut");
+  wait_for_checkpoint(cut / "none");
+  kill(p.pid, SIGINT);
+  ASSERT_EQ(wait_exit(p), 130) << read(p.stderr_file);
+  EXPECT_NE(read(p.stderr_file).find("ergopark compare --resume " + cut.string()), std::string::npos) << read(p.stderr_file);
+  ASSERT_EQ(run({"compare", "--resume", cut.string(), "-q"}, "compare_resume"), 0)
+      << read(fs::temp_directory_path() / "ergopark_faults_compare_resume.stderr");
+  EXPECT_EQ(read(cut / "comparison.csv"), read(whole / "comparison.csv"));
+  EXPECT_EQ(read(cut / "controlled/stats.csv"), read(whole / "controlled/stats.csv"));
+  EXPECT_FALSE(fs::exists(cut / "none/checkpoint.json"));
+  EXPECT_FALSE(fs::exists(cut / "controlled/checkpoint.json"));
+  EXPECT_FALSE(fs::exists(cut / "compare.json"));
+}
+
 TEST(Interrupt, AbstractEnsembleResumesToTheSameStatistics) {
   interrupt_and_resume({"ensemble", test_support::source_path("scenarios/paper.yaml").string(), "--runs", "3000",
                         "--steps", "1000", "--seed", "4", "-q"},
@@ -136,6 +261,62 @@ TEST(InterruptSumo, SumoEnsembleResumesToTheSameStatistics) {
                        5s, "sumo");
 }
 
+// The pids of pid's children.
+std::vector<pid_t> children_of(pid_t pid) {
+  std::vector<pid_t> children;
+  for (const auto& e : fs::directory_iterator("/proc")) {
+    const std::string name = e.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::istringstream stat(read(e.path() / "stat"));
+    std::string pid_text, command, state;
+    pid_t ppid = 0;
+    // pid (comm) state ppid: ergopark's workers have no ')' or space in their comm
+    if (stat >> pid_text >> command >> state >> ppid && ppid == pid) children.push_back(std::stoi(pid_text));
+  }
+  return children;
+}
+
+// Ctrl-C on a terminal signals the whole process group, workers included: the parent stops them and
+// exits 130 with a checkpoint (not "worker process 0 died").
+TEST(InterruptSumo, CtrlCToTheProcessGroupStopsWithACheckpoint) {
+  const fs::path cut = fresh("sumo_group");
+  const Process p = start({"ensemble", test_support::source_path("scenarios/small.yaml").string(), "--runs", "6", "--days",
+                           "3", "--workers", "2", "-q", "--out", cut.string()},
+                          "sumo_group", {}, true);
+  for (int i = 0; i < 1000 && !fs::exists(cut); ++i) std::this_thread::sleep_for(10ms);
+  std::this_thread::sleep_for(3s);
+  kill(-p.pid, SIGINT);
+  ASSERT_EQ(wait_exit(p), 130) << read(p.stderr_file);
+  EXPECT_TRUE(fs::exists(cut / "checkpoint.json"));
+  EXPECT_EQ(read(p.stderr_file).find("died"), std::string::npos) << read(p.stderr_file);
+}
+
+// Worker processes die with their parent, even a SIGKILLed one.
+TEST(InterruptSumo, WorkersEndWithAKilledParent) {
+  const fs::path cut = fresh("sumo_orphans");
+  const Process p = start({"ensemble", test_support::source_path("scenarios/small.yaml").string(), "--runs", "6", "--days",
+                           "3", "--workers", "2", "-q", "--out", cut.string()},
+                          "sumo_orphans");
+  std::vector<pid_t> workers;
+  for (int i = 0; i < 1000 && workers.size() < 2; ++i) {
+    std::this_thread::sleep_for(10ms);
+    workers = children_of(p.pid);
+  }
+  ASSERT_EQ(workers.size(), 2U);
+  kill(p.pid, SIGKILL);
+  wait_exit(p);
+  // A zombie is dead too (a container's init may never reap it).
+  const auto alive = [&] {
+    return std::any_of(workers.begin(), workers.end(), [](pid_t w) {
+      const std::string stat = read(fs::path("/proc") / std::to_string(w) / "stat");
+      const std::size_t state = stat.rfind(')');
+      return state != std::string::npos && stat.compare(state, 3, ") Z") != 0;
+    });
+  };
+  for (int i = 0; i < 1000 && alive(); ++i) std::this_thread::sleep_for(10ms);
+  EXPECT_FALSE(alive()) << "worker processes outlived their parent";
+}
+
 TEST(SumoFailure, RejectedNetworkGivesOneLineAndExitCodeOne) {
   // A copy of networks/small whose net file lacks its last lines (every edge is still there, so the
   // scenario validates): SUMO rejects it at start.
@@ -148,9 +329,16 @@ TEST(SumoFailure, RejectedNetworkGivesOneLineAndExitCodeOne) {
   fs::create_directories(dir / "scenarios");
   fs::copy(test_support::source_path("scenarios/small.yaml"), dir / "scenarios/small.yaml");
 
+  // SUMO's stderr is captured in a private file, unlinked at once: nothing of it is left in TMPDIR.
+  const fs::path tmp = dir / "tmp";
+  fs::create_directories(tmp);
+  setenv("TMPDIR", tmp.c_str(), 1);
   const Process p = start({"run", (dir / "scenarios/small.yaml").string(), "--out", (dir / "out").string(), "--days", "2", "-q"},
                           "badnet");
+  unsetenv("TMPDIR");
   EXPECT_EQ(wait_exit(p), 1);
+  for (const auto& e : fs::directory_iterator(tmp))  // only this test's own stderr file
+    EXPECT_EQ(e.path().filename().string().rfind("ergopark-sumo", 0), std::string::npos) << e.path();
   const std::string err = read(p.stderr_file);
   const auto error_line = err.find("error: ");
   ASSERT_NE(error_line, std::string::npos) << err;
@@ -188,6 +376,149 @@ TEST(BadInput, NetworkLackingANamedParkingAreaIsRefusedWithoutOutput) {
   EXPECT_NE(err.find("small.yaml:"), std::string::npos) << err;
   EXPECT_NE(err.find("parking area 'pa_s2' is not defined"), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+// small.yaml in dir/scenarios/ with its sumo_options line replaced by `options` (the network by path).
+fs::path small_with_options(const fs::path& dir, const std::string& options) {
+  std::string text = read(test_support::source_path("scenarios/small.yaml"));
+  const std::size_t at = text.find("sumo_options:");
+  text.replace(at, text.find('\n', at) - at, "sumo_options: " + options);
+  text.replace(text.find("network: ../networks/small"), 26, "network: " + test_support::source_path("networks/small").string());
+  fs::create_directories(dir);
+  std::ofstream(dir / "options.yaml") << text;
+  return dir / "options.yaml";
+}
+
+// Only simulation options reach SUMO: one that writes files, opens a port, replaces what ergopark
+// loads or ends SUMO early is refused by name, by `check` as by `run`, in the scenario as on the
+// command line, before anything is created.
+TEST(BadInput, SumoOptionsOutsideTheAllowListAreRefusedByName) {
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"[--save-configuration, /tmp/x.cfg]", "--save-configuration"}, {"[--tripinfo-output, /tmp/t.xml]", "--tripinfo-output"},
+      {"[--output-prefix, /tmp/]", "--output-prefix"}, {"[--log, /tmp/l]", "--log"}, {"[--remote-port, \"8813\"]", "--remote-port"},
+      {"[--version]", "--version"}, {"[--help]", "--help"}, {"[-c, x.sumocfg]", "-c"}, {"[--net-file=x.net.xml]", "--net-file"},
+      {"[--end, \"10\"]", "--end"}, {"[--seed, \"3\"]", "--seed"}, {"[--time-to-teleport]", "--time-to-teleport"},
+      {"[--no-warnings, \"1\"]", "'1'"}, {"[{a: b}]", "sumo_options[0]"}};
+  for (const auto& [options, named] : cases) {
+    const fs::path dir = fresh("sumooption");
+    const fs::path scenario = small_with_options(dir, options);
+    for (const std::string command : {"check", "run"}) {
+      std::vector<std::string> args{command, scenario.string()};
+      if (command == "run") args.insert(args.end(), {"--out", (dir / "out").string()});
+      const Process p = start(args, "sumooption");
+      EXPECT_EQ(wait_exit(p), 2) << command << " " << options;
+      EXPECT_NE(read(p.stderr_file).find(named), std::string::npos) << options << ": " << read(p.stderr_file);
+      EXPECT_FALSE(fs::exists(dir / "out")) << options;
+    }
+  }
+  const fs::path dir = fresh("sumooption_cli");
+  const fs::path scenario = small_with_options(dir, "[--time-to-teleport, \"300\", --eager-insert, --no-warnings, \"true\"]");
+  EXPECT_EQ(run({"check", scenario.string()}, "sumooption_ok"), 0) << read(fs::temp_directory_path() / "ergopark_faults_sumooption_ok.stderr");
+  const Process p = start({"run", scenario.string(), "--out", (dir / "out").string(), "--sumo-option=--remote-port",
+                           "--sumo-option=8813"}, "sumooption_cli");
+  EXPECT_EQ(wait_exit(p), 2);
+  EXPECT_NE(read(p.stderr_file).find("--sumo-option: SUMO option '--remote-port' is not allowed"), std::string::npos)
+      << read(p.stderr_file);
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+// A copy of networks/small (and vtypes.add.xml) with scenarios/small.yaml beside it, in dir; edit(layout)
+// changes the copy's layout.json, and the scenario's text has `from` replaced by `to`.
+fs::path small_copy(const fs::path& dir, const std::function<void(nlohmann::json&)>& edit, const std::string& from = "",
+                    const std::string& to = "") {
+  fs::create_directories(dir / "networks");
+  fs::copy(test_support::source_path("networks/small"), dir / "networks/small", fs::copy_options::recursive);
+  fs::copy(test_support::source_path("networks/vtypes.add.xml"), dir / "networks/vtypes.add.xml");
+  nlohmann::json layout = nlohmann::json::parse(read(dir / "networks/small/layout.json"));
+  edit(layout);
+  std::ofstream(dir / "networks/small/layout.json", std::ios::trunc) << layout.dump(1);
+  fs::create_directories(dir / "scenarios");
+  std::string text = read(test_support::source_path("scenarios/small.yaml"));
+  if (!from.empty()) text.replace(text.find(from), from.size(), to);
+  std::ofstream(dir / "scenarios/small.yaml") << text;
+  return dir / "scenarios/small.yaml";
+}
+
+// Inputs that crashed a run (an empty list to draw from) or gave silently wrong results (an area
+// counted twice, capacities SUMO does not have, references no population can meet, a step longer than
+// the day) are refused by `check` as by `run`: exit 2, the key named, nothing created.
+TEST(BadInput, NetworksAndScenariosThatCrashedOrMisledAreRefused) {
+  const auto keep = [](nlohmann::json&) {};
+  struct Case {
+    std::string name;
+    std::function<void(nlohmann::json&)> edit;
+    std::string from, to, message;
+  };
+  const std::vector<Case> cases{
+      {"no_origins", [](nlohmann::json& j) { j["origins"] = nlohmann::json::array(); }, "", "", "origins: expected at least one edge"},
+      {"origins_missing", [](nlohmann::json& j) { j.erase("origins"); }, "", "", "layout.json: origins: missing"},
+      {"origins_not_a_list", [](nlohmann::json& j) { j["origins"] = 3; }, "", "", "layout.json: origins: expected a list"},
+      {"empty_city", [](nlohmann::json& j) { j["locations"]["city"] = nlohmann::json::array(); }, "", "",
+       "locations.city: expected at least one parking area"},
+      {"area_twice", [](nlohmann::json& j) { j["locations"]["suburb2"].push_back("pa_s1"); }, "", "",
+       "parking area 'pa_s1' is already listed under suburb1"},
+      {"capacity_contradicts", [](nlohmann::json& j) { j["capacities"]["pa_s1"] = 400; }, "", "",
+       "capacities.pa_s1: 400 spaces, but"},
+      {"capacity_above_network", keep, "reference: 75\n", "reference: 75\n    capacity: 600\n",
+       "suburbs[0].capacity: expected at most the 250 parking spaces"},
+      {"references_above_n", keep, "reference: 105", "reference: 240", "expected references summing to at most the number of drivers 300"},
+      {"step_longer_than_day", keep, "day_end_s: 5400", "day_end_s: 5400\n  step_length_s: 6000", "step_length_s: expected a step"},
+      {"step_too_short", keep, "day_end_s: 5400", "day_end_s: 5400\n  step_length_s: 0.0001", "step_length_s: expected a step"}};
+  for (const Case& c : cases) {
+    const fs::path dir = fresh("misled_" + c.name);
+    const fs::path scenario = small_copy(dir, c.edit, c.from, c.to);
+    for (const std::string command : {"check", "run"}) {
+      std::vector<std::string> args{command, scenario.string()};
+      if (command == "run") args.insert(args.end(), {"--out", (dir / "out").string()});
+      const Process p = start(args, "misled");
+      EXPECT_EQ(wait_exit(p), 2) << c.name << " " << command << ": " << read(p.stderr_file);
+      EXPECT_NE(read(p.stderr_file).find(c.message), std::string::npos) << c.name << ": " << read(p.stderr_file);
+      EXPECT_FALSE(fs::exists(dir / "out")) << c.name;
+    }
+  }
+}
+
+// A checkpoint is input too: its counts face the command line's limits, and a missing or mistyped key
+// is named (not nlohmann's exception text).
+TEST(BadInput, CheckpointWithCountsOutOfRangeIsRefused) {
+  const std::string scenario = read(test_support::source_path("scenarios/paper.yaml"));
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"\"workers\": 0", "workers"}, {"\"workers\": -1", "workers"}, {"\"runs\": 0", "runs"},
+      {"\"runs\": 18446744073709551615", "runs"}, {"\"steps\": 1.5", "steps"}, {"\"batches_merged\": 9", "batches_merged"},
+      {"\"policy\": null", "policy"}, {"\"scenario_text\": null", "scenario_text"}, {"\"sumo_options\": 3", "sumo_options"},
+      {"\"trace\": \"yes\"", "trace"}, {"\"inputs\": null", "inputs"}, {"\"gui\": 1", "gui"}};
+  for (const auto& [field, key] : cases) {
+    const fs::path dir = fresh("badcheckpoint");
+    fs::create_directories(dir);
+    nlohmann::json j = {{"scenario_path", test_support::source_path("scenarios/paper.yaml").string()},
+                        {"scenario_text", scenario}, {"policy", "controlled"}, {"runs", 2}, {"steps", 3}, {"seed", 1},
+                        {"threads", 1}, {"workers", 1}, {"sumo_outputs", false}, {"trace", false},
+                        {"sumo_options", nlohmann::json::array()}, {"batches_merged", 0},
+                        {"inputs", nlohmann::json::object()}, {"gui", false}, {"connect", ""},
+                        {"keep_checkpoint", false}, {"resume_command", ""}};
+    j.merge_patch(nlohmann::json::parse("{" + field + "}"));
+    std::ofstream(dir / "checkpoint.json") << j.dump();
+    const Process p = start({"ensemble", "--resume", dir.string(), "-q"}, "badcheckpoint");
+    EXPECT_EQ(wait_exit(p), 2) << field;
+    const std::string err = read(p.stderr_file);
+    EXPECT_NE(err.find("checkpoint.json: " + key + ": "), std::string::npos) << field << ": " << err;
+    EXPECT_EQ(err.find("json.exception"), std::string::npos) << field << ": " << err;
+    EXPECT_FALSE(fs::exists(dir / "stats.csv")) << field;
+  }
+}
+
+// Every file of the network folder and vtypes.add.xml beside it is fingerprinted: a resume after one
+// changed would mix runs of two networks.
+TEST(InterruptSumo, ResumeRefusesAChangedNetworkFile) {
+  const fs::path dir = fresh("changed_network");
+  const fs::path scenario = small_copy(dir, [](nlohmann::json&) {});
+  ASSERT_NO_FATAL_FAILURE(interrupt_after_a_batch(
+      {"ensemble", scenario.string(), "--runs", "4", "--days", "2", "--workers", "1", "-q"}, dir / "out", "changed_network"));
+  std::ofstream(dir / "networks/vtypes.add.xml", std::ios::app) << "<!-- edited -->\n";
+  const Process p = start({"ensemble", "--resume", (dir / "out").string(), "-q"}, "changed_network_resume");
+  EXPECT_EQ(wait_exit(p), 2);
+  EXPECT_NE(read(p.stderr_file).find("vtypes.add.xml: changed since the interrupted run"), std::string::npos)
+      << read(p.stderr_file);
 }
 
 }  // namespace

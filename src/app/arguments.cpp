@@ -1,0 +1,120 @@
+#include "app/arguments.hpp"
+
+#include "scenario/input_error.hpp"
+#include "sumo/option_policy.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
+#include <thread>
+
+namespace ergopark::app {
+namespace {
+
+// "" when value is within range, else what was expected.
+std::string range_problem(std::uint64_t value, CountRange range) {
+  if (value >= range.min && value <= range.max) return "";
+  return fmt::format("expected {} to {} {}, found {}", range.min, range.max, range.units, value);
+}
+
+}  // namespace
+
+void bad_argument(const std::string& option, const std::string& message) {
+  throw scenario::InputError({scenario::Problem{"command line", 0, 0, option, message}});
+}
+
+std::size_t default_threads() { return std::max(1U, std::thread::hardware_concurrency()); }
+
+CLI::Validator count_check(CountRange range) {
+  return CLI::Validator(
+      [range](std::string& text) -> std::string {
+        std::uint64_t value = 0;
+        // from_chars into an unsigned type takes no sign and reports overflow, unlike strtoull.
+        const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+        if (text.empty() || error == std::errc::invalid_argument || end != text.data() + text.size())
+          return fmt::format("expected a whole number from {} to {}, found '{}'", range.min, range.max, text);
+        if (error == std::errc::result_out_of_range)
+          return fmt::format("expected a whole number from {} to {}, found {} (too large)", range.min, range.max, text);
+        return range_problem(value, range);
+      },
+      "");
+}
+
+CLI::Validator positive_check(double max) {
+  return CLI::Validator(
+      [max](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double value = std::strtod(text.c_str(), &end);
+        if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(value) || !(value > 0.0) || value > max)
+          return fmt::format("expected a number above 0 and at most {}, found '{}'", max, text);
+        return "";
+      },
+      "");
+}
+
+CLI::Validator host_port_check() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        const std::size_t colon = text.rfind(':');
+        std::uint64_t port = 0;
+        const char* digits = colon == std::string::npos ? text.data() + text.size() : text.data() + colon + 1;
+        const auto [end, error] = std::from_chars(digits, text.data() + text.size(), port);
+        if (colon == 0 || colon == std::string::npos || error != std::errc() || end != text.data() + text.size() ||
+            port < 1 || port > 65535)
+          return "expected HOST:PORT (a port from 1 to 65535), found '" + text + "'";
+        return "";
+      },
+      "");
+}
+
+sumo::Transport transport_for(bool gui, const std::optional<std::string>& connect) {
+  return sumo::Transport{gui || connect.has_value(), gui ? "sumo-gui" : "sumo", connect};
+}
+
+void claim_output_directory(const std::filesystem::path& out, bool overwrite, const std::filesystem::path& scenario) {
+  namespace fs = std::filesystem;
+  if (!fs::exists(out) || (fs::is_directory(out) && fs::is_empty(out))) return;
+  const auto refuse = [&out](const std::string& message) {
+    throw scenario::InputError({scenario::Problem{"command line", 0, 0, "--out", out.string() + ": " + message}});
+  };
+  if (!fs::is_directory(out)) refuse("exists and is not a directory");
+  if (!overwrite) refuse("is not empty (an earlier result?): choose another directory, or --overwrite to replace it wholly");
+  const fs::path dir = fs::weakly_canonical(out);
+  for (const fs::path& inside : {fs::current_path(), fs::weakly_canonical(fs::absolute(scenario))}) {
+    const auto [end, rest] = std::mismatch(dir.begin(), dir.end(), inside.begin(), inside.end());
+    if (end == dir.end()) refuse("holds " + inside.string() + ": --overwrite would remove it");
+  }
+  fs::remove_all(out);
+}
+
+void check_count(const std::string& option, std::uint64_t value, CountRange range) {
+  if (std::string problem = range_problem(value, range); !problem.empty())
+    throw scenario::InputError({scenario::Problem{"command line", 0, 0, option, problem}});
+}
+
+void check_sumo_options(const std::string& where, const std::vector<std::string>& words) {
+  std::vector<scenario::Problem> problems;
+  for (std::string& problem : sumo::sumo_option_problems(words))
+    problems.push_back(scenario::Problem{where, 0, 0, "--sumo-option", std::move(problem)});
+  if (!problems.empty()) throw scenario::InputError(std::move(problems));
+}
+
+void refuse_checkpoint(const std::filesystem::path& file, const std::string& key, const std::string& message) {
+  throw scenario::InputError({scenario::Problem{file.string(), 0, 0, key, message}});
+}
+
+std::uint64_t checkpoint_count(const nlohmann::json& j, const std::string& key, CountRange range,
+                               const std::filesystem::path& file) {
+  const auto refuse = [&](const std::string& message) { refuse_checkpoint(file, key, message); };
+  if (!j.contains(key)) refuse("missing (not a checkpoint ergopark wrote?)");
+  const nlohmann::json& v = j.at(key);
+  if (!v.is_number_unsigned()) refuse(fmt::format("expected a whole number from {} to {}, found {}", range.min, range.max, v.dump()));
+  const auto value = v.get<std::uint64_t>();
+  if (std::string problem = range_problem(value, range); !problem.empty()) refuse(problem);
+  return value;
+}
+
+}  // namespace ergopark::app

@@ -1,0 +1,84 @@
+#pragma once
+// Counts and seeds, range-checked at the door. CLI11 converts "-1" into a std::size_t as 2^64-1 and
+// "18446744073709551616" as 2^64-1 too, and a checkpoint is only JSON: both are read here from their
+// text (or JSON number) and refused with exit 2 unless they are whole numbers within their range.
+#include "sumo/settings.hpp"
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace ergopark::app {
+
+// Exit 2: a command-line option (or argument) is bad; one line naming it.
+[[noreturn]] void bad_argument(const std::string& option, const std::string& message);
+
+// Threads and worker processes by default: every core.
+std::size_t default_threads();
+
+// The values a count may take, and what it counts (for messages: "runs", "steps", ...).
+struct CountRange {
+  std::uint64_t min;
+  std::uint64_t max;
+  const char* units;
+};
+
+// The largest values are what one machine can hold: stats.csv keeps every step of every signal, and a
+// process or thread count beyond these only thrashes.
+inline constexpr CountRange kRuns{1, 1'000'000'000, "runs"};
+inline constexpr CountRange kSteps{1, 100'000, "steps"};
+inline constexpr CountRange kThreads{1, 1024, "threads"};
+inline constexpr CountRange kWorkers{1, 1024, "workers"};
+inline constexpr CountRange kPoints{2, 1001, "points"};
+inline constexpr CountRange kSeed{0, UINT64_MAX, "seeds"};
+
+// A CLI11 check on the option's text, before CLI11 converts it: decimal digits only, within range.
+CLI::Validator count_check(CountRange range);
+// The same for a real number: finite and in (0, max].
+CLI::Validator positive_check(double max);
+
+// --connect's HOST:PORT: a host, then a port from 1 to 65535.
+CLI::Validator host_port_check();
+
+// How SUMO is reached: in-process libsumo, or libtraci to sumo-gui (gui) or to a running server.
+sumo::Transport transport_for(bool gui, const std::optional<std::string>& connect);
+
+// --out DIR of a new experiment: refused (exit 2) when it holds anything, since stale files of an
+// earlier result (trace.csv, sumo/ of another scenario) would sit beside the new ones; with overwrite
+// it is removed wholly first, unless it holds the working directory or the scenario.
+void claim_output_directory(const std::filesystem::path& out, bool overwrite, const std::filesystem::path& scenario);
+
+// A value that did not come from the option's text (a default from the scenario): exit 2 naming
+// the option unless within range.
+void check_count(const std::string& option, std::uint64_t value, CountRange range);
+
+// --sumo-option words (from the command line or a checkpoint's record of it) face the scenario's rule
+// (sumo/option_policy.hpp): exit 2 with one line per refused word.
+void check_sumo_options(const std::string& where, const std::vector<std::string>& words);
+
+// j[key] of the checkpoint `file`, which must be an unsigned integer within range (exit 2 naming file
+// and key otherwise, also when the key is missing).
+std::uint64_t checkpoint_count(const nlohmann::json& j, const std::string& key, CountRange range,
+                               const std::filesystem::path& file);
+
+// Exit 2: the checkpoint `file` is unusable at `key`.
+[[noreturn]] void refuse_checkpoint(const std::filesystem::path& file, const std::string& key, const std::string& message);
+
+// j[key] of the checkpoint `file` as a T (`expected` says what that is, for the message).
+template <class T>
+T checkpoint_value(const nlohmann::json& j, const std::string& key, const char* expected,
+                   const std::filesystem::path& file) {
+  if (!j.contains(key)) refuse_checkpoint(file, key, "missing (not a checkpoint ergopark wrote?)");
+  try {
+    return j.at(key).get<T>();
+  } catch (const nlohmann::json::exception&) {
+    refuse_checkpoint(file, key, std::string("expected ") + expected + ", found " + j.at(key).dump().substr(0, 60));
+  }
+}
+
+}  // namespace ergopark::app
