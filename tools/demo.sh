@@ -10,7 +10,8 @@ export SUMO_HOME=${SUMO_HOME:-/usr/share/sumo}
 cmake --preset release
 cmake --build --preset release -j "$(nproc)"
 ergopark=build/release/src/app/ergopark
-"$ergopark" compare scenarios/small.yaml --out "$out/small" --overwrite
+# 20 mornings, summarised from day 8: the loop has settled from the random first day by then.
+"$ergopark" compare scenarios/small.yaml --out "$out/small" --days 20 --from-step 8 --overwrite
 /usr/bin/python3 tools/plot_compare.py "$out/small"
 "$ergopark" ensemble scenarios/paper.yaml --out "$out/paper" --overwrite
 "$ergopark" probabilities scenarios/paper.yaml --out "$out/paper/probabilities.csv"
