@@ -56,13 +56,6 @@ struct RunArgs {
   std::optional<std::size_t> from_step;     // compare's window
 };
 
-std::string format_poles(const control::StateSpace& system) {
-  std::vector<std::string> poles;
-  for (const std::complex<double>& p : system.poles())
-    poles.push_back(p.imag() == 0.0 ? fmt::format("{:.6g}", p.real()) : fmt::format("{:.6g}{:+.6g}i", p.real(), p.imag()));
-  return poles.empty() ? "none (static gain)" : fmt::format("{}", fmt::join(poles, ", "));
-}
-
 // Theorem 1's precondition (the blocks alone) and the linearised closed loop (blocks + drivers),
 // reported apart: the first can hold while the second herds, as with the paper's gains.
 int command_check(const std::string& path, bool json) {
@@ -78,9 +71,9 @@ int command_check(const std::string& path, bool json) {
     const auto& c = sub.control.controller.system();
     const auto& f = sub.control.filter;
     fmt::print("  {}: reference {}\n", sub.name, sub.control.reference);
-    fmt::print("    controller {}: poles {}; spectral radius {:.6g}: {}\n", sub.controller_type, format_poles(c),
+    fmt::print("    controller {}: poles {}; spectral radius {:.6g}: {}\n", sub.controller_type, format_poles(c.poles(), 6),
                c.spectral_radius(), c.is_stable() ? "stable" : "NOT stable");
-    fmt::print("    filter {}: poles {}; spectral radius {:.6g}: {}\n", sub.filter_type, format_poles(f),
+    fmt::print("    filter {}: poles {}; spectral radius {:.6g}: {}\n", sub.filter_type, format_poles(f.poles(), 6),
                f.spectral_radius(), f.is_stable() ? "stable" : "NOT stable");
     for (const auto* block : {&c, &f}) {
       if (block->is_stable()) continue;

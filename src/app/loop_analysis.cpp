@@ -11,16 +11,17 @@
 namespace ergopark::app {
 namespace {
 
-std::string format_poles(const Eigen::VectorXcd& poles) {
-  std::vector<std::string> out;
-  for (const std::complex<double>& p : poles)
-    out.push_back(std::abs(p.imag()) < 1e-12 ? fmt::format("{:.4g}", p.real()) : fmt::format("{:.4g}{:+.4g}i", p.real(), p.imag()));
-  return out.empty() ? "none (static gain)" : fmt::format("{}", fmt::join(out, ", "));
-}
-
 double max_of(const std::vector<double>& v) { return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end()); }
 
 }  // namespace
+
+std::string format_poles(const Eigen::VectorXcd& poles, int digits) {
+  std::vector<std::string> out;
+  for (const std::complex<double>& p : poles)
+    out.push_back(std::abs(p.imag()) < 1e-12 ? fmt::format("{:.{}g}", p.real(), digits)
+                                             : fmt::format("{:.{}g}{:+.{}g}i", p.real(), digits, p.imag(), digits));
+  return out.empty() ? "none (static gain)" : fmt::format("{}", fmt::join(out, ", "));
+}
 
 LoopReport analyse_loop(const scenario::Scenario& s) {
   const choice::Population population = s.population();
@@ -70,7 +71,7 @@ std::string format_report(const scenario::Scenario& s, const LoopReport& r) {
                                      : fmt::format("unbounded in the linearisation; mean-field swing +-{:.3g}",
                                                    r.swing[j]));
   }
-  out += fmt::format("  closed-loop poles: {}\n", format_poles(r.loop.poles));
+  out += fmt::format("  closed-loop poles: {}\n", format_poles(r.loop.poles, 4));
   out += fmt::format("Theorem 1 precondition (every controller and filter stable): {}\n",
                      r.theorem_precondition ? "holds: the loop converges in distribution to a unique invariant measure"
                                             : "does NOT hold: convergence to a unique invariant measure is not guaranteed");

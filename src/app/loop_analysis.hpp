@@ -28,6 +28,9 @@ LoopReport analyse_loop(const scenario::Scenario& s);
 std::string format_report(const scenario::Scenario& s, const LoopReport& r);
 nlohmann::json report_json(const scenario::Scenario& s, const LoopReport& r);
 
+// "0.9, 0.5+0.1i" with `digits` significant digits; "none (static gain)" for no poles.
+std::string format_poles(const Eigen::VectorXcd& poles, int digits);
+
 // One line: "stable, predicted spread 1.2x the floor, settling ~4 steps" or "UNSTABLE (...)".
 std::string loop_verdict(const design::LoopAnalysis& a, const std::vector<double>& swing);
 

@@ -174,7 +174,7 @@ void SumoPlant::start_run(std::uint64_t run, random::Rng& rng) {
 
 void SumoPlant::begin_day(std::size_t day, random::Rng& rng) {
   day_ = day;
-  if (day == 0 || settings_.time_scale == TimeScale::within_day) {  // a run starts with the network as it is
+  if (day == 0) {  // a run starts with the network as it is
     capacities_ = settings_.network.capacities;
     additional_files_ = settings_.network.additional_files;
   }
