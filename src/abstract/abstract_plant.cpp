@@ -65,7 +65,7 @@ void AbstractPlant::start_run(std::uint64_t /*run*/, random::Rng& rng) {
         choice::random_choice_probabilities(population_.num_classes(), population_.num_locations(), rng);
 }
 
-void AbstractPlant::step(std::size_t k, std::span<const double> incentive, random::Rng& rng,
+void AbstractPlant::step(std::size_t k, std::span<const double> offer, random::Rng& rng,
                          const loop::PlantOutput& out) {
   if (const choice::ClassesFrom* change = choice::change_at(changes_, k)) {
     random::Rng taste = *taste_rng_;  // the same draws as at the start: each driver keeps its tastes
@@ -75,7 +75,7 @@ void AbstractPlant::step(std::size_t k, std::span<const double> incentive, rando
   if (k == 0)
     population_.sample_given(initial_probabilities_, rng, workspace_, out.choices);
   else
-    population_.sample(incentive, rng, workspace_, out.choices);
+    population_.sample(offer, rng, workspace_, out.choices);
   const std::size_t locations = population_.num_locations();
   for (std::size_t c = 0; c < population_.num_classes(); ++c)
     for (std::size_t l = 0; l < locations; ++l) out.occupancy[l] += out.choices[c * locations + l];

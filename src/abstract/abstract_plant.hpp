@@ -23,7 +23,7 @@ class AbstractPlant final : public loop::Plant {
                          std::vector<choice::ClassesFrom> changes = {});
 
   void start_run(std::uint64_t run, random::Rng& rng) override;
-  void step(std::size_t k, std::span<const double> incentive, random::Rng& rng,
+  void step(std::size_t k, std::span<const double> offer, random::Rng& rng,
             const loop::PlantOutput& out) override;
 
   const choice::Population& population() const { return population_; }

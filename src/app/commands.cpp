@@ -71,16 +71,16 @@ int command_check(const std::string& path, bool json) {
     const auto& c = sub.control.controller.system();
     const auto& f = sub.control.filter;
     fmt::print("  {}: reference {}\n", sub.name, sub.control.reference);
-    fmt::print("    controller {}: poles {}; spectral radius {:.6g}: {}\n", sub.controller_type, format_poles(c.poles(), 6),
+    fmt::print("    controller {}: poles {}; spectral radius {:.6g}: {}\n", scenario::name(sub.controller_kind), format_poles(c.poles(), 6),
                c.spectral_radius(), c.is_stable() ? "stable" : "NOT stable");
-    fmt::print("    filter {}: poles {}; spectral radius {:.6g}: {}\n", sub.filter_type, format_poles(f.poles(), 6),
+    fmt::print("    filter {}: poles {}; spectral radius {:.6g}: {}\n", scenario::name(sub.filter_kind), format_poles(f.poles(), 6),
                f.spectral_radius(), f.is_stable() ? "stable" : "NOT stable");
     for (const auto* block : {&c, &f}) {
       if (block->is_stable()) continue;
       const bool marginal = block->spectral_radius() <= 1.0 + 1e-12;
       spdlog::warn("suburb {}: the {} {} spectral radius {:.6g}{}", sub.name, block == &c ? "controller" : "filter",
                    marginal ? "is only marginally stable:" : "is unstable:", block->spectral_radius(),
-                   marginal && sub.controller_type == "pi" && block == &c
+                   marginal && sub.controller_kind == scenario::ControllerKind::pi && block == &c
                        ? " (a PI controller integrates the error; the paper prefers the lag controller)"
                        : "");
     }

@@ -34,17 +34,21 @@ Population::Population(std::span<const DriverClass> classes, random::Rng& taste_
   const auto locations = static_cast<Eigen::Index>(num_locations());
   const auto suburbs = static_cast<Eigen::Index>(num_suburbs_);
   base_.resize(static_cast<Eigen::Index>(groups), locations);
-  incentive_weight_.resize(static_cast<Eigen::Index>(groups), suburbs);
+  money_weight_.resize(static_cast<Eigen::Index>(groups), locations);
   Eigen::Index g = 0;
   for (std::size_t c = 0; c < classes.size(); ++c) {
     const DriverClass& dc = classes[c];
     const bool each_own = dc.taste.heterogeneous();
     const std::size_t n_groups = each_own ? dc.count : (dc.count > 0 ? 1 : 0);
+    double mean_weight = 0.0;
+    for (double w : dc.incentive_weight) mean_weight += w / static_cast<double>(num_suburbs_);
+    const double fee_weight = dc.city_fee_weight.value_or(-mean_weight);
     for (std::size_t i = 0; i < n_groups; ++i, ++g) {
       const double z = each_own ? random::standard_normal(taste_rng) : 0.0;
       const double w = each_own ? random::standard_normal(taste_rng) : 0.0;
       for (Eigen::Index j = 0; j < suburbs; ++j)
-        incentive_weight_(g, j) = dc.incentive_weight[static_cast<std::size_t>(j)] + dc.taste.incentive_weight_sd * z;
+        money_weight_(g, j) = dc.incentive_weight[static_cast<std::size_t>(j)] + dc.taste.incentive_weight_sd * z;
+      money_weight_(g, suburbs) = fee_weight - dc.taste.incentive_weight_sd * z;
       for (Eigen::Index l = 0; l < locations; ++l) base_(g, l) = dc.attribute_utility[static_cast<std::size_t>(l)];
       base_(g, suburbs) += dc.city_bias + dc.taste.bias_sd * w;
       group_size_.push_back(each_own ? 1 : dc.count);
@@ -67,22 +71,21 @@ std::size_t Population::group_of_driver(std::size_t driver) const {
 
 std::size_t Population::class_of_driver(std::size_t driver) const { return group_class_[group_of_driver(driver)]; }
 
-void Population::driver_utilities(std::size_t driver, std::span<const double> incentive,
-                                  std::span<double> out) const {
-  group_utilities(group_of_driver(driver), incentive, out);
+void Population::driver_utilities(std::size_t driver, std::span<const double> offer, std::span<double> out) const {
+  group_utilities(group_of_driver(driver), offer, out);
 }
 
-void Population::group_utilities(std::size_t group, std::span<const double> incentive, std::span<double> out) const {
-  assert(group < group_size_.size() && incentive.size() == num_suburbs_ && out.size() == num_locations());
+void Population::group_utilities(std::size_t group, std::span<const double> offer, std::span<double> out) const {
+  assert(group < group_size_.size() && (offer.size() == num_suburbs_ || offer.size() == num_locations()) &&
+         out.size() == num_locations());
   const auto g = static_cast<Eigen::Index>(group);
   for (std::size_t l = 0; l < num_locations(); ++l) out[l] = base_(g, static_cast<Eigen::Index>(l));
-  for (std::size_t j = 0; j < num_suburbs_; ++j)
-    out[j] += incentive_weight_(g, static_cast<Eigen::Index>(j)) * incentive[j];
+  for (std::size_t l = 0; l < offer.size(); ++l) out[l] += money_weight_(g, static_cast<Eigen::Index>(l)) * offer[l];
 }
 
-double Population::group_incentive_weight(std::size_t group, std::size_t suburb) const {
-  assert(group < group_size_.size() && suburb < num_suburbs_);
-  return incentive_weight_(static_cast<Eigen::Index>(group), static_cast<Eigen::Index>(suburb));
+double Population::group_money_weight(std::size_t group, std::size_t location) const {
+  assert(group < group_size_.size() && location < num_locations());
+  return money_weight_(static_cast<Eigen::Index>(group), static_cast<Eigen::Index>(location));
 }
 
 Population::Workspace Population::make_workspace() const {
@@ -122,16 +125,17 @@ void Population::count_group(std::size_t g, std::span<const std::uint64_t> bits,
   c[num_suburbs_] += static_cast<double>(previous);
 }
 
-void Population::sample(std::span<const double> incentive, random::Rng& rng, Workspace& ws,
+void Population::sample(std::span<const double> offer, random::Rng& rng, Workspace& ws,
                         std::span<double> counts) const {
-  assert(incentive.size() == num_suburbs_ && counts.size() == num_classes() * num_locations());
+  assert((offer.size() == num_suburbs_ || offer.size() == num_locations()) &&
+         counts.size() == num_classes() * num_locations());
   if (!singleton_classes_.empty()) {
-    const auto suburbs = static_cast<Eigen::Index>(num_suburbs_);
     const auto locations = static_cast<Eigen::Index>(num_locations());
     // Log-sum-exp form: subtract each driver's largest utility before exponentiating. Column-wise
     // operations over all drivers at once, which Eigen vectorises (exp included).
     ws.weight = base_;
-    for (Eigen::Index j = 0; j < suburbs; ++j) ws.weight.col(j) += incentive_weight_.col(j) * incentive[static_cast<std::size_t>(j)];
+    for (std::size_t l = 0; l < offer.size(); ++l)
+      if (offer[l] != 0.0) ws.weight.col(static_cast<Eigen::Index>(l)) += money_weight_.col(static_cast<Eigen::Index>(l)) * offer[l];
     ws.top = ws.weight.col(0);
     for (Eigen::Index l = 1; l < locations; ++l) ws.top = ws.top.max(ws.weight.col(l));
     ws.total.setZero(ws.weight.rows());
@@ -150,7 +154,7 @@ void Population::sample(std::span<const double> incentive, random::Rng& rng, Wor
     const auto row = static_cast<Eigen::Index>(g);
     double* u = ws.utility.data();
     for (std::size_t l = 0; l < num_locations(); ++l) u[l] = base_(row, static_cast<Eigen::Index>(l));
-    for (std::size_t j = 0; j < num_suburbs_; ++j) u[j] += incentive_weight_(row, static_cast<Eigen::Index>(j)) * incentive[j];
+    for (std::size_t l = 0; l < offer.size(); ++l) u[l] += money_weight_(row, static_cast<Eigen::Index>(l)) * offer[l];
     // Log-sum-exp: weights exp(U_l - max U), the largest exactly 1; thresholds scale the cumulative
     // weights to 2^32 with one division.
     const double top = *std::max_element(u, u + num_locations());
@@ -211,10 +215,9 @@ void Population::sample_given(std::span<const double> class_probabilities, rando
   }
 }
 
-std::size_t Population::sample_driver(std::size_t driver, std::span<const double> incentive,
-                                      random::Rng& rng) const {
+std::size_t Population::sample_driver(std::size_t driver, std::span<const double> offer, random::Rng& rng) const {
   std::vector<double> utility(num_locations());
-  driver_utilities(driver, incentive, utility);
+  driver_utilities(driver, offer, utility);
   logit_probabilities(utility, utility);
   return draw_location(utility, rng);
 }

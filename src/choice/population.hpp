@@ -1,14 +1,17 @@
 #pragma once
 // The drivers: the "plant" of the paper's Fig. 2 in its abstract form. Each driver i chooses a location
 // l in {Suburb_1, ..., Suburb_M, City} with multinomial-logit probabilities over
-//   U_j    = gamma_j0 * pi_j + sum_k gamma_jk X_jk     (suburb j = 0..M-1)
-//   U_City = bias        + sum_k gamma_Ck X_Ck         (location index M)
+//   U_j    = gamma_j0 * pi_j + sum_k gamma_jk X_jk           (suburb j = 0..M-1)
+//   U_City = bias + gamma_C0 * f + sum_k gamma_Ck X_Ck        (location index M)
+// pi_j is suburb j's incentive and f the change of the City's parking fee (0 unless a CBD price policy
+// sets it): together the offer, M + 1 numbers, City last. gamma_C0 < 0 is the utility of a unit of fee.
 // Locations are indexed 0..M-1 for the suburbs and M for the City everywhere in ergopark.
 #include "random/random.hpp"
 
 #include <Eigen/Core>
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -17,7 +20,7 @@ namespace ergopark::choice {
 
 // Taste heterogeneity within a class (mixed logit). Driver i of the class gets
 //   gamma^i_j0 = gamma_j0 + incentive_weight_sd * z_i   (one z_i ~ N(0,1) for all suburbs: the driver's
-//                                                        sensitivity to money)
+//   gamma^i_C0 = gamma_C0 - incentive_weight_sd * z_i    sensitivity to money, received or paid)
 //   bias^i     = bias + bias_sd * w_i                    (w_i ~ N(0,1))
 struct Taste {
   double incentive_weight_sd = 0.0;
@@ -33,6 +36,9 @@ struct DriverClass {
   std::vector<double> attribute_utility;  // sum_k gamma_lk X_lk per location, size M + 1 (City last)
   double city_bias = 0.0;
   Taste taste;
+  // gamma_C0, utility per unit of the City's fee; unset: minus the mean incentive weight (a unit of money
+  // charged weighs what a unit paid does).
+  std::optional<double> city_fee_weight;
 };
 
 // The classes in force from a step on (events: a fare rise, demand growth, ...). A run starts with its
@@ -70,15 +76,18 @@ class Population {
   const std::vector<std::string>& class_names() const { return class_names_; }
   std::size_t class_of_driver(std::size_t driver) const;
 
-  // Utilities U_l of one driver at the given incentives (size M), into out (size M + 1).
-  void driver_utilities(std::size_t driver, std::span<const double> incentive, std::span<double> out) const;
+  // Every `offer` below is the incentives pi_j (M), optionally followed by the City's fee change f (M + 1;
+  // f = 0 when absent).
+  // Utilities U_l of one driver at the given offer, into out (size M + 1).
+  void driver_utilities(std::size_t driver, std::span<const double> offer, std::span<double> out) const;
 
   // Groups of identical drivers, for computing with the logit's expectations rather than draws:
-  // group g has group_size(g) drivers of class group_class(g), utilities U_l and incentive weights gamma_gj.
+  // group g has group_size(g) drivers of class group_class(g), utilities U_l and money weights gamma_gl0
+  // (l < M: the incentive weight of suburb l; l = M: the City's fee weight).
   std::size_t group_size(std::size_t g) const { return group_size_[g]; }
   std::size_t group_class(std::size_t g) const { return group_class_[g]; }
-  void group_utilities(std::size_t g, std::span<const double> incentive, std::span<double> out) const;
-  double group_incentive_weight(std::size_t g, std::size_t suburb) const;
+  void group_utilities(std::size_t g, std::span<const double> offer, std::span<double> out) const;
+  double group_money_weight(std::size_t g, std::size_t location) const;
 
   // Scratch space for sample(); reused across steps so the hot loop never allocates.
   struct Workspace {
@@ -91,9 +100,9 @@ class Population {
   };
   Workspace make_workspace() const;
 
-  // Every driver draws a location from the logit at `incentive`; adds the number of drivers of class c
+  // Every driver draws a location from the logit at `offer`; adds the number of drivers of class c
   // choosing location l to counts[c * (M + 1) + l].
-  void sample(std::span<const double> incentive, random::Rng& rng, Workspace& ws,
+  void sample(std::span<const double> offer, random::Rng& rng, Workspace& ws,
               std::span<double> counts) const;
 
   // Every driver of class c draws from class_probabilities[c * (M + 1) + l] instead (the paper's random
@@ -101,8 +110,8 @@ class Population {
   void sample_given(std::span<const double> class_probabilities, random::Rng& rng, Workspace& ws,
                     std::span<double> counts) const;
 
-  // One driver's draw at `incentive` (a SUMO commuter choosing at departure). Returns the location.
-  std::size_t sample_driver(std::size_t driver, std::span<const double> incentive, random::Rng& rng) const;
+  // One driver's draw at `offer` (a SUMO commuter choosing at departure). Returns the location.
+  std::size_t sample_driver(std::size_t driver, std::span<const double> offer, random::Rng& rng) const;
 
  private:
   std::size_t group_of_driver(std::size_t driver) const;
@@ -123,7 +132,7 @@ class Population {
   std::size_t num_drivers_ = 0;
   std::vector<std::string> class_names_;
   Eigen::ArrayXXd base_;             // groups x locations: attribute utilities, City bias included
-  Eigen::ArrayXXd incentive_weight_;  // groups x suburbs
+  Eigen::ArrayXXd money_weight_;      // groups x locations: gamma_j0 per suburb, gamma_C0 for the City
   std::vector<std::size_t> group_size_;
   std::vector<std::size_t> group_class_;
   std::vector<std::size_t> group_end_driver_;  // prefix sums of group sizes

@@ -2,21 +2,18 @@
 
 #include "choice/logit.hpp"
 
-#include <cassert>
 #include <vector>
 
 namespace ergopark::choice {
 
-Response response(const Population& population, std::span<const double> incentive) {
-  assert(incentive.size() == population.num_suburbs());
-  const std::size_t suburbs = population.num_suburbs();
+Response response(const Population& population, std::span<const double> offer) {
   const auto locations = static_cast<Eigen::Index>(population.num_locations());
-  Response r{Eigen::VectorXd::Zero(locations), Eigen::MatrixXd::Zero(locations, static_cast<Eigen::Index>(suburbs)),
+  Response r{Eigen::VectorXd::Zero(locations), Eigen::MatrixXd::Zero(locations, locations),
              Eigen::MatrixXd::Zero(locations, locations),
              Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(population.num_classes()), locations)};
   std::vector<double> p(population.num_locations());
   for (std::size_t g = 0; g < population.num_groups(); ++g) {
-    population.group_utilities(g, incentive, p);
+    population.group_utilities(g, offer, p);
     logit_probabilities(p, p);
     const Eigen::Map<const Eigen::VectorXd> pg(p.data(), locations);
     const auto n = static_cast<double>(population.group_size(g));
@@ -25,8 +22,8 @@ Response response(const Population& population, std::span<const double> incentiv
     Eigen::MatrixXd cov = -n * pg * pg.transpose();
     cov.diagonal() += n * pg;
     r.covariance += cov;
-    for (std::size_t m = 0; m < suburbs; ++m)
-      r.jacobian.col(static_cast<Eigen::Index>(m)) += population.group_incentive_weight(g, m) * cov.col(static_cast<Eigen::Index>(m));
+    for (Eigen::Index m = 0; m < locations; ++m)
+      r.jacobian.col(m) += population.group_money_weight(g, static_cast<std::size_t>(m)) * cov.col(m);
   }
   return r;
 }

@@ -12,6 +12,11 @@
 
 namespace ergopark::control {
 
+// How a run's filter starts: empty (every state 0, the paper's), or as if it had measured the reference
+// for ever (yhat[0] = dcgain * r: no error before the first measurement, so a loop with feedforward
+// starts at rest at its operating point instead of reacting to an empty filter).
+enum class FilterStart { zero, reference };
+
 class StateSpace {
  public:
   // A is n x n, B n x 1, C 1 x n, D 1 x 1 (n may be 0: a static gain D). Throws std::invalid_argument

@@ -23,7 +23,7 @@ double expected_at(const choice::Population& population, std::vector<double>& pi
 
 Eigen::MatrixXd OperatingPoint::jacobian() const {
   const auto m = static_cast<Eigen::Index>(incentive.size());
-  return response.jacobian.topRows(m);
+  return response.jacobian.topLeftCorner(m, m);
 }
 
 Eigen::MatrixXd OperatingPoint::covariance() const {
@@ -85,6 +85,40 @@ OperatingPoint operating_point(const choice::Population& population, std::span<c
     if (at_limit[j] && (!limits[j] || std::abs(op.response.expected(static_cast<Eigen::Index>(j)) - reference[j]) > 1e-6))
       op.unreachable.push_back(j);
   return op;
+}
+
+CityOperatingPoint city_operating_point(const choice::Population& population, std::span<const double> direction,
+                                        double reference, control::Limits limits) {
+  const auto city = static_cast<Eigen::Index>(population.num_suburbs());
+  std::vector<double> offer(direction.size());
+  const auto at = [&](double u) {
+    for (std::size_t l = 0; l < offer.size(); ++l) offer[l] = u * direction[l];
+    return choice::response(population, offer);
+  };
+  double a = limits.min, b = limits.max;
+  CityOperatingPoint p;
+  if (at(a).expected(city) <= reference) {
+    p.scale = a;
+    p.reached = std::abs(at(a).expected(city) - reference) < 1e-6;
+  } else if (at(b).expected(city) >= reference) {
+    p.scale = b;
+    p.reached = std::abs(at(b).expected(city) - reference) < 1e-6;
+  } else {
+    for (int i = 0; i < 200 && b - a > 1e-13 * std::max(1.0, std::abs(a)); ++i) {
+      const double mid = 0.5 * (a + b);
+      const double y = at(mid).expected(city);
+      if (std::abs(y - reference) < kTolerance) {
+        a = b = mid;
+        break;
+      }
+      (y > reference ? a : b) = mid;
+    }
+    p.scale = 0.5 * (a + b);
+    p.reached = true;
+  }
+  const choice::Response r = at(p.scale);
+  for (std::size_t l = 0; l < direction.size(); ++l) p.slope += r.jacobian(city, static_cast<Eigen::Index>(l)) * direction[l];
+  return p;
 }
 
 }  // namespace ergopark::design

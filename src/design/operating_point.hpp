@@ -30,4 +30,17 @@ struct OperatingPoint {
 OperatingPoint operating_point(const choice::Population& population, std::span<const double> reference,
                                std::span<const std::optional<control::Limits>> limits);
 
+// The City's operating point along an actuator: the scale u in [limits.min, limits.max] of `direction`
+// (an offer, M + 1: incentives then the City's fee change) at which E[y_City](u direction) = r_City, and
+// the slope dE[y_City]/du there. E[y_City] falls as u grows along any direction of incentives and fee
+// >= 0 (gross substitutes), so bisection finds it; `reached` is false when the reference lies outside
+// what the limits give (u is then the nearer limit).
+struct CityOperatingPoint {
+  double scale = 0.0;
+  double slope = 0.0;
+  bool reached = false;
+};
+CityOperatingPoint city_operating_point(const choice::Population& population, std::span<const double> direction,
+                                        double reference, control::Limits limits);
+
 }  // namespace ergopark::design

@@ -5,6 +5,7 @@
 //   occupancy.<location>(M+1) y[k], realised occupancy per location (City last)
 //   choices.<class>.<location> (classes x (M+1)) drivers of each class choosing each location
 //   swing.<suburb>      (M)   |y_j[k] - y_j[k-1]|, the day-to-day swing of each suburb's occupancy (0 at k = 0)
+//   fee.<city>          (1, only in a layout that prices the City) f[k], the change of the City's parking fee
 //   metric.<name>       plant-specific metrics (e.g. SUMO congestion figures)
 #include <span>
 #include <string>
@@ -15,7 +16,7 @@ namespace ergopark::loop {
 class SignalLayout {
  public:
   SignalLayout(std::vector<std::string> suburbs, std::string city, std::vector<std::string> classes,
-               std::vector<std::string> metrics);
+               std::vector<std::string> metrics, bool priced_city = false);
 
   std::size_t size() const { return names_.size(); }
   const std::vector<std::string>& names() const { return names_; }
@@ -23,6 +24,7 @@ class SignalLayout {
   std::size_t num_locations() const { return suburbs_.size() + 1; }
   std::size_t num_classes() const { return classes_.size(); }
   std::size_t num_metrics() const { return metrics_.size(); }
+  bool priced_city() const { return priced_city_; }
   const std::vector<std::string>& suburbs() const { return suburbs_; }
   const std::vector<std::string>& classes() const { return classes_; }
   const std::vector<std::string>& metrics() const { return metrics_; }
@@ -38,6 +40,7 @@ class SignalLayout {
   std::span<double> swing(std::span<double> row) const {
     return row.subspan(2 * num_suburbs() + num_locations() * (1 + num_classes()), num_suburbs());
   }
+  double& city_fee(std::span<double> row) const { return row[size() - num_metrics() - 1]; }  // priced_city() only
   std::span<double> metrics(std::span<double> row) const { return row.subspan(size() - num_metrics()); }
 
  private:
@@ -45,6 +48,7 @@ class SignalLayout {
   std::string city_;
   std::vector<std::string> classes_;
   std::vector<std::string> metrics_;
+  bool priced_city_ = false;
   std::vector<std::string> names_;
 };
 

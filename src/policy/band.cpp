@@ -1,6 +1,7 @@
 #include "policy/band.hpp"
 
 #include "policy/registry.hpp"
+#include "scenario/blocks.hpp"
 
 #include <fmt/format.h>
 
@@ -17,31 +18,33 @@ BandPolicy::BandPolicy(BandRule rule) : rule_(std::move(rule)) {
 }
 
 void BandPolicy::initial_state(std::span<double> x) const {
-  const std::size_t m = rule_.initial.size();
-  for (std::size_t j = 0; j < m; ++j) {
-    x[j] = std::clamp(rule_.initial[j], rule_.limits.min, rule_.limits.max);
-    x[m + j] = static_cast<double>(rule_.every);  // free to adjust at once
+  for (std::size_t j = 0; j < rule_.initial.size(); ++j) {
+    x[2 * j] = std::clamp(rule_.initial[j], rule_.limits.min, rule_.limits.max);
+    x[2 * j + 1] = static_cast<double>(rule_.every);  // free to adjust at once
   }
 }
 
-void BandPolicy::act(std::size_t /*k*/, const Inputs& in, std::span<const double> x, std::span<double> x_next,
-                     std::span<double> incentive) const {
-  const std::size_t m = rule_.initial.size();
-  for (std::size_t j = 0; j < m; ++j) {
-    double pi = x[j];
-    double since = x[m + j];
-    const double r = in.reference[j];
-    double change = 0.0;
-    if (in.filtered[j] < r * (1.0 - rule_.band)) change = rule_.step;
-    else if (in.filtered[j] > r * (1.0 + rule_.band)) change = -rule_.step;
-    if (change != 0.0 && since >= static_cast<double>(rule_.every)) {
-      pi = std::clamp(pi + change, rule_.limits.min, rule_.limits.max);
-      since = 0.0;
-    }
-    incentive[j] = pi;
-    x_next[j] = pi;
-    x_next[m + j] = since + 1.0;
+double band_step(const BandRule& rule, double rise, double measured, double reference, std::span<const double> x,
+                 std::span<double> x_next) {
+  double value = x[0];
+  double since = x[1];
+  double change = 0.0;
+  if (measured < reference * (1.0 - rule.band)) change = rise;
+  else if (measured > reference * (1.0 + rule.band)) change = -rise;
+  if (change != 0.0 && since >= static_cast<double>(rule.every)) {
+    value = std::clamp(value + change, rule.limits.min, rule.limits.max);
+    since = 0.0;
   }
+  x_next[0] = value;
+  x_next[1] = since + 1.0;
+  return value;
+}
+
+void BandPolicy::act(std::size_t /*k*/, const Inputs& in, std::span<const double> x, std::span<double> x_next,
+                     std::span<double> offer) const {
+  // Below the band a suburb is under-used: its incentive rises.
+  for (std::size_t j = 0; j < rule_.initial.size(); ++j)
+    offer[j] = band_step(rule_, rule_.step, in.filtered[j], in.reference[j], x.subspan(2 * j, 2), x_next.subspan(2 * j, 2));
 }
 
 std::string BandPolicy::describe() const {
@@ -54,8 +57,7 @@ std::string BandPolicy::describe() const {
 
 namespace ergopark::policy {
 
-std::shared_ptr<const Policy> parse_band(scenario::MapReader& entry, const Context& context) {
-  const std::size_t before = entry.diagnostics().size();
+BandRule read_band_rule(scenario::MapReader& entry) {
   BandRule rule;
   rule.band = entry.number("band", false).value_or(rule.band);
   entry.check("band", rule.band >= 0.0, "a band >= 0 (a fraction of the reference)", rule.band);
@@ -66,11 +68,15 @@ std::shared_ptr<const Policy> parse_band(scenario::MapReader& entry, const Conte
   rule.every = static_cast<std::size_t>(std::max(every, 1LL));
   if (YAML::Node l = entry.child("limits", false); l.IsDefined()) {
     scenario::MapReader lm(entry.diagnostics(), l, entry.key_path("limits"));
-    rule.limits.min = lm.number("min", true).value_or(0.0);
-    rule.limits.max = lm.number("max", true).value_or(0.0);
-    lm.check("max", rule.limits.min <= rule.limits.max, fmt::format("max >= min = {}", rule.limits.min), rule.limits.max);
+    rule.limits = scenario::read_limits(lm).value_or(rule.limits);
     lm.finish();
   }
+  return rule;
+}
+
+std::shared_ptr<const Policy> parse_band(scenario::MapReader& entry, const Context& context) {
+  const std::size_t before = entry.diagnostics().size();
+  BandRule rule = read_band_rule(entry);
   if (entry.has("initial")) {
     if (auto initial = incentives(entry, "initial", context, true)) rule.initial = *initial;
   } else {

@@ -7,6 +7,7 @@
 // months, capped at 8/h.) Nonlinear and time-varying: Theorem 1 does not cover it.
 #include "control/controller.hpp"
 #include "policy/policy.hpp"
+#include "scenario/yaml_reader.hpp"
 
 #include <vector>
 
@@ -20,16 +21,26 @@ struct BandRule {
   std::vector<double> initial;  // the incentives it starts from, per suburb
 };
 
+// One channel of a band rule: the value in force x[0] (and the steps since it last changed, x[1]) moves
+// by `rise` (+-rule.step: the sign says which side of the band raises it) when `measured` is below
+// r (1 - band), by -rise above r (1 + band), at most every rule.every steps, within the limits. Returns
+// the value for this step; writes the channel's next state into x_next.
+double band_step(const BandRule& rule, double rise, double measured, double reference, std::span<const double> x,
+                 std::span<double> x_next);
+
+// band, step, every and limits from a policy's entry (defaults as in BandRule); `initial` is the caller's.
+BandRule read_band_rule(scenario::MapReader& entry);
+
 class BandPolicy final : public Policy {
  public:
   // Throws std::invalid_argument for band < 0, step <= 0, every = 0 or limits with min > max.
   explicit BandPolicy(BandRule rule);
 
-  // State: per suburb the incentive in force and the steps since it last changed.
+  // State: per suburb the incentive in force and the steps since it last changed (band_step's channel).
   std::size_t nstates() const override { return 2 * rule_.initial.size(); }
   void initial_state(std::span<double> x) const override;
   void act(std::size_t k, const Inputs& in, std::span<const double> x, std::span<double> x_next,
-           std::span<double> incentive) const override;
+           std::span<double> offer) const override;
   bool linear_time_invariant() const override { return false; }
   std::string describe() const override;
 

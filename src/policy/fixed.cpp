@@ -13,8 +13,8 @@ FixedPolicy::FixedPolicy(std::vector<double> incentive, std::string origin)
     : incentive_(std::move(incentive)), origin_(std::move(origin)) {}
 
 void FixedPolicy::act(std::size_t /*k*/, const Inputs& /*in*/, std::span<const double> /*x*/,
-                      std::span<double> /*x_next*/, std::span<double> incentive) const {
-  std::copy(incentive_.begin(), incentive_.end(), incentive.begin());
+                      std::span<double> /*x_next*/, std::span<double> offer) const {
+  std::copy(incentive_.begin(), incentive_.end(), offer.begin());
 }
 
 std::string FixedPolicy::describe() const {

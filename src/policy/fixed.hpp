@@ -14,7 +14,7 @@ class FixedPolicy final : public Policy {
 
   const std::vector<double>& incentive() const { return incentive_; }
   void act(std::size_t k, const Inputs& in, std::span<const double> x, std::span<double> x_next,
-           std::span<double> incentive) const override;
+           std::span<double> offer) const override;
   bool linear_time_invariant() const override { return true; }  // a constant: trivially stable
   std::string describe() const override;
 

@@ -12,11 +12,11 @@ LtiPolicy::LtiPolicy(std::vector<control::Controller> controllers) : controllers
 }
 
 void LtiPolicy::act(std::size_t /*k*/, const Inputs& in, std::span<const double> x, std::span<double> x_next,
-                    std::span<double> incentive) const {
-  assert(incentive.size() == controllers_.size());
+                    std::span<double> offer) const {
+  assert(offer.size() == controllers_.size() + 1);
   for (std::size_t j = 0; j < controllers_.size(); ++j) {
     const std::size_t n = controllers_[j].nstates();
-    incentive[j] = controllers_[j].step(x.subspan(offset_[j], n), in.error[j], x_next.subspan(offset_[j], n));
+    offer[j] = controllers_[j].step(x.subspan(offset_[j], n), in.error[j], x_next.subspan(offset_[j], n));
   }
 }
 

@@ -15,7 +15,7 @@ class LtiPolicy final : public Policy {
   const std::vector<control::Controller>& controllers() const { return controllers_; }
   std::size_t nstates() const override { return total_; }
   void act(std::size_t k, const Inputs& in, std::span<const double> x, std::span<double> x_next,
-           std::span<double> incentive) const override;
+           std::span<double> offer) const override;
   bool linear_time_invariant() const override { return true; }
   std::string describe() const override;
 

@@ -5,7 +5,8 @@
 namespace ergopark::policy {
 
 std::span<const Registration> registry() {
-  static constexpr std::array<Registration, 2> kPolicies{{{"fixed", parse_fixed}, {"band", parse_band}}};
+  static constexpr std::array<Registration, 4> kPolicies{
+      {{"fixed", parse_fixed}, {"band", parse_band}, {"cbd_price", parse_cbd_price}, {"cbd_relief", parse_cbd_relief}}};
   return kPolicies;
 }
 

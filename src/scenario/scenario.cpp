@@ -4,6 +4,7 @@
 #include "policy/fixed.hpp"
 #include "policy/lti.hpp"
 #include "policy/registry.hpp"
+#include "scenario/blocks.hpp"
 #include "scenario/yaml_reader.hpp"
 #include "sumo/option_policy.hpp"
 
@@ -21,10 +22,6 @@
 namespace ergopark::scenario {
 namespace {
 
-// Marginal stability (a pole on the unit circle, e.g. a PI controller's integrator) gets a warning;
-// a spectral radius beyond this is unstable and refused unless the scenario accepts it.
-constexpr double kUnitCircleTolerance = 1e-12;
-
 bool valid_name(const std::string& name) {
   static const std::regex pattern("[A-Za-z][A-Za-z0-9_-]*");
   return std::regex_match(name, pattern);
@@ -39,100 +36,37 @@ std::optional<std::string> name_of(MapReader& map) {
   return name;
 }
 
-std::optional<Eigen::MatrixXd> matrix(MapReader& map, std::string_view key) {
-  const YAML::Node node = map.child(key, true);
-  if (!node.IsDefined()) return std::nullopt;
-  if (auto scalar = as_number(node)) return Eigen::MatrixXd::Constant(1, 1, *scalar);
-  const auto fail = [&](const YAML::Node& at) {
-    map.diagnostics().report(at.Mark(), map.key_path(key),
-                             "expected a matrix (a number or a list of rows of numbers), found " + describe(at));
-    return std::nullopt;
-  };
-  if (!node.IsSequence()) return fail(node);
-  const auto rows = static_cast<Eigen::Index>(node.size());
-  if (rows == 0) return Eigen::MatrixXd(0, 0);
-  const auto cols = static_cast<Eigen::Index>(node[0].IsSequence() ? node[0].size() : 0);
-  Eigen::MatrixXd m(rows, cols);
-  for (Eigen::Index i = 0; i < rows; ++i) {
-    const YAML::Node row = node[static_cast<std::size_t>(i)];
-    if (!row.IsSequence() || static_cast<Eigen::Index>(row.size()) != cols) return fail(row);
-    for (Eigen::Index j = 0; j < cols; ++j) {
-      const auto value = as_number(row[static_cast<std::size_t>(j)]);
-      if (!value) return fail(row[static_cast<std::size_t>(j)]);
-      m(i, j) = *value;
+// `city: NAME`, or `city: {name, reference | share, filter}` when a policy is to regulate the City.
+void parse_city(MapReader& top, Scenario& s) {
+  const YAML::Node node = top.child("city", false);
+  if (node.IsDefined() && node.IsMap()) {
+    MapReader cm(top.diagnostics(), node, "city");
+    s.city = cm.text("name", true).value_or("city");
+    const auto reference = cm.number("reference", false);
+    const auto share = cm.number("share", false);
+    if (reference && share) cm.report("share", "give either reference (vehicles) or share (of the drivers), not both");
+    if (reference) {
+      cm.check("reference", *reference >= 0.0, "a reference >= 0 (drivers)", *reference);
+      s.city_control.reference = *reference;
     }
-  }
-  return m;
-}
-
-std::optional<control::StateSpace> state_space(MapReader& map) {
-  auto A = matrix(map, "A");
-  auto B = matrix(map, "B");
-  auto C = matrix(map, "C");
-  auto D = matrix(map, "D");
-  if (!A || !B || !C || !D) return std::nullopt;
-  try {
-    return control::StateSpace(*A, *B, *C, *D);
-  } catch (const std::invalid_argument& e) {
-    map.report("A", e.what());
-    return std::nullopt;
-  }
-}
-
-std::optional<std::size_t> steps_of(MapReader& map) {
-  auto steps = map.integer("steps", true);
-  if (!steps) return std::nullopt;
-  // Shift registers are dense n x n matrices whose poles are computed at load: keep n modest.
-  if (*steps < 1 || *steps > 500) {
-    map.check("steps", false, "an integer from 1 to 500", static_cast<double>(*steps));
-    return std::nullopt;
-  }
-  return static_cast<std::size_t>(*steps);
-}
-
-std::optional<control::StateSpace> controller_system(MapReader& map, std::string& type) {
-  type = map.text("type", true).value_or("");
-  if (type == "lag") {
-    auto alpha = map.number("alpha", true), beta = map.number("beta", true), kappa = map.number("kappa", true);
-    if (alpha && beta && kappa) return control::lag_controller(*alpha, *beta, *kappa);
-  } else if (type == "pi") {
-    auto kp = map.number("kp", true), ki = map.number("ki", true);
-    if (kp && ki) return control::pi_controller(*kp, *ki);
-  } else if (type == "state_space") {
-    return state_space(map);
-  } else if (map.has("type")) {
-    map.report("type", "expected lag, pi or state_space, found '" + type + "'");
-  }
-  return std::nullopt;
-}
-
-std::optional<control::StateSpace> filter_system(MapReader& map, std::string& type) {
-  type = map.text("type", true).value_or("");
-  if (type == "delay") {
-    if (auto steps = steps_of(map)) return control::delay(*steps);
-  } else if (type == "moving_average") {
-    if (auto steps = steps_of(map)) return control::moving_average(*steps);
-  } else if (type == "state_space") {
-    auto system = state_space(map);
-    if (system && !system->is_strictly_proper()) {
-      map.report("D", "expected D = 0: a filter must be strictly proper, since its output sets the incentive "
-                      "that produces its own input");
-      return std::nullopt;
+    if (share) {
+      cm.check("share", *share >= 0.0 && *share <= 1.0, "a share from 0 to 1 of the drivers", *share);
+      s.city_share = *share;
     }
-    return system;
-  } else if (map.has("type")) {
-    map.report("type", "expected delay, moving_average or state_space, found '" + type + "'");
+    if (YAML::Node f = cm.child("filter", false); f.IsDefined()) {
+      MapReader fm(top.diagnostics(), f, cm.key_path("filter"));
+      if (auto filter = read_filter(fm, control::FilterStart::reference);
+          filter && check_stability(cm, "filter", filter->system, false)) {
+        s.city_control.filter = filter->system;
+        s.city_control.filter_start = filter->start;
+      }
+      fm.finish();
+    }
+    cm.finish();
+  } else {
+    s.city = top.text("city", false).value_or("city");
   }
-  return std::nullopt;
-}
-
-// Theorem 1 needs every controller and filter stable (spectral radius < 1).
-void check_stability(MapReader& map, std::string_view key, const control::StateSpace& system, bool accept_unstable) {
-  const double radius = system.spectral_radius();
-  if (radius > 1.0 + kUnitCircleTolerance && !accept_unstable)
-    map.report(key, fmt::format("expected a stable system (spectral radius < 1, Theorem 1), found spectral radius "
-                                "{:.6g}; set accept_unstable: true on the suburb to run it anyway",
-                                radius));
+  if (!valid_name(s.city)) top.report("city", "expected a name of letters, digits, '_' or '-', found '" + s.city + "'");
 }
 
 std::optional<Suburb> parse_suburb(Diagnostics& d, const YAML::Node& node, const std::string& path) {
@@ -147,46 +81,33 @@ std::optional<Suburb> parse_suburb(Diagnostics& d, const YAML::Node& node, const
   if (reference && capacity && *capacity > 0.0)
     map.check("reference", *reference <= *capacity, fmt::format("a reference <= capacity {}", *capacity), *reference);
   const bool accept_unstable = map.boolean("accept_unstable", false).value_or(false);
-  std::string controller_type, filter_type;
-
-  std::optional<control::StateSpace> controller, filter;
-  double feedforward = 0.0;
+  std::optional<ControllerBlock> controller;
+  std::optional<FilterBlock> filter;
   if (YAML::Node c = map.child("controller", true); c.IsDefined()) {
     MapReader cm(d, c, map.key_path("controller"));
-    if (cm.ok()) {
-      controller = controller_system(cm, controller_type);
-      feedforward = cm.number("feedforward", false).value_or(0.0);
-    }
-    if (controller) check_stability(map, "controller", *controller, accept_unstable);
+    controller = read_controller(cm);
     cm.finish();
+    if (controller && !check_stability(map, "controller", controller->system, accept_unstable)) controller.reset();
   }
-  loop::FilterStart filter_start = loop::FilterStart::zero;
   if (YAML::Node f = map.child("filter", true); f.IsDefined()) {
     MapReader fm(d, f, map.key_path("filter"));
-    if (fm.ok()) filter = filter_system(fm, filter_type);
-    if (auto start = fm.text("initial", false)) {
-      if (*start == "reference") filter_start = loop::FilterStart::reference;
-      else if (*start != "zero") fm.report("initial", "expected zero or reference, found '" + *start + "'");
-    }
-    if (filter) check_stability(map, "filter", *filter, accept_unstable);
+    filter = read_filter(fm, loop::FilterStart::zero);
     fm.finish();
+    if (filter && !check_stability(map, "filter", filter->system, accept_unstable)) filter.reset();
   }
   std::optional<control::Limits> limits;
   if (YAML::Node l = map.child("incentive_limits", false); l.IsDefined()) {
     MapReader lm(d, l, map.key_path("incentive_limits"));
-    const auto lo = lm.number("min", true), hi = lm.number("max", true);
-    if (lo && hi) {
-      lm.check("max", *lo <= *hi, fmt::format("max >= min = {}", *lo), *hi);
-      limits = control::Limits{*lo, *hi};
-    }
-    if (controller && controller->is_strictly_proper())
+    limits = read_limits(lm);
+    if (controller && controller->system.is_strictly_proper())
       map.report("incentive_limits", "limits need a controller with direct feedthrough (D != 0) for anti-windup");
     lm.finish();
   }
   map.finish();
   if (d.size() != before || !reference || !controller || !filter) return std::nullopt;
-  return Suburb{name, capacity, controller_type, filter_type, accept_unstable,
-                loop::SuburbControl{*reference, control::Controller(*controller, limits, feedforward), *filter, filter_start}};
+  return Suburb{name, capacity, controller->kind, filter->kind, accept_unstable,
+                loop::SuburbControl{*reference, control::Controller(controller->system, limits, controller->feedforward),
+                                    filter->system, filter->start}};
 }
 
 // A per-location table {location: value}, every location present.
@@ -447,11 +368,28 @@ void parse_policies(MapReader& top, Scenario& s) {
     return;
   }
   std::optional<std::vector<double>> operating;
-  const policy::Context context{s.suburb_names(), [&] {
-                                  if (!operating) operating = design::operating_point(s.population(), s.references(),
-                                                                                     s.incentive_limits()).incentive;
-                                  return *operating;
-                                }};
+  std::optional<choice::Population> population;
+  const auto drivers = [&]() -> const choice::Population& {
+    if (!population) population = s.population();
+    return *population;
+  };
+  const policy::Context context{
+      s.suburb_names(),
+      [&] {
+        if (!operating) operating = design::operating_point(drivers(), s.references(), s.incentive_limits()).incentive;
+        return *operating;
+      },
+      s.city_control.reference,
+      [&] {
+        const std::vector<double> none(s.suburbs.size() + 1, 0.0);
+        const Eigen::VectorXd row = choice::response(drivers(), none).jacobian.row(static_cast<Eigen::Index>(s.suburbs.size()));
+        return std::vector<double>(row.begin(), row.end());
+      },
+      [&](std::span<const double> direction, control::Limits limits) {
+        const design::CityOperatingPoint p =
+            design::city_operating_point(drivers(), direction, *s.city_control.reference, limits);
+        return policy::CityPoint{p.scale, p.slope, p.reached};
+      }};
   for (std::size_t i = 0; i < list.size(); ++i) {
     MapReader entry(d, list[i], fmt::format("policies[{}]", i));
     if (!entry.ok()) continue;
@@ -498,6 +436,7 @@ void parse_events(MapReader& top, const YAML::Node& root, Scenario& s, const std
   std::vector<YAML::Node> class_nodes;
   for (const auto& c : root["classes"]) class_nodes.push_back(YAML::Clone(c));
   std::vector<double> reference = s.references();
+  double city_reference = s.city_control.reference.value_or(loop::kNoReference);
   std::map<std::string, double> capacity_factor;  // location -> factor of the network's capacity, in force
   std::size_t previous = 0;
   for (std::size_t i = 0; i < list.size(); ++i) {
@@ -509,6 +448,7 @@ void parse_events(MapReader& top, const YAML::Node& root, Scenario& s, const std
                 fmt::format("a step after {} (events come in step order, from step 1)", previous),
                 static_cast<double>(step));
     previous = static_cast<std::size_t>(std::max(step, 0LL));
+    bool references_changed = false;
     if (YAML::Node classes = event.child("classes", false); classes.IsDefined()) {
       MapReader cm(d, classes, event.key_path("classes"));
       for (std::size_t c = 0; c < s.classes.size(); ++c)
@@ -525,7 +465,26 @@ void parse_events(MapReader& top, const YAML::Node& root, Scenario& s, const std
         if (auto parsed = parse_class(merged_problems, class_nodes[c], cm.key_path(s.classes[c].name), suburbs, locations))
           changed.push_back(std::move(*parsed));
       for (const Problem& p : merged_problems.problems()) d.report(classes.Mark(), p.key, p.message);
-      if (d.size() == before) s.events.classes.push_back({previous, std::move(changed)});
+      if (d.size() == before) {
+        if (s.city_share) {  // the City's share of a changed number of drivers
+          std::size_t n = 0;
+          for (const auto& c : changed) n += c.count;
+          city_reference = *s.city_share * static_cast<double>(n);
+          references_changed = true;
+        }
+        s.events.classes.push_back({previous, std::move(changed)});
+      }
+    }
+    if (YAML::Node city = event.child("city", false); city.IsDefined()) {
+      MapReader cm(d, city, event.key_path("city"));
+      if (!s.city_control.reference)
+        event.report("city", "expected no City event: the scenario sets no reference for the City (city: {name, reference})");
+      else if (auto r = cm.number("reference", true)) {
+        cm.check("reference", *r >= 0.0, "a reference >= 0 (drivers)", *r);
+        city_reference = *r;
+        references_changed = true;
+      }
+      cm.finish();
     }
     if (YAML::Node subs = event.child("suburbs", false); subs.IsDefined()) {
       MapReader sm(d, subs, event.key_path("suburbs"));
@@ -539,8 +498,9 @@ void parse_events(MapReader& top, const YAML::Node& root, Scenario& s, const std
           om.finish();
         }
       sm.finish();
-      if (d.size() == before) s.events.references.push_back({previous, reference});
+      references_changed = true;
     }
+    if (references_changed && d.size() == before) s.events.references.push_back({previous, reference, city_reference});
     if (YAML::Node caps = event.child("capacity", false); caps.IsDefined()) {
       if (!s.sumo) event.report("capacity", "expected a SUMO plant (an abstract plant has no parking areas)");
       MapReader cm(d, caps, event.key_path("capacity"));
@@ -616,11 +576,12 @@ loop::FeedbackLoop Scenario::feedback_loop(std::string_view policy) const {
     throw InputError({Problem{"command line", 0, 0, "--policy",
                               fmt::format("expected one of the scenario's policies ({}), found '{}'",
                                           fmt::join(policy_names(), ", "), policy)}});
-  return loop::FeedbackLoop(controls, it->policy, events.references);
+  return loop::FeedbackLoop(controls, it->policy, events.references, city_control);
 }
 
 loop::SignalLayout Scenario::signal_layout(std::vector<std::string> metrics) const {
-  return loop::SignalLayout(suburb_names(), city, class_names(), std::move(metrics));
+  const bool priced = std::any_of(policies.begin(), policies.end(), [](const auto& p) { return p.policy->prices_city(); });
+  return loop::SignalLayout(suburb_names(), city, class_names(), std::move(metrics), priced);
 }
 
 Scenario parse_scenario(const std::string& text, const std::string& file) {
@@ -638,8 +599,7 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
   if (!top.ok()) d.throw_if_any();
   s.name = name_of(top).value_or("");
   s.description = top.text("description", false).value_or("");
-  s.city = top.text("city", false).value_or("city");
-  if (!valid_name(s.city)) top.report("city", "expected a name of letters, digits, '_' or '-', found '" + s.city + "'");
+  parse_city(top, s);
 
   s.suburbs = parse_list<Suburb>(top, "suburbs", [&](const YAML::Node& n, const std::string& path) {
     return parse_suburb(d, n, path);
@@ -650,6 +610,8 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
   s.classes = parse_list<choice::DriverClass>(top, "classes", [&](const YAML::Node& n, const std::string& path) {
     return parse_class(d, n, path, suburb_names, locations);
   });
+
+  if (s.city_share) s.city_control.reference = *s.city_share * static_cast<double>(s.num_drivers());
 
   if (YAML::Node plant = top.child("plant", false); plant.IsDefined()) {
     MapReader pm(d, plant, "plant");
@@ -708,6 +670,9 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
         d.report(root["suburbs"][i]["reference"].Mark(), fmt::format("suburbs[{}].reference", i),
                  fmt::format("expected a reference <= the number of drivers {}, found {}", drivers,
                              s.suburbs[i].control.reference));
+  if (s.city_control.reference && !s.classes.empty() && d.empty() && *s.city_control.reference > drivers)
+    d.report(root["city"].Mark(), "city.reference",
+             fmt::format("expected a reference <= the number of drivers {}, found {}", drivers, *s.city_control.reference));
   // Wanted occupancies the drivers cannot all fill wind the incentives up without end.
   double wanted = 0.0;
   for (const auto& sub : s.suburbs) wanted += sub.control.reference;

@@ -5,6 +5,7 @@
 #include "loop/feedback_loop.hpp"
 #include "loop/signals.hpp"
 #include "policy/policy.hpp"
+#include "scenario/blocks.hpp"
 #include "sumo/settings.hpp"
 
 #include <cstdint>
@@ -20,8 +21,8 @@ namespace ergopark::scenario {
 struct Suburb {
   std::string name;
   std::optional<double> capacity;  // parking spaces, if the scenario states them
-  std::string controller_type;     // lag, pi or state_space
-  std::string filter_type;         // delay, moving_average or state_space
+  ControllerKind controller_kind;
+  FilterKind filter_kind;
   bool accept_unstable = false;    // run even if Theorem 1's stability precondition fails
   loop::SuburbControl control;
 };
@@ -55,6 +56,8 @@ struct Scenario {
   std::string name;
   std::string description;
   std::string city;
+  loop::CityMeasurement city_control;  // the City's reference (if set) and filter, for policies that regulate it
+  std::optional<double> city_share;    // the reference as a share of the drivers (kept when their number changes)
   std::vector<Suburb> suburbs;
   std::vector<choice::DriverClass> classes;  // at step 0
   std::vector<NamedPolicy> policies;         // controlled, none, then the file's `policies:`

@@ -205,11 +205,11 @@ void SumoPlant::begin_day(std::size_t day, random::Rng& rng) {
   std::stable_sort(commuters_.begin(), commuters_.end(), [](const Commuter& a, const Commuter& b) { return a.depart_s < b.depart_s; });
 }
 
-void SumoPlant::depart(Commuter& c, std::size_t k, std::span<const double> incentive, random::Rng& rng, Totals& totals) {
+void SumoPlant::depart(Commuter& c, std::size_t k, std::span<const double> offer, random::Rng& rng, Totals& totals) {
   const std::size_t cls = population_->class_of_driver(c.driver);
   const std::size_t n_locations = locations_.size();
   c.chosen_location = k == 0 ? choice::draw_location(std::span(initial_probabilities_).subspan(cls * n_locations, n_locations), rng)
-                             : population_->sample_driver(c.driver, incentive, rng);
+                             : population_->sample_driver(c.driver, offer, rng);
   totals.choices[cls * n_locations + c.chosen_location] += 1.0;
   // One of the location's areas, in proportion to capacity.
   const auto& areas = settings_.network.parking_areas.at(locations_[c.chosen_location]);
@@ -311,14 +311,14 @@ void SumoPlant::give_up(Commuter& c, double now, Totals& totals) {
   c.gave_up_s = now;
 }
 
-void SumoPlant::advance_until(double end_s, std::size_t k, std::span<const double> incentive, random::Rng& rng,
+void SumoPlant::advance_until(double end_s, std::size_t k, std::span<const double> offer, random::Rng& rng,
                               Totals& totals) {
   const double dt = settings_.step_length_s;
   while (traffic_->time_s() < end_s - 1e-9) {
     loop::throw_if_stop_requested();  // a SUMO day can take minutes: stop within a second
     const double now = traffic_->time_s();
     for (; next_departure_ < commuters_.size() && commuters_[next_departure_].depart_s <= now; ++next_departure_) {
-      depart(commuters_[next_departure_], k, incentive, rng, totals);
+      depart(commuters_[next_departure_], k, offer, rng, totals);
       vehicle_index_[commuters_[next_departure_].vehicle] = next_departure_;
       en_route_.push_back(next_departure_);
     }
@@ -329,7 +329,7 @@ void SumoPlant::advance_until(double end_s, std::size_t k, std::span<const doubl
   }
 }
 
-void SumoPlant::finish_step(std::span<const double> incentive, Totals& totals, const loop::PlantOutput& out,
+void SumoPlant::finish_step(std::span<const double> offer, Totals& totals, const loop::PlantOutput& out,
                             bool day_over) {
   const double now = traffic_->time_s();
   if (day_over) {
@@ -350,7 +350,8 @@ void SumoPlant::finish_step(std::span<const double> incentive, Totals& totals, c
   for (const auto& [area, location] : area_location_) out.occupancy[location] += traffic_->parked(area);
   std::copy(totals.choices.begin(), totals.choices.end(), out.choices.begin());
   double paid = 0.0;
-  for (std::size_t j = 0; j < incentive.size(); ++j) paid += incentive[j] * totals.paid_for[j];
+  // Incentives are paid at the suburbs; the City's fee (offer[M]) is charged, not paid.
+  for (std::size_t j = 0; j + 1 < out.occupancy.size(); ++j) paid += offer[j] * totals.paid_for[j];
   const double duration_s = std::max(now - totals.start_s, settings_.step_length_s);
   const double values[] = {totals.vehicle_s / 3600.0,
                            totals.time_loss_s / 3600.0,
@@ -381,20 +382,20 @@ void SumoPlant::measure(const loop::PlantOutput& out, std::span<double> measured
   for (double& m : measured) m *= scale;
 }
 
-void SumoPlant::step(std::size_t k, std::span<const double> incentive, random::Rng& rng, const loop::PlantOutput& out) {
+void SumoPlant::step(std::size_t k, std::span<const double> offer, random::Rng& rng, const loop::PlantOutput& out) {
   Totals totals(classes_.size(), locations_.size());
   bool day_over = true;
   if (settings_.time_scale == TimeScale::day_to_day) {
     begin_day(k, rng);
     totals.start_s = traffic_->time_s();
-    advance_until(settings_.day_end_s, k, incentive, rng, totals);
+    advance_until(settings_.day_end_s, k, offer, rng, totals);
   } else {
     totals.start_s = traffic_->time_s();
     const double end_s = std::min(settings_.day_end_s, settings_.peak_start_s + static_cast<double>(k + 1) * settings_.control_period_s);
-    advance_until(end_s, k, incentive, rng, totals);
+    advance_until(end_s, k, offer, rng, totals);
     day_over = k + 1 >= periods_per_day(settings_);
   }
-  finish_step(incentive, totals, out, day_over);
+  finish_step(offer, totals, out, day_over);
 }
 
 }  // namespace ergopark::sumo

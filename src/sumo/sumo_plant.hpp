@@ -42,7 +42,7 @@ class SumoPlant final : public loop::Plant {
   ~SumoPlant() override;
 
   void start_run(std::uint64_t run, random::Rng& rng) override;
-  void step(std::size_t k, std::span<const double> incentive, random::Rng& rng,
+  void step(std::size_t k, std::span<const double> offer, random::Rng& rng,
             const loop::PlantOutput& out) override;
   // Occupancy, or with Feedback::committed the day's committed choices projected to all its commuters.
   void measure(const loop::PlantOutput& out, std::span<double> measured) const override;
@@ -65,13 +65,13 @@ class SumoPlant final : public loop::Plant {
   struct Totals;  // metric accumulators for one step
 
   void begin_day(std::size_t day, random::Rng& rng);
-  void depart(Commuter& c, std::size_t k, std::span<const double> incentive, random::Rng& rng, Totals& totals);
-  void advance_until(double end_s, std::size_t k, std::span<const double> incentive, random::Rng& rng,
+  void depart(Commuter& c, std::size_t k, std::span<const double> offer, random::Rng& rng, Totals& totals);
+  void advance_until(double end_s, std::size_t k, std::span<const double> offer, random::Rng& rng,
                      Totals& totals);
   void observe(double dt, Totals& totals);
   void give_up(Commuter& c, double now, Totals& totals);  // settings_.search_limit_s reached
   // day_over: the day ends with this step, so commuters not parked by now failed to park.
-  void finish_step(std::span<const double> incentive, Totals& totals, const loop::PlantOutput& out, bool day_over);
+  void finish_step(std::span<const double> offer, Totals& totals, const loop::PlantOutput& out, bool day_over);
   std::vector<std::string> day_options(std::size_t day, std::uint64_t sumo_seed) const;
   std::filesystem::path day_directory(std::size_t day) const;
   // The day's commuters as plain SUMO demand (fixed routes and parking stops), to replay the day in

@@ -121,7 +121,8 @@ TEST(FeedbackLoop, InitialStateIsAllZero) {
   const FeedbackLoop loop = two_suburb_loop();
   EXPECT_EQ(loop.num_suburbs(), 2U);
   const LoopState state = loop.initial_state();
-  EXPECT_EQ(state.x, std::vector<double>(1 + 1 + 1 + 2, 0.0));  // two lags, delay(1), delay(2)
+  // two lags, delay(1), delay(2), and the City's delay(1) (empty: the City has no reference here)
+  EXPECT_EQ(state.x, std::vector<double>(1 + 1 + 1 + 2 + 1, 0.0));
   EXPECT_EQ(state.x_next.size(), state.x.size());
 }
 

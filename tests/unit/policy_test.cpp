@@ -32,11 +32,11 @@ std::string text_of(const std::string& relative) {
 // One step of a policy with the given filtered measurements against references 100 and 50.
 std::vector<double> act(const policy::Policy& p, std::vector<double>& x, std::vector<double> filtered) {
   const std::vector<double> reference{100.0, 50.0};
-  std::vector<double> error(2), incentive(2), next(x.size());
+  std::vector<double> error(2), offer(3), next(x.size());
   for (std::size_t j = 0; j < 2; ++j) error[j] = reference[j] - filtered[j];
-  p.act(0, policy::Inputs{reference, filtered, error}, x, next, incentive);
+  p.act(0, policy::Inputs{reference, filtered, error, ergopark::loop::kNoReference, 0.0}, x, next, offer);
   x = next;
-  return incentive;
+  return {offer[0], offer[1]};
 }
 
 TEST(BandPolicy, StepsOutsideTheBandAtMostEveryPStepsWithinLimits) {

@@ -138,7 +138,7 @@ TEST(Population, DriverUtilitiesFollowTheModel) {
 }
 
 TEST(Population, PerSuburbIncentiveWeights) {
-  std::vector<DriverClass> classes{DriverClass{"c", 3, {2.0, 7.0}, {1.0, 2.0, 3.0}, -1.0, {}}};
+  std::vector<DriverClass> classes{DriverClass{"c", 3, {2.0, 7.0}, {1.0, 2.0, 3.0}, -1.0, {}, {}}};
   const Population population = make_population(classes);
   std::vector<double> u(3);
   population.driver_utilities(2, std::vector<double>{10.0, 100.0}, u);
@@ -191,7 +191,7 @@ TEST(PopulationSampling, OddAndBatchBoundaryGroupSizes) {
   // Group sizes around the sampler's batch of 256 drivers and odd sizes (two drivers share a 64-bit draw).
   for (std::size_t count : {1U, 7U, 255U, 256U, 257U, 513U}) {
     SCOPED_TRACE(testing::Message() << count << " drivers");
-    const std::vector<DriverClass> classes{DriverClass{"c", count, {1.0, 1.0}, {0.3, -0.4, 0.0}, 0.2, {}}};
+    const std::vector<DriverClass> classes{DriverClass{"c", count, {1.0, 1.0}, {0.3, -0.4, 0.0}, 0.2, {}, {}}};
     const Population population = make_population(classes);
     const std::vector<double> incentive{0.5, 1.0};
     Rng rng = make_rng(5, count);
@@ -349,8 +349,8 @@ TEST(DrawLocation, DrawsWithTheGivenProbabilities) {
 // A heterogeneous class (mixed logit) of n drivers with incentive_weight_sd = 2 and bias_sd = 3, plus a
 // homogeneous class of 10.
 std::vector<DriverClass> mixed_classes(std::size_t n) {
-  return {DriverClass{"mixed", n, {10.0, 10.0}, {-62.28, -66.0, -53.12}, 35.0, Taste{2.0, 3.0}},
-          DriverClass{"plain", 10, {10.0, 10.0}, {-51.5, -61.0, -35.0}, 35.0, {}}};
+  return {DriverClass{"mixed", n, {10.0, 10.0}, {-62.28, -66.0, -53.12}, 35.0, Taste{2.0, 3.0}, {}},
+          DriverClass{"plain", 10, {10.0, 10.0}, {-51.5, -61.0, -35.0}, 35.0, {}, {}}};
 }
 
 TEST(PopulationTastes, HeterogeneousDriversHaveTheirOwnUtilities) {

@@ -29,10 +29,10 @@ TEST(Response, ExpectedOccupancyCountsEveryDriver) {
 
 TEST(Response, JacobianMatchesCentralDifferences) {
   const Population p = paper_population();
-  const std::vector<double> pi{5.1, 6.0};
+  const std::vector<double> pi{5.1, 6.0, 0.5};  // the incentives, then the City's fee change
   const Response r = response(p, pi);
   constexpr double h = 1e-6;
-  for (std::size_t m = 0; m < 2; ++m) {
+  for (std::size_t m = 0; m < 3; ++m) {
     std::vector<double> up = pi, down = pi;
     up[m] += h;
     down[m] -= h;
@@ -44,6 +44,9 @@ TEST(Response, JacobianMatchesCentralDifferences) {
   EXPECT_GT(r.jacobian(0, 0), 0.0);
   EXPECT_LT(r.jacobian(1, 0), 0.0);
   EXPECT_LT(r.jacobian(2, 0), 0.0);
+  // A City fee (weight: minus the incentive weight by default) sends drivers to the suburbs.
+  EXPECT_LT(r.jacobian(2, 2), 0.0);
+  EXPECT_GT(r.jacobian(0, 2), 0.0);
 }
 
 TEST(Response, CovarianceIsTheSumOfMultinomialCovariances) {

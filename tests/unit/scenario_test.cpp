@@ -44,8 +44,8 @@ TEST(Scenario, PaperFileGivesThePapersNumbers) {
     const auto& sub = s.suburbs[j];
     const auto& [reference, alpha, beta, kappa] = expected[j];
     EXPECT_EQ(sub.control.reference, reference);
-    EXPECT_EQ(sub.controller_type, "lag");
-    EXPECT_EQ(sub.filter_type, "delay");
+    EXPECT_EQ(sub.controller_kind, ergopark::scenario::ControllerKind::lag);
+    EXPECT_EQ(sub.filter_kind, ergopark::scenario::FilterKind::delay);
     EXPECT_FALSE(sub.accept_unstable);
     EXPECT_FALSE(sub.capacity.has_value());
     EXPECT_FALSE(sub.control.controller.limits().has_value());
@@ -335,10 +335,10 @@ TEST(ScenarioForms, PerSuburbIncentiveWeightsAndTastes) {
 TEST(ScenarioForms, OtherControllersAndFilters) {
   const Scenario pi = parse_scenario(
       edited("{type: lag, alpha: -0.01, beta: 0.9, kappa: 0.15}", "{type: pi, kp: 0.5, ki: 0.1}"), "test.yaml");
-  EXPECT_EQ(pi.suburbs[0].controller_type, "pi");
+  EXPECT_EQ(pi.suburbs[0].controller_kind, ergopark::scenario::ControllerKind::pi);
   EXPECT_EQ(pi.suburbs[0].control.controller.system().spectral_radius(), 1.0);  // marginal: accepted
   const Scenario ma = parse_scenario(edited("{type: delay, steps: 1}", "{type: moving_average, steps: 4}"), "test.yaml");
-  EXPECT_EQ(ma.suburbs[0].filter_type, "moving_average");
+  EXPECT_EQ(ma.suburbs[0].filter_kind, ergopark::scenario::FilterKind::moving_average);
   EXPECT_EQ(ma.suburbs[0].control.filter.nstates(), 4U);
   const Scenario ss = parse_scenario(
       edited("{type: delay, steps: 1}", "{type: state_space, A: [[0.5]], B: [[1]], C: [[0.5]], D: 0}"), "test.yaml");
