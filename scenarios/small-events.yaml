@@ -1,8 +1,10 @@
 # Disturbances on `small` (day-to-day), the tuned small.yaml otherwise: a bus fare rise of 1 at both
 # suburbs on day 10 (utility weight -1.444 per unit of fare, as in the paper), and a third of the CBD's
-# parking spaces closing on day 20. `compare` runs every policy on common random numbers, the events
-# identical under each: no incentives, a fixed incentive set for the old conditions (auto: the logit's
-# pi*), an SFpark-style occupancy-band rule, and the tuned feedback.
+# parking spaces closing on day 20, when the planner lowers the City's target from 120 to 90 (what the
+# CBD then has room for). `compare` runs every policy on common random numbers, the events identical
+# under each: no incentives, a fixed incentive set for the old conditions (auto: the logit's pi*), an
+# SFpark-style occupancy-band rule, the tuned feedback on the suburbs' counts, and a CBD price that holds
+# the City at its target.
 name: small-events
 description: The tuned small.yaml under a bus fare rise (day 10) and a CBD car park closing (day 20).
 plant:
@@ -14,7 +16,7 @@ plant:
   day_end_s: 5400
   vehicle_types: {electric: commuter_electric, combustion: commuter_combustion}
   sumo_options: [--time-to-teleport, "300"]
-city: city
+city: {name: city, reference: 120}   # the suburbs' references leave 300 - 75 - 105 for it
 # --- designed by ergopark tune ---
 # Controllers designed by `ergopark tune` from the plant, identified from 8 probing days in SUMO (residual std 5.04 vehicles),
 # for a stationary error spread of at most 1.2x the binomial floor.
@@ -37,6 +39,8 @@ policies:
   - {name: fixed, type: fixed, incentive: auto}
   # SFpark in a day-to-day loop: +-0.05 when the suburb is more than 10 % off its reference.
   - {name: band, type: band, band: 0.1, step: 0.05, every: 1, limits: {min: 0, max: 10}}
+  # The City's parking fee, on the City's excess over its target (lag designed on the logit model).
+  - {name: cbd_price, type: cbd_price, controller: auto}
 classes:
   - name: electric
     count: 60
@@ -53,6 +57,7 @@ events:
     classes:
       electric: {utility: {suburb1: -63.724, suburb2: -67.444}}
       combustion: {utility: {suburb1: -52.944, suburb2: -62.444}}
-  - step: 20   # a third of the CBD's spaces close
+  - step: 20   # a third of the CBD's spaces close; the City's target follows
     capacity: {city: 0.67}
+    city: {reference: 90}
 ensemble: {runs: 2, steps: 30, seed: 1}

@@ -37,6 +37,7 @@ foreach(source IN ITEMS
         unit/tuner_test.cpp
         unit/rewrite_test.cpp
         unit/policy_test.cpp
+        unit/city_policy_test.cpp
         unit/diagnose_statistics_test.cpp
         unit/diagnose_test.cpp)
   ergopark_add_gtest(${source} unit)

@@ -85,6 +85,10 @@ int command_check(const std::string& path, bool json) {
                        : "");
     }
   }
+  if (s.city_control.reference)
+    fmt::print("  {}: reference {:.4g}{} for the policies that regulate it; filter poles {}\n", s.city,
+               *s.city_control.reference, s.city_share ? fmt::format(" ({:.3g} of the drivers)", *s.city_share) : "",
+               format_poles(s.city_control.filter.poles(), 6));
   fmt::print("{}", format_report(s, report));
   if (!report.loop.stable)
     spdlog::warn("{}: the linearised closed loop is unstable; it herds instead of holding the references", path);

@@ -30,31 +30,51 @@ double window_mean(const PolicyOutcome& o, std::size_t signal, std::size_t from)
 // The figures a planner ranks policies by, over the window.
 struct Ranking {
   std::vector<double> rms_error, swing;  // per suburb, vehicles
+  double city_rms_error = 0.0;           // to the City's reference, if it has one
   double city = 0.0;                     // the City's occupancy
   double to_city = 0.0;                  // commuters who chose the City (parked there or not)
   double paid = 0.0;                     // incentive paid per step
   bool paid_measured = false;            // from the plant (SUMO) or from the means (abstract)
+  double fee = 0.0;                      // the City's fee change
+  double charged = 0.0;                  // fee charged per step (from the means)
+  // What the ranking sorts by: the City's error when the scenario regulates it, else the suburbs' mean.
+  double key(bool city_regulated) const {
+    return city_regulated ? city_rms_error
+                          : std::accumulate(rms_error.begin(), rms_error.end(), 0.0) / static_cast<double>(rms_error.size());
+  }
 };
+
+// sqrt of the mean over the window of E[(y - r)^2] across runs = (mean - r)^2 + the population variance.
+template <typename Reference>
+double rms_error(const PolicyOutcome& o, std::size_t y, std::size_t from, Reference reference) {
+  double squares = 0.0;
+  for (std::size_t k = from; k < o.stats.steps(); ++k) {
+    const double n = static_cast<double>(o.stats.count(k));
+    const double bias = o.stats.mean(k, y) - reference(k);
+    const double sd = o.stats.stddev(k, y);
+    squares += bias * bias + (n > 1.0 ? sd * sd * (n - 1.0) / n : 0.0);
+  }
+  return std::sqrt(squares / static_cast<double>(o.stats.steps() - from));
+}
 
 Ranking rank(const scenario::Scenario& s, const PolicyOutcome& o, std::size_t from) {
   const loop::FeedbackLoop loop = s.feedback_loop();  // its references, events included, are every policy's
   Ranking r;
   const std::size_t m = s.suburbs.size();
-  const std::size_t steps = o.stats.steps() - from;
   for (std::size_t j = 0; j < m; ++j) {
     const std::size_t y = *signal_index(o.layout, "occupancy." + s.suburbs[j].name);
-    double squares = 0.0;
-    for (std::size_t k = from; k < o.stats.steps(); ++k) {
-      // E[(y - r)^2] over runs = (mean - r)^2 + the population variance across runs.
-      const double n = static_cast<double>(o.stats.count(k));
-      const double bias = o.stats.mean(k, y) - loop.references_at(k)[j];
-      const double sd = o.stats.stddev(k, y);
-      squares += bias * bias + (n > 1.0 ? sd * sd * (n - 1.0) / n : 0.0);
-    }
-    r.rms_error.push_back(std::sqrt(squares / static_cast<double>(steps)));
+    r.rms_error.push_back(rms_error(o, y, from, [&](std::size_t k) { return loop.references_at(k)[j]; }));
     r.swing.push_back(window_mean(o, *signal_index(o.layout, "swing." + s.suburbs[j].name), from));
   }
-  r.city = window_mean(o, *signal_index(o.layout, "occupancy." + s.city), from);
+  const std::size_t city = *signal_index(o.layout, "occupancy." + s.city);
+  if (s.city_control.reference)
+    r.city_rms_error = rms_error(o, city, from, [&](std::size_t k) { return loop.city_reference_at(k); });
+  r.city = window_mean(o, city, from);
+  if (const auto fee = signal_index(o.layout, "fee." + s.city)) {
+    r.fee = window_mean(o, *fee, from);
+    for (std::size_t k = from; k < o.stats.steps(); ++k) r.charged += o.stats.mean(k, *fee) * o.stats.mean(k, city);
+    r.charged /= static_cast<double>(o.stats.steps() - from);
+  }
   for (const auto& c : o.layout.classes()) r.to_city += window_mean(o, *signal_index(o.layout, "choices." + c + "." + s.city), from);
   if (const auto paid = signal_index(o.layout, "metric.incentive_paid")) {
     r.paid = window_mean(o, *paid, from);
@@ -66,8 +86,6 @@ Ranking rank(const scenario::Scenario& s, const PolicyOutcome& o, std::size_t fr
   }
   return r;
 }
-
-double mean_of(const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size()); }
 
 // "+12.3%" against a baseline far from zero (at least 1 and twice its spread across runs), else the
 // plain difference: a change from 0.1 failed parkings helps no one as a percentage.
@@ -89,7 +107,10 @@ std::string comparison_csv(const scenario::Scenario& s, const std::vector<Policy
     for (std::size_t j = 0; j < s.suburbs.size(); ++j) {
       fmt::format_to(std::back_inserter(csv), "{},rms_error.{},{},\n", o.name, s.suburbs[j].name, r.rms_error[j]);
     }
+    if (s.city_control.reference)
+      fmt::format_to(std::back_inserter(csv), "{},rms_error.{},{},\n", o.name, s.city, r.city_rms_error);
     fmt::format_to(std::back_inserter(csv), "{},incentive_paid,{},\n", o.name, r.paid);
+    if (o.layout.priced_city()) fmt::format_to(std::back_inserter(csv), "{},fee_charged,{},\n", o.name, r.charged);
     fmt::format_to(std::back_inserter(csv), "{},window.from_step,{},\n", o.name, from_step);
   }
   return fmt::to_string(csv);
@@ -104,32 +125,45 @@ std::string comparison_markdown(const scenario::Scenario& s, const std::vector<P
   fmt::format_to(out, "# {}: what each policy bought\n\n", s.name);
   fmt::format_to(out, "Steps {}..{} of {} runs on common random numbers", from_step, steps - 1, base.stats.count(0));
   if (!s.events.empty()) fmt::format_to(out, "; events at steps {}", fmt::join(s.events.steps, ", "));
-  fmt::format_to(out, ". Ranked by the mean RMS error of the suburbs' occupancy to their references.\n\n");
+  const bool city_regulated = s.city_control.reference.has_value();
+  const bool priced = base.layout.priced_city();
+  fmt::format_to(out, ". Ranked by the RMS error of {}.\n\n",
+                 city_regulated ? fmt::format("the {0}'s occupancy to its reference (the target of the policies that regulate the {0})", s.city)
+                                : std::string("the suburbs' occupancy to their references (their mean)"));
 
   std::vector<std::pair<const PolicyOutcome*, Ranking>> ranked;
   for (const PolicyOutcome& o : outcomes) ranked.emplace_back(&o, rank(s, o, from_step));
-  std::stable_sort(ranked.begin(), ranked.end(),
-                   [](const auto& a, const auto& b) { return mean_of(a.second.rms_error) < mean_of(b.second.rms_error); });
+  std::stable_sort(ranked.begin(), ranked.end(), [&](const auto& a, const auto& b) {
+    return a.second.key(city_regulated) < b.second.key(city_regulated);
+  });
   const Ranking none = rank(s, base, from_step);
   fmt::format_to(out, "| policy |");
+  std::size_t columns = 2 * s.suburbs.size() + 4;
+  if (city_regulated) fmt::format_to(out, " RMS error {} |", s.city), ++columns;
   for (const auto& sub : s.suburbs) fmt::format_to(out, " RMS error {} |", sub.name);
   for (const auto& sub : s.suburbs) fmt::format_to(out, " swing {} |", sub.name);
-  fmt::format_to(out, " to the {0} | {0} parked | incentive paid{1} | paid per car kept out of the {0} |\n|---|", s.city,
-                 none.paid_measured ? "" : " (from the means)");
-  for (std::size_t i = 0; i < 2 * s.suburbs.size() + 4; ++i) fmt::format_to(out, "---:|");
+  fmt::format_to(out, " to the {0} | {0} parked | incentive paid{1} |", s.city, none.paid_measured ? "" : " (from the means)");
+  if (priced) fmt::format_to(out, " {0} fee | fee charged (from the means) |", s.city), columns += 2;
+  fmt::format_to(out, " {} per car kept out of the {} |\n|---|", priced ? "net cost" : "paid", s.city);
+  for (std::size_t i = 0; i < columns; ++i) fmt::format_to(out, "---:|");
   fmt::format_to(out, "\n");
   for (const auto& [o, r] : ranked) {
     fmt::format_to(out, "| {} |", o->name);
+    if (city_regulated) fmt::format_to(out, " {:.3g} |", r.city_rms_error);
     for (double e : r.rms_error) fmt::format_to(out, " {:.3g} |", e);
     for (double w : r.swing) fmt::format_to(out, " {:.3g} |", w);
     const double kept_out = none.to_city - r.to_city;
-    fmt::format_to(out, " {:.4g} | {:.4g} | {:.4g} | {} |\n", r.to_city, r.city, r.paid,
-                   kept_out >= 0.5 ? fmt::format("{:.3g}", (r.paid - none.paid) / kept_out) : std::string("-"));
+    fmt::format_to(out, " {:.4g} | {:.4g} | {:.4g} |", r.to_city, r.city, r.paid);
+    if (priced) fmt::format_to(out, " {:.3g} | {:.4g} |", r.fee, r.charged);
+    const double cost = (r.paid - r.charged) - (none.paid - none.charged);
+    fmt::format_to(out, " {} |\n", kept_out >= 0.5 ? fmt::format("{:.3g}", cost / kept_out) : std::string("-"));
   }
-  fmt::format_to(out, "\nRMS error: sqrt of the mean over steps and runs of (y_j - r_j)^2, vehicles; swing: mean "
-                      "|y_j[k] - y_j[k-1]|; to the {0}: commuters who chose it, parked there or not; paid per car kept out: "
-                      "(paid - paid under none) / (commuters to the {0} under none - those now).\n\n",
-                 s.city);
+  fmt::format_to(out, "\nRMS error: sqrt of the mean over steps and runs of (y - r)^2, vehicles; swing: mean "
+                      "|y_j[k] - y_j[k-1]|; to the {0}: commuters who chose it, parked there or not; {1} per car kept out: "
+                      "({2}) / (commuters to the {0} under none - those now){3}.\n\n",
+                 s.city, priced ? "net cost" : "paid",
+                 priced ? "incentive paid - fee charged, less the same under none" : "paid - paid under none",
+                 priced ? "; negative: the policy earns more than it pays" : "");
 
   std::vector<std::vector<SignalSummary>> summaries;
   for (const PolicyOutcome& o : outcomes) summaries.push_back(summarise(o.layout, o.stats, from_step));
