@@ -74,8 +74,28 @@ std::optional<Suburb> parse_suburb(Diagnostics& d, const YAML::Node& node, const
   if (!map.ok()) return std::nullopt;
   const std::size_t before = d.size();
   const std::string name = name_of(map).value_or("");
-  const auto reference = map.number("reference", true);
-  if (reference) map.check("reference", *reference >= 0.0, "a reference >= 0 (drivers)", *reference);
+  // A number, or within a day a profile [[time_s, vehicles], ...] (the first value holds from the start).
+  std::optional<double> reference;
+  std::vector<std::pair<double, double>> profile;
+  if (map.has("reference") && map.node()["reference"].IsSequence()) {
+    const YAML::Node r = map.child("reference", true);
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      const auto time = r[i].IsSequence() && r[i].size() == 2 ? as_number(r[i][0]) : std::nullopt;
+      const auto value = r[i].IsSequence() && r[i].size() == 2 ? as_number(r[i][1]) : std::nullopt;
+      if (!time || !value || *value < 0.0 || (!profile.empty() && *time <= profile.back().first)) {
+        d.report(r[i].Mark(), map.key_path("reference"),
+                 fmt::format("expected a number, or a profile of [time_s, vehicles >= 0] pairs in increasing time; "
+                             "entry {} is {}", i, describe(r[i])));
+        continue;
+      }
+      profile.emplace_back(*time, *value);
+    }
+    if (r.size() == 0) map.report("reference", "expected a number or a non-empty list of [time_s, vehicles] pairs");
+    if (!profile.empty()) reference = profile.front().second;
+  } else {
+    reference = map.number("reference", true);
+    if (reference) map.check("reference", *reference >= 0.0, "a reference >= 0 (drivers)", *reference);
+  }
   const auto capacity = map.number("capacity", false);
   if (capacity) map.check("capacity", *capacity > 0.0, "a capacity > 0 (parking spaces)", *capacity);
   if (reference && capacity && *capacity > 0.0)
@@ -107,7 +127,8 @@ std::optional<Suburb> parse_suburb(Diagnostics& d, const YAML::Node& node, const
   if (d.size() != before || !reference || !controller || !filter) return std::nullopt;
   return Suburb{name, capacity, controller->kind, filter->kind, accept_unstable,
                 loop::SuburbControl{*reference, control::Controller(controller->system, limits, controller->feedforward),
-                                    filter->system, filter->start}};
+                                    filter->system, filter->start},
+                std::move(profile)};
 }
 
 // A per-location table {location: value}, every location present.
@@ -433,6 +454,7 @@ void parse_events(MapReader& top, const YAML::Node& root, Scenario& s, const std
     return;
   }
   const std::vector<std::string> suburbs = s.suburb_names();
+  const bool within_day = s.sumo && s.sumo->time_scale == sumo::TimeScale::within_day;
   std::vector<YAML::Node> class_nodes;
   for (const auto& c : root["classes"]) class_nodes.push_back(YAML::Clone(c));
   std::vector<double> reference = s.references();
@@ -443,10 +465,23 @@ void parse_events(MapReader& top, const YAML::Node& root, Scenario& s, const std
     MapReader event(d, list[i], fmt::format("events[{}]", i));
     if (!event.ok()) continue;
     const std::size_t before = d.size();
-    const long long step = event.integer("step", true).value_or(0);
-    event.check("step", step > static_cast<long long>(previous),
-                fmt::format("a step after {} (events come in step order, from step 1)", previous),
-                static_cast<double>(step));
+    long long step = 0;
+    if (within_day) {
+      // Within a day an event is timed; it applies from the first control period that starts at or after it.
+      const double time = event.number("time_s", true).value_or(0.0);
+      step = static_cast<long long>(std::ceil((time - s.sumo->peak_start_s) / s.sumo->control_period_s - 1e-9));
+      event.check("time_s", step > static_cast<long long>(previous) && time < s.sumo->day_end_s,
+                  fmt::format("a time after the period that starts at {} s and before day_end_s {} (events come in "
+                              "time order, after the first control period)",
+                              s.sumo->peak_start_s + static_cast<double>(previous) * s.sumo->control_period_s,
+                              s.sumo->day_end_s),
+                  time);
+    } else {
+      step = event.integer("step", true).value_or(0);
+      event.check("step", step > static_cast<long long>(previous),
+                  fmt::format("a step after {} (events come in step order, from step 1)", previous),
+                  static_cast<double>(step));
+    }
     previous = static_cast<std::size_t>(std::max(step, 0LL));
     bool references_changed = false;
     if (YAML::Node classes = event.child("classes", false); classes.IsDefined()) {
@@ -503,6 +538,8 @@ void parse_events(MapReader& top, const YAML::Node& root, Scenario& s, const std
     if (references_changed && d.size() == before) s.events.references.push_back({previous, reference, city_reference});
     if (YAML::Node caps = event.child("capacity", false); caps.IsDefined()) {
       if (!s.sumo) event.report("capacity", "expected a SUMO plant (an abstract plant has no parking areas)");
+      if (within_day)
+        event.report("capacity", "expected a day_to_day plant: SUMO cannot change a parking area's capacity while it runs");
       MapReader cm(d, caps, event.key_path("capacity"));
       for (const auto& l : locations)
         if (auto f = cm.number(l, false)) {
@@ -521,8 +558,56 @@ void parse_events(MapReader& top, const YAML::Node& root, Scenario& s, const std
     event.finish();
     if (d.size() == before) s.events.steps.push_back(previous);
   }
-  if (!s.events.empty() && s.sumo && s.sumo->time_scale == sumo::TimeScale::within_day)
-    top.report("events", "expected events on an abstract or day_to_day plant (within a day they would need times)");
+}
+
+// Within-day reference profiles become reference changes at the control periods they start in, merged
+// with the events' (a suburb with a profile takes no reference events).
+void add_reference_profiles(MapReader& top, const YAML::Node& root, Scenario& s) {
+  const bool any = std::any_of(s.suburbs.begin(), s.suburbs.end(), [](const Suburb& sub) { return !sub.reference_profile.empty(); });
+  if (!any) return;
+  if (!s.sumo || s.sumo->time_scale != sumo::TimeScale::within_day) {
+    for (std::size_t i = 0; i < s.suburbs.size(); ++i)
+      if (!s.suburbs[i].reference_profile.empty())
+        top.diagnostics().report(root["suburbs"][i]["reference"].Mark(), fmt::format("suburbs[{}].reference", i),
+                                 "expected a number: a reference profile [[time_s, vehicles], ...] needs a within_day SUMO plant");
+    return;
+  }
+  std::map<std::size_t, std::map<std::size_t, double>> changes;  // step -> suburb -> reference
+  for (std::size_t j = 0; j < s.suburbs.size(); ++j) {
+    const auto& profile = s.suburbs[j].reference_profile;
+    for (std::size_t i = 1; i < profile.size(); ++i) {
+      const auto step = static_cast<std::size_t>(
+          std::max(1.0, std::ceil((profile[i].first - s.sumo->peak_start_s) / s.sumo->control_period_s - 1e-9)));
+      changes[step][j] = profile[i].second;
+    }
+    for (const auto& r : s.events.references)
+      if (!profile.empty() && r.reference[j] != s.suburbs[j].control.reference) {
+        top.diagnostics().report(root["suburbs"][j]["reference"].Mark(), fmt::format("suburbs[{}].reference", j),
+                                 "expected either a reference profile or reference events for " + s.suburbs[j].name + ", not both");
+        return;
+      }
+  }
+  std::vector<loop::ReferencesFrom> merged;
+  loop::ReferencesFrom current{0, s.references(), s.city_control.reference.value_or(loop::kNoReference)};
+  auto event = s.events.references.begin();
+  std::set<std::size_t> steps;
+  for (const auto& [step, values] : changes) steps.insert(step);
+  for (const auto& r : s.events.references) steps.insert(r.step);
+  for (const std::size_t step : steps) {
+    if (event != s.events.references.end() && event->step == step) {
+      for (std::size_t j = 0; j < s.suburbs.size(); ++j)
+        if (s.suburbs[j].reference_profile.empty()) current.reference[j] = event->reference[j];
+      current.city = event->city;
+      ++event;
+    }
+    if (const auto it = changes.find(step); it != changes.end())
+      for (const auto& [j, value] : it->second) current.reference[j] = value;
+    current.step = step;
+    merged.push_back(current);
+    if (std::find(s.events.steps.begin(), s.events.steps.end(), step) == s.events.steps.end()) s.events.steps.push_back(step);
+  }
+  std::sort(s.events.steps.begin(), s.events.steps.end());
+  s.events.references = std::move(merged);
 }
 
 }  // namespace
@@ -643,6 +728,7 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
   if (d.empty()) {
     parse_policies(top, s);
     parse_events(top, root, s, locations);
+    add_reference_profiles(top, root, s);
   } else {
     top.child("policies", false), top.child("events", false);  // known keys; parsed once the rest is valid
   }

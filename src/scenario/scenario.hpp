@@ -24,7 +24,9 @@ struct Suburb {
   ControllerKind controller_kind;
   FilterKind filter_kind;
   bool accept_unstable = false;    // run even if Theorem 1's stability precondition fails
-  loop::SuburbControl control;
+  loop::SuburbControl control;     // its reference: the one in force at step 0
+  // A within-day reference profile r(t): (time of day in s, vehicles) from that time on, sorted.
+  std::vector<std::pair<double, double>> reference_profile;
 };
 
 // A policy a run may follow (`--policy NAME`): `controlled` (the suburbs' own controllers), `none`,

@@ -172,6 +172,13 @@ void SumoPlant::start_run(std::uint64_t run, random::Rng& rng) {
   if (settings_.time_scale == TimeScale::within_day) begin_day(0, rng);
 }
 
+void SumoPlant::change_classes(std::size_t k) {
+  if (const choice::ClassesFrom* change = choice::change_at(class_changes_, k)) {
+    random::Rng taste = *taste_rng_;  // the same drivers keep the same tastes
+    population_.emplace(change->classes, taste);
+  }
+}
+
 void SumoPlant::begin_day(std::size_t day, random::Rng& rng) {
   day_ = day;
   if (day == 0) {  // a run starts with the network as it is
@@ -180,10 +187,7 @@ void SumoPlant::begin_day(std::size_t day, random::Rng& rng) {
   }
   for (const CapacitiesFrom& change : capacity_changes_)
     if (change.step == day) apply_capacities(change);
-  if (const choice::ClassesFrom* change = choice::change_at(class_changes_, day)) {
-    random::Rng taste = *taste_rng_;  // the same drivers keep the same tastes
-    population_.emplace(change->classes, taste);
-  }
+  change_classes(day);
   traffic_->begin(day_options(day, sumo_seed_ + day));
   if (area_edge_.empty())
     for (const auto& [area, location] : area_location_) area_edge_[area] = traffic_->parking_area_edge(area);
@@ -390,6 +394,7 @@ void SumoPlant::step(std::size_t k, std::span<const double> offer, random::Rng& 
     totals.start_s = traffic_->time_s();
     advance_until(settings_.day_end_s, k, offer, rng, totals);
   } else {
+    if (k > 0) change_classes(k);  // within a day: commuters departing from this period on choose anew
     totals.start_s = traffic_->time_s();
     const double end_s = std::min(settings_.day_end_s, settings_.peak_start_s + static_cast<double>(k + 1) * settings_.control_period_s);
     advance_until(end_s, k, offer, rng, totals);

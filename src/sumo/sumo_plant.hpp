@@ -64,6 +64,8 @@ class SumoPlant final : public loop::Plant {
   };
   struct Totals;  // metric accumulators for one step
 
+  // The classes in force from step k (day-to-day: a day; within a day: a control period), if they change.
+  void change_classes(std::size_t k);
   void begin_day(std::size_t day, random::Rng& rng);
   void depart(Commuter& c, std::size_t k, std::span<const double> offer, random::Rng& rng, Totals& totals);
   void advance_until(double end_s, std::size_t k, std::span<const double> offer, random::Rng& rng,

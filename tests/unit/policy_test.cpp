@@ -187,5 +187,42 @@ TEST(Events, AfterAFareRiseFeedbackReturnsAndAFixedIncentiveDoesNot) {
   EXPECT_TRUE(fixed[0] > 3.0 * floor[0] || fixed[1] > 3.0 * floor[1]) << fixed[0] << " " << fixed[1];
 }
 
+// Within a day (control every 300 s from t = 0 here) events are timed, and a suburb's reference may be
+// a profile r(t): both become changes at the control periods they start in.
+TEST(Events, WithinADayEventsAreTimedAndReferencesFollowAProfile) {
+  std::string text = text_of("scenarios/small-within-day.yaml");
+  const std::string first = "    reference: 75\n";
+  text.replace(text.find(first), first.size(), "    reference: [[0, 40], [1500, 75], [2400, 90]]\n");
+  text += "events:\n  - time_s: 1000\n    classes: {combustion: {utility: {suburb1: -52.944}}}\n"
+          "  - time_s: 1800\n    suburbs: {suburb2: {reference: 80}}\n";
+  const scenario::Scenario s = parse_scenario(text, test_support::source_path("scenarios/x.yaml").string());
+  EXPECT_EQ(s.events.steps, (std::vector<std::size_t>{4, 5, 6, 8}));  // 1000 s -> period 4, 1500 -> 5, ...
+  ASSERT_EQ(s.events.classes.size(), 1U);
+  EXPECT_EQ(s.events.classes[0].step, 4U);
+  const loop::FeedbackLoop loop = s.feedback_loop();
+  EXPECT_EQ(loop.references_at(0), (std::vector<double>{40.0, 105.0}));
+  EXPECT_EQ(loop.references_at(5), (std::vector<double>{75.0, 105.0}));
+  EXPECT_EQ(loop.references_at(6), (std::vector<double>{75.0, 80.0}));
+  EXPECT_EQ(loop.references_at(8), (std::vector<double>{90.0, 80.0}));
+
+  const std::string path = test_support::source_path("scenarios/x.yaml").string();
+  const auto problem = [&](const std::string& t) {
+    try {
+      parse_scenario(t, path);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const std::string plain = text_of("scenarios/small-within-day.yaml");
+  EXPECT_NE(problem(plain + "events:\n  - {time_s: 600, capacity: {city: 0.5}}\n").find("SUMO cannot change"), std::string::npos);
+  EXPECT_NE(problem(plain + "events:\n  - {step: 3, suburbs: {suburb1: {reference: 5}}}\n").find("time_s"), std::string::npos);
+  EXPECT_NE(problem(plain + "events:\n  - {time_s: 90000, suburbs: {suburb1: {reference: 5}}}\n").find("before day_end_s"),
+            std::string::npos);
+  std::string abstract = text_of("scenarios/paper.yaml");
+  abstract.replace(abstract.find("reference: 25"), 13, "reference: [[0, 20], [600, 25]]");
+  EXPECT_NE(problem(abstract).find("needs a within_day SUMO plant"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace ergopark
