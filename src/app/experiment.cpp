@@ -9,6 +9,7 @@
 #include "loop/step_statistics.hpp"
 #include "scenario/input_error.hpp"
 #include "sumo/plant_factory.hpp"
+#include "sumo/step_totals.hpp"
 
 #include <Eigen/Core>
 #include <fmt/format.h>

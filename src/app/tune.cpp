@@ -6,6 +6,7 @@
 #include "scenario/input_error.hpp"
 #include "scenario/rewrite.hpp"
 #include "sumo/plant_factory.hpp"
+#include "sumo/step_totals.hpp"
 
 #include <Eigen/LU>
 #include <Eigen/QR>

@@ -64,11 +64,6 @@ std::map<std::string, int> parking_capacities(const std::filesystem::path& file)
 
 }  // namespace
 
-std::vector<std::string> metric_names() {
-  return {"vehicle_hours", "time_loss_h", "mean_trip_min", "cbd_vehicle_km", "cbd_mean_speed_kmh",
-          "cbd_halting",   "cbd_parked",  "search_time_h", "overflows",      "failed_parkings",
-          "teleports",     "co2_kg",      "fuel_l",        "incentive_paid"};
-}
 
 std::size_t periods_per_day(const SumoSettings& s) {
   return static_cast<std::size_t>(std::ceil((s.day_end_s - s.peak_start_s) / s.control_period_s - 1e-9));

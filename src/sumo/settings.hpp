@@ -64,8 +64,6 @@ struct CapacitiesFrom {
   std::map<std::string, int> capacities;  // parkingArea ID -> spaces
 };
 
-// The SUMO plant's metrics (signals metric.<name>), in order; see README.md "Congestion metrics".
-std::vector<std::string> metric_names();
 
 // Control steps in one within-day run: the day's length over the control period.
 std::size_t periods_per_day(const SumoSettings& settings);

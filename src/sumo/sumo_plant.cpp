@@ -27,20 +27,10 @@ std::string join(const std::vector<std::filesystem::path>& files) {
   return fmt::format("{}", fmt::join(names, ","));
 }
 
-// SUMO 1.15's HBEFA fuel consumption is in mg; petrol weighs about 745 g per litre.
-constexpr double kPetrolDensityMgPerLitre = 745e3;
 constexpr std::size_t kEmissionSampleSteps = 5;
 
 }  // namespace
 
-struct SumoPlant::Totals {
-  explicit Totals(std::size_t classes, std::size_t locations) : choices(classes * locations, 0.0), paid_for(locations, 0.0) {}
-  std::vector<double> choices;   // classes x locations, intended at departure
-  std::vector<double> paid_for;  // commuters who parked in each location
-  double start_s = 0.0, vehicle_s = 0.0, time_loss_s = 0.0, trip_s = 0.0, search_s = 0.0;
-  double cbd_vehicle_m = 0.0, cbd_vehicle_s = 0.0, cbd_halting_s = 0.0, co2_mg = 0.0, fuel_mg = 0.0;
-  std::size_t trips = 0, overflows = 0, failed = 0, teleports = 0;
-};
 
 SumoPlant::SumoPlant(SumoSettings settings, std::vector<std::string> suburbs, std::string city,
                      std::vector<choice::DriverClass> classes, std::optional<std::filesystem::path> outputs,
@@ -209,7 +199,7 @@ void SumoPlant::begin_day(std::size_t day, random::Rng& rng) {
   std::stable_sort(commuters_.begin(), commuters_.end(), [](const Commuter& a, const Commuter& b) { return a.depart_s < b.depart_s; });
 }
 
-void SumoPlant::depart(Commuter& c, std::size_t k, std::span<const double> offer, random::Rng& rng, Totals& totals) {
+void SumoPlant::depart(Commuter& c, std::size_t k, std::span<const double> offer, random::Rng& rng, StepTotals& totals) {
   const std::size_t cls = population_->class_of_driver(c.driver);
   const std::size_t n_locations = locations_.size();
   c.chosen_location = k == 0 ? choice::draw_location(std::span(initial_probabilities_).subspan(cls * n_locations, n_locations), rng)
@@ -250,7 +240,7 @@ void SumoPlant::depart(Commuter& c, std::size_t k, std::span<const double> offer
   c.en_route = true;
 }
 
-void SumoPlant::observe(double dt, Totals& totals) {
+void SumoPlant::observe(double dt, StepTotals& totals) {
   const double now = traffic_->time_s();
   for (const std::string& v : traffic_->parking_started()) {
     const auto it = vehicle_index_.find(v);
@@ -306,7 +296,7 @@ void SumoPlant::observe(double dt, Totals& totals) {
   }
 }
 
-void SumoPlant::give_up(Commuter& c, double now, Totals& totals) {
+void SumoPlant::give_up(Commuter& c, double now, StepTotals& totals) {
   totals.time_loss_s += traffic_->time_loss_s(c.vehicle);
   totals.search_s += now - c.reached_target_s;
   ++totals.failed;
@@ -316,7 +306,7 @@ void SumoPlant::give_up(Commuter& c, double now, Totals& totals) {
 }
 
 void SumoPlant::advance_until(double end_s, std::size_t k, std::span<const double> offer, random::Rng& rng,
-                              Totals& totals) {
+                              StepTotals& totals) {
   const double dt = settings_.step_length_s;
   while (traffic_->time_s() < end_s - 1e-9) {
     loop::throw_if_stop_requested();  // a SUMO day can take minutes: stop within a second
@@ -333,7 +323,7 @@ void SumoPlant::advance_until(double end_s, std::size_t k, std::span<const doubl
   }
 }
 
-void SumoPlant::finish_step(std::span<const double> offer, Totals& totals, const loop::PlantOutput& out,
+void SumoPlant::finish_step(std::span<const double> offer, StepTotals& totals, const loop::PlantOutput& out,
                             bool day_over) {
   const double now = traffic_->time_s();
   if (day_over) {
@@ -353,25 +343,12 @@ void SumoPlant::finish_step(std::span<const double> offer, Totals& totals, const
   if (day_over && outputs_) write_demand(day_);
   for (const auto& [area, location] : area_location_) out.occupancy[location] += traffic_->parked(area);
   std::copy(totals.choices.begin(), totals.choices.end(), out.choices.begin());
-  double paid = 0.0;
   // Incentives are paid at the suburbs; the City's fee (offer[M]) is charged, not paid.
-  for (std::size_t j = 0; j + 1 < out.occupancy.size(); ++j) paid += offer[j] * totals.paid_for[j];
-  const double duration_s = std::max(now - totals.start_s, settings_.step_length_s);
-  const double values[] = {totals.vehicle_s / 3600.0,
-                           totals.time_loss_s / 3600.0,
-                           totals.trips ? totals.trip_s / static_cast<double>(totals.trips) / 60.0 : 0.0,
-                           totals.cbd_vehicle_m / 1000.0,
-                           totals.cbd_vehicle_s > 0.0 ? totals.cbd_vehicle_m / totals.cbd_vehicle_s * 3.6 : 0.0,
-                           totals.cbd_halting_s / duration_s,
-                           out.occupancy.back(),
-                           totals.search_s / 3600.0,
-                           static_cast<double>(totals.overflows),
-                           static_cast<double>(totals.failed),
-                           static_cast<double>(totals.teleports),
-                           totals.co2_mg / 1e6,
-                           totals.fuel_mg / kPetrolDensityMgPerLitre,
-                           paid};
-  std::copy(std::begin(values), std::end(values), out.metrics.begin());
+  for (std::size_t j = 0; j + 1 < out.occupancy.size(); ++j) totals.incentive_paid += offer[j] * totals.paid_for[j];
+  totals.duration_s = std::max(now - totals.start_s, settings_.step_length_s);
+  totals.cbd_parked = out.occupancy.back();
+  const auto metrics = step_metrics();
+  for (std::size_t i = 0; i < metrics.size(); ++i) out.metrics[i] = metrics[i].value(totals);
 }
 
 void SumoPlant::measure(const loop::PlantOutput& out, std::span<double> measured) const {
@@ -387,7 +364,7 @@ void SumoPlant::measure(const loop::PlantOutput& out, std::span<double> measured
 }
 
 void SumoPlant::step(std::size_t k, std::span<const double> offer, random::Rng& rng, const loop::PlantOutput& out) {
-  Totals totals(classes_.size(), locations_.size());
+  StepTotals totals(classes_.size(), locations_.size());
   bool day_over = true;
   if (settings_.time_scale == TimeScale::day_to_day) {
     begin_day(k, rng);

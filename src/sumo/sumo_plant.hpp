@@ -17,6 +17,7 @@
 #include "choice/population.hpp"
 #include "loop/plant.hpp"
 #include "sumo/settings.hpp"
+#include "sumo/step_totals.hpp"
 #include "sumo/traffic.hpp"
 
 #include <filesystem>
@@ -62,18 +63,17 @@ class SumoPlant final : public loop::Plant {
     bool en_route = false;
     bool inserted = false;  // on the road (SUMO inserted it)
   };
-  struct Totals;  // metric accumulators for one step
 
   // The classes in force from step k (day-to-day: a day; within a day: a control period), if they change.
   void change_classes(std::size_t k);
   void begin_day(std::size_t day, random::Rng& rng);
-  void depart(Commuter& c, std::size_t k, std::span<const double> offer, random::Rng& rng, Totals& totals);
+  void depart(Commuter& c, std::size_t k, std::span<const double> offer, random::Rng& rng, StepTotals& totals);
   void advance_until(double end_s, std::size_t k, std::span<const double> offer, random::Rng& rng,
-                     Totals& totals);
-  void observe(double dt, Totals& totals);
-  void give_up(Commuter& c, double now, Totals& totals);  // settings_.search_limit_s reached
+                     StepTotals& totals);
+  void observe(double dt, StepTotals& totals);
+  void give_up(Commuter& c, double now, StepTotals& totals);  // settings_.search_limit_s reached
   // day_over: the day ends with this step, so commuters not parked by now failed to park.
-  void finish_step(std::span<const double> offer, Totals& totals, const loop::PlantOutput& out, bool day_over);
+  void finish_step(std::span<const double> offer, StepTotals& totals, const loop::PlantOutput& out, bool day_over);
   std::vector<std::string> day_options(std::size_t day, std::uint64_t sumo_seed) const;
   std::filesystem::path day_directory(std::size_t day) const;
   // The day's commuters as plain SUMO demand (fixed routes and parking stops), to replay the day in

@@ -1,0 +1,34 @@
+#pragma once
+// What the SUMO plant accumulates over one step (a day, or a control period within one), and the
+// congestion metrics it yields: each metric is declared once, its name (signal metric.<name>) beside
+// how its value follows from the totals, so names and values cannot drift apart. See README.md,
+// "Congestion metrics". Free of SUMO's headers: the CLI lays out the signals from the same table.
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace ergopark::sumo {
+
+struct StepTotals {
+  StepTotals(std::size_t classes, std::size_t locations) : choices(classes * locations, 0.0), paid_for(locations, 0.0) {}
+  std::vector<double> choices;   // classes x locations, intended at departure
+  std::vector<double> paid_for;  // commuters who parked in each location
+  double start_s = 0.0, duration_s = 0.0;  // the step's simulated span (at least one SUMO step)
+  double vehicle_s = 0.0, time_loss_s = 0.0, trip_s = 0.0, search_s = 0.0;
+  double cbd_vehicle_m = 0.0, cbd_vehicle_s = 0.0, cbd_halting_s = 0.0, co2_mg = 0.0, fuel_mg = 0.0;
+  double cbd_parked = 0.0;       // the City's occupancy at the step's end
+  double incentive_paid = 0.0;   // sum over suburbs of the incentive times the commuters who parked there
+  std::size_t trips = 0, overflows = 0, failed = 0, teleports = 0;
+};
+
+struct StepMetric {
+  std::string_view name;
+  double (*value)(const StepTotals&);
+};
+
+// Every metric, in signal order.
+std::span<const StepMetric> step_metrics();
+std::vector<std::string> metric_names();  // their names, in the same order
+
+}  // namespace ergopark::sumo
