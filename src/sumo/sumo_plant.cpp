@@ -354,6 +354,11 @@ void SumoPlant::finish_step(std::span<const double> offer, StepTotals& totals, c
 void SumoPlant::measure(const loop::PlantOutput& out, std::span<double> measured) const {
   if (settings_.feedback == Feedback::occupancy || next_departure_ == 0) {
     loop::Plant::measure(out, measured);  // nobody has committed yet: the (empty) occupancy is all there is
+    // The City is counted as the commuters who chose it (a cordon count): at capacity its parked cars
+    // stop rising and would hide the excess that a policy regulating the City must shed.
+    const std::size_t city = measured.size() - 1;
+    measured[city] = 0.0;
+    for (std::size_t c = 0; c < classes_.size(); ++c) measured[city] += out.choices[c * measured.size() + city];
     return;
   }
   std::fill(measured.begin(), measured.end(), 0.0);
