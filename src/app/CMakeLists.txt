@@ -3,7 +3,7 @@ add_library(ergopark_app arguments.cpp inputs.cpp output.cpp progress.cpp experi
 target_include_directories(ergopark_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(ergopark_app PRIVATE ERGOPARK_VERSION="${PROJECT_VERSION}")
 target_link_libraries(ergopark_app
-  PUBLIC ergopark_scenario ergopark_abstract ergopark_sumo_settings ergopark_loop ergopark_design nlohmann_json::nlohmann_json
+  PUBLIC ergopark_io ergopark_scenario ergopark_abstract ergopark_sumo_settings ergopark_loop ergopark_design nlohmann_json::nlohmann_json
   PRIVATE ergopark_options CLI11::CLI11 spdlog::spdlog fmt::fmt)
 
 if(ERGOPARK_MPI)

@@ -71,6 +71,10 @@ CLI::Validator host_port_check() {
 }
 
 sumo::Transport transport_for(bool gui, const std::optional<std::string>& connect) {
+  // sumo-gui without a display exits at once, and libtraci would wait a minute for it to listen.
+  const auto set = [](const char* name) { return std::getenv(name) && *std::getenv(name); };
+  if (gui && !set("DISPLAY") && !set("WAYLAND_DISPLAY"))
+    bad_argument("--gui", "no display to open sumo-gui on (neither DISPLAY nor WAYLAND_DISPLAY is set); run without --gui");
   return sumo::Transport{gui || connect.has_value(), gui ? "sumo-gui" : "sumo", connect};
 }
 

@@ -46,6 +46,7 @@ CLI::Validator positive_check(double max);
 CLI::Validator host_port_check();
 
 // How SUMO is reached: in-process libsumo, or libtraci to sumo-gui (gui) or to a running server.
+// Exit 2 for gui without a display.
 sumo::Transport transport_for(bool gui, const std::optional<std::string>& connect);
 
 // --out DIR of a new experiment: refused (exit 2) when it holds anything, since stale files of an

@@ -49,6 +49,7 @@ struct RunArgs {
   bool gui = false;
   std::optional<std::string> connect;
   std::vector<std::string> sumo_options;
+  std::optional<double> max_day_wall_s;
   std::optional<std::size_t> workers;
   std::optional<std::string> resume;
   std::string policy = "controlled";        // ensemble, run
@@ -56,10 +57,23 @@ struct RunArgs {
   std::optional<std::size_t> from_step;     // compare's window
 };
 
+// A SUMO scenario's every home routed to every parking area (SUMO's router, once): a pair with no route
+// fails a run on the first day that draws it, so all of them are named here instead (exit 2).
+void check_routes(const sumo::SumoSettings& settings) {
+  std::vector<Problem> problems;
+  const fs::path layout = settings.network.directory / "layout.json";
+  for (const sumo::UnreachablePair& p : sumo::unreachable_pairs(settings))
+    problems.push_back(Problem{layout.string(), 0, 0, "origins",
+                               fmt::format("no route from origin edge '{}' to parking area '{}' (on edge '{}') in {}",
+                                           p.origin, p.area, p.area_edge, settings.network.net_file.string())});
+  if (!problems.empty()) throw InputError(std::move(problems));
+}
+
 // Theorem 1's precondition (the blocks alone) and the linearised closed loop (blocks + drivers),
 // reported apart: the first can hold while the second herds, as with the paper's gains.
 int command_check(const std::string& path, bool json) {
   const scenario::Scenario s = scenario::load_scenario(path);
+  if (s.sumo) check_routes(*s.sumo);
   const LoopReport report = analyse_loop(s);
   if (json) {
     fmt::print("{}\n", report_json(s, report).dump(2));
@@ -108,6 +122,9 @@ RunSettings settings_for(const scenario::Scenario& s, const RunArgs& args, std::
   r.transport = transport_for(args.gui, args.connect);
   check_sumo_options("command line", args.sumo_options);
   r.sumo_options = args.sumo_options;
+  if (args.max_day_wall_s && !s.sumo)
+    bad_argument("--max-day-wall-s", "expected a SUMO scenario (an abstract step takes microseconds)");
+  r.max_day_wall_s = args.max_day_wall_s;
   return r;
 }
 
@@ -132,6 +149,7 @@ void refuse_with_resume(const RunArgs& args) {
   if (args.gui) given.push_back("--gui");
   if (args.connect) given.push_back("--connect");
   if (!args.sumo_options.empty()) given.push_back("--sumo-option");
+  if (args.max_day_wall_s) given.push_back("--max-day-wall-s");
   if (!given.empty())
     bad_argument("--resume", fmt::format("the checkpoint fixes scenario and settings; found also {}", fmt::join(given, ", ")));
 }
@@ -362,6 +380,10 @@ int run_cli(int argc, char** argv) {
     sub->add_option("--sumo-option", a.sumo_options, "SUMO scenarios: extra SUMO option words, passed through "
                                                       "(repeat: --sumo-option=--time-to-teleport --sumo-option=120)")
         ->allow_extra_args(false);
+    sub->add_option("--max-day-wall-s", a.max_day_wall_s,
+                    "SUMO scenarios: a day that takes longer than this (wall time, s) fails its run; finished runs "
+                    "are kept")
+        ->check(positive_check(1e6));
   };
   CLI::App* ensemble = app.add_subcommand("ensemble", "Run R independent runs of K steps (random initial conditions "
                                                       "per run); write per-step statistics across runs "

@@ -80,6 +80,7 @@ loop::PlantFactory plant_factory(const scenario::Scenario& s, const RunSettings&
   if (!s.sumo) return [&s] { return std::make_unique<abstract::AbstractPlant>(s.classes, std::nullopt, s.events.classes); };
   sumo::SumoSettings sumo = *s.sumo;
   sumo.transport = settings.transport;
+  sumo.max_day_wall_s = settings.max_day_wall_s;
   sumo.sumo_options.insert(sumo.sumo_options.end(), settings.sumo_options.begin(), settings.sumo_options.end());
   std::optional<fs::path> sumo_dir;
   if (settings.sumo_outputs) sumo_dir = out / "sumo";
@@ -157,6 +158,7 @@ void write_checkpoint(const std::string& scenario_path, const scenario::Scenario
                       {"sumo_outputs", settings.sumo_outputs},
                       {"trace", settings.trace},
                       {"sumo_options", settings.sumo_options},
+                      {"max_day_wall_s", settings.max_day_wall_s ? nlohmann::json(*settings.max_day_wall_s) : nlohmann::json()},
                       {"batches_merged", batches_merged}};
   // Merged statistics, bit-exact (JSON numbers round-trip doubles); none before the first batch.
   if (batches_merged > 0) j["statistics"] = loop::serialise(stats);
@@ -206,7 +208,9 @@ Outcome run_from(const scenario::Scenario& s, const std::string& scenario_path, 
                on_mpi()  ? "over MPI ranks"
                : s.sumo ? fmt::format("{} SUMO worker processes", std::min(settings.workers, settings.runs))
                         : fmt::format("{} threads", settings.threads));
-  Progress progress(days ? "days" : "steps", settings.runs * settings.steps, settings.quiet || !writes_outputs());
+  // A SUMO step (a day, or a period of one) takes seconds: each gets its line in a log.
+  Progress progress(days ? "days" : "steps", settings.runs * settings.steps, settings.quiet || !writes_outputs(),
+                    s.sumo.has_value());
   options.on_progress = [&progress](std::size_t done) { progress.update(done); };
 
   const auto start = std::chrono::steady_clock::now();
@@ -222,6 +226,18 @@ Outcome run_from(const scenario::Scenario& s, const std::string& scenario_path, 
     if (result.interrupted) throw loop::Interrupted();
     return Outcome{layout, std::move(result.stats)};
   }
+  if (result.error) {
+    // What finished is kept; if that fails too (a full disk), the failure that came first is the one
+    // reported, not the write that followed it.
+    try {
+      if (result.runs_merged > 0) write_results(s, scenario_path, policy, settings, out, layout, result, wall_s);
+      write_checkpoint(scenario_path, s, policy, settings, inputs, result.batches_merged, result.stats, out);
+      spdlog::warn("{} of {} runs finished and are in {}", result.runs_merged, settings.runs, out.string());
+    } catch (const std::exception& later) {
+      spdlog::warn("after the failure below, keeping what finished failed too: {}", later.what());
+    }
+    std::rethrow_exception(result.error);
+  }
   if (result.runs_merged > 0) write_results(s, scenario_path, policy, settings, out, layout, result, wall_s);
   if (result.complete) {
     if (settings.keep_checkpoint)
@@ -232,9 +248,12 @@ Outcome run_from(const scenario::Scenario& s, const std::string& scenario_path, 
     return Outcome{layout, std::move(result.stats)};
   }
   write_checkpoint(scenario_path, s, policy, settings, inputs, result.batches_merged, result.stats, out);
-  spdlog::warn("{} of {} runs finished and are in {}; continue with: {}", result.runs_merged, settings.runs,
-               out.string(), resume_command(settings, out));
-  if (result.error) std::rethrow_exception(result.error);
+  // A failure is not suggested a resume: runs are deterministic, so it would fail the same way (or
+  // refuse inputs changed to fix it). Nor is `run`, whose one run a resume starts again (trace marks run).
+  if (settings.trace) spdlog::warn("stopped; the finished steps of the run are in {}", (out / "trace.csv").string());
+  else
+    spdlog::warn("{} of {} runs finished and are in {}; continue with: {}", result.runs_merged, settings.runs,
+                 out.string(), resume_command(settings, out));
   throw loop::Interrupted();
 }
 
@@ -283,6 +302,13 @@ Outcome resume_experiment(const fs::path& out, bool quiet) {
   const auto connect = checkpoint_value<std::string>(j, "connect", "HOST:PORT or \"\"", file);
   settings.transport = transport_for(checkpoint_value<bool>(j, "gui", "true or false", file),
                                      connect.empty() ? std::nullopt : std::optional(connect));
+  // Absent from checkpoints written before the option existed: those runs had no limit.
+  const nlohmann::json max_day_wall_s = j.value("max_day_wall_s", nlohmann::json());
+  if (!max_day_wall_s.is_null()) {
+    if (!max_day_wall_s.is_number() || !(max_day_wall_s.get<double>() > 0.0))
+      refuse_checkpoint(file, "max_day_wall_s", "expected a number of seconds above 0 or null, found " + max_day_wall_s.dump());
+    settings.max_day_wall_s = max_day_wall_s.get<double>();
+  }
   settings.keep_checkpoint = checkpoint_value<bool>(j, "keep_checkpoint", "true or false", file);
   settings.resume_command = checkpoint_value<std::string>(j, "resume_command", "a command line", file);
   settings.quiet = quiet;

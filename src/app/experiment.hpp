@@ -25,6 +25,7 @@ struct RunSettings {
   bool trace = false;         // write every step of run 0 to DIR/trace.csv as it finishes
   sumo::Transport transport;
   std::vector<std::string> sumo_options;
+  std::optional<double> max_day_wall_s;  // SUMO: a day slower than this fails its run
   // compare: a finished policy keeps its checkpoint (until the comparison is written), and a stop
   // suggests `resume_command` instead of `ergopark ensemble --resume DIR`.
   bool keep_checkpoint = false;

@@ -2,28 +2,7 @@
 
 #include <fmt/format.h>
 
-#include <cstdio>
-#include <fstream>
-#include <stdexcept>
-#include <system_error>
-#include <unistd.h>
-
 namespace ergopark::app {
-
-void write_atomically(const std::filesystem::path& path, std::string_view content) {
-  const std::filesystem::path temporary = path.string() + fmt::format(".tmp.{}", ::getpid());
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out.write(content.data(), static_cast<std::streamsize>(content.size()));
-    out.flush();
-    if (!out) {
-      std::error_code ignored;
-      std::filesystem::remove(temporary, ignored);
-      throw std::runtime_error("cannot write " + path.string());
-    }
-  }
-  std::filesystem::rename(temporary, path);
-}
 
 std::string stats_csv(const loop::SignalLayout& layout, const loop::StepStatistics& stats) {
   fmt::memory_buffer out;

@@ -1,6 +1,6 @@
 #pragma once
-// The data ergopark writes. Every file is written to a temporary name beside its target and renamed,
-// so an interrupted run never leaves a truncated file behind.
+// The data ergopark writes (each file through io::write_atomically).
+#include "io/atomic_write.hpp"
 #include "loop/signals.hpp"
 #include "loop/step_statistics.hpp"
 
@@ -11,7 +11,7 @@
 
 namespace ergopark::app {
 
-void write_atomically(const std::filesystem::path& path, std::string_view content);
+using io::write_atomically;
 
 // Long form: step,signal,mean,std,min,max; std is the sample standard deviation across runs.
 std::string stats_csv(const loop::SignalLayout& layout, const loop::StepStatistics& stats);

@@ -7,8 +7,9 @@
 
 namespace ergopark::app {
 
-Progress::Progress(std::string unit, std::size_t total, bool quiet)
+Progress::Progress(std::string unit, std::size_t total, bool quiet, bool line_per_update)
     : unit_(std::move(unit)), total_(total), enabled_(!quiet), terminal_(::isatty(STDERR_FILENO) != 0),
+      line_per_update_(line_per_update && !terminal_),
       start_(std::chrono::steady_clock::now()), last_(start_) {}
 
 Progress::~Progress() { finish(); }
@@ -23,7 +24,9 @@ void Progress::update(std::size_t done) {
   if (!enabled_) return;
   std::lock_guard lock(mutex_);
   const auto now = std::chrono::steady_clock::now();
-  if (done < total_ && now - last_ < (terminal_ ? std::chrono::milliseconds(100) : std::chrono::seconds(1))) return;
+  if (done < total_ && !line_per_update_ &&
+      now - last_ < (terminal_ ? std::chrono::milliseconds(100) : std::chrono::seconds(1)))
+    return;
   last_ = now;
   draw(done);
 }

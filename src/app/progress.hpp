@@ -1,7 +1,8 @@
 #pragma once
 // Progress of a long run: done/total, rate and time left on stderr; silent when quiet. On a terminal
 // one line redrawn at most 10 times a second; otherwise (a log file, a batch job) a line of its own
-// at most once a second and at the end, so that a crawling SUMO day still shows a sign of life.
+// at most once a second and at the end, or with line_per_update one for every update (SUMO: every
+// finished day, so that a log shows each day of a slow run).
 #include <chrono>
 #include <mutex>
 #include <string>
@@ -10,7 +11,7 @@ namespace ergopark::app {
 
 class Progress {
  public:
-  Progress(std::string unit, std::size_t total, bool quiet);
+  Progress(std::string unit, std::size_t total, bool quiet, bool line_per_update = false);
   ~Progress();
   Progress(const Progress&) = delete;
   Progress& operator=(const Progress&) = delete;
@@ -25,6 +26,7 @@ class Progress {
   std::size_t total_;
   bool enabled_;
   bool terminal_;
+  bool line_per_update_;
   bool drawn_ = false;
   std::chrono::steady_clock::time_point start_, last_;
   std::mutex mutex_;

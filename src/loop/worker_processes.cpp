@@ -2,6 +2,7 @@
 
 #include "loop/interrupt.hpp"
 
+#include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
 #include <sys/prctl.h>
@@ -74,19 +75,62 @@ void send(int fd, Message type, std::uint64_t value, const void* payload = nullp
   ::_exit(0);
 }
 
+// A worker's standard error, passed on to the parent's as it comes, with its last line kept: a worker
+// that dies (an assertion, std::terminate, a crash) often says why there and nowhere else.
+class WorkerStderr {
+ public:
+  // Non-blocking: a process the worker started (sumo-gui) may hold the pipe open after the worker died.
+  explicit WorkerStderr(int fd) : fd_(fd) { ::fcntl(fd_, F_SETFL, ::fcntl(fd_, F_GETFL) | O_NONBLOCK); }
+  int fd() const { return fd_; }
+  // Passes on what is there; false when nothing was (closed at end of file).
+  bool pass_on() {
+    char buffer[4096];
+    const ssize_t n = fd_ < 0 ? 0 : ::read(fd_, buffer, sizeof buffer);
+    if (n < 0) return errno == EINTR;
+    if (n == 0) {
+      close();
+      return false;
+    }
+    write_all(STDERR_FILENO, buffer, static_cast<std::size_t>(n));
+    recent_.append(buffer, static_cast<std::size_t>(n));
+    if (recent_.size() > 2 * sizeof buffer) recent_.erase(0, recent_.size() - sizeof buffer);
+    return true;
+  }
+  void drain() {
+    while (pass_on()) {
+    }
+  }
+  void close() {
+    if (fd_ >= 0) ::close(fd_);
+    fd_ = -1;
+  }
+  std::string last_line() const {
+    const std::size_t end = recent_.find_last_not_of("\n ");
+    if (end == std::string::npos) return "";
+    const std::size_t newline = recent_.rfind('\n', end);
+    const std::size_t start = newline == std::string::npos ? 0 : newline + 1;
+    return recent_.substr(start, end + 1 - start);
+  }
+
+ private:
+  int fd_;
+  std::string recent_;  // the last few kB it wrote
+};
+
 // Why worker w (reaped with `status`) ended without a last message: a stop that killed it (SUMO may
 // have put back the default action of SIGINT/SIGTERM) is the stop, anything else a failure that names
-// its signal or exit status.
-std::exception_ptr death_of(std::size_t w, pid_t pid, int status) {
+// its signal or exit status, and the last line it wrote on its standard error.
+std::exception_ptr death_of(std::size_t w, pid_t pid, int status, const std::string& last_line) {
   const std::string who = "worker process " + std::to_string(w) + " (pid " + std::to_string(pid) + ")";
+  const std::string said = last_line.empty() ? "" : "; its last message: " + last_line;
   if (WIFSIGNALED(status)) {
     const int sig = WTERMSIG(status);
     if (stop_requested() && (sig == SIGINT || sig == SIGTERM)) return std::make_exception_ptr(Interrupted());
     return std::make_exception_ptr(std::runtime_error(who + " was killed by signal " + std::to_string(sig) + " (" +
-                                                      ::strsignal(sig) + ")"));
+                                                      ::strsignal(sig) + ")" + said));
   }
-  return std::make_exception_ptr(
-      std::runtime_error(who + " exited with status " + std::to_string(WEXITSTATUS(status)) + " before reporting"));
+  return std::make_exception_ptr(std::runtime_error(who + " exited with status " + std::to_string(WEXITSTATUS(status)) +
+                                                    " before reporting" + said));
 }
 
 }  // namespace
@@ -101,9 +145,10 @@ std::exception_ptr run_in_worker_processes(const FeedbackLoop& loop, const Plant
   std::vector<pid_t> pids;
   std::vector<pollfd> fds;      // results, worker -> parent
   std::vector<int> orders;      // batch indices, parent -> worker
+  std::vector<WorkerStderr> stderrs;
   for (std::size_t w = 0; w < workers; ++w) {
-    int results[2], commands[2];
-    if (::pipe(results) != 0 || ::pipe(commands) != 0)
+    int results[2], commands[2], errors[2];
+    if (::pipe(results) != 0 || ::pipe(commands) != 0 || ::pipe(errors) != 0)
       throw std::runtime_error(std::string("cannot create a pipe: ") + std::strerror(errno));
     const pid_t pid = ::fork();
     if (pid < 0) throw std::runtime_error(std::string("cannot start a worker process: ") + std::strerror(errno));
@@ -117,15 +162,21 @@ std::exception_ptr run_in_worker_processes(const FeedbackLoop& loop, const Plant
       std::signal(SIGINT, SIG_IGN);
       ::close(results[0]);
       ::close(commands[1]);
+      ::close(errors[0]);
+      ::dup2(errors[1], STDERR_FILENO);
+      ::close(errors[1]);
       for (const pollfd& other : fds) ::close(other.fd);
       for (int other : orders) ::close(other);
+      for (const WorkerStderr& other : stderrs) ::close(other.fd());
       work(results[1], commands[0], loop, make_plant, layout, options);
     }
     ::close(results[1]);
     ::close(commands[0]);
+    ::close(errors[1]);
     pids.push_back(pid);
     fds.push_back(pollfd{results[0], POLLIN, 0});
     orders.push_back(commands[1]);
+    stderrs.emplace_back(errors[0]);
   }
   // Batches go to whichever worker is free (SUMO runs vary in length); an order that cannot be sent
   // (no batches left, or a failure) closes the worker's order pipe, which ends it.
@@ -153,8 +204,15 @@ std::exception_ptr run_in_worker_processes(const FeedbackLoop& loop, const Plant
   };
   std::size_t open = fds.size();
   bool forwarded = false;
+  std::vector<pollfd> polled;  // the results, then the workers' standard errors
   while (open > 0) {
-    if (::poll(fds.data(), fds.size(), 100) < 0 && errno != EINTR) break;
+    polled = fds;
+    for (const WorkerStderr& e : stderrs) polled.push_back(pollfd{e.fd(), POLLIN, 0});
+    if (::poll(polled.data(), polled.size(), 100) < 0 && errno != EINTR) break;
+    for (std::size_t w = 0; w < workers; ++w) {
+      fds[w].revents = polled[w].revents;
+      if (polled[workers + w].revents & (POLLIN | POLLHUP | POLLERR)) stderrs[w].pass_on();
+    }
     if (stop_requested() && !forwarded) {
       // A signal that reached only this process (kill PID rather than the terminal's process group).
       for (pid_t pid : pids)
@@ -177,7 +235,8 @@ std::exception_ptr run_in_worker_processes(const FeedbackLoop& loop, const Plant
           int status = 0;
           ::waitpid(pid, &status, 0);
           pids[w] = -1;  // reaped: never signalled or waited for again
-          fail(death_of(w, pid, status));
+          stderrs[w].drain();  // a dead worker's pipe ends: all it said is there
+          fail(death_of(w, pid, status, stderrs[w].last_line()));
         }
         if (ok && h.type == Message::interrupted) fail(std::make_exception_ptr(Interrupted()));
         if (ok && h.type == Message::failed) fail(std::make_exception_ptr(std::runtime_error(std::string(payload.begin(), payload.end()))));
@@ -203,6 +262,10 @@ std::exception_ptr run_in_worker_processes(const FeedbackLoop& loop, const Plant
     if (o >= 0) ::close(o);
   for (pid_t pid : pids)
     if (pid > 0) ::waitpid(pid, nullptr, 0);
+  for (WorkerStderr& e : stderrs) {
+    e.drain();
+    e.close();
+  }
   return error;
 }
 

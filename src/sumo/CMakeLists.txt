@@ -7,9 +7,9 @@ target_include_directories(ergopark_sumo_settings PUBLIC ${PROJECT_SOURCE_DIR}/s
 target_link_libraries(ergopark_sumo_settings PUBLIC ergopark_loop ergopark_choice
                       PRIVATE ergopark_options nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 
-add_library(ergopark_sumo SHARED traffic_libsumo.cpp traffic_libtraci.cpp sumo_plant.cpp)
+add_library(ergopark_sumo SHARED traffic_libsumo.cpp traffic_libtraci.cpp sumo_plant.cpp reachability.cpp)
 target_include_directories(ergopark_sumo PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(ergopark_sumo
   PUBLIC ergopark_loop ergopark_choice ergopark_sumo_settings
-  PRIVATE ergopark_options SUMO::libsumo SUMO::libtraci fmt::fmt)
+  PRIVATE ergopark_io ergopark_options SUMO::libsumo SUMO::libtraci fmt::fmt)
 target_compile_definitions(ergopark_sumo_settings PRIVATE ERGOPARK_SUMO_LIBRARY="$<TARGET_FILE:ergopark_sumo>")

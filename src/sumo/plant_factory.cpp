@@ -4,24 +4,44 @@
 
 #include <cstdlib>
 #include <stdexcept>
+#include <string>
+#include <utility>
 
+// The library's entry points (defined in sumo_plant.cpp and reachability.cpp).
 extern "C" {
 using MakeSumoPlant = ergopark::loop::Plant* (*)(const ergopark::sumo::PlantRequest*);
+using FindUnreachablePairs = void (*)(const ergopark::sumo::SumoSettings*, std::vector<ergopark::sumo::UnreachablePair>*);
 }
 
 namespace ergopark::sumo {
+namespace {
 
-std::unique_ptr<loop::Plant> make_sumo_plant(const PlantRequest& request) {
-  static const MakeSumoPlant make = [] {
+// The SUMO plant library's symbol `name`, loading the library on first use.
+void* plant_library_symbol(const char* name) {
+  static const std::pair<void*, std::string> library = [] {
     const char* override_path = std::getenv("ERGOPARK_SUMO_PLUGIN");
     const std::string path = override_path ? override_path : ERGOPARK_SUMO_LIBRARY;
-    void* library = ::dlopen(path.c_str(), RTLD_NOW | RTLD_GLOBAL);
-    if (!library) throw std::runtime_error(std::string("cannot load the SUMO plant: ") + ::dlerror());
-    auto* entry = reinterpret_cast<MakeSumoPlant>(::dlsym(library, "ergopark_make_sumo_plant"));
-    if (!entry) throw std::runtime_error(path + ": no ergopark_make_sumo_plant");
-    return entry;
+    void* handle = ::dlopen(path.c_str(), RTLD_NOW | RTLD_GLOBAL);
+    if (!handle) throw std::runtime_error(std::string("cannot load the SUMO plant: ") + ::dlerror());
+    return std::pair{handle, path};
   }();
+  void* entry = ::dlsym(library.first, name);
+  if (!entry) throw std::runtime_error(library.second + ": no " + name);
+  return entry;
+}
+
+}  // namespace
+
+std::unique_ptr<loop::Plant> make_sumo_plant(const PlantRequest& request) {
+  static const auto make = reinterpret_cast<MakeSumoPlant>(plant_library_symbol("ergopark_make_sumo_plant"));
   return std::unique_ptr<loop::Plant>(make(&request));
+}
+
+std::vector<UnreachablePair> unreachable_pairs(const SumoSettings& settings) {
+  const auto find = reinterpret_cast<FindUnreachablePairs>(plant_library_symbol("ergopark_unreachable_pairs"));
+  std::vector<UnreachablePair> pairs;
+  find(&settings, &pairs);
+  return pairs;
 }
 
 }  // namespace ergopark::sumo

@@ -55,6 +55,9 @@ struct SumoSettings {
   std::map<std::string, std::string> vehicle_types;  // class -> SUMO vType
   std::vector<std::string> sumo_options;             // passed through to SUMO
   Transport transport;
+  // A day that takes longer than this in wall time fails its run (--max-day-wall-s): a SUMO day can
+  // crawl for hours (parking search in a gridlock) with nothing to show for it. None: no limit.
+  std::optional<double> max_day_wall_s;
 };
 
 // Parking capacities from a day on (events: a car park closes, a suburb adds spaces): every parking

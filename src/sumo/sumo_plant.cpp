@@ -1,5 +1,6 @@
 #include "sumo/sumo_plant.hpp"
 
+#include "io/atomic_write.hpp"
 #include "loop/interrupt.hpp"
 #include "sumo/plant_factory.hpp"
 
@@ -8,7 +9,7 @@
 
 #include <stdlib.h>  // mkdtemp
 
-#include <cstdio>
+#include <utility>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -26,6 +27,12 @@ std::string join(const std::vector<std::filesystem::path>& files) {
   for (const auto& f : files) names.push_back(f.string());
   return fmt::format("{}", fmt::join(names, ","));
 }
+
+// SUMO's own outputs of a day: its option and the file. SUMO writes them as the day runs, under the
+// name with kUnfinished appended; they are renamed once SUMO has closed them at the end of the day.
+constexpr std::pair<const char*, const char*> kSumoOutputs[] = {
+    {"--summary-output", "summary.xml"}, {"--tripinfo-output", "tripinfo.xml"}, {"--statistic-output", "statistics.xml"}};
+constexpr const char* kUnfinished = ".part";
 
 // SUMO 1.15's HBEFA fuel consumption is in mg; petrol weighs about 745 g per litre.
 constexpr double kPetrolDensityMgPerLitre = 745e3;
@@ -57,6 +64,12 @@ SumoPlant::SumoPlant(SumoSettings settings, std::vector<std::string> suburbs, st
 }
 
 SumoPlant::~SumoPlant() {
+  traffic_->end();  // SUMO closes the last finished day's outputs
+  try {
+    publish_outputs();
+  } catch (const std::exception&) {
+    // A rename that failed leaves the file under its unfinished name, which says what it is.
+  }
   std::error_code ignored;
   if (scratch_) std::filesystem::remove_all(*scratch_, ignored);
 }
@@ -93,7 +106,7 @@ void SumoPlant::apply_capacities(const CapacitiesFrom& change) {
   }
   rewritten.append(last, xml.cend());
   const std::filesystem::path file = directory / fmt::format("parking-from-day{}.add.xml", change.step);
-  std::ofstream(file, std::ios::binary) << rewritten;
+  io::write_atomically(file, rewritten);
   additional_files_ = settings_.network.additional_files;
   additional_files_[1] = file;
   for (const auto& [area, spaces] : change.capacities) capacities_[area] = spaces;
@@ -123,12 +136,16 @@ void SumoPlant::write_demand(std::size_t day) const {
     fmt::format_to(std::back_inserter(xml), "    </vehicle>\n");
   }
   fmt::format_to(std::back_inserter(xml), "</routes>\n");
-  const std::filesystem::path file = day_directory(day) / "demand.rou.xml";
-  const std::filesystem::path temporary = file.string() + ".tmp";
-  std::FILE* out = std::fopen(temporary.c_str(), "wb");
-  if (!out || std::fwrite(xml.data(), 1, xml.size(), out) != xml.size() || std::fclose(out) != 0)
-    throw std::runtime_error("cannot write " + file.string());
-  std::filesystem::rename(temporary, file);
+  io::write_atomically(day_directory(day) / "demand.rou.xml", std::string_view(xml.data(), xml.size()));
+}
+
+void SumoPlant::publish_outputs() {
+  if (!closing_outputs_) return;
+  const std::filesystem::path dir = *std::exchange(closing_outputs_, std::nullopt);
+  for (const auto& [option, file] : kSumoOutputs) {
+    std::error_code missing;  // SUMO writes some outputs only if the day had something to say
+    std::filesystem::rename(dir / (std::string(file) + kUnfinished), dir / file, missing);
+  }
 }
 
 std::vector<std::string> SumoPlant::day_options(std::size_t day, std::uint64_t sumo_seed) const {
@@ -137,23 +154,30 @@ std::vector<std::string> SumoPlant::day_options(std::size_t day, std::uint64_t s
                                    join(n.route_files), "--seed", std::to_string(sumo_seed), "--step-length",
                                    fmt::format("{}", settings_.step_length_s), "--no-step-log", "true",
                                    "--duration-log.disable", "true"};
+  std::vector<std::size_t> output_files;  // indices of the output file names, which SUMO gets unfinished
   if (outputs_) {
     const std::filesystem::path dir = day_directory(day);
     std::filesystem::create_directories(dir);
-    for (auto [option, file] : {std::pair{"--summary-output", "summary.xml"}, {"--tripinfo-output", "tripinfo.xml"},
-                                {"--statistic-output", "statistics.xml"}})
-      options.insert(options.end(), {option, (dir / file).string()});
+    for (const auto& [option, file] : kSumoOutputs) {
+      options.push_back(option);
+      output_files.push_back(options.size());
+      options.push_back((dir / file).string());
+    }
     options.insert(options.end(), {"--tripinfo-output.write-unfinished", "true"});
   } else {
     options.insert(options.end(), {"--no-warnings", "true"});
   }
   options.insert(options.end(), settings_.sumo_options.begin(), settings_.sumo_options.end());
   if (outputs_) {
-    // The exact options of the day, one per line: with demand.rou.xml added to -r they replay the day.
-    std::FILE* f = std::fopen((day_directory(day) / "sumo_options.txt").c_str(), "wb");
-    if (f) {
-      for (const auto& o : options) std::fprintf(f, "%s\n", o.c_str());
-      std::fclose(f);
+    // The options of the day, one per line, with the outputs' final names: with demand.rou.xml added
+    // to -r they replay the day.
+    std::string text;
+    for (const auto& o : options) text += o + "\n";
+    io::write_atomically(day_directory(day) / "sumo_options.txt", text);
+    for (const std::size_t i : output_files) {
+      options[i] += kUnfinished;
+      // Whatever sits there (an earlier attempt's, or a planted symlink) goes: SUMO creates its own.
+      std::filesystem::remove(options[i]);
     }
   }
   return options;
@@ -174,6 +198,7 @@ void SumoPlant::start_run(std::uint64_t run, random::Rng& rng) {
 
 void SumoPlant::begin_day(std::size_t day, random::Rng& rng) {
   day_ = day;
+  day_wall_start_ = std::chrono::steady_clock::now();
   if (day == 0) {  // a run starts with the network as it is
     capacities_ = settings_.network.capacities;
     additional_files_ = settings_.network.additional_files;
@@ -185,6 +210,7 @@ void SumoPlant::begin_day(std::size_t day, random::Rng& rng) {
     population_.emplace(change->classes, taste);
   }
   traffic_->begin(day_options(day, sumo_seed_ + day));
+  publish_outputs();  // the begin closed the previous day's
   if (area_edge_.empty())
     for (const auto& [area, location] : area_location_) area_edge_[area] = traffic_->parking_area_edge(area);
   route_ids_.clear();  // routes live in one simulation; their edges are kept for the run
@@ -235,7 +261,8 @@ void SumoPlant::depart(Commuter& c, std::size_t k, std::span<const double> incen
       const std::string& origin = settings_.network.origins[c.home];
       edges->second = traffic_->route(origin, area_edge_.at(c.chosen_area));
       if (edges->second.empty())
-        throw SumoError(fmt::format("no route from origin edge '{}' to parking area '{}'", origin, c.chosen_area));
+        throw SumoError(fmt::format("no route from origin edge '{}' to parking area '{}' (`ergopark check` names "
+                                    "every such pair)", origin, c.chosen_area));
     }
     traffic_->add_route(route->second, edges->second);
   }
@@ -316,6 +343,7 @@ void SumoPlant::advance_until(double end_s, std::size_t k, std::span<const doubl
   const double dt = settings_.step_length_s;
   while (traffic_->time_s() < end_s - 1e-9) {
     loop::throw_if_stop_requested();  // a SUMO day can take minutes: stop within a second
+    check_day_wall_time();
     const double now = traffic_->time_s();
     for (; next_departure_ < commuters_.size() && commuters_[next_departure_].depart_s <= now; ++next_departure_) {
       depart(commuters_[next_departure_], k, incentive, rng, totals);
@@ -327,6 +355,15 @@ void SumoPlant::advance_until(double end_s, std::size_t k, std::span<const doubl
     // A day ends early once every commuter has parked (or given up): nothing left to measure.
     if (settings_.time_scale == TimeScale::day_to_day && next_departure_ == commuters_.size() && en_route_.empty()) break;
   }
+}
+
+void SumoPlant::check_day_wall_time() const {
+  if (!settings_.max_day_wall_s) return;
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - day_wall_start_).count();
+  if (wall_s <= *settings_.max_day_wall_s) return;
+  throw SumoError(fmt::format("SUMO day {} of run {} took longer than --max-day-wall-s {} s of wall time (it had "
+                              "simulated {:.0f} of {:.0f} s); that run is failed",
+                              day_, run_, *settings_.max_day_wall_s, traffic_->time_s(), settings_.day_end_s));
 }
 
 void SumoPlant::finish_step(std::span<const double> incentive, Totals& totals, const loop::PlantOutput& out,
@@ -346,7 +383,10 @@ void SumoPlant::finish_step(std::span<const double> incentive, Totals& totals, c
       }
     }
   }
-  if (day_over && outputs_) write_demand(day_);
+  if (day_over && outputs_) {
+    write_demand(day_);
+    closing_outputs_ = day_directory(day_);
+  }
   for (const auto& [area, location] : area_location_) out.occupancy[location] += traffic_->parked(area);
   std::copy(totals.choices.begin(), totals.choices.end(), out.choices.begin());
   double paid = 0.0;

@@ -19,6 +19,7 @@
 #include "sumo/settings.hpp"
 #include "sumo/traffic.hpp"
 
+#include <chrono>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -77,7 +78,13 @@ class SumoPlant final : public loop::Plant {
   // The day's commuters as plain SUMO demand (fixed routes and parking stops), to replay the day in
   // sumo or sumo-gui without ergopark, and as the floor of the overhead benchmark.
   void write_demand(std::size_t day) const;
+  // Gives a finished day's SUMO outputs their final names, once SUMO has closed them (at the next
+  // day's begin, or the plant's end); a day cut short keeps them under their unfinished names.
+  void publish_outputs();
+  std::optional<std::filesystem::path> closing_outputs_;  // the finished day whose outputs SUMO holds open
   std::size_t day_ = 0;
+  std::chrono::steady_clock::time_point day_wall_start_;  // when begin_day began, for max_day_wall_s
+  void check_day_wall_time() const;  // throws SumoError once the day has taken max_day_wall_s
 
   SumoSettings settings_;
   std::vector<std::string> locations_;  // suburbs then city

@@ -11,7 +11,9 @@ namespace {
 // terminal), and a failure's message quotes SUMO's "Error:" lines from it. The file is created by
 // mkstemp (O_EXCL: no planted name or symlink is followed) in a directory of mode 0700 from mkdtemp, and
 // both are unlinked at once: the open descriptor is the only way to the file, and a worker that crashes
-// or is killed leaves nothing behind.
+// or is killed leaves nothing behind. A crash (or an abort: an assertion, std::terminate) while
+// capturing would take the process's last words with the file, so a fatal signal first copies the
+// file's tail to the stderr it replaced.
 class StderrCapture {
  public:
   StderrCapture() {
@@ -23,10 +25,21 @@ class StderrCapture {
     ::rmdir(dir.c_str());
     if (fd_ < 0) return;
     std::fflush(stderr);
-    saved_ = ::dup(STDERR_FILENO);
+    saved_ = ::fcntl(STDERR_FILENO, F_DUPFD_CLOEXEC, 0);
+    ::fcntl(fd_, F_SETFD, FD_CLOEXEC);
     ::dup2(fd_, STDERR_FILENO);
+    active_fd_ = fd_;
+    active_saved_ = saved_;
+    struct sigaction pass_on {};
+    pass_on.sa_handler = pass_on_and_die;
+    pass_on.sa_flags = SA_RESETHAND | SA_NODEFER;
+    for (std::size_t i = 0; i < std::size(kFatal); ++i) ::sigaction(kFatal[i], &pass_on, &previous_[i]);
   }
   ~StderrCapture() {
+    if (saved_ >= 0)
+      for (std::size_t i = 0; i < std::size(kFatal); ++i) ::sigaction(kFatal[i], &previous_[i], nullptr);
+    active_fd_ = -1;
+    active_saved_ = -1;
     std::fflush(stderr);
     if (saved_ >= 0) {
       ::dup2(saved_, STDERR_FILENO);
@@ -63,8 +76,26 @@ class StderrCapture {
   }
 
  private:
+  static constexpr int kFatal[] = {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT};
+  // What the handler needs, as plain ints (one Traffic, hence one capture, per process).
+  static inline volatile int active_fd_ = -1, active_saved_ = -1;
+  // Async-signal-safe only: fstat, pread, write; SA_RESETHAND put back the default action for raise.
+  static void pass_on_and_die(int sig) {
+    struct stat file {};
+    if (active_fd_ >= 0 && ::fstat(active_fd_, &file) == 0) {
+      char tail[4096];
+      const off_t at = file.st_size > static_cast<off_t>(sizeof tail) ? file.st_size - static_cast<off_t>(sizeof tail) : 0;
+      const ssize_t n = ::pread(active_fd_, tail, sizeof tail, at);
+      if (n > 0 && ::write(active_saved_, tail, static_cast<std::size_t>(n)) < 0) {
+        // nowhere left to say it
+      }
+    }
+    ::raise(sig);
+  }
+
   int fd_ = -1;     // the capture file
   int saved_ = -1;  // the stderr it replaced
+  struct sigaction previous_[std::size(kFatal)] {};
 };
 
 // SUMO answers INVALID_DOUBLE_VALUE (-2^30) for a vehicle off the road (teleporting): it emits

@@ -1,6 +1,8 @@
 #include "sumo/traffic.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -8,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <sstream>
 
 #include <libsumo/libtraci.h>
@@ -22,12 +25,23 @@ struct TraciTarget {
 };
 TraciTarget traci_target;
 
+// A server you started is listening already: a few tries (a second apart) are enough, and a closed
+// port is reported in seconds, not after libtraci's default of 60.
+constexpr int kConnectTries = 5;
+
 void start_sumo(const std::vector<std::string>& options) {
   if (traci_target.connect) {
     const std::string& where = *traci_target.connect;
     const auto colon = where.rfind(':');
     if (colon == std::string::npos) throw std::invalid_argument("expected host:port, found '" + where + "'");
-    libtraci::Simulation::init(std::stoi(where.substr(colon + 1)), 60, where.substr(0, colon));
+    try {
+      libtraci::Simulation::init(std::stoi(where.substr(colon + 1)), kConnectTries, where.substr(0, colon));
+    } catch (const std::exception&) {
+      // libtraci's own text after its last try is "send failed: Broken pipe", which misleads.
+      throw std::runtime_error("cannot connect to " + where + " (" + std::to_string(kConnectTries) +
+                               " tries, a second apart); is `sumo --remote-port " + where.substr(colon + 1) +
+                               "` running there?");
+    }
     libtraci::Simulation::load(options);
     return;
   }

@@ -6,7 +6,11 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <arpa/inet.h>
 #include <fcntl.h>
+#include <netinet/in.h>
+#include <sys/resource.h>
+#include <sys/socket.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -521,5 +525,185 @@ TEST(InterruptSumo, ResumeRefusesAChangedNetworkFile) {
       << read(p.stderr_file);
 }
 
+
+// A worker that dies says why on its standard error (an assertion, std::terminate): that last message
+// reaches the user in the error line, with the signal (the plant library here prints and aborts).
+TEST(Worker, DyingWorkersLastMessageReachesTheUser) {
+  const fs::path dir = fresh("dying_worker");
+  setenv("ERGOPARK_SUMO_PLUGIN", ERGOPARK_DYING_PLANT, 1);
+  const Process p = start({"ensemble", test_support::source_path("scenarios/small.yaml").string(), "--runs", "2",
+                           "--days", "1", "--workers", "1", "-q", "--out", dir.string()},
+                          "dying_worker");
+  unsetenv("ERGOPARK_SUMO_PLUGIN");
+  EXPECT_EQ(wait_exit(p), 1);
+  const std::string err = read(p.stderr_file);
+  const auto error_line = err.find("error: ");
+  ASSERT_NE(error_line, std::string::npos) << err;
+  EXPECT_NE(err.find("killed by signal 6", error_line), std::string::npos) << err;
+  EXPECT_NE(err.find("its last message: dying_plant: cannot go on without a network", error_line), std::string::npos) << err;
+  EXPECT_EQ(err.find("--resume"), std::string::npos) << "a failure is not suggested a resume: " << err;
+}
+
+// A full disk (here a file size limit, which fails writes the same way) is reported as the write that
+// failed first, with the system's reason, not as a later write of what finished.
+TEST(Io, FullDiskNamesTheWriteThatFailedFirst) {
+  const fs::path dir = fresh("full_disk");
+  rlimit previous{};
+  getrlimit(RLIMIT_FSIZE, &previous);
+  const rlimit small{200 * 1024, previous.rlim_max};
+  // The first checkpoint (with the statistics of 1000 steps) exceeds the limit; so would stats.csv.
+  setrlimit(RLIMIT_FSIZE, &small);
+  const auto old_handler = signal(SIGXFSZ, SIG_IGN);  // inherited: a write past the limit fails with EFBIG
+  const Process p = start({"ensemble", test_support::source_path("scenarios/paper.yaml").string(), "--runs", "64",
+                           "--steps", "1000", "--threads", "1", "-q", "--out", dir.string()},
+                          "full_disk");
+  signal(SIGXFSZ, old_handler);
+  setrlimit(RLIMIT_FSIZE, &previous);
+  EXPECT_EQ(wait_exit(p), 1);
+  const std::string err = read(p.stderr_file);
+  const auto error_line = err.find("error: ");
+  ASSERT_NE(error_line, std::string::npos) << err;
+  EXPECT_NE(err.find("error: cannot write " + (dir / "checkpoint.json").string() + " (write): File too large", error_line),
+            std::string::npos) << err;
+  EXPECT_NE(err.find("stats.csv"), std::string::npos) << "the later failure is a warning: " << err;
+  EXPECT_FALSE(has_temporaries(dir));
+}
+
+// --gui where there is no display fails at once, before anything is created (sumo-gui would exit
+// and libtraci wait a minute for it).
+TEST(BadInput, GuiWithoutADisplayIsRefusedAtOnce) {
+  const fs::path dir = fresh("no_display");
+  const std::string display = getenv("DISPLAY") ? getenv("DISPLAY") : "";
+  unsetenv("DISPLAY");
+  const Process p = start({"run", test_support::source_path("scenarios/small.yaml").string(), "--out", dir.string(),
+                           "--gui"}, "no_display");
+  if (!display.empty()) setenv("DISPLAY", display.c_str(), 1);
+  EXPECT_EQ(wait_exit(p), 2);
+  EXPECT_NE(read(p.stderr_file).find("--gui: no display to open sumo-gui on"), std::string::npos) << read(p.stderr_file);
+  EXPECT_FALSE(fs::exists(dir));
+}
+
+// --max-day-wall-s only makes sense where a step is a SUMO day.
+TEST(BadInput, MaxDayWallTimeNeedsASumoScenario) {
+  const fs::path dir = fresh("wall_abstract");
+  const Process p = start({"ensemble", test_support::source_path("scenarios/paper.yaml").string(), "--out", dir.string(),
+                           "--max-day-wall-s", "5"}, "wall_abstract");
+  EXPECT_EQ(wait_exit(p), 2);
+  EXPECT_NE(read(p.stderr_file).find("--max-day-wall-s: expected a SUMO scenario"), std::string::npos) << read(p.stderr_file);
+  EXPECT_FALSE(fs::exists(dir));
+}
+
+// A home that cannot reach an area is found by `check`, every such pair at once (exit 2), not on the day
+// a run first draws it. Here the one road out of the west homes' ring (hwa_hwm) admits no cars, so none
+// of its 4 homes reaches any of the 8 areas: 32 pairs.
+TEST(SumoFailure, CheckNamesEveryUnreachablePair) {
+  const fs::path dir = fresh("unreachable");
+  const fs::path scenario = small_copy(dir, [](nlohmann::json&) {});
+  const fs::path net = dir / "networks/small/small.net.xml";
+  std::string text = read(net);
+  const std::string lane = "<lane id=\"hwa_hwm_0\"";
+  const std::size_t at = text.find(lane);
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, lane.size(), lane + " disallow=\"passenger\"");
+  std::ofstream(net, std::ios::trunc) << text;
+  const Process p = start({"check", scenario.string()}, "unreachable");
+  EXPECT_EQ(wait_exit(p), 2);
+  const std::string err = read(p.stderr_file);
+  std::size_t pairs = 0;
+  for (std::size_t at = err.find("no route from origin edge"); at != std::string::npos;
+       at = err.find("no route from origin edge", at + 1))
+    ++pairs;
+  EXPECT_EQ(pairs, 32U) << err;
+  for (const std::string pair : {"'hwb_hwa' to parking area 'pa_cbd_0'", "'hwc_hwe' to parking area 'pa_s2'"})
+    EXPECT_NE(err.find(pair), std::string::npos) << pair << ": " << err;
+  EXPECT_EQ(err.find("'hxb_hxa'"), std::string::npos) << "an east home reaches every area: " << err;
+  EXPECT_NE(err.find("layout.json: origins: "), std::string::npos) << err;
+  EXPECT_EQ(run({"check", test_support::source_path("scenarios/small.yaml").string()}, "reachable"), 0)
+      << read(fs::temp_directory_path() / "ergopark_faults_reachable.stderr");
+}
+
+// A day slower than --max-day-wall-s fails its run with a message saying so (exit 1), keeps the
+// checkpoint and suggests no resume (it would crawl again).
+TEST(SumoFailure, DaySlowerThanMaxDayWallTimeFailsItsRun) {
+  const fs::path dir = fresh("slow_day");
+  const Process p = start({"ensemble", test_support::source_path("scenarios/small.yaml").string(), "--runs", "1",
+                           "--days", "2", "--workers", "1", "-q", "--out", dir.string(), "--max-day-wall-s", "0.01"},
+                          "slow_day");
+  EXPECT_EQ(wait_exit(p), 1);
+  const std::string err = read(p.stderr_file);
+  EXPECT_NE(err.find("error: SUMO day 0 of run 0 took longer than --max-day-wall-s 0.01 s of wall time"),
+            std::string::npos) << err;
+  EXPECT_EQ(err.find("--resume"), std::string::npos) << err;
+  ASSERT_TRUE(fs::exists(dir / "checkpoint.json"));
+  EXPECT_EQ(nlohmann::json::parse(read(dir / "checkpoint.json")).at("max_day_wall_s"), 0.01);
+}
+
+// --connect to a port where nothing listens ends in seconds with a message naming it (libtraci alone
+// retried for a minute, then said "send failed: Broken pipe").
+TEST(SumoFailure, ConnectToAClosedPortFailsPromptly) {
+  const fs::path dir = fresh("closed_port");
+  // A port nothing listens on: bound, named, released.
+  const int s = socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  ASSERT_EQ(bind(s, reinterpret_cast<sockaddr*>(&address), sizeof address), 0);
+  socklen_t length = sizeof address;
+  getsockname(s, reinterpret_cast<sockaddr*>(&address), &length);
+  close(s);
+  const std::string where = "127.0.0.1:" + std::to_string(ntohs(address.sin_port));
+  const auto begun = std::chrono::steady_clock::now();
+  const Process p = start({"run", test_support::source_path("scenarios/small.yaml").string(), "--out", dir.string(),
+                           "--connect", where, "-q"}, "closed_port");
+  EXPECT_EQ(wait_exit(p), 1);
+  // Not a timing test: 30 s is half of what libtraci alone waited.
+  EXPECT_LT(std::chrono::steady_clock::now() - begun, 30s);
+  const std::string err = read(p.stderr_file);
+  EXPECT_NE(err.find("cannot connect to " + where), std::string::npos) << err;
+  EXPECT_EQ(err.find("Broken pipe"), std::string::npos) << err;
+}
+
+// SUMO's own outputs of a day get their names only once the day is over: an interrupted run leaves
+// the day it was in under *.part and every earlier day complete. Files ergopark writes there are never
+// written through a planted symlink (sumo_options.txt, demand.rou.xml's temporary, SUMO's .part).
+// Off a terminal, each finished day is logged on a line of its own; `run` suggests no resume.
+TEST(InterruptSumo, CutDayLeavesNoTruncatedOutputsAndPlantedLinksAreNotFollowed) {
+  const fs::path dir = fresh("cut_day");
+  const fs::path out = dir / "out";
+  const Process p = start({"run", test_support::source_path("scenarios/small.yaml").string(), "--days", "3", "--seed", "3",
+                           "--out", out.string()}, "cut_day");
+  const fs::path day0 = out / "sumo/run0/day0", day1 = out / "sumo/run0/day1";
+  for (int i = 0; i < 12000 && !fs::exists(day1 / "sumo_options.txt"); ++i) std::this_thread::sleep_for(10ms);
+  std::this_thread::sleep_for(300ms);
+  kill(p.pid, SIGINT);
+  ASSERT_EQ(wait_exit(p), 130) << read(p.stderr_file);
+  EXPECT_EQ(read(p.stderr_file).find("--resume"), std::string::npos) << read(p.stderr_file);
+  EXPECT_NE(read(p.stderr_file).find("progress: 1/3 days"), std::string::npos) << read(p.stderr_file);
+  const std::string tripinfo = read(day0 / "tripinfo.xml");
+  EXPECT_NE(tripinfo.find("</tripinfos>"), std::string::npos) << "day 0 is complete";
+  EXPECT_FALSE(fs::exists(day0 / "tripinfo.xml.part"));
+  EXPECT_FALSE(fs::exists(day1 / "tripinfo.xml")) << "day 1 was cut: no final name";
+  EXPECT_TRUE(fs::exists(day1 / "tripinfo.xml.part"));
+  EXPECT_NE(read(day0 / "sumo_options.txt").find((day0 / "tripinfo.xml").string() + "\n"), std::string::npos)
+      << "the options name the final outputs, to replay the day";
+  EXPECT_FALSE(has_temporaries(out));
+
+  // Links planted where the resumed run writes (it starts run 0 again) to files that must stay as they are.
+  const fs::path victim = dir / "victim.txt";
+  std::ofstream(victim) << "keep me\n";
+  fs::remove(day0 / "sumo_options.txt");
+  for (const fs::path& link : {day0 / "sumo_options.txt", day0 / "demand.rou.xml.tmp", day0 / "tripinfo.xml.part"})
+    fs::create_symlink(victim, link);
+  const Process resumed = start({"run", "--resume", out.string()}, "cut_day_resume");
+  ASSERT_EQ(wait_exit(resumed), 0) << read(resumed.stderr_file);
+  EXPECT_EQ(read(victim), "keep me\n");
+  EXPECT_FALSE(fs::is_symlink(day0 / "sumo_options.txt"));
+  EXPECT_NE(read(day0 / "sumo_options.txt").find("--tripinfo-output"), std::string::npos);
+  for (const char* day : {"day0", "day1", "day2"})
+    EXPECT_NE(read(out / "sumo/run0" / day / "tripinfo.xml").find("</tripinfos>"), std::string::npos) << day;
+  const std::string log = read(resumed.stderr_file);
+  for (const char* line : {"progress: 1/3 days", "progress: 2/3 days", "progress: 3/3 days"})
+    EXPECT_NE(log.find(line), std::string::npos) << line << ": " << log;
+}
 }  // namespace
 }  // namespace ergopark
