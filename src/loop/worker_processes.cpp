@@ -252,7 +252,11 @@ std::exception_ptr run_in_worker_processes(const FeedbackLoop& loop, const Plant
         if (!error) {
           const std::span<const double> data(reinterpret_cast<const double*>(payload.data()), payload.size() / sizeof(double));
           received.read_flat(data);
-          merge.offer(h.value, received);
+          try {
+            merge.offer(h.value, received);  // may write a checkpoint, which may fail (a full disk)
+          } catch (...) {
+            fail(std::current_exception());  // stops the workers; what merged before is still kept
+          }
         }
         give_work(w);
       }

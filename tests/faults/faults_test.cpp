@@ -705,5 +705,36 @@ TEST(InterruptSumo, CutDayLeavesNoTruncatedOutputsAndPlantedLinksAreNotFollowed)
   for (const char* line : {"progress: 1/3 days", "progress: 2/3 days", "progress: 3/3 days"})
     EXPECT_NE(log.find(line), std::string::npos) << line << ": " << log;
 }
+
+// While SUMO runs, a worker's standard error goes to a private capture file; a crash or abort there
+// (in SUMO, say) copies the file's tail out first, so its last words still reach the user. Here the
+// words are planted in the capture and the worker is sent SIGABRT.
+TEST(SumoFailure, WorkerAbortingInsideSumoPassesOnItsLastWords) {
+  const fs::path dir = fresh("abort_in_sumo");
+  const Process p = start({"run", test_support::source_path("scenarios/small.yaml").string(), "--days", "3", "-q", "--out",
+                           dir.string()}, "abort_in_sumo");
+  const auto capturing = [](pid_t w) {
+    std::error_code error;
+    return fs::read_symlink(fs::path("/proc") / std::to_string(w) / "fd/2", error).string().find("ergopark-sumo") !=
+           std::string::npos;
+  };
+  pid_t worker = -1;
+  for (int i = 0; i < 3000 && worker < 0; ++i) {
+    std::this_thread::sleep_for(10ms);
+    for (pid_t w : children_of(p.pid))
+      if (capturing(w)) worker = w;
+  }
+  ASSERT_GT(worker, 0) << "no worker capturing SUMO's stderr";
+  const int capture = open((fs::path("/proc") / std::to_string(worker) / "fd/2").c_str(), O_WRONLY | O_APPEND);
+  ASSERT_GE(capture, 0);
+  const std::string words = "Error: planted last words\n";
+  ASSERT_EQ(write(capture, words.data(), words.size()), static_cast<ssize_t>(words.size()));
+  close(capture);
+  kill(worker, SIGABRT);
+  EXPECT_EQ(wait_exit(p), 1);
+  const std::string err = read(p.stderr_file);
+  EXPECT_NE(err.find("was killed by signal 6 (Aborted); its last message: Error: planted last words"), std::string::npos)
+      << err;
+}
 }  // namespace
 }  // namespace ergopark
