@@ -573,11 +573,13 @@ TEST(Io, FullDiskNamesTheWriteThatFailedFirst) {
 // and libtraci wait a minute for it).
 TEST(BadInput, GuiWithoutADisplayIsRefusedAtOnce) {
   const fs::path dir = fresh("no_display");
-  const std::string display = getenv("DISPLAY") ? getenv("DISPLAY") : "";
-  unsetenv("DISPLAY");
+  std::vector<std::pair<std::string, std::string>> displays;
+  for (const char* name : {"DISPLAY", "WAYLAND_DISPLAY"})
+    if (getenv(name)) displays.emplace_back(name, getenv(name));
+  for (const auto& [name, value] : displays) unsetenv(name.c_str());
   const Process p = start({"run", test_support::source_path("scenarios/small.yaml").string(), "--out", dir.string(),
                            "--gui"}, "no_display");
-  if (!display.empty()) setenv("DISPLAY", display.c_str(), 1);
+  for (const auto& [name, value] : displays) setenv(name.c_str(), value.c_str(), 1);
   EXPECT_EQ(wait_exit(p), 2);
   EXPECT_NE(read(p.stderr_file).find("--gui: no display to open sumo-gui on"), std::string::npos) << read(p.stderr_file);
   EXPECT_FALSE(fs::exists(dir));
