@@ -1,7 +1,7 @@
 // The Traffic interface over one SUMO client API. Included by traffic_libsumo.cpp with SUMO_API =
 // libsumo and by traffic_libtraci.cpp with SUMO_API = libtraci: the two transports share their C++
 // API (the same static classes in different namespaces), so one text serves both.
-// Expects: SUMO_API, and a function `void start_sumo(const std::vector<std::string>& options)` in the
+// Expects: loop/interrupt.hpp, SUMO_API, and a function `void start_sumo(const std::vector<std::string>& options)` in the
 // including file that starts the simulation on the first begin().
 
 namespace {
@@ -203,6 +203,8 @@ class ApiTraffic : public Traffic {
   auto guarded(const char* what, F&& f) -> decltype(f()) {
     try {
       return f();
+    } catch (const loop::Interrupted&) {
+      throw;  // a stop asked for while SUMO was busy (libtraci still connecting), not SUMO's failure
     } catch (const std::exception& e) {
       // After a failure the simulation (or the connection to it) is in no state to be closed: a
       // libtraci close on a dead server blocks.

@@ -1,5 +1,7 @@
 #include "sumo/traffic.hpp"
 
+#include "loop/interrupt.hpp"
+
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/stat.h>

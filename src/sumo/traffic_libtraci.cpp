@@ -1,5 +1,7 @@
 #include "sumo/traffic.hpp"
 
+#include "loop/interrupt.hpp"
+
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/stat.h>
@@ -37,6 +39,7 @@ void start_sumo(const std::vector<std::string>& options) {
     try {
       libtraci::Simulation::init(std::stoi(where.substr(colon + 1)), kConnectTries, where.substr(0, colon));
     } catch (const std::exception&) {
+      loop::throw_if_stop_requested();  // a Ctrl-C while it tried is a stop, not a failure
       // libtraci's own text after its last try is "send failed: Broken pipe", which misleads.
       throw std::runtime_error("cannot connect to " + where + " (" + std::to_string(kConnectTries) +
                                " tries, a second apart); is `sumo --remote-port " + where.substr(colon + 1) +
