@@ -663,6 +663,14 @@ TEST(SumoFailure, ConnectToAClosedPortFailsPromptly) {
   const std::string err = read(p.stderr_file);
   EXPECT_NE(err.find("cannot connect to " + where), std::string::npos) << err;
   EXPECT_EQ(err.find("Broken pipe"), std::string::npos) << err;
+
+  // A Ctrl-C while it tries is a stop (130), not a failure.
+  const Process stopped = start({"run", test_support::source_path("scenarios/small.yaml").string(), "--out",
+                                 (dir / "stopped").string(), "--connect", where, "-q"}, "closed_port_stopped");
+  for (int i = 0; i < 1000 && !fs::exists(dir / "stopped"); ++i) std::this_thread::sleep_for(10ms);
+  std::this_thread::sleep_for(1s);  // the worker is trying by now
+  kill(stopped.pid, SIGINT);
+  EXPECT_EQ(wait_exit(stopped), 130) << read(stopped.stderr_file);
 }
 
 // SUMO's own outputs of a day get their names only once the day is over: an interrupted run leaves
