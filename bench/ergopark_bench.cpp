@@ -2,6 +2,7 @@
 // ensemble against the number of drivers, and raw driver decisions of a heterogeneous population.
 #include "abstract/abstract_plant.hpp"
 #include "app/output.hpp"
+#include "io/atomic_write.hpp"
 #include "loop/ensemble.hpp"
 #include "scenario/scenario.hpp"
 
@@ -34,7 +35,7 @@ void PaperEnsemble(benchmark::State& state) {
   const std::filesystem::path out = std::filesystem::temp_directory_path() / "ergopark_bench_stats.csv";
   for (auto _ : state) {
     const loop::StepStatistics stats = run(s, 1000, 1000, threads);
-    app::write_atomically(out, app::stats_csv(s.signal_layout(), stats));
+    io::write_atomically(out, app::stats_csv(s.signal_layout(), stats));
   }
   state.counters["runs_per_s"] = benchmark::Counter(1000.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }

@@ -6,10 +6,10 @@
 #include "app/diagnose.hpp"
 #include "app/experiment.hpp"
 #include "app/loop_analysis.hpp"
-#include "app/output.hpp"
 #include "app/progress.hpp"
 #include "app/tune.hpp"
 #include "choice/logit.hpp"
+#include "io/atomic_write.hpp"
 #include "loop/ensemble.hpp"
 #include "scenario/input_error.hpp"
 #include "scenario/scenario.hpp"
@@ -177,8 +177,8 @@ int command_ensemble(const RunArgs& args, bool single_run) {
 // resume (compare.json and the policies' checkpoints).
 void write_comparison(const fs::path& out, const scenario::Scenario& s, const std::vector<PolicyOutcome>& outcomes,
                       std::size_t from_step) {
-  write_atomically(out / "comparison.csv", comparison_csv(s, outcomes, from_step));
-  write_atomically(out / "comparison.md", comparison_markdown(s, outcomes, from_step));
+  io::write_atomically(out / "comparison.csv", comparison_csv(s, outcomes, from_step));
+  io::write_atomically(out / "comparison.md", comparison_markdown(s, outcomes, from_step));
   for (const auto& o : outcomes) fs::remove(out / o.name / "checkpoint.json");
   fs::remove(out / "compare.json");
   spdlog::info("comparison of {} policies in {} (comparison.csv, comparison.md)", outcomes.size(), out.string());
@@ -234,7 +234,7 @@ int command_compare(const RunArgs& args) {
   settings.resume_command = "ergopark compare --resume " + out.string();
   if (writes_outputs()) {
     for (const auto& name : policies) plan_experiment(s, args.scenario, settings, out / name, name);
-    write_atomically(out / "compare.json",
+    io::write_atomically(out / "compare.json",
                      nlohmann::json{{"scenario_path", fs::absolute(args.scenario).lexically_normal().string()},
                                     {"scenario_text", s.source},
                                     {"policies", policies},
@@ -294,7 +294,7 @@ int command_probabilities(const ProbabilityArgs& args) {
   }
   const fs::path out(args.out);
   if (out.has_parent_path()) fs::create_directories(out.parent_path());
-  write_atomically(out, fmt::to_string(csv));
+  io::write_atomically(out, fmt::to_string(csv));
   spdlog::info("choice probabilities of {} classes on a {}-point grid written to {}", s.classes.size(), args.points,
                out.string());
   return 0;

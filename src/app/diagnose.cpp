@@ -5,8 +5,8 @@
 #include "abstract/abstract_plant.hpp"
 #include "app/diagnose_statistics.hpp"
 #include "app/experiment.hpp"
-#include "app/output.hpp"
 #include "app/progress.hpp"
+#include "io/atomic_write.hpp"
 #include "loop/ensemble.hpp"
 #include "scenario/input_error.hpp"
 #include "scenario/scenario.hpp"
@@ -606,7 +606,7 @@ int command_diagnose(const DiagnoseArgs& args) {
   file.update(diagnosis);
   if (!writes_outputs()) return 0;
   fs::create_directories(out);
-  write_atomically(out / "diagnose.json", file.dump(1) + "\n");
+  io::write_atomically(out / "diagnose.json", file.dump(1) + "\n");
   print_summary(s, settings, file);
   spdlog::info("diagnosis in {:.2f} s; results in {}", wall_s, (out / "diagnose.json").string());
   return 0;

@@ -5,6 +5,7 @@
 #include "app/inputs.hpp"
 #include "app/output.hpp"
 #include "app/progress.hpp"
+#include "io/atomic_write.hpp"
 #include "loop/interrupt.hpp"
 #include "loop/step_statistics.hpp"
 #include "scenario/input_error.hpp"
@@ -101,7 +102,7 @@ class Trace {
     fmt::format_to(std::back_inserter(text_), "{}", k);
     for (double v : row) fmt::format_to(std::back_inserter(text_), ",{}", v);
     fmt::format_to(std::back_inserter(text_), "\n");
-    write_atomically(file_, std::string_view(text_.data(), text_.size()));
+    io::write_atomically(file_, std::string_view(text_.data(), text_.size()));
   }
 
  private:
@@ -112,7 +113,7 @@ class Trace {
 void write_results(const scenario::Scenario& s, const std::string& scenario_path, const std::string& policy,
                    const RunSettings& settings, const fs::path& out, const loop::SignalLayout& layout,
                    const loop::EnsembleResult& result, double wall_s) {
-  write_atomically(out / "stats.csv", stats_csv(layout, result.stats));
+  io::write_atomically(out / "stats.csv", stats_csv(layout, result.stats));
   nlohmann::json references = nlohmann::json::object();
   for (const auto& sub : s.suburbs) references[sub.name] = sub.control.reference;
   nlohmann::json signals = nlohmann::json::object();
@@ -131,7 +132,7 @@ void write_results(const scenario::Scenario& s, const std::string& scenario_path
                                   {"signals", signals},
                                   {"versions", versions()},
                                   {"wall_time_s", wall_s}};
-  write_atomically(out / "summary.json", summary.dump(2) + "\n");
+  io::write_atomically(out / "summary.json", summary.dump(2) + "\n");
 }
 
 std::string resume_command(const RunSettings& settings, const fs::path& out) {
@@ -162,7 +163,7 @@ void write_checkpoint(const std::string& scenario_path, const scenario::Scenario
                       {"batches_merged", batches_merged}};
   // Merged statistics, bit-exact (JSON numbers round-trip doubles); none before the first batch.
   if (batches_merged > 0) j["statistics"] = loop::serialise(stats);
-  write_atomically(out / "checkpoint.json", j.dump() + "\n");
+  io::write_atomically(out / "checkpoint.json", j.dump() + "\n");
 }
 
 Outcome run_from(const scenario::Scenario& s, const std::string& scenario_path, RunSettings settings,

@@ -1,6 +1,5 @@
 #pragma once
-// The data ergopark writes (each file through io::write_atomically).
-#include "io/atomic_write.hpp"
+// The data ergopark writes (each file through io::write_atomically, io/atomic_write.hpp).
 #include "loop/signals.hpp"
 #include "loop/step_statistics.hpp"
 
@@ -10,8 +9,6 @@
 #include <string_view>
 
 namespace ergopark::app {
-
-using io::write_atomically;
 
 // Long form: step,signal,mean,std,min,max; std is the sample standard deviation across runs.
 std::string stats_csv(const loop::SignalLayout& layout, const loop::StepStatistics& stats);

@@ -2,7 +2,7 @@
 
 #include "app/arguments.hpp"
 #include "app/loop_analysis.hpp"
-#include "app/output.hpp"
+#include "io/atomic_write.hpp"
 #include "scenario/input_error.hpp"
 #include "scenario/rewrite.hpp"
 #include "sumo/plant_factory.hpp"
@@ -199,7 +199,7 @@ int command_tune(const TuneArgs& args) {
   }
   scenario::parse_scenario(text, out.string());  // the file written must load: a failure here is ours, not the user's
   if (out.has_parent_path()) fs::create_directories(out.parent_path());
-  write_atomically(out, text);
+  io::write_atomically(out, text);
   fmt::print("{}", comment);
   if (goals.form == design::ControllerForm::pi)
     spdlog::warn("a PI controller has its pole at 1: Theorem 1's precondition does not hold (use --type lag to keep it)");

@@ -1,5 +1,6 @@
 // The files ergopark writes (app/output.hpp).
 #include "app/output.hpp"
+#include "io/atomic_write.hpp"
 
 #include <gtest/gtest.h>
 
@@ -65,15 +66,30 @@ TEST(Output, WriteAtomicallyReplacesTheFileAndLeavesNoTemporary) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   const auto path = dir / "out.txt";
-  ergopark::app::write_atomically(path, "first\n");
-  ergopark::app::write_atomically(path, "second\n");
+  ergopark::io::write_atomically(path, "first\n");
+  ergopark::io::write_atomically(path, "second\n");
   std::ifstream in(path);
   std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_EQ(content, "second\n");
   std::size_t files = 0;
   for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(dir)) ++files;
   EXPECT_EQ(files, 1U);
-  EXPECT_ANY_THROW(ergopark::app::write_atomically(dir / "missing" / "x.txt", "x"));
+  EXPECT_ANY_THROW(ergopark::io::write_atomically(dir / "missing" / "x.txt", "x"));
+  std::filesystem::remove_all(dir);
+}
+
+// A link planted under the file's name is replaced, never written through (the target stays as it was).
+TEST(Output, WriteAtomicallyDoesNotFollowAPlantedSymlink) {
+  const auto dir = std::filesystem::temp_directory_path() / ("ergopark_output_link_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  { std::ofstream(dir / "victim.txt") << "keep\n"; }
+  std::filesystem::create_symlink(dir / "victim.txt", dir / "out.txt");
+  ergopark::io::write_atomically(dir / "out.txt", "written\n");
+  std::ifstream victim(dir / "victim.txt"), out(dir / "out.txt");
+  EXPECT_EQ(std::string((std::istreambuf_iterator<char>(victim)), std::istreambuf_iterator<char>()), "keep\n");
+  EXPECT_EQ(std::string((std::istreambuf_iterator<char>(out)), std::istreambuf_iterator<char>()), "written\n");
+  EXPECT_FALSE(std::filesystem::is_symlink(dir / "out.txt"));
   std::filesystem::remove_all(dir);
 }
 
