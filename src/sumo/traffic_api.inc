@@ -32,7 +32,7 @@ class StderrCapture {
     active_saved_ = saved_;
     struct sigaction pass_on {};
     pass_on.sa_handler = pass_on_and_die;
-    pass_on.sa_flags = SA_RESETHAND | SA_NODEFER;
+    pass_on.sa_flags = static_cast<int>(SA_RESETHAND | SA_NODEFER);  // glibc's are unsigned
     for (std::size_t i = 0; i < std::size(kFatal); ++i) ::sigaction(kFatal[i], &pass_on, &previous_[i]);
   }
   ~StderrCapture() {

@@ -604,9 +604,9 @@ TEST(SumoFailure, CheckNamesEveryUnreachablePair) {
   const fs::path net = dir / "networks/small/small.net.xml";
   std::string text = read(net);
   const std::string lane = "<lane id=\"hwa_hwm_0\"";
-  const std::size_t at = text.find(lane);
-  ASSERT_NE(at, std::string::npos);
-  text.replace(at, lane.size(), lane + " disallow=\"passenger\"");
+  const std::size_t lane_at = text.find(lane);
+  ASSERT_NE(lane_at, std::string::npos);
+  text.replace(lane_at, lane.size(), lane + " disallow=\"passenger\"");
   std::ofstream(net, std::ios::trunc) << text;
   const Process p = start({"check", scenario.string()}, "unreachable");
   EXPECT_EQ(wait_exit(p), 2);
