@@ -6,10 +6,10 @@
 #include "app/diagnose.hpp"
 #include "app/experiment.hpp"
 #include "app/loop_analysis.hpp"
-#include "app/output.hpp"
 #include "app/progress.hpp"
 #include "app/tune.hpp"
 #include "choice/logit.hpp"
+#include "io/atomic_write.hpp"
 #include "loop/ensemble.hpp"
 #include "scenario/input_error.hpp"
 #include "scenario/scenario.hpp"
@@ -49,6 +49,7 @@ struct RunArgs {
   bool gui = false;
   std::optional<std::string> connect;
   std::vector<std::string> sumo_options;
+  std::optional<double> max_day_wall_s;
   std::optional<std::size_t> workers;
   std::optional<std::string> resume;
   std::string policy = "controlled";        // ensemble, run
@@ -56,10 +57,23 @@ struct RunArgs {
   std::optional<std::size_t> from_step;     // compare's window
 };
 
+// A SUMO scenario's every home routed to every parking area (SUMO's router, once): a pair with no route
+// fails a run on the first day that draws it, so all of them are named here instead (exit 2).
+void check_routes(const sumo::SumoSettings& settings) {
+  std::vector<Problem> problems;
+  const fs::path layout = settings.network.directory / "layout.json";
+  for (const sumo::UnreachablePair& p : sumo::unreachable_pairs(settings))
+    problems.push_back(Problem{layout.string(), 0, 0, "origins",
+                               fmt::format("no route from origin edge '{}' to parking area '{}' (on edge '{}') in {}",
+                                           p.origin, p.area, p.area_edge, settings.network.net_file.string())});
+  if (!problems.empty()) throw InputError(std::move(problems));
+}
+
 // Theorem 1's precondition (the blocks alone) and the linearised closed loop (blocks + drivers),
 // reported apart: the first can hold while the second herds, as with the paper's gains.
 int command_check(const std::string& path, bool json) {
   const scenario::Scenario s = scenario::load_scenario(path);
+  if (s.sumo) check_routes(*s.sumo);
   const LoopReport report = analyse_loop(s);
   if (json) {
     fmt::print("{}\n", report_json(s, report).dump(2));
@@ -112,6 +126,9 @@ RunSettings settings_for(const scenario::Scenario& s, const RunArgs& args, std::
   r.transport = transport_for(args.gui, args.connect);
   check_sumo_options("command line", args.sumo_options);
   r.sumo_options = args.sumo_options;
+  if (args.max_day_wall_s && !s.sumo)
+    bad_argument("--max-day-wall-s", "expected a SUMO scenario (an abstract step takes microseconds)");
+  r.max_day_wall_s = args.max_day_wall_s;
   return r;
 }
 
@@ -136,6 +153,7 @@ void refuse_with_resume(const RunArgs& args) {
   if (args.gui) given.push_back("--gui");
   if (args.connect) given.push_back("--connect");
   if (!args.sumo_options.empty()) given.push_back("--sumo-option");
+  if (args.max_day_wall_s) given.push_back("--max-day-wall-s");
   if (!given.empty())
     bad_argument("--resume", fmt::format("the checkpoint fixes scenario and settings; found also {}", fmt::join(given, ", ")));
 }
@@ -163,8 +181,8 @@ int command_ensemble(const RunArgs& args, bool single_run) {
 // resume (compare.json and the policies' checkpoints).
 void write_comparison(const fs::path& out, const scenario::Scenario& s, const std::vector<PolicyOutcome>& outcomes,
                       std::size_t from_step) {
-  write_atomically(out / "comparison.csv", comparison_csv(s, outcomes, from_step));
-  write_atomically(out / "comparison.md", comparison_markdown(s, outcomes, from_step));
+  io::write_atomically(out / "comparison.csv", comparison_csv(s, outcomes, from_step));
+  io::write_atomically(out / "comparison.md", comparison_markdown(s, outcomes, from_step));
   for (const auto& o : outcomes) fs::remove(out / o.name / "checkpoint.json");
   fs::remove(out / "compare.json");
   spdlog::info("comparison of {} policies in {} (comparison.csv, comparison.md)", outcomes.size(), out.string());
@@ -220,7 +238,7 @@ int command_compare(const RunArgs& args) {
   settings.resume_command = "ergopark compare --resume " + out.string();
   if (writes_outputs()) {
     for (const auto& name : policies) plan_experiment(s, args.scenario, settings, out / name, name);
-    write_atomically(out / "compare.json",
+    io::write_atomically(out / "compare.json",
                      nlohmann::json{{"scenario_path", fs::absolute(args.scenario).lexically_normal().string()},
                                     {"scenario_text", s.source},
                                     {"policies", policies},
@@ -280,7 +298,7 @@ int command_probabilities(const ProbabilityArgs& args) {
   }
   const fs::path out(args.out);
   if (out.has_parent_path()) fs::create_directories(out.parent_path());
-  write_atomically(out, fmt::to_string(csv));
+  io::write_atomically(out, fmt::to_string(csv));
   spdlog::info("choice probabilities of {} classes on a {}-point grid written to {}", s.classes.size(), args.points,
                out.string());
   return 0;
@@ -366,6 +384,10 @@ int run_cli(int argc, char** argv) {
     sub->add_option("--sumo-option", a.sumo_options, "SUMO scenarios: extra SUMO option words, passed through "
                                                       "(repeat: --sumo-option=--time-to-teleport --sumo-option=120)")
         ->allow_extra_args(false);
+    sub->add_option("--max-day-wall-s", a.max_day_wall_s,
+                    "SUMO scenarios: a day that takes longer than this (wall time, s) fails its run; finished runs "
+                    "are kept")
+        ->check(positive_check(1e6));
   };
   CLI::App* ensemble = app.add_subcommand("ensemble", "Run R independent runs of K steps (random initial conditions "
                                                       "per run); write per-step statistics across runs "

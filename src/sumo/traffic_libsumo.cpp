@@ -1,6 +1,10 @@
 #include "sumo/traffic.hpp"
 
+#include "loop/interrupt.hpp"
+
 #include <fcntl.h>
+#include <signal.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -8,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <sstream>
 
 #include <libsumo/libsumo.h>
