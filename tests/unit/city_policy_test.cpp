@@ -6,6 +6,7 @@
 #include "policy/city.hpp"
 #include "scenario/input_error.hpp"
 #include "scenario/scenario.hpp"
+#include "support/scenario_text.hpp"
 #include "support/test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -19,12 +20,8 @@
 namespace ergopark {
 namespace {
 
-std::string text_of(const std::string& relative) {
-  std::ifstream in(test_support::source_path(relative));
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using test_support::problems;
+using test_support::text_of;
 
 // paper-tuned.yaml with the City's reference set: 30 of the 100 drivers (with no incentives all 100 park there).
 std::string with_city_target(const std::string& policies) {
@@ -120,16 +117,6 @@ TEST(CityPolicy, PriceAndReliefHoldTheCityAtItsReference) {
   EXPECT_NEAR(mean_city("sfpark"), 30.0, 1.5);
 }
 
-std::string problems(const std::string& text) {
-  try {
-    scenario::parse_scenario(text, "test.yaml");
-  } catch (const scenario::InputError& e) {
-    std::string all;
-    for (const auto& p : e.problems()) all += p.to_string() + "\n";
-    return all;
-  }
-  return "";
-}
 
 TEST(CityPolicy, ACityPolicyNeedsTheCitysReference) {
   const std::string paper = text_of("scenarios/paper-tuned.yaml");

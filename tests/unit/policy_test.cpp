@@ -6,6 +6,7 @@
 #include "policy/fixed.hpp"
 #include "scenario/input_error.hpp"
 #include "scenario/scenario.hpp"
+#include "support/scenario_text.hpp"
 #include "support/test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -22,12 +23,8 @@ namespace {
 using scenario::InputError;
 using scenario::parse_scenario;
 
-std::string text_of(const std::string& relative) {
-  std::ifstream in(test_support::source_path(relative));
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using test_support::problems;
+using test_support::text_of;
 
 // One step of a policy with the given filtered measurements against references 100 and 50.
 std::vector<double> act(const policy::Policy& p, std::vector<double>& x, std::vector<double> filtered) {
@@ -72,16 +69,6 @@ TEST(Policies, ScenarioListsBuiltInAndNamedPolicies) {
   EXPECT_THROW(s.feedback_loop("nonesuch"), InputError);
 }
 
-std::string problems(const std::string& text) {
-  try {
-    parse_scenario(text, "test.yaml");
-  } catch (const InputError& e) {
-    std::string all;
-    for (const auto& p : e.problems()) all += p.to_string() + "\n";
-    return all;
-  }
-  return "";
-}
 
 TEST(Policies, BadEntriesAreReportedWithTheirKeys) {
   const std::string paper = text_of("scenarios/paper.yaml");
