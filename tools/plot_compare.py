@@ -18,7 +18,8 @@ from pathlib import Path
 import numpy as np
 from matplotlib.ticker import MaxNLocator
 
-from plotlib import InputError, band, floats, names, plt, read_json, read_stats, read_table, run_main, save
+from plotlib import (InputError, band, floats, names, plt, read_json, read_stats, read_table, reference_line, run_main,
+                     save)
 
 KNOWN = ["none", "controlled", "fixed"]
 # Fixed colours per policy name, so the same policy looks the same in every figure (and every DIR).
@@ -86,7 +87,8 @@ def plot_signals(stats, col, signals, titles, out, title, xlabel, runs, ylabel, 
             if sig in st:
                 band(ax, *st[sig], label=p, color=col[p], alpha=0.15)
         if references and name in references:
-            ax.axhline(float(references[name]), color="tab:red", linestyle="--", linewidth=1.2, label="reference")
+            last = max(len(m[0]) for st in stats.values() for m in st.values()) - 1
+            reference_line(ax, references[name], last, color="tab:red", linestyle="--", linewidth=1.2, label="reference")
         for i, step in enumerate(events):
             ax.axvline(step, color="gray", linestyle=":", linewidth=1.2, label="event" if i == 0 else None)
         ax.set(title=name, ylabel=ylabel)
@@ -176,13 +178,15 @@ def main():
     def union(prefix):  # signal suffixes over all policies, in first-appearance order
         return list(dict.fromkeys(n for st in stats.values() for n in names(st, prefix)))
 
-    locations, suburbs, metrics = union("occupancy."), union("incentive."), union("metric.")
+    locations, suburbs, metrics, fees = union("occupancy."), union("incentive."), union("metric."), union("fee.")
     if not locations and not suburbs and not metrics:
         raise InputError(f"{args.dir}: no occupancy.*, incentive.* or metric.* signals in any stats.csv")
     plot_signals(stats, col, [f"occupancy.{l}" for l in locations], locations, out / "compare_occupancy.png",
                  "Occupancy per location", xlabel, runs, "drivers", events, references)
-    plot_signals(stats, col, [f"incentive.{s}" for s in suburbs], suburbs, out / "compare_incentives.png",
-                 "Incentive per suburb", xlabel, runs, "incentive", events)
+    # A policy that prices the City adds its fee change (fee.<city>) as one more actuator panel.
+    plot_signals(stats, col, [f"incentive.{s}" for s in suburbs] + [f"fee.{c}" for c in fees],
+                 suburbs + [f"{c} parking fee (change)" for c in fees], out / "compare_incentives.png",
+                 "Incentive per suburb" + (", and the City's fee" if fees else ""), xlabel, runs, "money", events)
     congestion = [m for m in CONGESTION if m in metrics]
     plot_signals(stats, col, [f"metric.{m}" for m in congestion], congestion, out / "compare_congestion.png",
                  "CBD congestion", xlabel, runs, "", events)  # the metric names carry the units

@@ -16,7 +16,8 @@ from pathlib import Path
 
 import numpy as np
 
-from plotlib import InputError, band, colors, floats, plt, read_json, read_stats, read_table, run_main, safe, save
+from plotlib import (InputError, band, colors, floats, plt, read_json, read_stats, read_table, reference_line, run_main,
+                     safe, save)
 
 STEP = "step k"
 
@@ -73,7 +74,8 @@ def plot_occupancy(stats, references, out):
     for ax, loc, col in zip(axes[:, 0], locations, colors(len(locations))):
         band(ax, *stats[f"occupancy.{loc}"], label="mean", color=col, alpha=0.2)
         if loc in references:
-            ax.axhline(float(references[loc]), color="tab:orange", linestyle="--", linewidth=1.5, label="reference")
+            reference_line(ax, references[loc], int(stats[f"occupancy.{loc}"][0][-1]), color="tab:orange", linestyle="--",
+                           linewidth=1.5, label="reference")
         ax.set(title=f"Occupancy of {loc}", ylabel="drivers")
         ax.grid(alpha=0.3)
         ax.legend(fontsize="small", loc="upper right")

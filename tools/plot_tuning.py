@@ -47,7 +47,7 @@ def main():
             label = suburb + (f" (std {spread:.1f})" if spread is not None else "")
             plotlib.band(ax, step[keep], mean[keep], std[keep], label=label, color=color)
             if suburb in references:
-                ax.axhline(references[suburb], color=color, linestyle="--", linewidth=0.8)
+                plotlib.reference_line(ax, references[suburb], args.steps - 1, color=color, linestyle="--", linewidth=0.8)
         ax.set_title(f"{title}: {summary.get('runs', '?')} runs, mean ± 1 std")
         ax.set_xlabel("step (day)")
         ax.set_ylabel("vehicles in the suburb")
@@ -63,7 +63,8 @@ def main():
                 color = plotlib.colors(len(suburbs))[j]
                 ax.plot(trace["step"][keep], trace[f"occupancy.{suburb}"][keep], color=color, linewidth=1, label=suburb)
                 if suburb in references:
-                    ax.axhline(references[suburb], color=color, linestyle="--", linewidth=0.8)
+                    plotlib.reference_line(ax, references[suburb], args.steps - 1, color=color, linestyle="--",
+                                           linewidth=0.8)
             ax.set_title(f"{title}: one run")
             ax.set_xlabel("step (day)")
             ax.set_ylabel("vehicles in the suburb")

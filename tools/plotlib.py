@@ -93,6 +93,17 @@ def band(ax, x, mean, std, label=None, color="tab:blue", band_color=None, alpha=
                     label=None if label is None else f"{label} ±1 std", zorder=1)
 
 
+def reference_line(ax, reference, last_step, **style):
+    """A location's reference from summary.json: one number, or [[step, value], ...] (each value in force
+    from its step on, as events and profiles change it), drawn up to last_step."""
+    if isinstance(reference, list):
+        steps = [int(step) for step, _ in reference] + [last_step]
+        values = [float(value) for _, value in reference]
+        ax.step(steps, values + values[-1:], where="post", **style)
+    else:
+        ax.axhline(float(reference), **style)
+
+
 def colors(n):
     """n distinct line colours, starting as the paper does: class 1 blue, class 2 black."""
     base = ["tab:blue", "black", "tab:red", "tab:green", "tab:purple", "tab:brown", "tab:pink",

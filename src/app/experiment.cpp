@@ -115,8 +115,20 @@ void write_results(const scenario::Scenario& s, const std::string& scenario_path
                    const RunSettings& settings, const fs::path& out, const loop::SignalLayout& layout,
                    const loop::EnsembleResult& result, double wall_s) {
   io::write_atomically(out / "stats.csv", stats_csv(layout, result.stats));
+  // Each location's reference as [[step, value], ...], one pair per change (events, profiles).
   nlohmann::json references = nlohmann::json::object();
-  for (const auto& sub : s.suburbs) references[sub.name] = sub.control.reference;
+  const loop::FeedbackLoop loop = s.feedback_loop();
+  std::vector<std::size_t> steps{0};
+  for (const auto& change : s.events.references) steps.push_back(change.step);
+  const auto add = [&](const std::string& name, const auto& value_at) {
+    nlohmann::json list = nlohmann::json::array();
+    for (std::size_t k : steps)
+      if (list.empty() || list.back()[1] != value_at(k)) list.push_back({k, value_at(k)});
+    references[name] = list;
+  };
+  for (std::size_t j = 0; j < s.suburbs.size(); ++j)
+    add(s.suburbs[j].name, [&](std::size_t k) { return loop.references_at(k)[j]; });
+  if (s.city_control.reference) add(s.city, [&](std::size_t k) { return loop.city_reference_at(k); });
   nlohmann::json signals = nlohmann::json::object();
   for (const SignalSummary& e : summarise(layout, result.stats)) signals[e.name] = {{"mean", e.mean}, {"std", e.std}};
   const nlohmann::json summary = {{"scenario", {{"name", s.name}, {"path", scenario_path}, {"text", s.source}}},

@@ -71,6 +71,27 @@ TEST(SumoCompare, IncentivesMoveCommutersOutOfTheCbd) {
   for (const char* policy : {"none", "controlled", "fixed"}) EXPECT_TRUE(fs::exists(out / policy / "stats.csv"));
 }
 
+// Issue 10's SUMO target on the bundled small-events.yaml (a fare rise on day 10, a CBD car park closing
+// on day 20), days 15-29 of 2 runs as the scenario states: the tuned feedback misses its references by
+// less than the fixed incentive set for the old conditions on both suburbs, with no more failed
+// parkings; the band rule and the CBD price produce their rows, and the price holds the City nearer its
+// target than the suburbs' controllers, which are not aimed at it. Seeded and deterministic; the margins
+// measured here are wide (8.5 / 7.9 against 48 / 30; 19 against 84 failed; City 6.1 against 7.4).
+TEST(SumoEvents, FeedbackBeatsAFixedIncentiveThroughTheEvents) {
+  const fs::path out = fresh_directory("events");
+  ASSERT_EQ(cli({"compare", test_support::source_path("scenarios/small-events.yaml").string(), "--out", out.string(),
+                 "--from-step", "15", "-q"}),
+            0);
+  const auto table = read_comparison(out / "comparison.csv");
+  for (const char* policy : {"none", "controlled", "fixed", "band", "cbd_price"}) ASSERT_TRUE(table.count(policy)) << policy;
+  for (const char* suburb : {"rms_error.suburb1", "rms_error.suburb2"})
+    EXPECT_LT(table.at("controlled").at(suburb), table.at("fixed").at(suburb)) << suburb;
+  EXPECT_LE(table.at("controlled").at("metric.failed_parkings"), table.at("fixed").at("metric.failed_parkings"));
+  EXPECT_LT(table.at("cbd_price").at("rms_error.city"), table.at("controlled").at("rms_error.city"));
+  EXPECT_GT(table.at("cbd_price").at("fee.city"), 0.0);
+  EXPECT_GT(table.at("cbd_price").at("fee_charged"), 0.0);
+}
+
 // SUMO is deterministic for a given seed, so the day-by-day summary is compared tightly: any change
 // must be deliberate. Relative tolerance 1e-9 (of max(1, |expected|)) only absorbs float formatting.
 TEST(SumoRegression, SmallThreeDaysMatchStoredSummary) {
