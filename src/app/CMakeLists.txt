@@ -1,4 +1,4 @@
-add_library(ergopark_app arguments.cpp inputs.cpp output.cpp progress.cpp experiment.cpp commands.cpp loop_analysis.cpp tune.cpp
+add_library(ergopark_app arguments.cpp inputs.cpp output.cpp progress.cpp experiment.cpp process.cpp results.cpp checkpoint.cpp commands.cpp loop_analysis.cpp tune.cpp
             comparison.cpp diagnose.cpp diagnose_statistics.cpp)
 target_include_directories(ergopark_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(ergopark_app PRIVATE ERGOPARK_VERSION="${PROJECT_VERSION}")

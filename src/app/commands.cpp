@@ -5,6 +5,7 @@
 #include "app/comparison.hpp"
 #include "app/diagnose.hpp"
 #include "app/experiment.hpp"
+#include "app/process.hpp"
 #include "app/loop_analysis.hpp"
 #include "app/progress.hpp"
 #include "app/tune.hpp"

@@ -5,6 +5,7 @@
 #include "abstract/abstract_plant.hpp"
 #include "app/diagnose_statistics.hpp"
 #include "app/experiment.hpp"
+#include "app/process.hpp"
 #include "app/progress.hpp"
 #include "io/atomic_write.hpp"
 #include "loop/ensemble.hpp"

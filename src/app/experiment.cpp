@@ -2,73 +2,36 @@
 
 #include "abstract/abstract_plant.hpp"
 #include "app/arguments.hpp"
+#include "app/checkpoint.hpp"
 #include "app/inputs.hpp"
 #include "app/output.hpp"
+#include "app/process.hpp"
 #include "app/progress.hpp"
-#include "io/atomic_write.hpp"
+#include "app/results.hpp"
 #include "loop/interrupt.hpp"
 #include "loop/step_statistics.hpp"
 #include "scenario/input_error.hpp"
 #include "sumo/plant_factory.hpp"
 #include "sumo/step_totals.hpp"
 
-#include <Eigen/Core>
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
-#include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
 #include <chrono>
-#include <csignal>
 #include <fstream>
 #include <memory>
 
-#ifdef ERGOPARK_WITH_MPI
-#include "mpi/mpi_ensemble.hpp"
-#endif
 
 namespace ergopark::app {
 namespace {
 
 namespace fs = std::filesystem;
 
-constexpr const char* kVersion = ERGOPARK_VERSION;
 
-#ifdef ERGOPARK_WITH_MPI
-std::unique_ptr<mpi::Session> mpi_session;
-#endif
 
-bool on_mpi() {
-#ifdef ERGOPARK_WITH_MPI
-  return mpi_session && mpi_session->size() > 1;
-#else
-  return false;
-#endif
-}
 
-loop::EnsembleResult run_anywhere(const loop::FeedbackLoop& loop, const loop::PlantFactory& make_plant,
-                                  const loop::SignalLayout& layout, const loop::EnsembleOptions& options) {
-#ifdef ERGOPARK_WITH_MPI
-  if (on_mpi()) {
-    loop::EnsembleOptions one = options;
-    one.workers = 0;  // a rank is already a process of its own
-    one.threads = 1;
-    return mpi::run_ensemble(*mpi_session, loop, make_plant, layout, one);
-  }
-#endif
-  return loop::run_ensemble_until_stopped(loop, make_plant, layout, options);
-}
 
-// A repeated signal only repeats the request: restoring the default action would let a second Ctrl-C
-// end the process while it writes what finished (SIGKILL still ends it, and the checkpoint written as
-// batches merge keeps their results).
-void on_signal(int) { loop::request_stop(); }
-
-nlohmann::json versions() {
-  return {{"ergopark", kVersion},
-          {"eigen", fmt::format("{}.{}.{}", EIGEN_WORLD_VERSION, EIGEN_MAJOR_VERSION, EIGEN_MINOR_VERSION)},
-          {"compiler", __VERSION__}};
-}
 
 // The scenario's signals: a SUMO plant adds its congestion metrics.
 loop::SignalLayout layout_of(const scenario::Scenario& s) {
@@ -91,93 +54,9 @@ loop::PlantFactory plant_factory(const scenario::Scenario& s, const RunSettings&
   };
 }
 
-// Rewrites DIR/trace.csv (step, then every signal) with each finished step of run 0.
-class Trace {
- public:
-  Trace(fs::path file, const loop::SignalLayout& layout) : file_(std::move(file)) {
-    fmt::format_to(std::back_inserter(text_), "step");
-    for (const auto& name : layout.names()) fmt::format_to(std::back_inserter(text_), ",{}", name);
-    fmt::format_to(std::back_inserter(text_), "\n");
-  }
-  void add(std::size_t k, std::span<const double> row) {
-    fmt::format_to(std::back_inserter(text_), "{}", k);
-    for (double v : row) fmt::format_to(std::back_inserter(text_), ",{}", v);
-    fmt::format_to(std::back_inserter(text_), "\n");
-    io::write_atomically(file_, std::string_view(text_.data(), text_.size()));
-  }
 
- private:
-  fs::path file_;
-  fmt::memory_buffer text_;
-};
 
-void write_results(const scenario::Scenario& s, const std::string& scenario_path, const std::string& policy,
-                   const RunSettings& settings, const fs::path& out, const loop::SignalLayout& layout,
-                   const loop::EnsembleResult& result, double wall_s) {
-  io::write_atomically(out / "stats.csv", stats_csv(layout, result.stats));
-  // Each location's reference as [[step, value], ...], one pair per change (events, profiles).
-  nlohmann::json references = nlohmann::json::object();
-  const loop::FeedbackLoop loop = s.feedback_loop();
-  std::vector<std::size_t> steps{0};
-  for (const auto& change : s.events.references) steps.push_back(change.step);
-  const auto add = [&](const std::string& name, const auto& value_at) {
-    nlohmann::json list = nlohmann::json::array();
-    for (std::size_t k : steps)
-      if (list.empty() || list.back()[1] != value_at(k)) list.push_back({k, value_at(k)});
-    references[name] = list;
-  };
-  for (std::size_t j = 0; j < s.suburbs.size(); ++j)
-    add(s.suburbs[j].name, [&](std::size_t k) { return loop.references_at(k)[j]; });
-  if (s.city_control.reference) add(s.city, [&](std::size_t k) { return loop.city_reference_at(k); });
-  nlohmann::json signals = nlohmann::json::object();
-  for (const SignalSummary& e : summarise(layout, result.stats)) signals[e.name] = {{"mean", e.mean}, {"std", e.std}};
-  const nlohmann::json summary = {{"scenario", {{"name", s.name}, {"path", scenario_path}, {"text", s.source}}},
-                                  {"plant", s.sumo ? "sumo" : "abstract"},
-                                  {"policy", policy},
-                                  {"event_steps", s.events.steps},
-                                  {"complete", result.complete},
-                                  {"seed", settings.seed},
-                                  {"runs", result.runs_merged},
-                                  {"runs_requested", settings.runs},
-                                  {"steps", settings.steps},
-                                  {"summary_steps", {settings.steps / 2, settings.steps - 1}},
-                                  {"references", references},
-                                  {"signals", signals},
-                                  {"versions", versions()},
-                                  {"wall_time_s", wall_s}};
-  io::write_atomically(out / "summary.json", summary.dump(2) + "\n");
-}
 
-std::string resume_command(const RunSettings& settings, const fs::path& out) {
-  return settings.resume_command.empty() ? "ergopark ensemble --resume " + out.string() : settings.resume_command;
-}
-
-void write_checkpoint(const std::string& scenario_path, const scenario::Scenario& s, const std::string& policy,
-                      const RunSettings& settings, const nlohmann::json& inputs, std::size_t batches_merged,
-                      const loop::StepStatistics& stats, const fs::path& out) {
-  nlohmann::json j = {{"about", "ergopark checkpoint: continue with `" + resume_command(settings, out) + "`"},
-                      {"keep_checkpoint", settings.keep_checkpoint},
-                      {"resume_command", settings.resume_command},
-                      {"scenario_path", fs::absolute(scenario_path).lexically_normal().string()},
-                      {"inputs", inputs},
-                      {"gui", settings.transport.binary == "sumo-gui"},
-                      {"connect", settings.transport.connect.value_or("")},  // "": none
-                      {"scenario_text", s.source},
-                      {"policy", policy},
-                      {"runs", settings.runs},
-                      {"steps", settings.steps},
-                      {"seed", settings.seed},
-                      {"threads", settings.threads},
-                      {"workers", settings.workers},
-                      {"sumo_outputs", settings.sumo_outputs},
-                      {"trace", settings.trace},
-                      {"sumo_options", settings.sumo_options},
-                      {"max_day_wall_s", settings.max_day_wall_s ? nlohmann::json(*settings.max_day_wall_s) : nlohmann::json()},
-                      {"batches_merged", batches_merged}};
-  // Merged statistics, bit-exact (JSON numbers round-trip doubles); none before the first batch.
-  if (batches_merged > 0) j["statistics"] = loop::serialise(stats);
-  io::write_atomically(out / "checkpoint.json", j.dump() + "\n");
-}
 
 Outcome run_from(const scenario::Scenario& s, const std::string& scenario_path, RunSettings settings,
                  const fs::path& out, const std::string& policy, std::optional<loop::StepStatistics> resume,
@@ -234,9 +113,7 @@ Outcome run_from(const scenario::Scenario& s, const std::string& scenario_path, 
   // Another rank's share: a failure or stop in it went to rank 0 in its messages; rank 0 writes what
   // finished and ends the job.
   if (!writes_outputs()) {
-#ifdef ERGOPARK_WITH_MPI
-    if (result.error) mpi_session->wait_to_be_ended();
-#endif
+    if (result.error) wait_for_rank0_to_end_the_job();
     if (result.interrupted) throw loop::Interrupted();
     return Outcome{layout, std::move(result.stats)};
   }
@@ -284,6 +161,13 @@ Outcome run_experiment(const scenario::Scenario& s, const std::string& scenario_
                        const fs::path& out, const std::string& policy) {
   return run_from(s, scenario_path, std::move(settings), out, policy, std::nullopt, 0);
 }
+
+
+
+
+
+
+
 
 Outcome resume_experiment(const fs::path& out, bool quiet) {
   const fs::path file = out / "checkpoint.json";
@@ -339,48 +223,6 @@ Outcome resume_experiment(const fs::path& out, bool quiet) {
   const auto policy = checkpoint_value<std::string>(j, "policy", "a policy name", file);
   s.feedback_loop(policy);  // a policy the scenario does not have is the checkpoint's fault
   return run_from(s, path, settings, out, policy, std::move(stats), batches);
-}
-
-void use_mpi_if_launched([[maybe_unused]] int& argc, [[maybe_unused]] char**& argv) {
-#ifdef ERGOPARK_WITH_MPI
-  if (!mpi::launched_by_mpi()) return;
-  mpi_session = std::make_unique<mpi::Session>(argc, argv);
-  if (mpi_session->rank() != 0) spdlog::set_level(spdlog::level::off);
-#endif
-}
-
-int exit_code(int code) {
-#ifdef ERGOPARK_WITH_MPI
-  // Other ranks may be waiting on this one: a failure ends them all, and so does a stop that left one
-  // running. Bad input (2) is the same on every rank, and each returns by itself.
-  if (on_mpi() && (code == 1 || (code == 130 && mpi_session->unfinished()))) mpi_session->abort(code);
-#endif
-  return code;
-}
-
-std::string error_prefix() {
-#ifdef ERGOPARK_WITH_MPI
-  if (on_mpi() && mpi_session->rank() != 0) return fmt::format("MPI rank {}: ", mpi_session->rank());
-#endif
-  return "";
-}
-
-bool writes_outputs() {
-#ifdef ERGOPARK_WITH_MPI
-  return !mpi_session || mpi_session->rank() == 0;
-#else
-  return true;
-#endif
-}
-
-void log_to_stderr() {
-  spdlog::set_default_logger(spdlog::stderr_color_mt("ergopark"));
-  spdlog::set_pattern("[%H:%M:%S] [%^%l%$] %v");
-}
-
-void install_stop_handlers() {
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
 }
 
 }  // namespace ergopark::app

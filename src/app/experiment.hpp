@@ -1,8 +1,8 @@
 #pragma once
-// Running a scenario's ensemble under a policy and writing its results: the part every running command
-// (ensemble, run, compare) shares. Handles worker processes for SUMO, SIGINT/SIGTERM (stop within a
-// second, keep what finished, leave a checkpoint), resuming from that checkpoint, and failures (what
-// finished is written before the error propagates).
+// Running a scenario's ensemble under a policy: the part every running command (ensemble, run, compare)
+// shares. It wires the blocks (the loop, the plant, progress) and leaves their work to them: where the
+// ensemble runs (process.hpp), what it writes (results.hpp), what a stop leaves (checkpoint.hpp). A stop
+// keeps what finished and a checkpoint; a failure writes what finished before the error propagates.
 #include "loop/ensemble.hpp"
 #include "loop/feedback_loop.hpp"
 #include "scenario/scenario.hpp"
@@ -50,21 +50,5 @@ void plan_experiment(const scenario::Scenario& s, const std::string& scenario_pa
 
 // Continues the stopped experiment in DIR (its checkpoint.json names the scenario, policy and settings).
 Outcome resume_experiment(const std::filesystem::path& out, bool quiet);
-
-// Progress and log lines go to stderr (stdout stays for data such as `check`'s report).
-void log_to_stderr();
-
-// SIGINT and SIGTERM request a cooperative stop; a repeated signal changes nothing.
-void install_stop_handlers();
-
-// Under mpirun/srun (built with MPI): ensembles spread over the ranks and only rank 0 writes.
-// Call once from main, before run_cli; the session lives until main returns.
-void use_mpi_if_launched(int& argc, char**& argv);
-bool writes_outputs();  // false on MPI ranks other than 0
-// main's exit code; under MPI a failure (1) ends every rank here instead, as does a stop (130) that
-// left a rank running.
-int exit_code(int code);
-// What starts an error line: "" in one process, "MPI rank r: " on the other ranks.
-std::string error_prefix();
 
 }  // namespace ergopark::app

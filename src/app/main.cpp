@@ -1,5 +1,6 @@
 #include "app/commands.hpp"
 #include "app/experiment.hpp"
+#include "app/process.hpp"
 #include "loop/interrupt.hpp"
 #include "scenario/input_error.hpp"
 
