@@ -64,16 +64,11 @@ Outcome run_from(const scenario::Scenario& s, const std::string& scenario_path, 
   const loop::SignalLayout layout = layout_of(s);
   const loop::FeedbackLoop loop = s.feedback_loop(policy);
   loop::EnsembleOptions options;
-  options.runs = settings.runs;
-  options.steps = settings.steps;
-  options.seed = settings.seed;
-  options.threads = settings.threads;
+  static_cast<loop::EnsembleShape&>(options) = settings;
   options.runs_per_batch = runs_per_batch(s);
-  if (s.sumo) {
-    // libsumo runs one simulation per process: SUMO runs go to worker processes.
-    options.workers = settings.workers;
-    options.progress_every_step = true;
-  }
+  // libsumo runs one simulation per process: SUMO runs go to worker processes, abstract ones to threads.
+  if (!s.sumo) options.workers = 0;
+  options.progress_every_step = s.sumo.has_value();
   options.resume = std::move(resume);
   options.resume_batches = resume_batches;
   if (writes_outputs()) fs::create_directories(out);

@@ -14,12 +14,9 @@
 
 namespace ergopark::app {
 
-struct RunSettings {
-  std::size_t runs = 1;
-  std::size_t steps = 1;
-  std::uint64_t seed = 1;
-  std::size_t threads = 1;  // abstract plants
-  std::size_t workers = 1;  // SUMO plants: worker processes
+// The ensemble's shape (runs, steps, seed; threads for abstract plants, worker processes for SUMO) and
+// what the command asks besides.
+struct RunSettings : loop::EnsembleShape {
   bool quiet = false;
   bool sumo_outputs = false;  // keep SUMO's outputs under DIR/sumo/
   bool trace = false;         // write every step of run 0 to DIR/trace.csv as it finishes

@@ -24,12 +24,17 @@ using PlantFactory = std::function<std::unique_ptr<Plant>()>;
 // Hears of the merged statistics of batches [0, merged) each time that prefix grows.
 using MergeListener = std::function<void(std::size_t merged, const StepStatistics& stats)>;
 
-struct EnsembleOptions {
+// How big an ensemble is and where it runs: the one type that a command's settings and the ensemble's
+// options share (app::RunSettings), so they are never copied field by field.
+struct EnsembleShape {
   std::size_t runs = 0;
   std::size_t steps = 0;
   std::uint64_t seed = 0;
   std::size_t threads = 1;  // in-process threads, each with its own plant
   std::size_t workers = 0;  // > 0: forked worker processes instead of threads (for libsumo)
+};
+
+struct EnsembleOptions : EnsembleShape {
   std::size_t runs_per_batch = kRunsPerBatch;
   // Called (from any thread) with the number of steps finished so far (of runs x steps): after every
   // run, or after every step when progress_every_step (slow plants such as SUMO, where a step is a day).
