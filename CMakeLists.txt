@@ -33,6 +33,20 @@ find_package(SUMO REQUIRED)
 if(ERGOPARK_MPI)
   find_package(MPI REQUIRED COMPONENTS CXX)
 endif()
+# tools/ and `ergopark network` need sumolib: Debian's python3 has it (sumo-tools), a pyenv or virtualenv
+# python3 first on PATH usually not, so FindPython3 gets the first python3 on PATH that imports it.
+function(ergopark_imports_sumolib result candidate)
+  execute_process(COMMAND "${candidate}" -c "import sumolib" RESULT_VARIABLE code OUTPUT_QUIET ERROR_QUIET)
+  if(NOT code EQUAL 0)
+    set(${result} FALSE PARENT_SCOPE)
+  endif()
+endfunction()
+find_program(ERGOPARK_PYTHON_WITH_SUMOLIB NAMES python3 VALIDATOR ergopark_imports_sumolib
+             DOC "python3 that imports sumolib (Debian's sumo-tools)")
+if(NOT ERGOPARK_PYTHON_WITH_SUMOLIB)
+  message(FATAL_ERROR "no python3 on PATH imports sumolib: install Debian's sumo-tools (tools/setup.sh)")
+endif()
+set(Python3_EXECUTABLE "${ERGOPARK_PYTHON_WITH_SUMOLIB}")
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
 add_subdirectory(src)

@@ -19,6 +19,8 @@ import sys
 SUMO_HOME = os.environ.setdefault("SUMO_HOME", "/usr/share/sumo")
 sys.path.append(os.path.join(SUMO_HOME, "tools"))
 import sumolib  # noqa: E402  (needs SUMO_HOME/tools on sys.path)
+# one writer for every network folder: the bundled ones and `ergopark network`'s
+from make_network import layout_json, other_suburbs, rerouters_xml, sumocfg_xml, vtypes_xml, write, xml_doc  # noqa: E402
 
 NET_ROOT = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "networks")
 
@@ -35,7 +37,6 @@ CHARGING_POWER_W = 22000
 BUS_PERIOD_S = 600
 BUS_STOP_S = 20
 BUS_SERVICE_END_S = 86400
-REROUTER_END_S = 10 ** 6  # rerouters stay active for any simulated horizon
 
 
 class Plan:
@@ -214,16 +215,6 @@ def city_plan():
 
 # ---------------------------------------------------------------- writing helpers
 
-def write(path, text):
-    with open(path, "w", encoding="utf-8", newline="\n") as f:
-        f.write(text)
-
-
-def xml_doc(root, lines, attrs=""):
-    return f'<?xml version="1.0" encoding="UTF-8"?>\n<{root}{attrs}>\n' + "".join(
-        f"    {line}\n" for line in lines) + f"</{root}>\n"
-
-
 def write_plain(plan, out):
     nodes = [f'<node id="{nid}" x="{x:.2f}" y="{y:.2f}" type="{node_type(plan, nid, sig)}"/>'
              for nid, (x, y, sig) in sorted(plan.nodes.items())]
@@ -338,31 +329,17 @@ def build(plan):
     write(os.path.join(out, "parking.add.xml"),
           xml_doc("additional", area_lines + cs_lines + sorted(stop_lines)))
 
-    # one rerouter per location, placed on the edges of all its areas (so every
-    # area has its "own" rerouter). CBD searchers stay in the CBD; a full suburb
-    # lot sends cars to the other lots of that suburb first, then other suburbs.
-    suburb_areas = [pid for loc in sorted(plan.suburbs) for pid in locations[loc]]
-    rr = []
-    for loc, pids in locations.items():
-        alternatives = pids if loc == "city" else pids + [p for p in suburb_areas if p not in pids]
-        rr.append(f'<rerouter id="rr_{loc}" edges="{" ".join(area_edges[p] for p in pids)}">')
-        rr.append(f'    <interval begin="0" end="{REROUTER_END_S}">')
-        rr += [f'        <parkingAreaReroute id="{p}" visible="true"/>' for p in alternatives]
-        rr += ["    </interval>", "</rerouter>"]
-    write(os.path.join(out, "rerouters.add.xml"), xml_doc("additional", rr))
+    # a full suburb lot sends cars to the other lots of that suburb first, then other suburbs
+    write(os.path.join(out, "rerouters.add.xml"), rerouters_xml(locations, area_edges, other_suburbs(locations)))
 
     write(os.path.join(out, "buses.rou.xml"), xml_doc("routes", flows))
     write(os.path.join(out, "districts.taz.xml"), xml_doc("tazs", [
         f'<taz id="homes" edges="{" ".join(plan.origins)}"/>',
         f'<taz id="cbd" edges="{" ".join(plan.cbd_edges)}"/>']))
-    write(os.path.join(out, f"{plan.name}.sumocfg"), xml_doc("configuration", [
-        "<input>",
-        f'    <net-file value="{plan.name}.net.xml"/>',
-        '    <additional-files value="../vtypes.add.xml,parking.add.xml,rerouters.add.xml"/>',
-        '    <route-files value="buses.rou.xml"/>',
-        "</input>",
-    ]))
-    layout = {
+    files = {"net": f"{plan.name}.net.xml", "vehicle_types": "../vtypes.add.xml", "parking": "parking.add.xml",
+             "additional": ["rerouters.add.xml"], "routes": ["buses.rou.xml"]}
+    write(os.path.join(out, f"{plan.name}.sumocfg"), sumocfg_xml(files))
+    write(os.path.join(out, "layout.json"), layout_json(files, {
         "locations": locations,
         "capacities": capacities,
         "charging_stations": charging,
@@ -370,28 +347,7 @@ def build(plan):
         "cbd_edges": plan.cbd_edges,
         "bus_stops": {loc: sorted(ids) for loc, ids in sorted(bus_stops.items())},
         "bus_lines": [line for line, _ in plan.bus_lines],
-    }
-    write(os.path.join(out, "layout.json"), json.dumps(layout, indent=1) + "\n")
-
-
-def write_vtypes():
-    """Shared vehicle types; battery params use the SUMO 1.15 names."""
-    write(os.path.join(NET_ROOT, "vtypes.add.xml"), xml_doc("additional", [
-        '<vType id="commuter_combustion" vClass="passenger" emissionClass="HBEFA3/PC_G_EU4"/>',
-        '<vType id="commuter_electric" vClass="passenger" emissionClass="Energy/unknown">',
-        '    <param key="has.battery.device" value="true"/>',
-        '    <param key="maximumBatteryCapacity" value="60000"/>',
-        '    <param key="actualBatteryCapacity" value="30000"/>',
-        '    <param key="maximumPower" value="150000"/>',
-        '    <param key="vehicleMass" value="1800"/>',
-        '    <param key="frontSurfaceArea" value="2.2"/>',
-        '    <param key="airDragCoefficient" value="0.29"/>',
-        '    <param key="constantPowerIntake" value="300"/>',
-        '    <param key="propulsionEfficiency" value="0.9"/>',
-        '    <param key="recuperationEfficiency" value="0.7"/>',
-        "</vType>",
-        '<vType id="bus" vClass="bus" emissionClass="HBEFA3/Bus" length="12" personCapacity="70"/>',
-    ]))
+    }))
 
 
 PLANS = {"small": small_plan, "city": city_plan}
@@ -402,7 +358,7 @@ def main(argv):
     if which not in list(PLANS) + ["all"]:
         sys.exit(__doc__)
     os.makedirs(NET_ROOT, exist_ok=True)
-    write_vtypes()
+    write(os.path.join(NET_ROOT, "vtypes.add.xml"), vtypes_xml())
     for name in (PLANS if which == "all" else [which]):
         build(PLANS[name]())
 

@@ -21,9 +21,11 @@ sys.path.append(os.path.join(os.environ.get("SUMO_HOME", "/usr/share/sumo"), "to
 def options_of(day_dir, end):
     """The day's options, its demand added to -r, outputs renamed so they do not overwrite the day's."""
     options = open(os.path.join(day_dir, "sumo_options.txt")).read().split("\n")[:-1]
+    if "-r" not in options:  # a network without background traffic
+        options += ["-r", ""]
     for i, o in enumerate(options[:-1]):
         if o == "-r":
-            options[i + 1] += "," + os.path.join(day_dir, "demand.rou.xml")
+            options[i + 1] = ",".join(filter(None, [options[i + 1], os.path.join(day_dir, "demand.rou.xml")]))
         elif o.endswith("-output"):
             options[i + 1] = os.path.join(day_dir, "floor_" + os.path.basename(options[i + 1]))
     if end is not None:

@@ -6,6 +6,7 @@
 #include "app/diagnose.hpp"
 #include "app/experiment.hpp"
 #include "app/loop_analysis.hpp"
+#include "app/network.hpp"
 #include "app/output.hpp"
 #include "app/progress.hpp"
 #include "app/tune.hpp"
@@ -396,6 +397,7 @@ int run_cli(int argc, char** argv) {
 
   DiagnoseArgs diagnose_args;
   const CLI::App* diagnose = add_diagnose_command(app, diagnose_args);
+  const CLI::App* network = add_network_command(app);
 
   try {
     app.parse(argc, argv);
@@ -417,6 +419,7 @@ int run_cli(int argc, char** argv) {
   if (*run_cmd) return command_ensemble(run, true);
   if (*compare) return command_compare(cmp);
   if (*diagnose) return command_diagnose(diagnose_args);
+  if (*network) return command_network(network->remaining());
   return command_probabilities(prob);
 }
 

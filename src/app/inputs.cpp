@@ -31,7 +31,11 @@ nlohmann::json input_fingerprints(const scenario::Scenario& s, const fs::path& s
   if (s.sumo) {
     for (const auto& e : fs::recursive_directory_iterator(s.sumo->network.directory))
       if (e.is_regular_file()) files.push_back(e.path());
-    files.insert(files.end(), s.sumo->network.additional_files.begin(), s.sumo->network.additional_files.end());
+    // layout.json may name files outside its folder (the vehicle types beside it, a shared net)
+    const sumo::NetworkLayout& n = s.sumo->network;
+    files.push_back(n.net_file);
+    files.insert(files.end(), n.additional_files.begin(), n.additional_files.end());
+    files.insert(files.end(), n.route_files.begin(), n.route_files.end());
   }
   nlohmann::json j = nlohmann::json::object();
   for (const fs::path& f : files) {

@@ -1,7 +1,7 @@
 #pragma once
 // What an experiment read, fingerprinted, so that a resume can refuse inputs that changed since the
 // interrupted run: the scenario file, and for SUMO scenarios every file of the network folder plus
-// vtypes.add.xml beside it. The fingerprint is 64-bit FNV-1a over the file's bytes (hex): enough to
+// every file its layout.json names elsewhere (the bundled networks' vtypes.add.xml beside it). The fingerprint is 64-bit FNV-1a over the file's bytes (hex): enough to
 // notice an edit, not a defence against forgery.
 #include "scenario/scenario.hpp"
 

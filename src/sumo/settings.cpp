@@ -84,14 +84,26 @@ NetworkLayout load_network_layout(const std::filesystem::path& directory) {
   // Messages name the key, not nlohmann's "[json.exception.out_of_range.403] ...".
   const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
   if (j.is_discarded()) throw std::runtime_error(layout_file.string() + ": not valid JSON");
-  const auto read = [&](const char* key, auto& value, const char* expected) {
-    if (!j.contains(key)) throw std::runtime_error(layout_file.string() + ": " + key + ": missing (required)");
+  const auto read = [&](const char* key, auto& value, const char* expected, bool required = true) {
+    if (!j.contains(key)) {
+      if (required) throw std::runtime_error(layout_file.string() + ": " + key + ": missing (required)");
+      return;
+    }
     try {
       j.at(key).get_to(value);
     } catch (const nlohmann::json::exception&) {
       throw std::runtime_error(layout_file.string() + ": " + key + ": expected " + expected);
     }
   };
+  // Where the files are, relative to the folder; without the keys, the bundled networks' fixed names.
+  std::string net = directory.filename().string() + ".net.xml", vehicle_types = "../vtypes.add.xml",
+              parking = "parking.add.xml";
+  std::vector<std::string> additional{"rerouters.add.xml"}, routes{"buses.rou.xml"};
+  read("net", net, "a file name (the SUMO net, relative to the folder)", false);
+  read("vehicle_types", vehicle_types, "a file name (an additional file with the vTypes)", false);
+  read("parking", parking, "a file name (the additional file with the parkingAreas)", false);
+  read("additional", additional, "a list of file names (additional files loaded after the parking areas)", false);
+  read("routes", routes, "a list of file names (route files: background traffic, may be empty)", false);
   read("locations", layout.parking_areas, "a map from location to a list of parking area ids");
   read("capacities", layout.capacities, "a map from parking area id to a whole number of spaces");
   read("origins", layout.origins, "a list of edge ids");
@@ -112,34 +124,35 @@ NetworkLayout load_network_layout(const std::filesystem::path& directory) {
   }
   for (const auto& [area, capacity] : layout.capacities)
     if (capacity < 1) problems.push_back("capacities." + area + ": expected at least 1 space, found " + std::to_string(capacity));
+  const auto in_folder = [&directory](const std::string& file) { return (directory / file).lexically_normal(); };
+  layout.net_file = in_folder(net);
+  layout.parking_file = in_folder(parking);
+  layout.additional_files = {in_folder(vehicle_types), layout.parking_file};
+  for (const auto& file : additional) layout.additional_files.push_back(in_folder(file));
+  for (const auto& file : routes) layout.route_files.push_back(in_folder(file));
+  std::vector<fs::path> files = layout.additional_files;
+  files.insert(files.end(), layout.route_files.begin(), layout.route_files.end());
+  files.push_back(layout.net_file);
+  for (const auto& file : files)
+    if (!fs::exists(file)) problems.push_back(file.string() + ": missing (layout.json names it, or its default)");
   if (!problems.empty()) throw std::runtime_error(layout_file.string() + ": " + join(problems));
-  const std::string name = directory.filename().string();
-  layout.net_file = directory / (name + ".net.xml");
-  layout.additional_files = {directory.parent_path() / "vtypes.add.xml", directory / "parking.add.xml",
-                             directory / "rerouters.add.xml"};
-  layout.route_files = {directory / "buses.rou.xml"};
-  for (const auto& file : {layout.net_file, layout.additional_files[0], layout.additional_files[1],
-                           layout.additional_files[2], layout.route_files[0]})
-    if (!fs::exists(file))
-      problems.push_back(file.string() + ": missing" + (file.parent_path() == directory ? " from the network folder"
-                                                                                          : " (it sits beside the network folder)"));
-  if (!problems.empty()) throw std::runtime_error(join(problems));
   // Every ID that layout.json names must exist in SUMO's files, with the capacity SUMO will give it.
-  const std::map<std::string, int> areas = parking_capacities(layout.additional_files[1]);
+  const std::map<std::string, int> areas = parking_capacities(layout.parking_file);
   for (const auto& [area, capacity] : layout.capacities) {
     const auto it = areas.find(area);
     if (it == areas.end())
-      problems.push_back("parking area '" + area + "' is not defined in " + layout.additional_files[1].string());
+      problems.push_back("parking area '" + area + "' is not defined in " + layout.parking_file.string());
     else if (it->second != capacity)
       problems.push_back("capacities." + area + ": " + std::to_string(capacity) + " spaces, but " +
-                         layout.additional_files[1].string() + " gives it " + std::to_string(it->second));
+                         layout.parking_file.string() + " gives it " + std::to_string(it->second));
   }
-  if (!problems.empty()) throw std::runtime_error(layout_file.string() + ": " + join(problems));
   const std::set<std::string> edges = element_ids(layout.net_file, "edge");
   for (const auto* list : {&layout.origins, &layout.cbd_edges})
     for (const auto& edge : *list)
       if (!edges.count(edge))
-        throw std::runtime_error(layout_file.string() + ": edge '" + edge + "' is not in " + layout.net_file.string());
+        problems.push_back((list == &layout.origins ? "origins: edge '" : "cbd_edges: edge '") + edge + "' is not in " +
+                           layout.net_file.string());
+  if (!problems.empty()) throw std::runtime_error(layout_file.string() + ": " + join(problems));
   return layout;
 }
 

@@ -18,12 +18,13 @@ enum class DepartureProfile { uniform, triangular };
 // with a constant reference (occupancy itself only accumulates over a morning).
 enum class Feedback { occupancy, committed };
 
-// A network folder (see networks/README.md): the net, additional files and layout.json, which names the
-// parking areas of each location, the origin edges and the CBD edges.
+// A network folder (see networks/README.md, "Network folder format"): layout.json says where the net and
+// the additional files are and names the parking areas of each location, the origin edges and the CBD edges.
 struct NetworkLayout {
   std::filesystem::path directory;
   std::filesystem::path net_file;
-  std::vector<std::filesystem::path> additional_files;
+  std::filesystem::path parking_file;                    // the parkingAreas (also in additional_files)
+  std::vector<std::filesystem::path> additional_files;  // vehicle types, parking_file, then the others
   std::vector<std::filesystem::path> route_files;  // background traffic (buses)
   std::map<std::string, std::vector<std::string>> parking_areas;  // location -> parkingArea IDs
   std::map<std::string, int> capacities;                          // parkingArea ID -> spaces
@@ -70,7 +71,7 @@ std::vector<std::string> metric_names();
 // Control steps in one within-day run: the day's length over the control period.
 std::size_t periods_per_day(const SumoSettings& settings);
 
-// Reads DIR/layout.json and finds the net and additional files beside it. Throws std::runtime_error
+// Reads DIR/layout.json and the files it names (or their defaults). Throws std::runtime_error
 // naming the file and what is wrong.
 NetworkLayout load_network_layout(const std::filesystem::path& directory);
 

@@ -73,9 +73,8 @@ void SumoPlant::apply_capacities(const CapacitiesFrom& change) {
     scratch_ = pattern;
   }
   if (!outputs_) directory = *scratch_;
-  // parking.add.xml with each area's roadsideCapacity replaced; everything else as the network has it.
-  const std::filesystem::path& parking = settings_.network.additional_files.at(1);
-  std::ifstream in(parking, std::ios::binary);
+  // The parking file with each area's roadsideCapacity replaced; everything else as the network has it.
+  std::ifstream in(settings_.network.parking_file, std::ios::binary);
   std::stringstream text;
   text << in.rdbuf();
   std::string xml = text.str();
@@ -95,7 +94,7 @@ void SumoPlant::apply_capacities(const CapacitiesFrom& change) {
   const std::filesystem::path file = directory / fmt::format("parking-from-day{}.add.xml", change.step);
   std::ofstream(file, std::ios::binary) << rewritten;
   additional_files_ = settings_.network.additional_files;
-  additional_files_[1] = file;
+  std::replace(additional_files_.begin(), additional_files_.end(), settings_.network.parking_file, file);
   for (const auto& [area, spaces] : change.capacities) capacities_[area] = spaces;
 }
 
@@ -133,10 +132,10 @@ void SumoPlant::write_demand(std::size_t day) const {
 
 std::vector<std::string> SumoPlant::day_options(std::size_t day, std::uint64_t sumo_seed) const {
   const NetworkLayout& n = settings_.network;
-  std::vector<std::string> options{"-n", n.net_file.string(), "-a", join(additional_files_), "-r",
-                                   join(n.route_files), "--seed", std::to_string(sumo_seed), "--step-length",
-                                   fmt::format("{}", settings_.step_length_s), "--no-step-log", "true",
-                                   "--duration-log.disable", "true"};
+  std::vector<std::string> options{"-n", n.net_file.string(), "-a", join(additional_files_)};
+  if (!n.route_files.empty()) options.insert(options.end(), {"-r", join(n.route_files)});  // a network may have none
+  options.insert(options.end(), {"--seed", std::to_string(sumo_seed), "--step-length", fmt::format("{}", settings_.step_length_s),
+                                 "--no-step-log", "true", "--duration-log.disable", "true"});
   if (outputs_) {
     const std::filesystem::path dir = day_directory(day);
     std::filesystem::create_directories(dir);

@@ -182,3 +182,50 @@ ergopark_cli_test(ensemble_overwrite_refuses_cwd "-DARGS=ensemble|${ERGOPARK_PAP
 set(progress_out "${ERGOPARK_CLI_OUT}/progress")
 ergopark_cli_test(ensemble_progress_lines "-DARGS=ensemble|${ERGOPARK_PAPER}|--out|${progress_out}|--runs|2|--steps|3"
                   -DEXPECT_EXIT=0 "-DREMOVE_FIRST=${progress_out}" "-DSTDERR_REGEX=progress: 6/6 steps, ")
+
+# `ergopark network`: a folder from an existing SUMO scenario (the small network's own net and parking file,
+# its layout left behind) and from an OSM extract (tests/data/osm/town.osm.xml, a made-up town: netconvert,
+# polyconvert for its amenity=parking lots); `check` passes on a scenario naming each folder, and one day
+# runs on it (label sumo: SUMO simulates). Bad locations: one line naming the option and the ID, nothing written.
+set(built "${ERGOPARK_CLI_OUT}/network")
+set(small_net "${PROJECT_SOURCE_DIR}/networks/small")
+foreach(case IN ITEMS sumo osm)
+  if(case STREQUAL "sumo")
+    set(BUILT_NETWORK small_built)
+    set(SUBURB1 suburb1)
+    set(SUBURB2 suburb2)
+    set(source "--net|${small_net}/small.net.xml|--additional|${small_net}/parking.add.xml")
+    set(locations "--city|pa_cbd_0,pa_cbd_1,pa_cbd_2,pa_cbd_3,pa_cbd_4,pa_cbd_5|--suburb|suburb1=pa_s1|--suburb|suburb2=pa_s2")
+    set(summary "8 parking areas in 3 locations \\(city 150, suburb1 250, suburb2 250 spaces\\), 24 homes, [0-9]+ CBD edges, 0 unreachable")
+  else()
+    set(BUILT_NETWORK town_built)
+    set(SUBURB1 west)
+    set(SUBURB2 east)
+    set(source "--osm|${PROJECT_SOURCE_DIR}/tests/data/osm/town.osm.xml")
+    set(locations "--city|201,301|--suburb|west=202|--suburb|east=203|--homes|6")
+    set(summary "4 parking areas in 3 locations \\(city 55, west 332, east 120 spaces\\), 6 homes, [0-9]+ CBD edges, 0 unreachable")
+  endif()
+  set(folder "${built}/${BUILT_NETWORK}")
+  configure_file("${PROJECT_SOURCE_DIR}/tests/data/built_network.yaml.in" "${built}/${BUILT_NETWORK}.yaml" @ONLY)
+  ergopark_cli_test(network_from_${case} "-DARGS=network|${source}|${locations}|--out|${folder}|--overwrite"
+                    -DEXPECT_EXIT=0 "-DSTDOUT_REGEX=${summary}"
+                    "-DEXPECT_FILES=${folder}/${BUILT_NETWORK}.net.xml|${folder}/parking.add.xml|${folder}/rerouters.add.xml|${folder}/vtypes.add.xml|${folder}/layout.json|${folder}/report.md"
+                    "-DFILE_REGEX=${folder}/layout.json=\"routes\": \\[\\],")
+  set_tests_properties(cli.network_from_${case} PROPERTIES FIXTURES_SETUP built_${case})
+  ergopark_cli_test(check_built_${case} "-DARGS=check|${built}/${BUILT_NETWORK}.yaml" -DEXPECT_EXIT=0
+                    "-DSTDOUT_REGEX=is valid: 150 drivers in 2 classes, 2 suburbs")
+  set_tests_properties(cli.check_built_${case} PROPERTIES FIXTURES_REQUIRED built_${case})
+  set(day_out "${built}/${BUILT_NETWORK}_run")
+  ergopark_cli_test(run_built_${case} "-DARGS=run|${built}/${BUILT_NETWORK}.yaml|--out|${day_out}|--days|1|--quiet|--overwrite"
+                    -DEXPECT_EXIT=0 "-DEXPECT_FILES=${day_out}/stats.csv")
+  set_tests_properties(cli.run_built_${case} PROPERTIES FIXTURES_REQUIRED built_${case} LABELS "cli;sumo")
+endforeach()
+set(bad_network "${built}/bad")
+ergopark_cli_test(network_unknown_area
+                  "-DARGS=network|--net|${small_net}/small.net.xml|--additional|${small_net}/parking.add.xml|--city|pa_cbd_0,pa_nope|--suburb|s=pa_s1|--out|${bad_network}"
+                  -DEXPECT_EXIT=2 -DSTDERR_LINES=1 "-DSTDERR_REGEX=^error: --city: parking area 'pa_nope' is not defined in parking.add.xml"
+                  "-DREMOVE_FIRST=${bad_network}" "-DEXPECT_ABSENT=${bad_network}")
+ergopark_cli_test(network_area_twice
+                  "-DARGS=network|--net|${small_net}/small.net.xml|--additional|${small_net}/parking.add.xml|--city|pa_cbd_0|--suburb|s=pa_s1|--suburb|t=pa_s1|--out|${bad_network}"
+                  -DEXPECT_EXIT=2 -DSTDERR_LINES=1 "-DSTDERR_REGEX=^error: --suburb t: parking area 'pa_s1' is already in location s"
+                  "-DEXPECT_ABSENT=${bad_network}")

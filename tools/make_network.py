@@ -1,0 +1,659 @@
+#!/usr/bin/python3
+"""Build an ergopark network folder from an existing SUMO scenario or an OpenStreetMap extract.
+
+Run through `ergopark network ...` (or /usr/bin/python3 tools/make_network.py ...):
+
+  from a SUMO scenario:  --net my.net.xml --additional parking.add.xml[,more.add.xml]   (or --sumocfg my.sumocfg)
+  from OSM:              --osm extract.osm[.gz]   (netconvert with SUMO's typemaps; parking from amenity=parking)
+  locations:             --city ID,ID --suburb east=ID,ID --suburb west=ID   (parkingArea IDs)
+  output:                --out networks/mycity [--overwrite]
+
+The folder it writes (networks/README.md, "Network folder format") is complete: the net, parking.add.xml (the
+chosen parkingAreas and the chargingStations on their lanes), rerouters.add.xml (one location-aware rerouter per
+location), vtypes.add.xml (ergopark's commuter types), <name>.sumocfg (to look at it in sumo-gui), layout.json
+and report.md (areas, capacities, homes, unreachable pairs removed, what was guessed).
+Bad input: one line `error: <file or option>: <ID>: what was expected`, exit 2; a failing SUMO tool: exit 1.
+"""
+import argparse
+import gzip
+import json
+import math
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import xml.etree.ElementTree as ET
+from xml.sax.saxutils import quoteattr
+
+SUMO_HOME = os.environ.setdefault("SUMO_HOME", "/usr/share/sumo")
+sys.path.append(os.path.join(SUMO_HOME, "tools"))
+import sumolib  # noqa: E402  (needs SUMO_HOME/tools on sys.path)
+from sumolib.net.connection import Connection  # noqa: E402
+
+REROUTER_END_S = 10 ** 6  # rerouters stay active for any simulated horizon
+CITY = "city"             # the CBD location's name in layout.json (scenarios say `city: city`)
+COMMUTER_CLASS = "passenger"
+SECTORS = 8               # homes are spread over this many compass sectors around the City
+SPACE_M2 = 25.0           # an OSM parking lot without a capacity tag: one space per this much of its area
+NODE_SPACES = 10          # an amenity=parking node without a capacity tag (no area to go by)
+# SUMO's own OSM import (tools/osmBuild.py, osmWebWizard.py): cars, pedestrians and buses.
+OSM_TYPEMAPS = ("osmNetconvert.typ.xml", "osmNetconvertUrbanDe.typ.xml", "osmNetconvertPedestrians.typ.xml")
+OSM_OPTIONS = ["--geometry.remove", "--roundabouts.guess", "--ramps.guess", "--junctions.join", "--tls.guess-signals",
+               "--tls.discard-simple", "--tls.join", "--tls.default-type", "actuated", "--junctions.corner-detail", "5",
+               "--output.street-names", "--osm.sidewalks", "--crossings.guess", "--no-warnings"]
+
+
+class InputError(Exception):
+    """Bad input: printed as one line, exit 2."""
+
+
+# ---------------------------------------------------------------- writing (shared with build_networks.py)
+
+def write(path, text):
+    with open(path, "w", encoding="utf-8", newline="\n") as f:
+        f.write(text)
+
+
+def xml_doc(root, lines, attrs=""):
+    return f'<?xml version="1.0" encoding="UTF-8"?>\n<{root}{attrs}>\n' + "".join(
+        f"    {line}\n" for line in lines) + f"</{root}>\n"
+
+
+def vtypes_xml():
+    """ergopark's vehicle types; battery params use the SUMO 1.15 names."""
+    return xml_doc("additional", [
+        '<vType id="commuter_combustion" vClass="passenger" emissionClass="HBEFA3/PC_G_EU4"/>',
+        '<vType id="commuter_electric" vClass="passenger" emissionClass="Energy/unknown">',
+        '    <param key="has.battery.device" value="true"/>',
+        '    <param key="maximumBatteryCapacity" value="60000"/>',
+        '    <param key="actualBatteryCapacity" value="30000"/>',
+        '    <param key="maximumPower" value="150000"/>',
+        '    <param key="vehicleMass" value="1800"/>',
+        '    <param key="frontSurfaceArea" value="2.2"/>',
+        '    <param key="airDragCoefficient" value="0.29"/>',
+        '    <param key="constantPowerIntake" value="300"/>',
+        '    <param key="propulsionEfficiency" value="0.9"/>',
+        '    <param key="recuperationEfficiency" value="0.7"/>',
+        "</vType>",
+        '<vType id="bus" vClass="bus" emissionClass="HBEFA3/Bus" length="12" personCapacity="70"/>',
+    ])
+
+
+def rerouters_xml(locations, area_edges, fallback):
+    """One rerouter per location, on the edges of all its areas (SUMO 1.15 wants every area to have its own).
+
+    A City searcher tries only City areas: a CBD commuter who finds it full keeps searching in the CBD, as
+    ergopark's plant expects (search_limit_s ends it). A suburb's searcher tries its own areas first, then
+    `fallback[location]`: the areas of the suburbs named there, in that order.
+    """
+    lines = []
+    for loc, areas in locations.items():
+        alternatives = areas + [a for other in fallback.get(loc, []) for a in locations[other] if a not in areas]
+        edges = list(dict.fromkeys(area_edges[a] for a in areas))
+        lines.append(f'<rerouter id="rr_{loc}" edges="{" ".join(edges)}">')
+        lines.append(f'    <interval begin="0" end="{REROUTER_END_S}">')
+        lines += [f'        <parkingAreaReroute id="{a}" visible="true"/>' for a in alternatives]
+        lines += ["    </interval>", "</rerouter>"]
+    return xml_doc("additional", lines)
+
+
+def other_suburbs(locations):
+    """The bundled networks' fallback: a full suburb sends its searchers to the other suburbs."""
+    suburbs = [loc for loc in locations if loc != CITY]
+    return {loc: [s for s in suburbs if s != loc] for loc in suburbs}
+
+
+def sumocfg_xml(layout):
+    return xml_doc("configuration", [
+        "<input>",
+        f'    <net-file value="{layout["net"]}"/>',
+        f'    <additional-files value="{",".join([layout["vehicle_types"], layout["parking"]] + layout["additional"])}"/>',
+    ] + ([f'    <route-files value="{",".join(layout["routes"])}"/>'] if layout["routes"] else []) + ["</input>"])
+
+
+def layout_json(files, ids):
+    """layout.json's text: where the files are, then the IDs (networks/README.md documents every key)."""
+    return json.dumps({**files, **ids}, indent=1) + "\n"
+
+
+# ---------------------------------------------------------------- reading the inputs
+
+def split_ids(text, option):
+    ids = [i for i in text.split(",") if i]
+    if not ids:
+        raise InputError(f"{option}: expected a comma-separated list of parkingArea IDs, found '{text}'")
+    return ids
+
+
+def option_of(location):
+    return "--city" if location == CITY else f"--suburb {location}"
+
+
+def parse_locations(args):
+    locations = {CITY: split_ids(args.city, "--city")}
+    for spec in args.suburb:
+        name, sep, ids = spec.partition("=")
+        if not sep or not name:
+            raise InputError(f"--suburb: expected NAME=ID,ID,..., found '{spec}'")
+        if name in locations:
+            raise InputError(f"--suburb: location '{name}' is given twice (the City is '{CITY}')")
+        locations[name] = split_ids(ids, f"--suburb {name}")
+    seen = {}
+    for loc, ids in locations.items():
+        for a in ids:
+            if a in seen:
+                raise InputError(f"{option_of(loc)}: parking area '{a}' is already in location {seen[a]}")
+            seen[a] = loc
+    return locations
+
+
+def parse_fallback(args, locations):
+    if args.suburb_fallback == "others":
+        return other_suburbs(locations)
+    if args.suburb_fallback == "none":
+        return {}
+    fallback = {}
+    for spec in args.suburb_fallback.split(";"):
+        loc, sep, rest = spec.partition(":")
+        targets = [t for t in rest.split(",") if t]
+        for name in [loc] + targets:
+            if name not in locations or name == CITY or not sep:
+                raise InputError(f"--suburb-fallback: expected others, none or SUBURB:SUBURB,...;..., "
+                                 f"found '{spec}' ('{name}' is not a suburb)")
+        fallback[loc] = targets
+    return fallback
+
+
+def sumocfg_inputs(path):
+    """net-file and additional-files of a .sumocfg, relative to it."""
+    try:
+        root = ET.parse(path).getroot()
+    except (OSError, ET.ParseError) as e:
+        raise InputError(f"{path}: cannot read the SUMO configuration ({e})")
+    base = os.path.dirname(path)
+
+    def values(tag):
+        el = root.find(f".//{tag}")
+        return [os.path.join(base, v) for v in el.get("value", "").split(",") if v] if el is not None else []
+    nets = values("net-file")
+    if not nets:
+        raise InputError(f"{path}: net-file: missing (required)")
+    return nets[0], values("additional-files")
+
+
+def read_stops(files):
+    """parkingArea and chargingStation elements of the additional files, by ID, with the file of each."""
+    parking, charging = {}, {}
+    for path in files:
+        try:
+            root = ET.parse(path).getroot()
+        except (OSError, ET.ParseError) as e:
+            raise InputError(f"{path}: cannot read the additional file ({e})")
+        for el in root.iter("parkingArea"):
+            parking[el.get("id")] = (el, path)
+        for el in root.iter("chargingStation"):
+            charging[el.get("id")] = (el, path)
+    return parking, charging
+
+
+def capacity(element):
+    """What SUMO 1.15 gives an area: roadsideCapacity plus its <space> children."""
+    return int(element.get("roadsideCapacity", "0")) + len(element.findall("space"))
+
+
+def copy_net(source, target):
+    """The net, decompressed (ergopark scans it as text), into the folder."""
+    opener = gzip.open if source.endswith(".gz") else open
+    try:
+        with opener(source, "rb") as src, open(target, "wb") as dst:
+            shutil.copyfileobj(src, dst)
+    except OSError as e:
+        raise InputError(f"--net: cannot read '{source}' ({e.strerror or e})")
+
+
+def run_tool(command, what):
+    result = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    if result.returncode != 0:
+        tail = (result.stderr.strip().splitlines() or ["(no message)"])[-1]
+        sys.exit(f"error: {what} failed (exit {result.returncode}): {tail}")
+    return result
+
+
+def convert_osm(osm, out, name):
+    """netconvert with SUMO's OSM typemaps, pt stops and lines beside the net; parkingAreas from amenity=parking."""
+    if not os.path.isfile(osm):
+        raise InputError(f"--osm: cannot read '{osm}' (no such file)")
+    if osm.endswith(".gz"):  # netconvert 1.15 reads no nodes from a gzipped OSM file
+        plain = os.path.join(out, "extract.osm.xml")
+        with gzip.open(osm, "rb") as src, open(plain, "wb") as dst:
+            shutil.copyfileobj(src, dst)
+        osm = plain
+    typemaps = ",".join(os.path.join(SUMO_HOME, "data", "typemap", t) for t in OSM_TYPEMAPS)
+    net = os.path.join(out, f"{name}.net.xml")
+    run_tool(["netconvert", "--osm-files", osm, "--type-files", typemaps] + OSM_OPTIONS +
+             ["--ptstop-output", os.path.join(out, "osm_stops.add.xml"),
+              "--ptline-output", os.path.join(out, "osm_ptlines.xml"), "--output-file", net], "netconvert")
+    parking = os.path.join(out, "osm_parking.add.xml")
+    lines, estimated = osm_parking_areas(osm, net, out)
+    write(parking, xml_doc("additional", lines))
+    return net, [parking], estimated
+
+
+def osm_parking_areas(osm, net_file, workdir):
+    """parkingArea lines for the OSM extract's amenity=parking lots (ways and nodes), ID = the OSM ID, and
+    for each lot without a capacity tag how its capacity was estimated.
+
+    polyconvert projects the lots onto the net (SUMO's own OSM conventions, no pyproj). Capacity: the lot's
+    `capacity` tag, else its area at SPACE_M2 per space (a lot's spaces with their aisles), else (a node
+    without one) NODE_SPACES. The area sits on the car lane nearest the lot's centre (its access road),
+    over the whole lane, so arrivals stop at many positions (one packed stop admits ~700 cars/h).
+    """
+    typemap = os.path.join(workdir, "parking.typ.xml")
+    write(typemap, xml_doc("polygonTypes", ['<polygonType id="amenity.parking" name="parking"/>']))
+    polys = os.path.join(workdir, "osm_parking.poly.xml")
+    run_tool(["polyconvert", "--osm-files", osm, "--net-file", net_file, "--type-file", typemap, "--all-attributes",
+              "--output-file", polys, "--no-warnings"], "polyconvert")
+    net = sumolib.net.readNet(net_file)
+    lanes = LaneIndex(net)
+    lines, estimated = [], {}
+    for el in ET.parse(polys).getroot():
+        if el.tag not in ("poly", "poi") or el.get("type") != "parking":  # --all-attributes brings every way
+            continue
+        tags = {p.get("key"): p.get("value") for p in el.iter("param")}
+        if el.tag == "poly":
+            shape = [tuple(map(float, xy.split(","))) for xy in el.get("shape").split()]
+            centre = (sum(x for x, _ in shape) / len(shape), sum(y for _, y in shape) / len(shape))
+            estimate = max(1, round(polygon_area(shape) / SPACE_M2))
+            how = f"{polygon_area(shape):.0f} m2 at {SPACE_M2:g} m2 per space"
+        else:
+            centre, estimate = (float(el.get("x")), float(el.get("y"))), NODE_SPACES
+            how = f"a node: {NODE_SPACES} spaces"
+        spaces = tags.get("capacity", "")
+        if not (spaces.isdigit() and int(spaces) > 0):
+            spaces, estimated[el.get("id")] = estimate, how
+        lane = lanes.nearest(centre)
+        if lane is None:
+            continue
+        length = lane.getLength()
+        margin = min(5.0, length / 4)
+        name = f' name={quoteattr(tags["name"])}' if tags.get("name") else ""
+        lines.append(f'<parkingArea id="{el.get("id")}" lane="{lane.getID()}" startPos="{margin:.2f}" '
+                     f'endPos="{length - margin:.2f}" roadsideCapacity="{spaces}"{name}/>')
+    return lines, estimated
+
+
+def polygon_area(shape):
+    return abs(sum(x0 * y1 - x1 * y0 for (x0, y0), (x1, y1) in zip(shape, shape[1:] + shape[:1]))) / 2
+
+
+class LaneIndex:
+    """Car lanes in square cells, to find the nearest one without rtree (not in Debian's sumo-tools deps)."""
+    CELL_M = 200.0
+
+    def __init__(self, net):
+        self.cells = {}
+        for e in net.getEdges():
+            if e.getFunction() != "":
+                continue
+            for lane in e.getLanes():
+                if not lane.allows(COMMUTER_CLASS) or lane.getLength() < 20:
+                    continue
+                xs, ys = zip(*lane.getShape())
+                for cx in range(int(min(xs) // self.CELL_M), int(max(xs) // self.CELL_M) + 1):
+                    for cy in range(int(min(ys) // self.CELL_M), int(max(ys) // self.CELL_M) + 1):
+                        self.cells.setdefault((cx, cy), []).append(lane)
+
+    def nearest(self, point, rings=3):
+        cx, cy = int(point[0] // self.CELL_M), int(point[1] // self.CELL_M)
+        near = {lane for dx in range(-rings, rings + 1) for dy in range(-rings, rings + 1)
+                for lane in self.cells.get((cx + dx, cy + dy), [])}
+        return min(near, key=lambda lane: (sumolib.geomhelper.distancePointToPolygon(point, lane.getShape()),
+                                           lane.getID()), default=None)
+
+
+# ---------------------------------------------------------------- choosing homes and CBD edges
+
+def area_point(net, element):
+    lane = net.getLane(element.get("lane"))
+    start = float(element.get("startPos", "0"))
+    end = float(element.get("endPos", str(lane.getLength())))
+    offset = (start if start >= 0 else lane.getLength() + start) + (end if end >= 0 else lane.getLength() + end)
+    return sumolib.geomhelper.positionAtShapeOffset(lane.getShape(), max(0.0, min(offset / 2, lane.getLength())))
+
+
+def predecessors(net):
+    """For each edge, the edges a car may come from (lane permissions and connections for passenger cars)."""
+    before = {e: [] for e in net.getEdges()}
+    for e in net.getEdges():
+        if e.allows(COMMUTER_CLASS):
+            for to in e.getAllowedOutgoing(COMMUTER_CLASS):
+                before[to].append(e)
+    return before
+
+
+def reaching(target, before):
+    """Every edge from which a car can drive to `target` (reverse breadth-first search)."""
+    seen, todo = {target}, [target]
+    while todo:
+        for e in before[todo.pop()]:
+            if e not in seen:
+                seen.add(e)
+                todo.append(e)
+    return seen
+
+
+def home_candidates(net, min_length_m):
+    """Edges where the network begins for a car, and every car edge (the fallback), both long enough.
+
+    Commuters come from outside the modelled area or from its dead ends: an edge a car can only enter by
+    turning round at its end (a cut OSM boundary, a cul-de-sac) or not at all is where a real one starts.
+    """
+    def usable(e):
+        return e.allows(COMMUTER_CLASS) and e.getLength() >= min_length_m and e.getFunction() == ""
+
+    def begins(e):
+        return all(c.getDirection() == Connection.LINKDIR_TURN for f, cons in e.getIncoming().items()
+                   if f.allows(COMMUTER_CLASS) for c in cons)
+    every = [e for e in net.getEdges() if usable(e)]
+    return [e for e in every if begins(e)], every
+
+
+def sector_of(point, centre):
+    angle = math.atan2(point[1] - centre[1], point[0] - centre[0])
+    return int(((angle + math.pi) / (2 * math.pi)) * SECTORS) % SECTORS
+
+
+def spread_over_directions(edges, centre):
+    """Round robin over compass sectors, farthest first in each: homes in every direction the net reaches."""
+    def where(e):
+        return e.getFromNode().getCoord()
+    sectors = {}
+    for e in sorted(edges, key=lambda e: (-math.dist(where(e), centre), e.getID())):
+        sectors.setdefault(sector_of(where(e), centre), []).append(e)
+    order = []
+    while any(sectors.values()):
+        for s in sorted(sectors):
+            if sectors[s]:
+                order.append(sectors[s].pop(0))
+    return order
+
+
+def unreachable_by_sumo(net_file, homes, area_edges, workdir):
+    """(home, area) pairs SUMO's own router (duarouter, passenger car) finds no route for."""
+    trips = os.path.join(workdir, "reach.trips.xml")
+    pairs = {}
+    lines = []
+    for i, home in enumerate(homes):
+        for j, (area, edge) in enumerate(sorted(area_edges.items())):
+            pairs[f"t{i}_{j}"] = (home, area)
+            lines.append(f'<trip id="t{i}_{j}" depart="0" from="{home}" to="{edge}"/>')
+    write(trips, xml_doc("routes", lines))
+    routes = os.path.join(workdir, "reach.rou.xml")
+    run_tool(["duarouter", "-n", net_file, "--route-files", trips, "-o", routes, "--ignore-errors", "true",
+              "--no-warnings", "true", "--no-step-log", "true", "--repair", "false"], "duarouter")
+    routed = {el.get("id") for el in ET.parse(routes).getroot().iter("vehicle")}
+    return [pairs[t] for t in pairs if t not in routed]
+
+
+def choose_homes(net, net_file, area_edges, centre, args, notes, workdir):
+    """Homes: given, or fringe edges spread over directions; each must reach every area (sumolib, then duarouter)."""
+    before = predecessors(net)
+    reach = {a: reaching(net.getEdge(e), before) for a, e in area_edges.items()}
+    removed = []
+    if args.home_edges:
+        wanted = split_ids(args.home_edges, "--home-edges")
+        for h in wanted:
+            if not net.hasEdge(h):
+                raise InputError(f"--home-edges: edge '{h}' is not in the net")
+        candidates = [net.getEdge(h) for h in wanted]
+    else:
+        fringe, every = home_candidates(net, args.home_min_length)
+        if len(fringe) < args.homes:
+            notes.append(f"the net has {len(fringe)} edges where cars begin (no way in but turning round) of at least "
+                         f"{args.home_min_length:g} m, fewer than --homes {args.homes}: homes were drawn from all "
+                         f"{len(every)} car edges, farthest from the City first")
+            fringe = every
+        candidates = spread_over_directions(fringe, centre)
+    reachable = []
+    for e in candidates:
+        missing = [a for a in sorted(reach) if e not in reach[a]]
+        if missing:
+            removed += [(e.getID(), a) for a in missing]
+        else:
+            reachable.append(e.getID())
+    count = len(reachable) if args.home_edges else args.homes
+    homes, tried = [], 0
+    while len(homes) < count and tried < len(reachable):
+        batch = reachable[tried:tried + 2 * (count - len(homes))]
+        tried += len(batch)
+        bad = unreachable_by_sumo(net_file, batch, area_edges, workdir)
+        removed += bad
+        homes += [h for h in batch if h not in {b[0] for b in bad}][:count - len(homes)]
+    if not homes:
+        raise InputError(f"--home-edges: no home edge reaches every parking area ({len(removed)} pairs unreachable)"
+                         if args.home_edges else
+                         f"--net: no car edge reaches every chosen parking area ({len(removed)} pairs unreachable)")
+    if len(homes) < count:
+        notes.append(f"only {len(homes)} of the {count} homes asked for reach every area")
+    return homes, removed
+
+
+def cbd_edges(net, city_points, radius_m):
+    """Car edges whose middle lies within radius_m of a City parking area."""
+    chosen = []
+    for e in net.getEdges():
+        if not e.allows(COMMUTER_CLASS) or e.getFunction() != "":
+            continue
+        shape = e.getShape()
+        middle = sumolib.geomhelper.positionAtShapeOffset(shape, sumolib.geomhelper.polyLength(shape) / 2)
+        if any(math.dist(middle, p) <= radius_m for p in city_points):
+            chosen.append(e.getID())
+    return sorted(chosen)
+
+
+# ---------------------------------------------------------------- the folder
+
+def report_md(name, source, locations, capacities, area_edges, homes, removed, cbd, args, notes, centre, net):
+    lines = [f"# Network `{name}`", "", f"Built by `ergopark network` from {source}.", "",
+             "| location | parkingArea | edge | capacity |", "|---|---|---|---:|"]
+    for loc, areas in locations.items():
+        lines += [f"| {loc} | `{a}` | `{area_edges[a]}` | {capacities[a]} |" for a in areas]
+        lines.append(f"| **{loc}** | {len(areas)} areas | | **{sum(capacities[a] for a in areas)}** |")
+    lines += ["", f"Homes ({len(homes)}; sector 0 is west, counting anticlockwise in {SECTORS} sectors around the "
+              "City's areas):", "", "| home edge | sector | distance to the City (m) |", "|---|---:|---:|"]
+    for h in homes:
+        point = net.getEdge(h).getFromNode().getCoord()
+        lines.append(f"| `{h}` | {sector_of(point, centre)} | {math.dist(point, centre):.0f} |")
+    lines += ["", f"Unreachable (home candidate, parking area) pairs removed: {len(removed)}"]
+    lines += [f"- `{h}` cannot reach `{a}`" for h, a in removed[:20]]
+    if len(removed) > 20:
+        lines.append(f"- ... and {len(removed) - 20} more")
+    lines += ["", f"CBD edges: {len(cbd)}" + ("" if args.cbd_edges else f", every car edge within {args.cbd_radius:g} m "
+                                                                      "of a City parking area"), ""]
+    lines += ["What was guessed:"] + [f"- {n}" for n in notes] if notes else ["Nothing was guessed."]
+    return "\n".join(lines) + "\n"
+
+
+def build(args):
+    locations = parse_locations(args)
+    fallback = parse_fallback(args, locations)
+    out = os.path.normpath(args.out)
+    name = os.path.basename(out)
+    if os.path.isdir(out) and os.listdir(out):
+        if not args.overwrite:
+            raise InputError(f"--out: '{out}' is not empty (give --overwrite to replace it)")
+        shutil.rmtree(out)
+    notes = []
+    if args.osm:
+        source = f"the OSM extract `{os.path.basename(args.osm)}`"
+        staging = tempfile.mkdtemp(prefix="ergopark-osm-")
+        try:
+            net_in, additional, estimated = convert_osm(args.osm, staging, name)
+            notes += [f"capacity of `{a}` (no capacity tag): {how}" for a, how in sorted(estimated.items())
+                      if any(a in areas for areas in locations.values())]
+            return finish(args, locations, fallback, out, name, net_in, additional, source, notes)
+        finally:
+            shutil.rmtree(staging, ignore_errors=True)
+    if args.sumocfg:
+        net_in, additional = sumocfg_inputs(args.sumocfg)
+        source = f"the SUMO configuration `{os.path.basename(args.sumocfg)}`"
+    else:
+        if not args.net or not args.additional:
+            raise InputError("--net: expected --net NET and --additional FILE,... (or --sumocfg FILE, or --osm FILE)")
+        net_in, additional = args.net, [a for f in args.additional for a in f.split(",") if a]
+        source = f"the SUMO net `{os.path.basename(net_in)}` and `{'`, `'.join(map(os.path.basename, additional))}`"
+    return finish(args, locations, fallback, out, name, net_in, additional, source, notes)
+
+
+def finish(args, locations, fallback, out, name, net_in, additional, source, notes):
+    if not os.path.isfile(net_in):
+        raise InputError(f"--net: cannot read '{net_in}' (no such file)")
+    parking, charging = read_stops(additional)
+    where = ", ".join(map(os.path.basename, additional))
+    for loc, areas in locations.items():
+        for a in areas:
+            if a not in parking:
+                raise InputError(f"{option_of(loc)}: parking area '{a}' is not defined "
+                                 f"in {where} ({len(parking)} parkingAreas there)")
+            if capacity(parking[a][0]) < 1:
+                raise InputError(f"{parking[a][1]}: parkingArea '{a}': expected at least 1 space "
+                                 "(roadsideCapacity or <space>s), found 0")
+    chosen = [a for areas in locations.values() for a in areas]
+    caps = {a: capacity(parking[a][0]) for a in chosen}
+    if len(set(caps.values())) == 1 and len(caps) > 2:
+        notes.append(f"every chosen area has {next(iter(caps.values()))} spaces: that looks like a generator's "
+                     "default, not a count; check the capacities in the source")
+    workdir = tempfile.mkdtemp(prefix="ergopark-network-")
+    complete = False
+    try:
+        os.makedirs(out, exist_ok=True)
+        net_file = os.path.join(out, f"{name}.net.xml")
+        copy_net(net_in, net_file)
+        net = sumolib.net.readNet(net_file)
+        area_edges = {}
+        for a in chosen:
+            lane = parking[a][0].get("lane", "")
+            if not net.hasEdge(lane.rpartition("_")[0]) or not net.getLane(lane).allows(COMMUTER_CLASS):
+                raise InputError(f"{parking[a][1]}: parkingArea '{a}': lane '{lane}' is not a lane cars may use in "
+                                 f"{os.path.basename(net_in)}")
+            area_edges[a] = lane.rpartition("_")[0]
+        shared = {}
+        for loc, areas in locations.items():
+            for a in areas:
+                shared.setdefault(area_edges[a], set()).add(loc)
+        for edge, locs in sorted(shared.items()):
+            if len(locs) > 1:
+                notes.append(f"edge `{edge}` holds areas of {', '.join(sorted(locs))}: their rerouters overlap there")
+        city_points = [area_point(net, parking[a][0]) for a in locations[CITY]]
+        centre = (sum(p[0] for p in city_points) / len(city_points), sum(p[1] for p in city_points) / len(city_points))
+        homes, removed = choose_homes(net, net_file, area_edges, centre, args, notes, workdir)
+        if not args.home_edges:
+            notes.append(f"homes: {len(homes)} edges spread over {SECTORS} directions, farthest from the City first "
+                         "(give --home-edges to choose)")
+        if args.cbd_edges:
+            cbd = split_ids(args.cbd_edges, "--cbd-edges")
+            for e in cbd:
+                if not net.hasEdge(e):
+                    raise InputError(f"--cbd-edges: edge '{e}' is not in the net")
+        else:
+            cbd = cbd_edges(net, city_points, args.cbd_radius)
+            notes.append(f"CBD edges: car edges within {args.cbd_radius:g} m of a City area (give --cbd-edges or "
+                         "--cbd-radius to choose)")
+        if not fallback and len(locations) > 2:
+            notes.append("suburb searchers try only their own suburb's areas (--suburb-fallback none)")
+        # the chosen areas and the charging stations on their lanes; the scenario's own rerouters are left out
+        # (a few nearest areas each, mostly outside ergopark's locations: slow, and they leave the location)
+        lanes = {parking[a][0].get("lane") for a in chosen}
+        stations = {c: el for c, (el, _) in charging.items() if el.get("lane") in lanes}
+        elements = [ET.tostring(parking[a][0], encoding="unicode").strip() for a in chosen]
+        elements += [ET.tostring(el, encoding="unicode").strip() for el in stations.values()]
+        write(os.path.join(out, "parking.add.xml"), xml_doc("additional", elements))
+        write(os.path.join(out, "rerouters.add.xml"), rerouters_xml(locations, area_edges, fallback))
+        write(os.path.join(out, "vtypes.add.xml"), vtypes_xml())
+        files = {"net": f"{name}.net.xml", "vehicle_types": "vtypes.add.xml", "parking": "parking.add.xml",
+                 "additional": ["rerouters.add.xml"], "routes": []}
+        station_of = {}
+        for c, el in stations.items():
+            loc = next(l for l, areas in locations.items() if any(parking[a][0].get("lane") == el.get("lane") for a in areas))
+            station_of.setdefault(loc, []).append(c)
+        ids = {"locations": locations, "capacities": caps}
+        ids.update({"charging_stations": station_of} if station_of else {})
+        ids.update({"origins": homes, "cbd_edges": cbd})
+        write(os.path.join(out, "layout.json"), layout_json(files, ids))
+        write(os.path.join(out, f"{name}.sumocfg"), sumocfg_xml(files))
+        write(os.path.join(out, "report.md"),
+              report_md(name, source, locations, caps, area_edges, homes, removed, cbd, args, notes, centre, net))
+        complete = True
+    finally:
+        shutil.rmtree(workdir, ignore_errors=True)
+        if not complete:  # bad input found late (a lane, an edge) leaves no half-written folder
+            shutil.rmtree(out, ignore_errors=True)
+    print(f"{out}: {len(chosen)} parking areas in {len(locations)} locations "
+          f"({', '.join(f'{l} {sum(caps[a] for a in locations[l])}' for l in locations)} spaces), {len(homes)} homes, "
+          f"{len(cbd)} CBD edges, {len(removed)} unreachable pairs removed; see {os.path.join(out, 'report.md')}")
+    return 0
+
+
+def list_areas(args):
+    """Print the parking areas a source offers (ID, capacity, lane), to pick locations from."""
+    if args.osm:
+        staging = tempfile.mkdtemp(prefix="ergopark-osm-")
+        try:
+            _, additional, _ = convert_osm(args.osm, staging, "list")
+            parking, _ = read_stops(additional)
+        finally:
+            shutil.rmtree(staging, ignore_errors=True)
+    else:
+        additional = sumocfg_inputs(args.sumocfg)[1] if args.sumocfg else [a for f in args.additional for a in f.split(",") if a]
+        parking, _ = read_stops(additional)
+    for a, (el, _) in sorted(parking.items()):
+        print(f"{a}\t{capacity(el)}\t{el.get('lane')}\t{el.get('name', '')}")
+    return 0
+
+
+def main(argv):
+    p = argparse.ArgumentParser(prog="ergopark network", description=__doc__.split("\n\n")[0],
+                                formatter_class=argparse.RawDescriptionHelpFormatter, epilog=__doc__.split("\n\n", 1)[1])
+    src = p.add_argument_group("source (one of)")
+    src.add_argument("--net", help="a SUMO net (.net.xml or .net.xml.gz)")
+    src.add_argument("--additional", action="append", default=[], help="additional files with the parkingAreas "
+                     "(and chargingStations); comma-separated or repeated")
+    src.add_argument("--sumocfg", help="a SUMO configuration naming the net and the additional files")
+    src.add_argument("--osm", help="an OpenStreetMap extract (.osm, .osm.xml, .gz): netconvert builds the net")
+    p.add_argument("--list-areas", action="store_true", help="print the source's parkingAreas (ID, capacity, lane) and stop")
+    p.add_argument("--city", help="the City's (CBD's) parkingArea IDs, comma-separated")
+    p.add_argument("--suburb", action="append", default=[], metavar="NAME=ID,ID", help="a suburb and its parkingAreas (repeat)")
+    p.add_argument("--suburb-fallback", default="others", metavar="others|none|S:T,U;...",
+                   help="where a full suburb's searchers go after its own areas: the other suburbs (default), "
+                        "nowhere, or per suburb a list of suburbs")
+    p.add_argument("--homes", type=int, default=24, help="how many home edges to choose (default 24)")
+    p.add_argument("--home-edges", help="the home edges, comma-separated, instead of choosing them")
+    p.add_argument("--home-min-length", type=float, default=50.0, help="shortest home edge in m (default 50)")
+    p.add_argument("--cbd-radius", type=float, default=500.0, help="CBD: car edges within this many m of a City "
+                                                                   "area (default 500)")
+    p.add_argument("--cbd-edges", help="the CBD edges, comma-separated, instead of a radius")
+    p.add_argument("--out", help="the network folder to write (its name names the net)")
+    p.add_argument("--overwrite", action="store_true", help="replace a non-empty --out")
+    def one_line(message):  # ergopark's convention: one line per problem, exit 2
+        print(f"error: {message}", file=sys.stderr)
+        sys.exit(2)
+    p.error = one_line
+    args = p.parse_args(argv)
+    try:
+        if sum(bool(x) for x in (args.net or args.additional, args.sumocfg, args.osm)) != 1:
+            raise InputError("--net: expected one source: --net NET --additional FILE, --sumocfg FILE or --osm FILE")
+        if args.list_areas:
+            return list_areas(args)
+        if not args.out or not args.city:
+            raise InputError(f"{'--out' if not args.out else '--city'}: missing (required; --list-areas shows the areas)")
+        if args.homes < 1 or args.cbd_radius <= 0 or args.home_min_length < 0:
+            raise InputError("--homes: expected at least 1 home, a --cbd-radius > 0 and a --home-min-length >= 0")
+        return build(args)
+    except InputError as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
