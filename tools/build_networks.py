@@ -9,10 +9,8 @@ net, parking.add.xml (parkingAreas, chargingStations, busStops), rerouters.add.x
 plus the shared networks/vtypes.add.xml. Output is deterministic: netconvert's
 header comment (date, absolute paths) is stripped so reruns are byte-identical.
 """
-import json
 import math
 import os
-import re
 import subprocess
 import sys
 
@@ -20,7 +18,8 @@ SUMO_HOME = os.environ.setdefault("SUMO_HOME", "/usr/share/sumo")
 sys.path.append(os.path.join(SUMO_HOME, "tools"))
 import sumolib  # noqa: E402  (needs SUMO_HOME/tools on sys.path)
 # one writer for every network folder: the bundled ones and `ergopark network`'s
-from make_network import layout_json, other_suburbs, rerouters_xml, sumocfg_xml, vtypes_xml, write, xml_doc  # noqa: E402
+from make_network import (layout_json, other_suburbs, rerouters_xml, strip_generated_header, sumocfg_xml,  # noqa: E402
+                          vtypes_xml, write, xml_doc)
 
 NET_ROOT = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "networks")
 
@@ -241,10 +240,7 @@ def run_netconvert(base, net_file):
                     "--type-files", base + ".typ.xml", "--offset.disable-normalization", "true",
                     "--tls.default-type", "static", "--output-file", net_file, "--no-warnings"],
                    check=True)
-    with open(net_file, encoding="utf-8") as f:
-        text = f.read()
-    # drop the "generated on <date> ... <configuration>" comment that breaks byte-stability
-    write(net_file, re.sub(r"<!-- generated on .*?-->\n\n", "", text, count=1, flags=re.S))
+    strip_generated_header(net_file)
 
 
 def spread(items, n):

@@ -19,6 +19,7 @@ import gzip
 import json
 import math
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -212,6 +213,13 @@ def copy_net(source, target):
         raise InputError(f"--net: cannot read '{source}' ({e.strerror or e})")
 
 
+def strip_generated_header(net_file):
+    """Drop netconvert's "generated on <date> ... <configuration>" comment: rebuilt nets are byte-identical."""
+    with open(net_file, encoding="utf-8") as f:
+        text = f.read()
+    write(net_file, re.sub(r"<!-- generated on .*?-->\n\n", "", text, count=1, flags=re.S))
+
+
 def run_tool(command, what):
     result = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     if result.returncode != 0:
@@ -234,6 +242,7 @@ def convert_osm(osm, out, name):
     run_tool(["netconvert", "--osm-files", osm, "--type-files", typemaps] + OSM_OPTIONS +
              ["--ptstop-output", os.path.join(out, "osm_stops.add.xml"),
               "--ptline-output", os.path.join(out, "osm_ptlines.xml"), "--output-file", net], "netconvert")
+    strip_generated_header(net)
     parking = os.path.join(out, "osm_parking.add.xml")
     lines, estimated = osm_parking_areas(osm, net, out)
     write(parking, xml_doc("additional", lines))

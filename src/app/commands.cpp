@@ -87,6 +87,8 @@ int command_check(const std::string& path, bool json) {
     }
   }
   fmt::print("{}", format_report(s, report));
+  if (s.sumo)
+    if (const auto warning = sumo::insertion_warning(*s.sumo, s.num_drivers())) spdlog::warn("{}: {}", path, *warning);
   if (!report.loop.stable)
     spdlog::warn("{}: the linearised closed loop is unstable; it herds instead of holding the references", path);
   return 0;

@@ -1,7 +1,9 @@
 #include "sumo/settings.hpp"
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <map>
@@ -67,11 +69,27 @@ std::map<std::string, int> parking_capacities(const std::filesystem::path& file)
 std::vector<std::string> metric_names() {
   return {"vehicle_hours", "time_loss_h", "mean_trip_min", "cbd_vehicle_km", "cbd_mean_speed_kmh",
           "cbd_halting",   "cbd_parked",  "search_time_h", "overflows",      "failed_parkings",
-          "teleports",     "co2_kg",      "fuel_l",        "incentive_paid"};
+          "teleports",     "co2_kg",      "fuel_l",        "incentive_paid", "depart_delay_min"};
 }
 
 std::size_t periods_per_day(const SumoSettings& s) {
   return static_cast<std::size_t>(std::ceil((s.day_end_s - s.peak_start_s) / s.control_period_s - 1e-9));
+}
+
+std::optional<std::string> insertion_warning(const SumoSettings& s, std::size_t drivers) {
+  const auto& lanes = s.network.origin_lanes;
+  if (lanes.empty() || drivers == 0) return std::nullopt;
+  // A triangular profile peaks at twice the mean rate, half-way through the peak.
+  const double peak_per_hour =
+      (s.profile == DepartureProfile::triangular ? 2.0 : 1.0) * static_cast<double>(drivers) / s.peak_duration_s * 3600.0;
+  const double per_home = peak_per_hour / static_cast<double>(lanes.size());
+  const int fewest = std::max(1, *std::min_element(lanes.begin(), lanes.end()));
+  if (per_home / fewest <= kInsertionsPerLaneHour) return std::nullopt;
+  return fmt::format("the homes cannot absorb the peak's departures: {:.0f} commuters/h at the peak over {} home edges "
+                     "is {:.0f}/h per home, {:.0f}/h per lane on the narrowest ({} lane{}), where a lane inserts about "
+                     "{:.0f}/h; commuters will wait to depart (metric.depart_delay_min): add homes or lengthen the peak",
+                     peak_per_hour, lanes.size(), per_home, per_home / fewest, fewest, fewest == 1 ? "" : "s",
+                     kInsertionsPerLaneHour);
 }
 
 NetworkLayout load_network_layout(const std::filesystem::path& directory) {
@@ -147,6 +165,12 @@ NetworkLayout load_network_layout(const std::filesystem::path& directory) {
                          layout.parking_file.string() + " gives it " + std::to_string(it->second));
   }
   const std::set<std::string> edges = element_ids(layout.net_file, "edge");
+  const std::set<std::string> lanes = element_ids(layout.net_file, "lane");
+  for (const auto& origin : layout.origins) {
+    int n = 0;
+    while (lanes.count(origin + "_" + std::to_string(n))) ++n;
+    layout.origin_lanes.push_back(n);
+  }
   for (const auto* list : {&layout.origins, &layout.cbd_edges})
     for (const auto& edge : *list)
       if (!edges.count(edge))

@@ -29,6 +29,7 @@ struct NetworkLayout {
   std::map<std::string, std::vector<std::string>> parking_areas;  // location -> parkingArea IDs
   std::map<std::string, int> capacities;                          // parkingArea ID -> spaces
   std::vector<std::string> origins;                                // home edges
+  std::vector<int> origin_lanes;                                   // lanes of each home edge (from the net)
   std::vector<std::string> cbd_edges;
 };
 
@@ -67,6 +68,12 @@ struct CapacitiesFrom {
 
 // The SUMO plant's metrics (signals metric.<name>), in order; see README.md "Congestion metrics".
 std::vector<std::string> metric_names();
+
+// When the peak's departures outrun what the home edges can insert (commuters are drawn to homes uniformly;
+// a lane inserts about kInsertionsPerLaneHour): a sentence saying so, for `check` to warn; commuters would
+// wait at home (metric.depart_delay_min) and the morning would stretch.
+inline constexpr double kInsertionsPerLaneHour = 1400.0;  // measured: 1-lane 50 km/h edge, departSpeed max
+std::optional<std::string> insertion_warning(const SumoSettings& settings, std::size_t drivers);
 
 // Control steps in one within-day run: the day's length over the control period.
 std::size_t periods_per_day(const SumoSettings& settings);

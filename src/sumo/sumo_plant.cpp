@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <numeric>
 #include <unordered_map>
@@ -39,7 +40,8 @@ struct SumoPlant::Totals {
   std::vector<double> paid_for;  // commuters who parked in each location
   double start_s = 0.0, vehicle_s = 0.0, time_loss_s = 0.0, trip_s = 0.0, search_s = 0.0;
   double cbd_vehicle_m = 0.0, cbd_vehicle_s = 0.0, cbd_halting_s = 0.0, co2_mg = 0.0, fuel_mg = 0.0;
-  std::size_t trips = 0, overflows = 0, failed = 0, teleports = 0;
+  double depart_delay_s = 0.0;  // waited for insertion, of the commuters counted in `insertions`
+  std::size_t trips = 0, overflows = 0, failed = 0, teleports = 0, insertions = 0;
 };
 
 SumoPlant::SumoPlant(SumoSettings settings, std::vector<std::string> suburbs, std::string city,
@@ -104,6 +106,10 @@ std::filesystem::path SumoPlant::day_directory(std::size_t day) const {
   return dir;
 }
 
+double SumoPlant::added_s(const Commuter& c) const {
+  return std::ceil(c.depart_s / settings_.step_length_s) * settings_.step_length_s;
+}
+
 void SumoPlant::write_demand(std::size_t day) const {
   fmt::memory_buffer xml;
   fmt::format_to(std::back_inserter(xml), "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<routes>\n");
@@ -114,7 +120,7 @@ void SumoPlant::write_demand(std::size_t day) const {
                    "    <vehicle id=\"{}\" type=\"{}\" depart=\"{}\" departLane=\"best\" departSpeed=\"max\">\n"
                    "        <route edges=\"{}\"/>\n"
                    "        <stop parkingArea=\"{}\" duration=\"{}\" parking=\"true\"/>\n",
-                   c.vehicle, type, std::ceil(c.depart_s / settings_.step_length_s) * settings_.step_length_s,
+                   c.vehicle, type, added_s(c),
                    fmt::join(route_edges_.at(c.route), " "), c.chosen_area, settings_.parking_duration_s);
     // SUMO ignores this; a replay that wants the same day removes the vehicle then (tools/bench_sumo.py).
     if (c.gave_up_s >= 0.0)
@@ -280,6 +286,11 @@ void SumoPlant::observe(double dt, Totals& totals) {
     if (c.reached_target_s < 0.0) {
       const std::string road = traffic_->road(c.vehicle);
       if (road.empty()) continue;  // waiting for insertion
+      if (!c.inserted) {
+        // On the road after the step that began at now - dt: inserted at once, it waited nothing.
+        totals.depart_delay_s += std::max(0.0, now - dt - added_s(c));
+        ++totals.insertions;
+      }
       c.inserted = true;
       if (road == area_edge_.at(c.chosen_area)) c.reached_target_s = now;
     } else if (settings_.search_limit_s && now - c.reached_target_s >= *settings_.search_limit_s) {
@@ -338,6 +349,10 @@ void SumoPlant::finish_step(std::span<const double> incentive, Totals& totals, c
       if (c.parked) continue;
       if (c.en_route) {
         totals.time_loss_s += c.inserted ? traffic_->time_loss_s(c.vehicle) : 0.0;
+        if (!c.inserted) {  // waited all day at its home edge
+          totals.depart_delay_s += std::max(0.0, now - added_s(c));
+          ++totals.insertions;
+        }
         if (c.reached_target_s >= 0.0) totals.search_s += now - c.reached_target_s;
         ++totals.failed;
       } else if (i >= next_departure_) {
@@ -364,7 +379,9 @@ void SumoPlant::finish_step(std::span<const double> incentive, Totals& totals, c
                            static_cast<double>(totals.teleports),
                            totals.co2_mg / 1e6,
                            totals.fuel_mg / kPetrolDensityMgPerLitre,
-                           paid};
+                           paid,
+                           totals.insertions ? totals.depart_delay_s / static_cast<double>(totals.insertions) / 60.0 : 0.0};
+  assert(std::size(values) == out.metrics.size());  // one value per metric_names() entry, in its order
   std::copy(std::begin(values), std::end(values), out.metrics.begin());
 }
 

@@ -72,6 +72,8 @@ class SumoPlant final : public loop::Plant {
   void give_up(Commuter& c, double now, Totals& totals);  // settings_.search_limit_s reached
   // day_over: the day ends with this step, so commuters not parked by now failed to park.
   void finish_step(std::span<const double> incentive, Totals& totals, const loop::PlantOutput& out, bool day_over);
+  // When SUMO gets the commuter: the first step at or after its departure (SUMO's own departure time).
+  double added_s(const Commuter& c) const;
   std::vector<std::string> day_options(std::size_t day, std::uint64_t sumo_seed) const;
   std::filesystem::path day_directory(std::size_t day) const;
   // The day's commuters as plain SUMO demand (fixed routes and parking stops), to replay the day in

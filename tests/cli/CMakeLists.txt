@@ -229,3 +229,8 @@ ergopark_cli_test(network_area_twice
                   "-DARGS=network|--net|${small_net}/small.net.xml|--additional|${small_net}/parking.add.xml|--city|pa_cbd_0|--suburb|s=pa_s1|--suburb|t=pa_s1|--out|${bad_network}"
                   -DEXPECT_EXIT=2 -DSTDERR_LINES=1 "-DSTDERR_REGEX=^error: --suburb t: parking area 'pa_s1' is already in location s"
                   "-DEXPECT_ABSENT=${bad_network}")
+# check warns (exit 0) when the peak's departures outrun what the home edges insert; small.yaml's do not.
+ergopark_cli_test(check_saturated_homes "-DARGS=check|${PROJECT_SOURCE_DIR}/tests/data/saturated_homes.yaml" -DEXPECT_EXIT=0
+                  "-DSTDERR_REGEX=the homes cannot absorb the peak's departures: 36000 commuters/h at the peak over 24 home edges is 1500/h per home")
+ergopark_cli_test(check_small_homes "-DARGS=check|${PROJECT_SOURCE_DIR}/scenarios/small.yaml" -DEXPECT_EXIT=0
+                  "-DSTDOUT_REGEX=is valid: 300 drivers" -DSTDERR_LINES=0)

@@ -261,3 +261,47 @@ TEST(SumoEvents, CapacityEventsRewriteTheParkingAreasFromTheirDayOn) {
 
 }  // namespace
 }  // namespace ergopark
+
+namespace ergopark {
+namespace {
+
+// metric.depart_delay_min is SUMO's own insertion delay: with every commuter of small.yaml starting on one
+// one-lane home edge within 10 minutes (1800/h against the ~1400/h a lane inserts), they queue at home,
+// and the metric equals the mean departDelay of the commuters in SUMO's tripinfo output (all are inserted
+// by the day's end; the statistic output's mean would include the buses).
+TEST(SumoMetrics, DepartDelayIsSumosInsertionDelay) {
+  const fs::path dir = fresh_directory("depart_delay");
+  fs::create_directories(dir / "networks");
+  fs::copy(test_support::source_path("networks/small"), dir / "networks" / "small", fs::copy_options::recursive);
+  fs::copy(test_support::source_path("networks/vtypes.add.xml"), dir / "networks" / "vtypes.add.xml");
+  const fs::path layout_file = dir / "networks" / "small" / "layout.json";
+  nlohmann::json layout = nlohmann::json::parse(std::ifstream(layout_file));
+  layout["origins"] = {"hxc_hxb"};
+  std::ofstream(layout_file) << layout.dump(1);
+  std::ifstream in(test_support::source_path("scenarios/small.yaml"));
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string scenario = text.str();
+  for (const auto& [from, to] : {std::pair<std::string, std::string>{"  peak_duration_s: 3600\n", "  peak_duration_s: 600\n"},
+                                 {"  profile: triangular\n", "  profile: uniform\n"}})
+    scenario.replace(scenario.find(from), from.size(), to);
+  fs::create_directories(dir / "scenarios");  // small.yaml names ../networks/small
+  std::ofstream(dir / "scenarios" / "saturated.yaml") << scenario;
+  ASSERT_EQ(cli({"run", (dir / "scenarios" / "saturated.yaml").string(), "--out", (dir / "out").string(), "--days", "1", "-q"}), 0);
+  const double metric_min = read_trace(dir / "out" / "trace.csv").at("metric.depart_delay_min").at(0);
+  std::ifstream tripinfo(dir / "out" / "sumo" / "run0" / "day0" / "tripinfo.xml");
+  std::stringstream xml;
+  xml << tripinfo.rdbuf();
+  const std::string trips = xml.str();
+  const std::regex commuter(R"re(<tripinfo id="commuter[0-9]+"[^>]* departDelay="([0-9.]+)")re");
+  double sum_s = 0.0;
+  std::size_t count = 0;
+  for (std::sregex_iterator it(trips.begin(), trips.end(), commuter), end; it != end; ++it, ++count)
+    sum_s += std::stod((*it)[1].str());
+  ASSERT_EQ(count, 300u);  // every commuter was inserted (so none waited all day)
+  EXPECT_GT(sum_s / 300.0, 30.0);  // the queue is real
+  EXPECT_NEAR(metric_min * 60.0, sum_s / 300.0, 0.01);  // tripinfo prints two decimals
+}
+
+}  // namespace
+}  // namespace ergopark
