@@ -4,13 +4,16 @@
 libsumo, taking out at the same second each commuter that ergopark took out when it gave up searching
 (search_limit_s; the vehicle's `ergopark.gave_up_s` param). SUMO's outputs go to floor_*.xml beside
 the day's own. Prints the replay's wall time, SUMO's start to its close, in seconds. The floor of
-tools/bench_sumo.py; also a way to rerun a day under sumo-gui (--gui).
+tools/bench_sumo.py; also a way to rerun a day under sumo-gui (--gui). With --step-times it also prints
+the wall time of SUMO's steps: median, 99th percentile and the slowest (when, and in medians), to find
+a step where SUMO crawls (a parking rerouter with hundreds of alternatives did).
 
-  /usr/bin/python3 tools/replay_day.py OUT/sumo/run0/day1 [--end SECONDS] [--gui]
+  /usr/bin/python3 tools/replay_day.py OUT/sumo/run0/day1 [--end SECONDS] [--gui] [--step-times]
 """
 import argparse
 import os
 import re
+import statistics
 import sys
 import time
 import xml.etree.ElementTree as ET
@@ -49,8 +52,8 @@ def removals(day_dir):
     return out
 
 
-def replay(day_dir, end=None, gui=False):
-    """Seconds from SUMO's start to its close."""
+def replay(day_dir, end=None, gui=False, steps=None):
+    """Seconds from SUMO's start to its close; each step's (time, seconds) appended to `steps`."""
     end = day_end(day_dir) if end is None else end
     remove_at = removals(day_dir)
     if gui:
@@ -60,7 +63,10 @@ def replay(day_dir, end=None, gui=False):
     start = time.perf_counter()
     sumo.start(["sumo-gui" if gui else "sumo"] + options_of(day_dir, end))
     while sumo.simulation.getTime() < end - 1 and sumo.simulation.getMinExpectedNumber() > 0:
+        before = time.perf_counter()
         sumo.simulationStep()
+        if steps is not None:
+            steps.append((sumo.simulation.getTime(), time.perf_counter() - before))
         for v in remove_at.get(sumo.simulation.getTime(), ()):
             try:
                 sumo.vehicle.remove(v, sumo.constants.REMOVE_VAPORIZED)
@@ -75,11 +81,19 @@ def main():
     p.add_argument("day_dir")
     p.add_argument("--end", type=float, help="simulation end, s (default: where the day's summary.xml ends)")
     p.add_argument("--gui", action="store_true", help="in sumo-gui over TraCI")
+    p.add_argument("--step-times", action="store_true", help="also the wall time of SUMO's steps")
     a = p.parse_args()
     for f in ("sumo_options.txt", "demand.rou.xml", "summary.xml"):
         if not os.path.exists(os.path.join(a.day_dir, f)):
             sys.exit(f"error: {a.day_dir}: no {f} (the day directory of an `ergopark run` with outputs)")
-    print(f"{replay(a.day_dir, a.end, a.gui):.3f}")
+    steps = [] if a.step_times else None
+    print(f"{replay(a.day_dir, a.end, a.gui, steps):.3f}")
+    if steps:
+        seconds = sorted(s for _, s in steps)
+        median, slowest = statistics.median(seconds), max(steps, key=lambda step: step[1])
+        print(f"{len(steps)} steps: median {median * 1e3:.2f} ms, 99th percentile "
+              f"{seconds[int(0.99 * (len(seconds) - 1))] * 1e3:.2f} ms, slowest {slowest[1] * 1e3:.2f} ms at "
+              f"t = {slowest[0]:.0f} s ({slowest[1] / median:.1f} x the median)")
 
 
 if __name__ == "__main__":

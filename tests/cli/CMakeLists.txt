@@ -189,12 +189,13 @@ ergopark_cli_test(ensemble_progress_lines "-DARGS=ensemble|${ERGOPARK_PAPER}|--o
 # runs on it (label sumo: SUMO simulates). Bad locations: one line naming the option and the ID, nothing written.
 set(built "${ERGOPARK_CLI_OUT}/network")
 set(small_net "${PROJECT_SOURCE_DIR}/networks/small")
+set(small_source "--net|${small_net}/small.net.xml|--additional|${small_net}/parking.add.xml")
 foreach(case IN ITEMS sumo osm)
   if(case STREQUAL "sumo")
     set(BUILT_NETWORK small_built)
     set(SUBURB1 suburb1)
     set(SUBURB2 suburb2)
-    set(source "--net|${small_net}/small.net.xml|--additional|${small_net}/parking.add.xml")
+    set(source "${small_source}")
     set(locations "--city|pa_cbd_0,pa_cbd_1,pa_cbd_2,pa_cbd_3,pa_cbd_4,pa_cbd_5|--suburb|suburb1=pa_s1|--suburb|suburb2=pa_s2")
     set(summary "8 parking areas in 3 locations \\(city 150, suburb1 250, suburb2 250 spaces\\), 24 homes, [0-9]+ CBD edges, 0 unreachable")
   else()
@@ -221,14 +222,17 @@ foreach(case IN ITEMS sumo osm)
   set_tests_properties(cli.run_built_${case} PROPERTIES FIXTURES_REQUIRED built_${case} LABELS "cli;sumo")
 endforeach()
 set(bad_network "${built}/bad")
-ergopark_cli_test(network_unknown_area
-                  "-DARGS=network|--net|${small_net}/small.net.xml|--additional|${small_net}/parking.add.xml|--city|pa_cbd_0,pa_nope|--suburb|s=pa_s1|--out|${bad_network}"
-                  -DEXPECT_EXIT=2 -DSTDERR_LINES=1 "-DSTDERR_REGEX=^error: --city: parking area 'pa_nope' is not defined in parking.add.xml"
-                  "-DREMOVE_FIRST=${bad_network}" "-DEXPECT_ABSENT=${bad_network}")
-ergopark_cli_test(network_area_twice
-                  "-DARGS=network|--net|${small_net}/small.net.xml|--additional|${small_net}/parking.add.xml|--city|pa_cbd_0|--suburb|s=pa_s1|--suburb|t=pa_s1|--out|${bad_network}"
-                  -DEXPECT_EXIT=2 -DSTDERR_LINES=1 "-DSTDERR_REGEX=^error: --suburb t: parking area 'pa_s1' is already in location s"
-                  "-DEXPECT_ABSENT=${bad_network}")
+foreach(bad IN ITEMS  # name@locations@what stderr says
+        "unknown_area@--city|pa_cbd_0,pa_nope|--suburb|s=pa_s1@--city: parking area 'pa_nope' is not defined in parking.add.xml"
+        "area_twice@--city|pa_cbd_0|--suburb|s=pa_s1|--suburb|t=pa_s1@--suburb t: parking area 'pa_s1' is already in location s")
+  string(REPLACE "@" ";" parts "${bad}")
+  list(GET parts 0 name)
+  list(GET parts 1 locations)
+  list(GET parts 2 message)
+  ergopark_cli_test(network_${name} "-DARGS=network|${small_source}|${locations}|--out|${bad_network}"
+                    -DEXPECT_EXIT=2 -DSTDERR_LINES=1 "-DSTDERR_REGEX=^error: ${message}"
+                    "-DREMOVE_FIRST=${bad_network}" "-DEXPECT_ABSENT=${bad_network}")
+endforeach()
 # check warns (exit 0) when the peak's departures outrun what the home edges insert; small.yaml's do not.
 ergopark_cli_test(check_saturated_homes "-DARGS=check|${PROJECT_SOURCE_DIR}/tests/data/saturated_homes.yaml" -DEXPECT_EXIT=0
                   "-DSTDERR_REGEX=the homes cannot absorb the peak's departures: 36000 commuters/h at the peak over 24 home edges is 1500/h per home")
