@@ -15,11 +15,23 @@
 namespace ergopark::sumo {
 namespace {
 
+std::string read_text(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// The value of attribute `name` in an element's opening tag, "" when it has none.
+std::string attribute(const std::string& tag, const std::string& name) {
+  const std::size_t v = tag.find(" " + name + "=\"");
+  if (v == std::string::npos) return "";
+  const std::size_t begin = v + name.size() + 3;
+  return tag.substr(begin, tag.find('"', begin) - begin);
+}
+
 // The id attributes of every <tag ...> element in an XML file (a plain scan: SUMO's files put the id
 // first, as netconvert and our builder write them).
 std::set<std::string> element_ids(const std::filesystem::path& file, const std::string& tag) {
-  std::ifstream in(file, std::ios::binary);
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string text = read_text(file);
   std::set<std::string> ids;
   const std::string open = "<" + tag + " ";
   for (std::size_t at = text.find(open); at != std::string::npos; at = text.find(open, at + 1)) {
@@ -36,32 +48,48 @@ std::string join(const std::vector<std::string>& problems) {
   return text;
 }
 
-// The capacity SUMO gives each <parkingArea> of an additional file: roadsideCapacity plus its <space>
-// children (the same plain scan as element_ids).
-std::map<std::string, int> parking_capacities(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  std::map<std::string, int> capacities;
-  const std::string open = "<parkingArea ";
-  for (std::size_t at = text.find(open); at != std::string::npos; at = text.find(open, at + 1)) {
+// Each <parkingArea> (or <rerouter>) of an additional file, by ID: its opening tag and the opening tags of
+// its children up to the closing tag (the same plain scan as element_ids).
+std::map<std::string, std::pair<std::string, std::vector<std::string>>> elements(const std::string& text,
+                                                                                 const std::string& tag,
+                                                                                 const std::string& child) {
+  std::map<std::string, std::pair<std::string, std::vector<std::string>>> found;
+  for (std::size_t at = text.find("<" + tag + " "); at != std::string::npos; at = text.find("<" + tag + " ", at + 1)) {
     const std::size_t tag_end = text.find('>', at);
     if (tag_end == std::string::npos) break;
-    const std::string tag = text.substr(at, tag_end - at);
-    const auto attribute = [&tag](const std::string& name) -> std::string {
-      const std::size_t v = tag.find(" " + name + "=\"");
-      if (v == std::string::npos) return "";
-      const std::size_t begin = v + name.size() + 3;
-      return tag.substr(begin, tag.find('"', begin) - begin);
-    };
-    const std::string id = attribute("id"), roadside = attribute("roadsideCapacity");
-    int capacity = roadside.empty() ? 0 : std::atoi(roadside.c_str());
-    if (tag.back() != '/') {
-      const std::size_t close = text.find("</parkingArea>", tag_end);
-      for (std::size_t s = text.find("<space", tag_end); s < close; s = text.find("<space", s + 1)) ++capacity;
-    }
-    capacities[id] = capacity;
+    auto& [opening, children] = found[attribute(text.substr(at, tag_end - at), "id")];
+    opening = text.substr(at, tag_end - at);
+    if (opening.back() == '/') continue;
+    const std::size_t close = text.find("</" + tag + ">", tag_end);
+    for (std::size_t c = text.find("<" + child, tag_end); c < close; c = text.find("<" + child, c + 1))
+      children.push_back(text.substr(c, text.find('>', c) - c));
+  }
+  return found;
+}
+
+// The capacity SUMO gives each <parkingArea> of an additional file: roadsideCapacity plus its <space> children.
+std::map<std::string, int> parking_capacities(const std::filesystem::path& file) {
+  std::map<std::string, int> capacities;
+  for (const auto& [id, element] : elements(read_text(file), "parkingArea", "space")) {
+    const std::string roadside = attribute(element.first, "roadsideCapacity");
+    capacities[id] = (roadside.empty() ? 0 : std::atoi(roadside.c_str())) + static_cast<int>(element.second.size());
   }
   return capacities;
+}
+
+// Rerouters that send searchers to parking areas of no location: they would park where ergopark does
+// not count them (a scenario's own rerouters list the nearest areas, mostly outside ergopark's locations).
+void check_rerouters(const std::filesystem::path& file, const std::map<std::string, int>& located,
+                     std::vector<std::string>& problems) {
+  for (const auto& [id, element] : elements(read_text(file), "rerouter", "parkingAreaReroute")) {
+    std::vector<std::string> outside;
+    for (const auto& alternative : element.second)
+      if (!located.count(attribute(alternative, "id"))) outside.push_back(attribute(alternative, "id"));
+    if (!outside.empty())
+      problems.push_back(file.string() + ": rerouter '" + id + "' sends searchers to " + std::to_string(outside.size()) +
+                         " parking areas of no location (first '" + outside.front() +
+                         "'; expected only areas that layout.json's locations name)");
+  }
 }
 
 }  // namespace
@@ -164,6 +192,7 @@ NetworkLayout load_network_layout(const std::filesystem::path& directory) {
       problems.push_back("capacities." + area + ": " + std::to_string(capacity) + " spaces, but " +
                          layout.parking_file.string() + " gives it " + std::to_string(it->second));
   }
+  for (const auto& file : layout.additional_files) check_rerouters(file, layout.capacities, problems);
   const std::set<std::string> edges = element_ids(layout.net_file, "edge");
   const std::set<std::string> lanes = element_ids(layout.net_file, "lane");
   for (const auto& origin : layout.origins) {

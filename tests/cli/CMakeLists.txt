@@ -238,3 +238,7 @@ ergopark_cli_test(check_saturated_homes "-DARGS=check|${PROJECT_SOURCE_DIR}/test
                   "-DSTDERR_REGEX=the homes cannot absorb the peak's departures: 36000 commuters/h at the peak over 24 home edges is 1500/h per home")
 ergopark_cli_test(check_small_homes "-DARGS=check|${PROJECT_SOURCE_DIR}/scenarios/small.yaml" -DEXPECT_EXIT=0
                   "-DSTDOUT_REGEX=is valid: 300 drivers" -DSTDERR_LINES=0)
+# A network whose rerouters send searchers to areas of no location (small's, with suburb2 left out of
+# layout.json, whose files all sit outside the folder): every such rerouter at once, exit 2.
+ergopark_cli_test(check_rerouter_outside "-DARGS=check|${ERGOPARK_BAD}/partial_network.yaml" -DEXPECT_EXIT=2 -DSTDERR_LINES=1
+                  "-DSTDERR_REGEX=rerouters.add.xml: rerouter 'rr_city' sends searchers to 4 parking areas of no location \\(first 'pa_cbd_2'.*rerouter 'rr_suburb1' sends searchers to 1 parking areas of no location \\(first 'pa_s2'.*rerouter 'rr_suburb2'")
