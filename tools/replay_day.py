@@ -5,8 +5,9 @@ libsumo, taking out at the same second each commuter that ergopark took out when
 (search_limit_s; the vehicle's `ergopark.gave_up_s` param). SUMO's outputs go to floor_*.xml beside
 the day's own. Prints the replay's wall time, SUMO's start to its close, in seconds. The floor of
 tools/bench_sumo.py; also a way to rerun a day under sumo-gui (--gui). With --step-times it also prints
-the wall time of SUMO's steps: median, 99th percentile and the slowest (when, and in medians), to find
-a step where SUMO crawls (a parking rerouter with hundreds of alternatives did).
+the CPU time of SUMO's steps (this process's, so other jobs on the machine do not inflate it): median,
+99th percentile and the slowest (when, and in medians), to find a step where SUMO crawls (a parking
+rerouter with hundreds of alternatives did).
 
   /usr/bin/python3 tools/replay_day.py OUT/sumo/run0/day1 [--end SECONDS] [--gui] [--step-times]
 """
@@ -63,10 +64,10 @@ def replay(day_dir, end=None, gui=False, steps=None):
     start = time.perf_counter()
     sumo.start(["sumo-gui" if gui else "sumo"] + options_of(day_dir, end))
     while sumo.simulation.getTime() < end - 1 and sumo.simulation.getMinExpectedNumber() > 0:
-        before = time.perf_counter()
+        before = time.process_time()
         sumo.simulationStep()
         if steps is not None:
-            steps.append((sumo.simulation.getTime(), time.perf_counter() - before))
+            steps.append((sumo.simulation.getTime(), time.process_time() - before))
         for v in remove_at.get(sumo.simulation.getTime(), ()):
             try:
                 sumo.vehicle.remove(v, sumo.constants.REMOVE_VAPORIZED)
@@ -81,7 +82,7 @@ def main():
     p.add_argument("day_dir")
     p.add_argument("--end", type=float, help="simulation end, s (default: where the day's summary.xml ends)")
     p.add_argument("--gui", action="store_true", help="in sumo-gui over TraCI")
-    p.add_argument("--step-times", action="store_true", help="also the wall time of SUMO's steps")
+    p.add_argument("--step-times", action="store_true", help="also the CPU time of SUMO's steps")
     a = p.parse_args()
     for f in ("sumo_options.txt", "demand.rou.xml", "summary.xml"):
         if not os.path.exists(os.path.join(a.day_dir, f)):
@@ -93,7 +94,8 @@ def main():
         median, slowest = statistics.median(seconds), max(steps, key=lambda step: step[1])
         print(f"{len(steps)} steps: median {median * 1e3:.2f} ms, 99th percentile "
               f"{seconds[int(0.99 * (len(seconds) - 1))] * 1e3:.2f} ms, slowest {slowest[1] * 1e3:.2f} ms at "
-              f"t = {slowest[0]:.0f} s ({slowest[1] / median:.1f} x the median)")
+              f"t = {slowest[0]:.0f} s ({slowest[1] / median:.1f} x the median); "
+              f"{sum(s > 10 * median for s in seconds)} steps above 10 x the median")
 
 
 if __name__ == "__main__":
