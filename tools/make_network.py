@@ -229,7 +229,7 @@ def run_tool(command, what):
 
 
 def convert_osm(osm, out, name):
-    """netconvert with SUMO's OSM typemaps, pt stops and lines beside the net; parkingAreas from amenity=parking."""
+    """netconvert with SUMO's OSM typemaps; parkingAreas from amenity=parking (public transport is not imported)."""
     if not os.path.isfile(osm):
         raise InputError(f"--osm: cannot read '{osm}' (no such file)")
     if osm.endswith(".gz"):  # netconvert 1.15 reads no nodes from a gzipped OSM file
@@ -239,9 +239,8 @@ def convert_osm(osm, out, name):
         osm = plain
     typemaps = ",".join(os.path.join(SUMO_HOME, "data", "typemap", t) for t in OSM_TYPEMAPS)
     net = os.path.join(out, f"{name}.net.xml")
-    run_tool(["netconvert", "--osm-files", osm, "--type-files", typemaps] + OSM_OPTIONS +
-             ["--ptstop-output", os.path.join(out, "osm_stops.add.xml"),
-              "--ptline-output", os.path.join(out, "osm_ptlines.xml"), "--output-file", net], "netconvert")
+    run_tool(["netconvert", "--osm-files", osm, "--type-files", typemaps] + OSM_OPTIONS + ["--output-file", net],
+             "netconvert")
     strip_generated_header(net)
     parking = os.path.join(out, "osm_parking.add.xml")
     lines, estimated = osm_parking_areas(osm, net, out)
