@@ -28,10 +28,9 @@ std::string attribute(const std::string& tag, const std::string& name) {
   return tag.substr(begin, tag.find('"', begin) - begin);
 }
 
-// The id attributes of every <tag ...> element in an XML file (a plain scan: SUMO's files put the id
+// The id attributes of every <tag ...> element in an XML text (a plain scan: SUMO's files put the id
 // first, as netconvert and our builder write them).
-std::set<std::string> element_ids(const std::filesystem::path& file, const std::string& tag) {
-  const std::string text = read_text(file);
+std::set<std::string> element_ids(const std::string& text, const std::string& tag) {
   std::set<std::string> ids;
   const std::string open = "<" + tag + " ";
   for (std::size_t at = text.find(open); at != std::string::npos; at = text.find(open, at + 1)) {
@@ -40,6 +39,55 @@ std::set<std::string> element_ids(const std::filesystem::path& file, const std::
     if (end != std::string::npos && id < text.find('>', at)) ids.insert(text.substr(id + 4, end - id - 4));
   }
   return ids;
+}
+
+// The opening tag of every <tag ...> element in an XML text.
+std::vector<std::string> opening_tags(const std::string& text, const std::string& tag) {
+  std::vector<std::string> tags;
+  const std::string open = "<" + tag + " ";
+  for (std::size_t at = text.find(open); at != std::string::npos; at = text.find(open, at + 1))
+    tags.push_back(text.substr(at, text.find('>', at) - at));
+  return tags;
+}
+
+// Whether a passenger car may use a lane: netconvert writes its permissions as allow or disallow lists.
+bool cars_may_use(const std::string& lane_tag) {
+  const auto lists = [](const std::string& list, const char* word) {
+    return (" " + list + " ").find(std::string(" ") + word + " ") != std::string::npos;
+  };
+  const std::string allow = attribute(lane_tag, "allow"), disallow = attribute(lane_tag, "disallow");
+  if (!allow.empty()) return lists(allow, "passenger") || lists(allow, "all");
+  return !lists(disallow, "passenger") && !lists(disallow, "all");
+}
+
+// For each edge, the edges a passenger car can enter it from (connections between lanes cars may use),
+// the graph SUMO's router searches for a car.
+std::map<std::string, std::vector<std::string>> car_predecessors(const std::string& net_text) {
+  std::set<std::string> car_lanes;
+  for (const auto& lane : opening_tags(net_text, "lane"))
+    if (cars_may_use(lane)) car_lanes.insert(attribute(lane, "id"));
+  std::map<std::string, std::vector<std::string>> before;
+  for (const auto& c : opening_tags(net_text, "connection")) {
+    const std::string from = attribute(c, "from"), to = attribute(c, "to");
+    if (!from.empty() && from[0] != ':' && car_lanes.count(from + "_" + attribute(c, "fromLane")) &&
+        car_lanes.count(to + "_" + attribute(c, "toLane")))
+      before[to].push_back(from);
+  }
+  return before;
+}
+
+// Every edge from which a car can drive to `target` (reverse breadth-first search).
+std::set<std::string> reaching(const std::string& target, const std::map<std::string, std::vector<std::string>>& before) {
+  std::set<std::string> seen{target};
+  std::vector<std::string> todo{target};
+  while (!todo.empty()) {
+    const std::string edge = todo.back();
+    todo.pop_back();
+    if (const auto it = before.find(edge); it != before.end())
+      for (const auto& e : it->second)
+        if (seen.insert(e).second) todo.push_back(e);
+  }
+  return seen;
 }
 
 std::string join(const std::vector<std::string>& problems) {
@@ -193,8 +241,9 @@ NetworkLayout load_network_layout(const std::filesystem::path& directory) {
                          layout.parking_file.string() + " gives it " + std::to_string(it->second));
   }
   for (const auto& file : layout.additional_files) check_rerouters(file, layout.capacities, problems);
-  const std::set<std::string> edges = element_ids(layout.net_file, "edge");
-  const std::set<std::string> lanes = element_ids(layout.net_file, "lane");
+  const std::string net_text = read_text(layout.net_file);
+  const std::set<std::string> edges = element_ids(net_text, "edge");
+  const std::set<std::string> lanes = element_ids(net_text, "lane");
   for (const auto& origin : layout.origins) {
     int n = 0;
     while (lanes.count(origin + "_" + std::to_string(n))) ++n;
@@ -205,6 +254,20 @@ NetworkLayout load_network_layout(const std::filesystem::path& directory) {
       if (!edges.count(edge))
         problems.push_back((list == &layout.origins ? "origins: edge '" : "cbd_edges: edge '") + edge + "' is not in " +
                            layout.net_file.string());
+  if (!problems.empty()) throw std::runtime_error(layout_file.string() + ": " + join(problems));
+  // A run stops at the first (home, area) pair without a route; name every one now.
+  const auto before = car_predecessors(net_text);
+  const auto parking_tags = elements(read_text(layout.parking_file), "parkingArea", "space");
+  std::map<std::string, std::vector<std::string>> unreachable;  // home -> areas
+  for (const auto& [area, capacity] : layout.capacities) {
+    const std::string lane = attribute(parking_tags.at(area).first, "lane");
+    const std::set<std::string> from = reaching(lane.substr(0, lane.rfind('_')), before);
+    for (const auto& home : layout.origins)
+      if (!from.count(home)) unreachable[home].push_back(area);
+  }
+  for (const auto& [home, areas] : unreachable)
+    problems.push_back("origins: a car from home edge '" + home + "' cannot reach " + std::to_string(areas.size()) +
+                       " parking areas (first '" + areas.front() + "'; expected every home to reach every area)");
   if (!problems.empty()) throw std::runtime_error(layout_file.string() + ": " + join(problems));
   return layout;
 }
