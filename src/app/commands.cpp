@@ -7,6 +7,8 @@
 #include "app/experiment.hpp"
 #include "app/process.hpp"
 #include "app/loop_analysis.hpp"
+#include "app/network.hpp"
+#include "app/output.hpp"
 #include "app/progress.hpp"
 #include "app/tune.hpp"
 #include "choice/logit.hpp"
@@ -105,6 +107,8 @@ int command_check(const std::string& path, bool json) {
                *s.city_control.reference, s.city_share ? fmt::format(" ({:.3g} of the drivers)", *s.city_share) : "",
                format_poles(s.city_control.filter.poles(), 6));
   fmt::print("{}", format_report(s, report));
+  if (s.sumo)
+    if (const auto warning = sumo::insertion_warning(*s.sumo, s.num_drivers())) spdlog::warn("{}: {}", path, *warning);
   if (!report.loop.stable)
     spdlog::warn("{}: the linearised closed loop is unstable; it herds instead of holding the references", path);
   return 0;
@@ -423,6 +427,7 @@ int run_cli(int argc, char** argv) {
 
   DiagnoseArgs diagnose_args;
   const CLI::App* diagnose = add_diagnose_command(app, diagnose_args);
+  const CLI::App* network = add_network_command(app);
 
   try {
     app.parse(argc, argv);
@@ -444,6 +449,7 @@ int run_cli(int argc, char** argv) {
   if (*run_cmd) return command_ensemble(run, true);
   if (*compare) return command_compare(cmp);
   if (*diagnose) return command_diagnose(diagnose_args);
+  if (*network) return command_network(network->remaining());
   return command_probabilities(prob);
 }
 

@@ -1,7 +1,9 @@
 #include "sumo/settings.hpp"
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <map>
@@ -13,11 +15,22 @@
 namespace ergopark::sumo {
 namespace {
 
-// The id attributes of every <tag ...> element in an XML file (a plain scan: SUMO's files put the id
-// first, as netconvert and our builder write them).
-std::set<std::string> element_ids(const std::filesystem::path& file, const std::string& tag) {
+std::string read_text(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// The value of attribute `name` in an element's opening tag, "" when it has none.
+std::string attribute(const std::string& tag, const std::string& name) {
+  const std::size_t v = tag.find(" " + name + "=\"");
+  if (v == std::string::npos) return "";
+  const std::size_t begin = v + name.size() + 3;
+  return tag.substr(begin, tag.find('"', begin) - begin);
+}
+
+// The id attributes of every <tag ...> element in an XML text (a plain scan: SUMO's files put the id
+// first, as netconvert and our builder write them).
+std::set<std::string> element_ids(const std::string& text, const std::string& tag) {
   std::set<std::string> ids;
   const std::string open = "<" + tag + " ";
   for (std::size_t at = text.find(open); at != std::string::npos; at = text.find(open, at + 1)) {
@@ -28,38 +41,103 @@ std::set<std::string> element_ids(const std::filesystem::path& file, const std::
   return ids;
 }
 
+// The opening tag of every <tag ...> element in an XML text.
+std::vector<std::string> opening_tags(const std::string& text, const std::string& tag) {
+  std::vector<std::string> tags;
+  const std::string open = "<" + tag + " ";
+  for (std::size_t at = text.find(open); at != std::string::npos; at = text.find(open, at + 1))
+    tags.push_back(text.substr(at, text.find('>', at) - at));
+  return tags;
+}
+
+// Whether a passenger car may use a lane: netconvert writes its permissions as allow or disallow lists.
+bool cars_may_use(const std::string& lane_tag) {
+  const auto lists = [](const std::string& list, const char* word) {
+    return (" " + list + " ").find(std::string(" ") + word + " ") != std::string::npos;
+  };
+  const std::string allow = attribute(lane_tag, "allow"), disallow = attribute(lane_tag, "disallow");
+  if (!allow.empty()) return lists(allow, "passenger") || lists(allow, "all");
+  return !lists(disallow, "passenger") && !lists(disallow, "all");
+}
+
+// For each edge, the edges a passenger car can enter it from (connections between lanes cars may use),
+// the graph SUMO's router searches for a car.
+std::map<std::string, std::vector<std::string>> car_predecessors(const std::string& net_text) {
+  std::set<std::string> car_lanes;
+  for (const auto& lane : opening_tags(net_text, "lane"))
+    if (cars_may_use(lane)) car_lanes.insert(attribute(lane, "id"));
+  std::map<std::string, std::vector<std::string>> before;
+  for (const auto& c : opening_tags(net_text, "connection")) {
+    const std::string from = attribute(c, "from"), to = attribute(c, "to");
+    if (!from.empty() && from[0] != ':' && car_lanes.count(from + "_" + attribute(c, "fromLane")) &&
+        car_lanes.count(to + "_" + attribute(c, "toLane")))
+      before[to].push_back(from);
+  }
+  return before;
+}
+
+// Every edge from which a car can drive to `target` (reverse breadth-first search).
+std::set<std::string> reaching(const std::string& target, const std::map<std::string, std::vector<std::string>>& before) {
+  std::set<std::string> seen{target};
+  std::vector<std::string> todo{target};
+  while (!todo.empty()) {
+    const std::string edge = todo.back();
+    todo.pop_back();
+    if (const auto it = before.find(edge); it != before.end())
+      for (const auto& e : it->second)
+        if (seen.insert(e).second) todo.push_back(e);
+  }
+  return seen;
+}
+
 std::string join(const std::vector<std::string>& problems) {
   std::string text;
   for (const auto& p : problems) text += (text.empty() ? "" : "; ") + p;
   return text;
 }
 
-// The capacity SUMO gives each <parkingArea> of an additional file: roadsideCapacity plus its <space>
-// children (the same plain scan as element_ids).
-std::map<std::string, int> parking_capacities(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  std::map<std::string, int> capacities;
-  const std::string open = "<parkingArea ";
-  for (std::size_t at = text.find(open); at != std::string::npos; at = text.find(open, at + 1)) {
+// Each <parkingArea> (or <rerouter>) of an additional file, by ID: its opening tag and the opening tags of
+// its children up to the closing tag (the same plain scan as element_ids).
+std::map<std::string, std::pair<std::string, std::vector<std::string>>> elements(const std::string& text,
+                                                                                 const std::string& tag,
+                                                                                 const std::string& child) {
+  std::map<std::string, std::pair<std::string, std::vector<std::string>>> found;
+  for (std::size_t at = text.find("<" + tag + " "); at != std::string::npos; at = text.find("<" + tag + " ", at + 1)) {
     const std::size_t tag_end = text.find('>', at);
     if (tag_end == std::string::npos) break;
-    const std::string tag = text.substr(at, tag_end - at);
-    const auto attribute = [&tag](const std::string& name) -> std::string {
-      const std::size_t v = tag.find(" " + name + "=\"");
-      if (v == std::string::npos) return "";
-      const std::size_t begin = v + name.size() + 3;
-      return tag.substr(begin, tag.find('"', begin) - begin);
-    };
-    const std::string id = attribute("id"), roadside = attribute("roadsideCapacity");
-    int capacity = roadside.empty() ? 0 : std::atoi(roadside.c_str());
-    if (tag.back() != '/') {
-      const std::size_t close = text.find("</parkingArea>", tag_end);
-      for (std::size_t s = text.find("<space", tag_end); s < close; s = text.find("<space", s + 1)) ++capacity;
-    }
-    capacities[id] = capacity;
+    auto& [opening, children] = found[attribute(text.substr(at, tag_end - at), "id")];
+    opening = text.substr(at, tag_end - at);
+    if (opening.back() == '/') continue;
+    const std::size_t close = text.find("</" + tag + ">", tag_end);
+    for (std::size_t c = text.find("<" + child, tag_end); c < close; c = text.find("<" + child, c + 1))
+      children.push_back(text.substr(c, text.find('>', c) - c));
+  }
+  return found;
+}
+
+// The capacity SUMO gives each <parkingArea> of an additional file: roadsideCapacity plus its <space> children.
+std::map<std::string, int> parking_capacities(const std::filesystem::path& file) {
+  std::map<std::string, int> capacities;
+  for (const auto& [id, element] : elements(read_text(file), "parkingArea", "space")) {
+    const std::string roadside = attribute(element.first, "roadsideCapacity");
+    capacities[id] = (roadside.empty() ? 0 : std::atoi(roadside.c_str())) + static_cast<int>(element.second.size());
   }
   return capacities;
+}
+
+// Rerouters that send searchers to parking areas of no location: they would park where ergopark does
+// not count them (a scenario's own rerouters list the nearest areas, mostly outside ergopark's locations).
+void check_rerouters(const std::filesystem::path& file, const std::map<std::string, int>& located,
+                     std::vector<std::string>& problems) {
+  for (const auto& [id, element] : elements(read_text(file), "rerouter", "parkingAreaReroute")) {
+    std::vector<std::string> outside;
+    for (const auto& alternative : element.second)
+      if (!located.count(attribute(alternative, "id"))) outside.push_back(attribute(alternative, "id"));
+    if (!outside.empty())
+      problems.push_back(file.string() + ": rerouter '" + id + "' sends searchers to " + std::to_string(outside.size()) +
+                         " parking areas of no location (first '" + outside.front() +
+                         "'; expected only areas that layout.json's locations name)");
+  }
 }
 
 }  // namespace
@@ -67,6 +145,22 @@ std::map<std::string, int> parking_capacities(const std::filesystem::path& file)
 
 std::size_t periods_per_day(const SumoSettings& s) {
   return static_cast<std::size_t>(std::ceil((s.day_end_s - s.peak_start_s) / s.control_period_s - 1e-9));
+}
+
+std::optional<std::string> insertion_warning(const SumoSettings& s, std::size_t drivers) {
+  const auto& lanes = s.network.origin_lanes;
+  if (lanes.empty() || drivers == 0) return std::nullopt;
+  // A triangular profile peaks at twice the mean rate, half-way through the peak.
+  const double peak_per_hour =
+      (s.profile == DepartureProfile::triangular ? 2.0 : 1.0) * static_cast<double>(drivers) / s.peak_duration_s * 3600.0;
+  const double per_home = peak_per_hour / static_cast<double>(lanes.size());
+  const int fewest = std::max(1, *std::min_element(lanes.begin(), lanes.end()));
+  if (per_home / fewest <= kInsertionsPerLaneHour) return std::nullopt;
+  return fmt::format("the homes cannot absorb the peak's departures: {:.0f} commuters/h at the peak over {} home edges "
+                     "is {:.0f}/h per home, {:.0f}/h per lane on the narrowest ({} lane{}), where a lane inserts about "
+                     "{:.0f}/h; commuters will wait to depart (metric.depart_delay_min): add homes or lengthen the peak",
+                     peak_per_hour, lanes.size(), per_home, per_home / fewest, fewest, fewest == 1 ? "" : "s",
+                     kInsertionsPerLaneHour);
 }
 
 NetworkLayout load_network_layout(const std::filesystem::path& directory) {
@@ -79,14 +173,26 @@ NetworkLayout load_network_layout(const std::filesystem::path& directory) {
   // Messages name the key, not nlohmann's "[json.exception.out_of_range.403] ...".
   const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
   if (j.is_discarded()) throw std::runtime_error(layout_file.string() + ": not valid JSON");
-  const auto read = [&](const char* key, auto& value, const char* expected) {
-    if (!j.contains(key)) throw std::runtime_error(layout_file.string() + ": " + key + ": missing (required)");
+  const auto read = [&](const char* key, auto& value, const char* expected, bool required = true) {
+    if (!j.contains(key)) {
+      if (required) throw std::runtime_error(layout_file.string() + ": " + key + ": missing (required)");
+      return;
+    }
     try {
       j.at(key).get_to(value);
     } catch (const nlohmann::json::exception&) {
       throw std::runtime_error(layout_file.string() + ": " + key + ": expected " + expected);
     }
   };
+  // Where the files are, relative to the folder; without the keys, the bundled networks' fixed names.
+  std::string net = directory.filename().string() + ".net.xml", vehicle_types = "../vtypes.add.xml",
+              parking = "parking.add.xml";
+  std::vector<std::string> additional{"rerouters.add.xml"}, routes{"buses.rou.xml"};
+  read("net", net, "a file name (the SUMO net, relative to the folder)", false);
+  read("vehicle_types", vehicle_types, "a file name (an additional file with the vTypes)", false);
+  read("parking", parking, "a file name (the additional file with the parkingAreas)", false);
+  read("additional", additional, "a list of file names (additional files loaded after the parking areas)", false);
+  read("routes", routes, "a list of file names (route files: background traffic, may be empty)", false);
   read("locations", layout.parking_areas, "a map from location to a list of parking area ids");
   read("capacities", layout.capacities, "a map from parking area id to a whole number of spaces");
   read("origins", layout.origins, "a list of edge ids");
@@ -107,34 +213,57 @@ NetworkLayout load_network_layout(const std::filesystem::path& directory) {
   }
   for (const auto& [area, capacity] : layout.capacities)
     if (capacity < 1) problems.push_back("capacities." + area + ": expected at least 1 space, found " + std::to_string(capacity));
+  const auto in_folder = [&directory](const std::string& file) { return (directory / file).lexically_normal(); };
+  layout.net_file = in_folder(net);
+  layout.parking_file = in_folder(parking);
+  layout.additional_files = {in_folder(vehicle_types), layout.parking_file};
+  for (const auto& file : additional) layout.additional_files.push_back(in_folder(file));
+  for (const auto& file : routes) layout.route_files.push_back(in_folder(file));
+  std::vector<fs::path> files = layout.additional_files;
+  files.insert(files.end(), layout.route_files.begin(), layout.route_files.end());
+  files.push_back(layout.net_file);
+  for (const auto& file : files)
+    if (!fs::exists(file)) problems.push_back(file.string() + ": missing (layout.json names it, or its default)");
   if (!problems.empty()) throw std::runtime_error(layout_file.string() + ": " + join(problems));
-  const std::string name = directory.filename().string();
-  layout.net_file = directory / (name + ".net.xml");
-  layout.additional_files = {directory.parent_path() / "vtypes.add.xml", directory / "parking.add.xml",
-                             directory / "rerouters.add.xml"};
-  layout.route_files = {directory / "buses.rou.xml"};
-  for (const auto& file : {layout.net_file, layout.additional_files[0], layout.additional_files[1],
-                           layout.additional_files[2], layout.route_files[0]})
-    if (!fs::exists(file))
-      problems.push_back(file.string() + ": missing" + (file.parent_path() == directory ? " from the network folder"
-                                                                                          : " (it sits beside the network folder)"));
-  if (!problems.empty()) throw std::runtime_error(join(problems));
   // Every ID that layout.json names must exist in SUMO's files, with the capacity SUMO will give it.
-  const std::map<std::string, int> areas = parking_capacities(layout.additional_files[1]);
+  const std::map<std::string, int> areas = parking_capacities(layout.parking_file);
   for (const auto& [area, capacity] : layout.capacities) {
     const auto it = areas.find(area);
     if (it == areas.end())
-      problems.push_back("parking area '" + area + "' is not defined in " + layout.additional_files[1].string());
+      problems.push_back("parking area '" + area + "' is not defined in " + layout.parking_file.string());
     else if (it->second != capacity)
       problems.push_back("capacities." + area + ": " + std::to_string(capacity) + " spaces, but " +
-                         layout.additional_files[1].string() + " gives it " + std::to_string(it->second));
+                         layout.parking_file.string() + " gives it " + std::to_string(it->second));
   }
-  if (!problems.empty()) throw std::runtime_error(layout_file.string() + ": " + join(problems));
-  const std::set<std::string> edges = element_ids(layout.net_file, "edge");
+  for (const auto& file : layout.additional_files) check_rerouters(file, layout.capacities, problems);
+  const std::string net_text = read_text(layout.net_file);
+  const std::set<std::string> edges = element_ids(net_text, "edge");
+  const std::set<std::string> lanes = element_ids(net_text, "lane");
+  for (const auto& origin : layout.origins) {
+    int n = 0;
+    while (lanes.count(origin + "_" + std::to_string(n))) ++n;
+    layout.origin_lanes.push_back(n);
+  }
   for (const auto* list : {&layout.origins, &layout.cbd_edges})
     for (const auto& edge : *list)
       if (!edges.count(edge))
-        throw std::runtime_error(layout_file.string() + ": edge '" + edge + "' is not in " + layout.net_file.string());
+        problems.push_back((list == &layout.origins ? "origins: edge '" : "cbd_edges: edge '") + edge + "' is not in " +
+                           layout.net_file.string());
+  if (!problems.empty()) throw std::runtime_error(layout_file.string() + ": " + join(problems));
+  // A run stops at the first (home, area) pair without a route; name every one now.
+  const auto before = car_predecessors(net_text);
+  const auto parking_tags = elements(read_text(layout.parking_file), "parkingArea", "space");
+  std::map<std::string, std::vector<std::string>> unreachable;  // home -> areas
+  for (const auto& [area, capacity] : layout.capacities) {
+    const std::string lane = attribute(parking_tags.at(area).first, "lane");
+    const std::set<std::string> from = reaching(lane.substr(0, lane.rfind('_')), before);
+    for (const auto& home : layout.origins)
+      if (!from.count(home)) unreachable[home].push_back(area);
+  }
+  for (const auto& [home, areas] : unreachable)
+    problems.push_back("origins: a car from home edge '" + home + "' cannot reach " + std::to_string(areas.size()) +
+                       " parking areas (first '" + areas.front() + "'; expected every home to reach every area)");
+  if (!problems.empty()) throw std::runtime_error(layout_file.string() + ": " + join(problems));
   return layout;
 }
 

@@ -8,7 +8,7 @@ namespace {
 // SUMO 1.15's HBEFA fuel consumption is in mg; petrol weighs about 745 g per litre.
 constexpr double kPetrolDensityMgPerLitre = 745e3;
 
-constexpr std::array<StepMetric, 14> kMetrics{{
+constexpr std::array<StepMetric, 15> kMetrics{{
     {"vehicle_hours", [](const StepTotals& t) { return t.vehicle_s / 3600.0; }},
     {"time_loss_h", [](const StepTotals& t) { return t.time_loss_s / 3600.0; }},
     {"mean_trip_min", [](const StepTotals& t) { return t.trips ? t.trip_s / static_cast<double>(t.trips) / 60.0 : 0.0; }},
@@ -23,6 +23,8 @@ constexpr std::array<StepMetric, 14> kMetrics{{
     {"co2_kg", [](const StepTotals& t) { return t.co2_mg / 1e6; }},
     {"fuel_l", [](const StepTotals& t) { return t.fuel_mg / kPetrolDensityMgPerLitre; }},
     {"incentive_paid", [](const StepTotals& t) { return t.incentive_paid; }},
+    {"depart_delay_min",
+     [](const StepTotals& t) { return t.insertions ? t.depart_delay_s / static_cast<double>(t.insertions) / 60.0 : 0.0; }},
 }};
 
 }  // namespace

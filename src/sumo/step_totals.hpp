@@ -19,7 +19,8 @@ struct StepTotals {
   double cbd_vehicle_m = 0.0, cbd_vehicle_s = 0.0, cbd_halting_s = 0.0, co2_mg = 0.0, fuel_mg = 0.0;
   double cbd_parked = 0.0;       // the City's occupancy at the step's end
   double incentive_paid = 0.0;   // sum over suburbs of the incentive times the commuters who parked there
-  std::size_t trips = 0, overflows = 0, failed = 0, teleports = 0;
+  double depart_delay_s = 0.0;   // waited for insertion, of the commuters counted in `insertions`
+  std::size_t trips = 0, overflows = 0, failed = 0, teleports = 0, insertions = 0;
 };
 
 struct StepMetric {

@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <numeric>
 #include <unordered_map>
@@ -76,9 +77,8 @@ void SumoPlant::apply_capacities(const CapacitiesFrom& change) {
     scratch_ = pattern;
   }
   if (!outputs_) directory = *scratch_;
-  // parking.add.xml with each area's roadsideCapacity replaced; everything else as the network has it.
-  const std::filesystem::path& parking = settings_.network.additional_files.at(1);
-  std::ifstream in(parking, std::ios::binary);
+  // The parking file with each area's roadsideCapacity replaced; everything else as the network has it.
+  std::ifstream in(settings_.network.parking_file, std::ios::binary);
   std::stringstream text;
   text << in.rdbuf();
   std::string xml = text.str();
@@ -98,7 +98,7 @@ void SumoPlant::apply_capacities(const CapacitiesFrom& change) {
   const std::filesystem::path file = directory / fmt::format("parking-from-day{}.add.xml", change.step);
   io::write_atomically(file, rewritten);
   additional_files_ = settings_.network.additional_files;
-  additional_files_[1] = file;
+  std::replace(additional_files_.begin(), additional_files_.end(), settings_.network.parking_file, file);
   for (const auto& [area, spaces] : change.capacities) capacities_[area] = spaces;
 }
 
@@ -106,6 +106,10 @@ std::filesystem::path SumoPlant::day_directory(std::size_t day) const {
   std::filesystem::path dir = *outputs_ / fmt::format("run{}", run_);
   if (settings_.time_scale == TimeScale::day_to_day) dir /= fmt::format("day{}", day);
   return dir;
+}
+
+double SumoPlant::added_s(const Commuter& c) const {
+  return std::ceil(c.depart_s / settings_.step_length_s) * settings_.step_length_s;
 }
 
 void SumoPlant::write_demand(std::size_t day) const {
@@ -118,7 +122,7 @@ void SumoPlant::write_demand(std::size_t day) const {
                    "    <vehicle id=\"{}\" type=\"{}\" depart=\"{}\" departLane=\"best\" departSpeed=\"max\">\n"
                    "        <route edges=\"{}\"/>\n"
                    "        <stop parkingArea=\"{}\" duration=\"{}\" parking=\"true\"/>\n",
-                   c.vehicle, type, std::ceil(c.depart_s / settings_.step_length_s) * settings_.step_length_s,
+                   c.vehicle, type, added_s(c),
                    fmt::join(route_edges_.at(c.route), " "), c.chosen_area, settings_.parking_duration_s);
     // SUMO ignores this; a replay that wants the same day removes the vehicle then (tools/bench_sumo.py).
     if (c.gave_up_s >= 0.0)
@@ -140,10 +144,10 @@ void SumoPlant::publish_outputs() {
 
 std::vector<std::string> SumoPlant::day_options(std::size_t day, std::uint64_t sumo_seed) const {
   const NetworkLayout& n = settings_.network;
-  std::vector<std::string> options{"-n", n.net_file.string(), "-a", join(additional_files_), "-r",
-                                   join(n.route_files), "--seed", std::to_string(sumo_seed), "--step-length",
-                                   fmt::format("{}", settings_.step_length_s), "--no-step-log", "true",
-                                   "--duration-log.disable", "true"};
+  std::vector<std::string> options{"-n", n.net_file.string(), "-a", join(additional_files_)};
+  if (!n.route_files.empty()) options.insert(options.end(), {"-r", join(n.route_files)});  // a network may have none
+  options.insert(options.end(), {"--seed", std::to_string(sumo_seed), "--step-length", fmt::format("{}", settings_.step_length_s),
+                                 "--no-step-log", "true", "--duration-log.disable", "true"});
   std::vector<std::size_t> output_files;  // indices of the output file names, which SUMO gets unfinished
   if (outputs_) {
     const std::filesystem::path dir = day_directory(day);
@@ -302,6 +306,11 @@ void SumoPlant::observe(double dt, StepTotals& totals) {
     if (c.reached_target_s < 0.0) {
       const std::string road = traffic_->road(c.vehicle);
       if (road.empty()) continue;  // waiting for insertion
+      if (!c.inserted) {
+        // On the road after the step that began at now - dt: inserted at once, it waited nothing.
+        totals.depart_delay_s += std::max(0.0, now - dt - added_s(c));
+        ++totals.insertions;
+      }
       c.inserted = true;
       if (road == area_edge_.at(c.chosen_area)) c.reached_target_s = now;
     } else if (settings_.search_limit_s && now - c.reached_target_s >= *settings_.search_limit_s) {
@@ -370,6 +379,10 @@ void SumoPlant::finish_step(std::span<const double> offer, StepTotals& totals, c
       if (c.parked) continue;
       if (c.en_route) {
         totals.time_loss_s += c.inserted ? traffic_->time_loss_s(c.vehicle) : 0.0;
+        if (!c.inserted) {  // waited all day at its home edge
+          totals.depart_delay_s += std::max(0.0, now - added_s(c));
+          ++totals.insertions;
+        }
         if (c.reached_target_s >= 0.0) totals.search_s += now - c.reached_target_s;
         ++totals.failed;
       } else if (i >= next_departure_) {
@@ -388,6 +401,7 @@ void SumoPlant::finish_step(std::span<const double> offer, StepTotals& totals, c
   totals.duration_s = std::max(now - totals.start_s, settings_.step_length_s);
   totals.cbd_parked = out.occupancy.back();
   const auto metrics = step_metrics();
+  assert(metrics.size() == out.metrics.size());
   for (std::size_t i = 0; i < metrics.size(); ++i) out.metrics[i] = metrics[i].value(totals);
 }
 

@@ -182,3 +182,66 @@ ergopark_cli_test(ensemble_overwrite_refuses_cwd "-DARGS=ensemble|${ERGOPARK_PAP
 set(progress_out "${ERGOPARK_CLI_OUT}/progress")
 ergopark_cli_test(ensemble_progress_lines "-DARGS=ensemble|${ERGOPARK_PAPER}|--out|${progress_out}|--runs|2|--steps|3"
                   -DEXPECT_EXIT=0 "-DREMOVE_FIRST=${progress_out}" "-DSTDERR_REGEX=progress: 6/6 steps, ")
+
+# `ergopark network`: a folder from an existing SUMO scenario (the small network's own net and parking file,
+# its layout left behind) and from an OSM extract (tests/data/osm/town.osm.xml, a made-up town: netconvert,
+# polyconvert for its amenity=parking lots); `check` passes on a scenario naming each folder, and one day
+# runs on it (label sumo: SUMO simulates). Bad locations: one line naming the option and the ID, nothing written.
+set(built "${ERGOPARK_CLI_OUT}/network")
+set(small_net "${PROJECT_SOURCE_DIR}/networks/small")
+set(small_source "--net|${small_net}/small.net.xml|--additional|${small_net}/parking.add.xml")
+foreach(case IN ITEMS sumo osm)
+  if(case STREQUAL "sumo")
+    set(BUILT_NETWORK small_built)
+    set(SUBURB1 suburb1)
+    set(SUBURB2 suburb2)
+    set(source "${small_source}")
+    set(locations "--city|pa_cbd_0,pa_cbd_1,pa_cbd_2,pa_cbd_3,pa_cbd_4,pa_cbd_5|--suburb|suburb1=pa_s1|--suburb|suburb2=pa_s2")
+    set(summary "8 parking areas in 3 locations \\(city 150, suburb1 250, suburb2 250 spaces\\), 24 homes, [0-9]+ CBD edges, 0 unreachable")
+  else()
+    set(BUILT_NETWORK town_built)
+    set(SUBURB1 west)
+    set(SUBURB2 east)
+    set(source "--osm|${PROJECT_SOURCE_DIR}/tests/data/osm/town.osm.xml")
+    set(locations "--city|201,301|--suburb|west=202|--suburb|east=203|--homes|6")
+    set(summary "4 parking areas in 3 locations \\(city 55, west 332, east 120 spaces\\), 6 homes, [0-9]+ CBD edges, 0 unreachable")
+  endif()
+  set(folder "${built}/${BUILT_NETWORK}")
+  configure_file("${PROJECT_SOURCE_DIR}/tests/data/built_network.yaml.in" "${built}/${BUILT_NETWORK}.yaml" @ONLY)
+  ergopark_cli_test(network_from_${case} "-DARGS=network|${source}|${locations}|--out|${folder}|--overwrite"
+                    -DEXPECT_EXIT=0 "-DSTDOUT_REGEX=${summary}"
+                    "-DEXPECT_FILES=${folder}/${BUILT_NETWORK}.net.xml|${folder}/parking.add.xml|${folder}/rerouters.add.xml|${folder}/vtypes.add.xml|${folder}/layout.json|${folder}/report.md"
+                    "-DFILE_REGEX=${folder}/layout.json=\"routes\": \\[\\],")
+  set_tests_properties(cli.network_from_${case} PROPERTIES FIXTURES_SETUP built_${case})
+  ergopark_cli_test(check_built_${case} "-DARGS=check|${built}/${BUILT_NETWORK}.yaml" -DEXPECT_EXIT=0
+                    "-DSTDOUT_REGEX=is valid: 150 drivers in 2 classes, 2 suburbs")
+  set_tests_properties(cli.check_built_${case} PROPERTIES FIXTURES_REQUIRED built_${case})
+  set(day_out "${built}/${BUILT_NETWORK}_run")
+  ergopark_cli_test(run_built_${case} "-DARGS=run|${built}/${BUILT_NETWORK}.yaml|--out|${day_out}|--days|1|--quiet|--overwrite"
+                    -DEXPECT_EXIT=0 "-DEXPECT_FILES=${day_out}/stats.csv")
+  set_tests_properties(cli.run_built_${case} PROPERTIES FIXTURES_REQUIRED built_${case} LABELS "cli;sumo")
+endforeach()
+set(bad_network "${built}/bad")
+foreach(bad IN ITEMS  # name@locations@what stderr says
+        "unknown_area@--city|pa_cbd_0,pa_nope|--suburb|s=pa_s1@--city: parking area 'pa_nope' is not defined in parking.add.xml"
+        "area_twice@--city|pa_cbd_0|--suburb|s=pa_s1|--suburb|t=pa_s1@--suburb t: parking area 'pa_s1' is already in location s")
+  string(REPLACE "@" ";" parts "${bad}")
+  list(GET parts 0 name)
+  list(GET parts 1 locations)
+  list(GET parts 2 message)
+  ergopark_cli_test(network_${name} "-DARGS=network|${small_source}|${locations}|--out|${bad_network}"
+                    -DEXPECT_EXIT=2 -DSTDERR_LINES=1 "-DSTDERR_REGEX=^error: ${message}"
+                    "-DREMOVE_FIRST=${bad_network}" "-DEXPECT_ABSENT=${bad_network}")
+endforeach()
+# check warns (exit 0) when the peak's departures outrun what the home edges insert; small.yaml's do not.
+ergopark_cli_test(check_saturated_homes "-DARGS=check|${PROJECT_SOURCE_DIR}/tests/data/saturated_homes.yaml" -DEXPECT_EXIT=0
+                  "-DSTDERR_REGEX=the homes cannot absorb the peak's departures: 36000 commuters/h at the peak over 24 home edges is 1500/h per home")
+ergopark_cli_test(check_small_homes "-DARGS=check|${PROJECT_SOURCE_DIR}/scenarios/small.yaml" -DEXPECT_EXIT=0
+                  "-DSTDOUT_REGEX=is valid: 300 drivers" -DSTDERR_LINES=0)
+# A network whose rerouters send searchers to areas of no location (small's, with suburb2 left out of
+# layout.json, whose files all sit outside the folder): every such rerouter at once, exit 2.
+ergopark_cli_test(check_rerouter_outside "-DARGS=check|${ERGOPARK_BAD}/partial_network.yaml" -DEXPECT_EXIT=2 -DSTDERR_LINES=1
+                  "-DSTDERR_REGEX=rerouters.add.xml: rerouter 'rr_city' sends searchers to 4 parking areas of no location \\(first 'pa_cbd_2'.*rerouter 'rr_suburb1' sends searchers to 1 parking areas of no location \\(first 'pa_s2'.*rerouter 'rr_suburb2'")
+# Homes that cannot reach every parking area by car: each named at once (a run would stop at the first).
+ergopark_cli_test(check_unreachable_homes "-DARGS=check|${ERGOPARK_BAD}/unreachable_network.yaml" -DEXPECT_EXIT=2 -DSTDERR_LINES=1
+                  "-DSTDERR_REGEX=origins: a car from home edge 'c' cannot reach 2 parking areas \\(first 'pa_city'.*home edge 'd' cannot reach 2")
