@@ -402,9 +402,9 @@ int run_cli(int argc, char** argv) {
   CLI::App* run_cmd = app.add_subcommand("run", "One run of a scenario (SUMO: one closed-loop simulation, SUMO's "
                                                 "outputs kept under DIR/sumo/)");
   add_run_options(run_cmd, run, false);
-  CLI::App* compare = app.add_subcommand("compare", "Run the scenario with no incentives, with its controllers and "
-                                                    "(if it names one) a fixed incentive, on common random numbers; "
-                                                    "write comparison.csv and comparison.md");
+  CLI::App* compare = app.add_subcommand("compare", "Run every policy of the scenario (no incentives, its controllers, "
+                                                    "and those its policies: list) on common random numbers with its "
+                                                    "events; rank them in comparison.md (and comparison.csv)");
   add_run_options(compare, cmp, true);
   compare->add_option("--policies", cmp.policies, "Policies to compare, besides none (default: all of the "
                                                   "scenario's: controlled and its `policies:`)")
