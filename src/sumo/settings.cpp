@@ -260,9 +260,11 @@ NetworkLayout load_network_layout(const std::filesystem::path& directory) {
     for (const auto& home : layout.origins)
       if (!from.count(home)) unreachable[home].push_back(area);
   }
+  // Named pair by pair, as `check` names what SUMO's own router cannot route.
   for (const auto& [home, areas] : unreachable)
-    problems.push_back("origins: a car from home edge '" + home + "' cannot reach " + std::to_string(areas.size()) +
-                       " parking areas (first '" + areas.front() + "'; expected every home to reach every area)");
+    for (const auto& area : areas)
+      problems.push_back("origins: no route from origin edge '" + home + "' to parking area '" + area + "' for cars in " +
+                         layout.net_file.string() + " (expected every home to reach every area)");
   if (!problems.empty()) throw std::runtime_error(layout_file.string() + ": " + join(problems));
   return layout;
 }

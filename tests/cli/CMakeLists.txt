@@ -244,4 +244,4 @@ ergopark_cli_test(check_rerouter_outside "-DARGS=check|${ERGOPARK_BAD}/partial_n
                   "-DSTDERR_REGEX=rerouters.add.xml: rerouter 'rr_city' sends searchers to 4 parking areas of no location \\(first 'pa_cbd_2'.*rerouter 'rr_suburb1' sends searchers to 1 parking areas of no location \\(first 'pa_s2'.*rerouter 'rr_suburb2'")
 # Homes that cannot reach every parking area by car: each named at once (a run would stop at the first).
 ergopark_cli_test(check_unreachable_homes "-DARGS=check|${ERGOPARK_BAD}/unreachable_network.yaml" -DEXPECT_EXIT=2 -DSTDERR_LINES=1
-                  "-DSTDERR_REGEX=origins: a car from home edge 'c' cannot reach 2 parking areas \\(first 'pa_city'.*home edge 'd' cannot reach 2")
+                  "-DSTDERR_REGEX=origins: no route from origin edge 'c' to parking area 'pa_city'.*no route from origin edge 'd' to parking area")
