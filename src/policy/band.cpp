@@ -17,11 +17,13 @@ BandPolicy::BandPolicy(BandRule rule) : rule_(std::move(rule)) {
   if (!(rule_.limits.min <= rule_.limits.max)) throw std::invalid_argument("band rule: limits need min <= max");
 }
 
+void band_start(const BandRule& rule, double initial, std::span<double> x) {
+  x[0] = std::clamp(initial, rule.limits.min, rule.limits.max);
+  x[1] = static_cast<double>(rule.every);
+}
+
 void BandPolicy::initial_state(std::span<double> x) const {
-  for (std::size_t j = 0; j < rule_.initial.size(); ++j) {
-    x[2 * j] = std::clamp(rule_.initial[j], rule_.limits.min, rule_.limits.max);
-    x[2 * j + 1] = static_cast<double>(rule_.every);  // free to adjust at once
-  }
+  for (std::size_t j = 0; j < rule_.initial.size(); ++j) band_start(rule_, rule_.initial[j], x.subspan(2 * j, 2));
 }
 
 double band_step(const BandRule& rule, double rise, double measured, double reference, std::span<const double> x,

@@ -25,6 +25,8 @@ struct BandRule {
 // by `rise` (+-rule.step: the sign says which side of the band raises it) when `measured` is below
 // r (1 - band), by -rise above r (1 + band), at most every rule.every steps, within the limits. Returns
 // the value for this step; writes the channel's next state into x_next.
+// A channel's first state: `initial` within the limits, and free to adjust at once.
+void band_start(const BandRule& rule, double initial, std::span<double> x);
 double band_step(const BandRule& rule, double rise, double measured, double reference, std::span<const double> x,
                  std::span<double> x_next);
 

@@ -31,10 +31,7 @@ std::size_t CityPolicy::nstates() const {
 
 void CityPolicy::initial_state(std::span<double> x) const {
   std::fill(x.begin(), x.end(), 0.0);
-  if (const auto* rule = std::get_if<BandRule>(&law_)) {
-    x[0] = std::clamp(rule->initial[0], rule->limits.min, rule->limits.max);
-    x[1] = static_cast<double>(rule->every);  // free to adjust at once
-  }
+  if (const auto* rule = std::get_if<BandRule>(&law_)) band_start(*rule, rule->initial[0], x);
 }
 
 void CityPolicy::act(std::size_t /*k*/, const Inputs& in, std::span<const double> x, std::span<double> x_next,

@@ -469,7 +469,7 @@ void parse_events(MapReader& top, const YAML::Node& root, Scenario& s, const std
     if (within_day) {
       // Within a day an event is timed; it applies from the first control period that starts at or after it.
       const double time = event.number("time_s", true).value_or(0.0);
-      step = static_cast<long long>(std::ceil((time - s.sumo->peak_start_s) / s.sumo->control_period_s - 1e-9));
+      step = static_cast<long long>(sumo::period_starting_at(*s.sumo, time));
       event.check("time_s", step > static_cast<long long>(previous) && time < s.sumo->day_end_s,
                   fmt::format("a time after the period that starts at {} s and before day_end_s {} (events come in "
                               "time order, after the first control period)",
@@ -577,7 +577,7 @@ void add_reference_profiles(MapReader& top, const YAML::Node& root, Scenario& s)
     const auto& profile = s.suburbs[j].reference_profile;
     for (std::size_t i = 1; i < profile.size(); ++i) {
       const auto step = static_cast<std::size_t>(
-          std::max(1.0, std::ceil((profile[i].first - s.sumo->peak_start_s) / s.sumo->control_period_s - 1e-9)));
+          std::max(1.0, sumo::period_starting_at(*s.sumo, profile[i].first)));
       changes[step][j] = profile[i].second;
     }
     for (const auto& r : s.events.references)

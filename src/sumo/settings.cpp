@@ -143,8 +143,12 @@ void check_rerouters(const std::filesystem::path& file, const std::map<std::stri
 }  // namespace
 
 
+double period_starting_at(const SumoSettings& s, double time_s) {
+  return std::ceil((time_s - s.peak_start_s) / s.control_period_s - 1e-9);
+}
+
 std::size_t periods_per_day(const SumoSettings& s) {
-  return static_cast<std::size_t>(std::ceil((s.day_end_s - s.peak_start_s) / s.control_period_s - 1e-9));
+  return static_cast<std::size_t>(period_starting_at(s, s.day_end_s));
 }
 
 std::optional<std::string> insertion_warning(const SumoSettings& s, std::size_t drivers) {

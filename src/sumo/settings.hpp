@@ -77,6 +77,9 @@ inline constexpr double kInsertionsPerLaneHour = 1400.0;  // measured: 1-lane 50
 std::optional<std::string> insertion_warning(const SumoSettings& settings, std::size_t drivers);
 
 // Control steps in one within-day run: the day's length over the control period.
+// Within a day: the first control period that starts at or after time_s (periods start at the peak's
+// start, one every control_period_s), as a number (negative before the peak) for range checks.
+double period_starting_at(const SumoSettings& settings, double time_s);
 std::size_t periods_per_day(const SumoSettings& settings);
 
 // Reads DIR/layout.json and the files it names (or their defaults). Throws std::runtime_error
