@@ -1,11 +1,12 @@
 # SUMO tests on networks/small (label "sumo"): each gtest case is its own ctest test, hence its own
-# process, since libsumo holds one simulation per process.
+# process, since libsumo holds one simulation per process. The longest (a 5-policy compare of 24 days)
+# takes minutes alone; the timeout leaves room for a CI machine that is busy with something else.
 foreach(name sumo_plant_test sumo_cli_test)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE ergopark_sumo ergopark_scenario ergopark_app SUMO::libsumo
                         nlohmann_json::nlohmann_json GTest::gtest_main ergopark_options)
   target_include_directories(${name} PRIVATE "${PROJECT_SOURCE_DIR}/tests")
   target_compile_definitions(${name} PRIVATE ERGOPARK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${name} PROPERTIES LABELS "sumo" ENVIRONMENT "SUMO_HOME=/usr/share/sumo" TIMEOUT 600
+  gtest_discover_tests(${name} PROPERTIES LABELS "sumo" ENVIRONMENT "SUMO_HOME=/usr/share/sumo" TIMEOUT 1500
                        DISCOVERY_TIMEOUT 120)
 endforeach()
