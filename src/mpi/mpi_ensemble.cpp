@@ -6,14 +6,19 @@
 
 #include <algorithm>
 #include <array>
-#include <cassert>
+#include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <cstdlib>
 #include <cstring>
 #include <functional>
+#include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <thread>
+#include <utility>
+#include <vector>
 
 namespace ergopark::mpi {
 
@@ -23,7 +28,13 @@ bool launched_by_mpi() {
 }
 
 Session::Session(int& argc, char**& argv) {
-  MPI_Init(&argc, &argv);
+  // Rank 0 talks to the other ranks from a thread of its own while its main thread runs batches.
+  int provided = MPI_THREAD_SINGLE;
+  MPI_Init_thread(&argc, &argv, MPI_THREAD_SERIALIZED, &provided);
+  if (provided < MPI_THREAD_SERIALIZED) {
+    MPI_Finalize();
+    throw std::runtime_error("MPI: this MPI library cannot serve calls from a second thread (MPI_THREAD_SERIALIZED)");
+  }
   MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
   MPI_Comm_size(MPI_COMM_WORLD, &size_);
 }
@@ -44,8 +55,6 @@ namespace {
 
 // The first double of every batch message: what the sender has to say.
 constexpr double kOk = 0.0, kInterrupted = 1.0, kFailed = 2.0;
-
-int tag_of(std::size_t batch) { return static_cast<int>(batch % 32768); }
 
 // Runs batch b into stats: null, or why it stopped.
 std::exception_ptr compute(const loop::FeedbackLoop& loop, loop::Plant& plant, const loop::SignalLayout& layout,
@@ -86,159 +95,211 @@ std::exception_ptr read_stop(std::span<const double> message, std::size_t rank) 
   return std::make_exception_ptr(std::runtime_error(text + " (MPI rank " + std::to_string(rank) + ")"));
 }
 
-// Waits for `request` until `deadline`; false if it is still open then.
-bool wait_until(MPI_Request& request, std::chrono::steady_clock::time_point deadline) {
-  int done = 0;
-  while (MPI_Test(&request, &done, MPI_STATUS_IGNORE), !done) {
-    if (std::chrono::steady_clock::now() > deadline) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  }
-  return true;
+// What a rank's message to rank 0 holds: the batch, then kOk and its statistics or a stop (write_stop).
+constexpr int kResultTag = 1, kAssignmentTag = 2;
+// rank 0's answer when no batch is left for the asker (or the ensemble stopped)
+constexpr double kNoBatch = -1.0;
+// Batches another rank holds at once: the one it runs and the next, already on its way, so that it never
+// waits for rank 0's answer between two batches.
+constexpr std::size_t kHeld = 2;
+
+std::size_t runs_in(const loop::EnsembleOptions& options, std::size_t b) {
+  return std::min(options.runs, (b + 1) * options.runs_per_batch) - b * options.runs_per_batch;
 }
 
-// Rank 0's receives from one other rank: two slots, as that rank sends two ahead.
-struct Inbox {
-  static constexpr std::size_t kNone = 2;
-  explicit Inbox(std::size_t message) : buffer{std::vector<double>(message), std::vector<double>(message)} {}
-  // The posted slot with the lower batch: messages from one rank arrive in the order it sent them.
-  std::size_t oldest() const {
-    const bool a = request[0] != MPI_REQUEST_NULL, b = request[1] != MPI_REQUEST_NULL;
-    if (a && b) return batch[0] < batch[1] ? 0 : 1;
-    return a ? 0 : b ? 1 : kNone;
+// Another rank: runs what rank 0 assigns until it has had kHeld answers "no batch". Every result it sends
+// earns one more answer; a stop earns none, and ends it.
+loop::EnsembleResult run_assigned(const loop::FeedbackLoop& loop, loop::Plant& plant, const loop::SignalLayout& layout,
+                                  const loop::EnsembleOptions& options, std::size_t message) {
+  loop::StepStatistics stats(options.steps, layout.size());
+  // Two send buffers: the next batch runs while the last one's message is still on its way.
+  std::array<std::vector<double>, 2> out{std::vector<double>(message), std::vector<double>(message)};
+  std::array<MPI_Request, 2> sending{MPI_REQUEST_NULL, MPI_REQUEST_NULL};
+  std::exception_ptr why;
+  for (std::size_t answers_due = kHeld, n = 0; answers_due > 0 && !why; --answers_due) {
+    double assigned = kNoBatch;
+    MPI_Recv(&assigned, 1, MPI_DOUBLE, 0, kAssignmentTag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    if (assigned == kNoBatch) continue;
+    std::vector<double>& buffer = out[n % 2];
+    MPI_Wait(&sending[n % 2], MPI_STATUS_IGNORE);
+    buffer[0] = assigned;
+    why = compute(loop, plant, layout, options, static_cast<std::size_t>(assigned), stats, [](std::size_t) {});
+    if (why) {
+      write_stop(why, std::span(buffer).subspan(1));
+    } else {
+      buffer[1] = kOk;
+      stats.write_flat(std::span(buffer).subspan(2));
+      ++answers_due;
+    }
+    MPI_Isend(buffer.data(), static_cast<int>(message), MPI_DOUBLE, 0, kResultTag, MPI_COMM_WORLD, &sending[n++ % 2]);
   }
-  std::array<std::vector<double>, 2> buffer;
-  std::array<MPI_Request, 2> request{MPI_REQUEST_NULL, MPI_REQUEST_NULL};
-  std::array<std::size_t, 2> batch{0, 0};
-  std::size_t next = 0;  // the batch of the next receive to post
-  bool stopped = false;  // it sent a stop
+  MPI_Waitall(2, sending.data(), MPI_STATUSES_IGNORE);
+  loop::EnsembleResult share;
+  share.complete = !why;
+  if (why && loop::is_interrupted(why)) share.interrupted = true;
+  else if (why) share.error = why;
+  return share;
+}
+
+// Rank 0: hands out batches in order to whoever asks first, its own loop (main thread) or another rank
+// (answered by serve(), the communication thread, the only one that calls MPI meanwhile), and merges the
+// results in batch order. No batch goes out more than `window` ahead of the merged prefix, which bounds
+// the tables held for the merge.
+class Dispatcher {
+ public:
+  Dispatcher(Session& session, const loop::EnsembleOptions& options, const loop::SignalLayout& layout,
+             std::size_t message)
+      : session_(session), options_(options), ranks_(static_cast<std::size_t>(session.size())),
+        batches_(options.batches()), window_(4 * ranks_), message_(message), next_(options.resume_batches),
+        steps_done_(options.resume_batches * options.runs_per_batch * options.steps),
+        merge_(options.resume ? *options.resume : loop::StepStatistics(options.steps, layout.size()),
+               options.resume_batches, options.on_merged),
+        received_(options.steps, layout.size()), answers_owed_(ranks_, kHeld), held_(ranks_, 0), stopped_(ranks_, false) {
+    // Rank 0 takes the first batch, the others the next ones in rank order (a fixed start, so that a short
+    // ensemble shares the same way every time).
+    if (next_ < batches_) own_first_ = next_++;
+  }
+
+  // Rank 0's next batch: its first, then whichever is next; none when all are out or the ensemble stopped.
+  std::optional<std::size_t> next_own() {
+    std::unique_lock lock(mutex_);
+    if (own_first_) return std::exchange(own_first_, std::nullopt);
+    changed_.wait(lock, [&] { return error_ || next_ >= batches_ || next_ < merge_.next() + window_; });
+    if (error_ || next_ >= batches_) return std::nullopt;
+    return next_++;
+  }
+
+  void finished_steps(std::size_t n) { report(steps_done_ += n); }
+
+  void own_result(std::size_t b, const loop::StepStatistics& stats) {
+    std::lock_guard lock(mutex_);
+    merge_.offer(b, stats);
+    changed_.notify_all();
+  }
+
+  void stop(std::exception_ptr why) {
+    std::lock_guard lock(mutex_);
+    stop_locked(std::move(why));
+  }
+
+  // The communication thread: answers the other ranks and takes their results until each has ended
+  // (or at once on a failure: the process then ends every rank).
+  void serve() {
+    std::vector<double> buffer(message_);
+    std::vector<std::pair<int, double>> answers;
+    for (;;) {
+      {
+        std::lock_guard lock(mutex_);
+        if (error_ && !loop::is_interrupted(error_)) return;
+        if (error_ && std::chrono::steady_clock::now() > stop_deadline_) {
+          session_.mark_unfinished();  // a rank did not stop: exit_code ends them all
+          return;
+        }
+        bool all_ended = true;
+        for (std::size_t q = 1; q < ranks_; ++q) {
+          if (stopped_[q]) continue;
+          for (; answers_owed_[q] > 0; --answers_owed_[q]) {
+            const bool none = error_ || next_ >= batches_;
+            if (!none && next_ >= merge_.next() + window_) break;  // answered once the merge catches up
+            answers.emplace_back(static_cast<int>(q), none ? kNoBatch : static_cast<double>(next_));
+            if (!none) ++next_, ++held_[q];
+          }
+          all_ended = all_ended && answers_owed_[q] == 0 && held_[q] == 0;
+        }
+        if (all_ended && answers.empty()) return;
+      }
+      for (const auto& [q, batch] : answers) MPI_Send(&batch, 1, MPI_DOUBLE, q, kAssignmentTag, MPI_COMM_WORLD);
+      answers.clear();
+      int arrived = 0;
+      MPI_Status status;
+      MPI_Iprobe(MPI_ANY_SOURCE, kResultTag, MPI_COMM_WORLD, &arrived, &status);
+      if (!arrived) {
+        // Polling, not a blocking receive: Open MPI's spins and would take a core from the runs.
+        std::this_thread::sleep_for(std::chrono::microseconds(100));
+        continue;
+      }
+      MPI_Recv(buffer.data(), static_cast<int>(message_), MPI_DOUBLE, status.MPI_SOURCE, kResultTag, MPI_COMM_WORLD,
+               MPI_STATUS_IGNORE);
+      take(static_cast<std::size_t>(status.MPI_SOURCE), buffer);
+    }
+  }
+
+  loop::EnsembleResult result() {
+    std::lock_guard lock(mutex_);
+    return loop::make_result(merge_, options_, error_);
+  }
+
+ private:
+  void report(std::size_t done) const {
+    if (options_.on_progress) options_.on_progress(done);
+  }
+
+  void stop_locked(std::exception_ptr why) {
+    if (error_) return;
+    error_ = std::move(why);
+    // A stop reaches every rank (mpirun and srun pass signals on): each sends one last message, its batch
+    // in hand or that it stopped, so that every rank ends by itself with exit code 130.
+    stop_deadline_ = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+    changed_.notify_all();
+  }
+
+  // A message from rank q: a batch's statistics (merged) or why q stopped. Batches that arrive after a
+  // stop lie beyond the merged prefix and are dropped; a resume runs them again.
+  void take(std::size_t q, std::span<const double> message) {
+    const auto b = static_cast<std::size_t>(message[0]);
+    std::lock_guard lock(mutex_);
+    --held_[q];
+    if (std::exception_ptr why = read_stop(message.subspan(1), q)) {
+      stopped_[q] = true;
+      stop_locked(std::move(why));
+      return;
+    }
+    ++answers_owed_[q];
+    if (error_) return;
+    received_.read_flat(message.subspan(2));
+    merge_.offer(b, received_);
+    changed_.notify_all();
+    report(steps_done_ += runs_in(options_, b) * options_.steps);
+  }
+
+  Session& session_;
+  const loop::EnsembleOptions& options_;
+  const std::size_t ranks_, batches_, window_, message_;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::size_t next_;  // the first batch not handed out
+  std::optional<std::size_t> own_first_;
+  std::atomic<std::size_t> steps_done_;
+  loop::OrderedMerge merge_;
+  loop::StepStatistics received_;  // one table reused for every message
+  std::vector<std::size_t> answers_owed_, held_;  // per rank: answers it waits for, batches it runs
+  std::vector<bool> stopped_;
+  std::exception_ptr error_;
+  std::chrono::steady_clock::time_point stop_deadline_;
 };
-
-void cancel(std::array<MPI_Request, 2>& requests) {
-  for (MPI_Request& r : requests) {
-    if (r == MPI_REQUEST_NULL) continue;
-    MPI_Cancel(&r);
-    MPI_Wait(&r, MPI_STATUS_IGNORE);
-  }
-}
 
 }  // namespace
 
 loop::EnsembleResult run_ensemble(Session& session, const loop::FeedbackLoop& loop,
                                   const loop::PlantFactory& make_plant, const loop::SignalLayout& layout,
                                   const loop::EnsembleOptions& options) {
-  const auto ranks = static_cast<std::size_t>(session.size());
-  const auto rank = static_cast<std::size_t>(session.rank());
-  const std::size_t first = options.resume_batches, batches = options.batches();
-  const std::size_t message = 1 + loop::StepStatistics::flat_size(options.steps, layout.size());
-  const int count = static_cast<int>(message);
+  const std::size_t message = 2 + loop::StepStatistics::flat_size(options.steps, layout.size());
   const std::unique_ptr<loop::Plant> plant = make_plant();
+  if (session.rank() != 0) return run_assigned(loop, *plant, layout, options, message);
+
+  Dispatcher dispatcher(session, options, layout, message);
+  std::thread communication([&] { dispatcher.serve(); });
   loop::StepStatistics stats(options.steps, layout.size());
-  const std::size_t resumed_steps = first * options.runs_per_batch * options.steps;
-  std::size_t steps_done = 0;
-  const auto finished_steps = [&](std::size_t n) {
-    steps_done += n;
-    // Rank 0 sees its own share: the others', on equal shares, are as far.
-    if (rank == 0 && options.on_progress) options.on_progress(resumed_steps + steps_done * ranks);
-  };
-
-  if (rank != 0) {
-    // Two send buffers: the next batch runs while the last one's message is still on its way.
-    std::array<std::vector<double>, 2> out{std::vector<double>(message), std::vector<double>(message)};
-    std::array<MPI_Request, 2> sending{MPI_REQUEST_NULL, MPI_REQUEST_NULL};
-    std::exception_ptr why;
-    for (std::size_t b = first + rank, n = 0; b < batches && !why; b += ranks, ++n) {
-      std::vector<double>& buffer = out[n % 2];
-      MPI_Wait(&sending[n % 2], MPI_STATUS_IGNORE);
-      why = compute(loop, *plant, layout, options, b, stats, finished_steps);
-      if (why) {
-        write_stop(why, buffer);
-      } else {
-        buffer[0] = kOk;
-        stats.write_flat(std::span(buffer).subspan(1));
-      }
-      MPI_Isend(buffer.data(), count, MPI_DOUBLE, 0, tag_of(b), MPI_COMM_WORLD, &sending[n % 2]);
+  while (const std::optional<std::size_t> b = dispatcher.next_own()) {
+    if (std::exception_ptr why = compute(loop, *plant, layout, options, *b, stats,
+                                         [&](std::size_t n) { dispatcher.finished_steps(n); })) {
+      dispatcher.stop(std::move(why));
+      break;
     }
-    MPI_Waitall(2, sending.data(), MPI_STATUSES_IGNORE);
-    loop::EnsembleResult share;
-    share.complete = !why;
-    if (why && loop::is_interrupted(why)) share.interrupted = true;
-    else if (why) share.error = why;
-    return share;
+    dispatcher.own_result(*b, stats);
   }
-
-  // Rank 0 runs its own batches (first, first + P, ...) and between them takes what the other ranks have
-  // sent, with two receives posted per rank (they send two ahead), so no rank waits on another's pace.
-  // Everything merges in batch order; rank 0 runs ahead of the merge by at most `window` batches, which
-  // bounds the tables held for it.
-  const std::size_t window = 4 * ranks;
-  loop::OrderedMerge merge(options.resume ? *options.resume : loop::StepStatistics(options.steps, layout.size()), first,
-                           options.on_merged);
-  std::vector<Inbox> inbox(ranks, Inbox(message));
-  const auto post = [&](std::size_t q, std::size_t slot) {
-    Inbox& box = inbox[q];
-    if (box.next >= batches) return;
-    box.batch[slot] = box.next;
-    MPI_Irecv(box.buffer[slot].data(), count, MPI_DOUBLE, static_cast<int>(q), tag_of(box.next), MPI_COMM_WORLD,
-              &box.request[slot]);
-    box.next += ranks;
-  };
-  for (std::size_t q = 1; q < ranks; ++q) {
-    inbox[q].next = first + q;
-    post(q, 0);
-    post(q, 1);
-  }
-  std::exception_ptr error;
-  // A message that arrived: merged (and its receive posted again), or the stop it tells of.
-  const auto take = [&](std::size_t q, std::size_t slot) {
-    Inbox& box = inbox[q];
-    box.stopped = box.buffer[slot][0] != kOk;
-    if ((error = read_stop(box.buffer[slot], q))) return;
-    stats.read_flat(std::span(box.buffer[slot]).subspan(1));
-    merge.offer(box.batch[slot], stats);
-    post(q, slot);
-  };
-  const auto take_arrived = [&] {
-    for (std::size_t q = 1; q < ranks && !error; ++q)
-      for (int done = 1; done && !error;) {
-        const std::size_t slot = inbox[q].oldest();
-        if (slot == Inbox::kNone) break;
-        MPI_Test(&inbox[q].request[slot], &done, MPI_STATUS_IGNORE);
-        if (done) take(q, slot);
-      }
-  };
-  const auto wait_for_next = [&] {  // merge.next() is another rank's
-    const std::size_t q = (merge.next() - first) % ranks, slot = inbox[q].oldest();
-    assert(q != 0 && slot != Inbox::kNone && inbox[q].batch[slot] == merge.next());
-    MPI_Wait(&inbox[q].request[slot], MPI_STATUS_IGNORE);
-    take(q, slot);
-  };
-  for (std::size_t b = first; b < batches && !error; b += ranks) {
-    while (!error && b >= merge.next() + window) wait_for_next();
-    if (error) break;
-    error = compute(loop, *plant, layout, options, b, stats, finished_steps);
-    if (!error) merge.offer(b, stats);
-    take_arrived();
-  }
-  while (!error && merge.next() < batches) wait_for_next();
-
-  // A stop reaches every rank (mpirun and srun pass signals on): each sends one last message, its
-  // batch in hand or that it stopped. Taking them lets every rank end by itself, with exit code 130.
-  // Batches that arrive now lie beyond the merged prefix and are dropped; a resume runs them again.
-  if (error && loop::is_interrupted(error)) {
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
-    for (std::size_t q = 1; q < ranks && !session.unfinished(); ++q) {
-      for (std::size_t slot; !inbox[q].stopped && (slot = inbox[q].oldest()) != Inbox::kNone;) {
-        if (!wait_until(inbox[q].request[slot], deadline)) {
-          session.mark_unfinished();  // a rank did not stop: exit_code ends them all
-          break;
-        }
-        inbox[q].stopped = inbox[q].buffer[slot][0] != kOk;
-        if (!inbox[q].stopped) post(q, slot);
-      }
-    }
-  }
-  for (Inbox& box : inbox) cancel(box.request);  // nothing may land in buffers about to go
-  return loop::make_result(merge, options, error);
+  communication.join();
+  return dispatcher.result();
 }
 
 }  // namespace ergopark::mpi

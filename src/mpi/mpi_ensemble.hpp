@@ -1,8 +1,9 @@
 #pragma once
-// Ensembles over MPI ranks (OpenMPI; `mpirun -n P ergopark ensemble ...`, or Slurm's `srun`): rank r
-// runs the batches b with b % P == r and sends each batch's statistics to rank 0, which runs its own
-// share too and merges them all in batch order, exactly as one process would, so stats.csv is
-// byte-identical to a single-process run.
+// Ensembles over MPI ranks (OpenMPI; `mpirun -n P ergopark ensemble ...`, or Slurm's `srun`). Batches are
+// handed out in order to whichever rank asks first: rank 0 runs batches on its main thread and answers the
+// other ranks from a communication thread, each of which holds two batches at a time (the one it runs and
+// the next) and sends back each one's statistics. Rank 0 merges them all in batch order, exactly as one
+// process would, so stats.csv is byte-identical to a single-process run whatever the ranks' speeds.
 #include "loop/ensemble.hpp"
 
 namespace ergopark::mpi {
