@@ -97,8 +97,9 @@ std::exception_ptr read_stop(std::span<const double> message, std::size_t rank) 
 
 // What a rank's message to rank 0 holds: the batch, then kOk and its statistics or a stop (write_stop).
 constexpr int kResultTag = 1, kAssignmentTag = 2;
-// rank 0's answer when no batch is left for the asker (or the ensemble stopped)
-constexpr double kNoBatch = -1.0;
+// rank 0's answers other than a batch: none is left for the asker, or the ensemble was stopped (the
+// asker may have been waiting when the signal came, and must end as interrupted too)
+constexpr double kNoBatch = -1.0, kStopped = -2.0;
 // Batches another rank holds at once: the one it runs and the next, already on its way, so that it never
 // waits for rank 0's answer between two batches.
 constexpr std::size_t kHeld = 2;
@@ -107,8 +108,8 @@ std::size_t runs_in(const loop::EnsembleOptions& options, std::size_t b) {
   return std::min(options.runs, (b + 1) * options.runs_per_batch) - b * options.runs_per_batch;
 }
 
-// Another rank: runs what rank 0 assigns until it has had kHeld answers "no batch". Every result it sends
-// earns one more answer; a stop earns none, and ends it.
+// Another rank: runs what rank 0 assigns until it has had kHeld answers "no batch" (or one "stopped").
+// Every result it sends earns one more answer; a stop earns none, and ends it.
 loop::EnsembleResult run_assigned(const loop::FeedbackLoop& loop, loop::Plant& plant, const loop::SignalLayout& layout,
                                   const loop::EnsembleOptions& options, std::size_t message) {
   loop::StepStatistics stats(options.steps, layout.size());
@@ -120,6 +121,10 @@ loop::EnsembleResult run_assigned(const loop::FeedbackLoop& loop, loop::Plant& p
     double assigned = kNoBatch;
     MPI_Recv(&assigned, 1, MPI_DOUBLE, 0, kAssignmentTag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
     if (assigned == kNoBatch) continue;
+    if (assigned == kStopped) {
+      why = std::make_exception_ptr(loop::Interrupted());
+      break;
+    }
     std::vector<double>& buffer = out[n % 2];
     MPI_Wait(&sending[n % 2], MPI_STATUS_IGNORE);
     buffer[0] = assigned;
@@ -201,7 +206,7 @@ class Dispatcher {
           for (; answers_owed_[q] > 0; --answers_owed_[q]) {
             const bool none = error_ || next_ >= batches_;
             if (!none && next_ >= merge_.next() + window_) break;  // answered once the merge catches up
-            answers.emplace_back(static_cast<int>(q), none ? kNoBatch : static_cast<double>(next_));
+            answers.emplace_back(static_cast<int>(q), error_ ? kStopped : none ? kNoBatch : static_cast<double>(next_));
             if (!none) ++next_, ++held_[q];
           }
           all_ended = all_ended && answers_owed_[q] == 0 && held_[q] == 0;

@@ -1,4 +1,4 @@
-# Runs `ergopark ensemble SCENARIO ARGS` in one process and under `MPIEXEC -n 2`, and fails unless both
+# Runs `ergopark ensemble SCENARIO ARGS` in one process and under `MPIEXEC -n RANKS`, and fails unless both
 # succeed and write the same stats.csv, byte for byte. ARGS is '|'-separated.
 cmake_minimum_required(VERSION 3.25)
 string(REPLACE "|" ";" args "${ARGS}")
@@ -13,13 +13,13 @@ function(run_ensemble dir)
 endfunction()
 
 run_ensemble(one)
-run_ensemble(ranks "${MPIEXEC}" --allow-run-as-root --oversubscribe -n 2)
+run_ensemble(ranks "${MPIEXEC}" --allow-run-as-root --oversubscribe -n ${RANKS})
 file(READ "${OUT}/ranks/summary.json" summary)
 if(NOT summary MATCHES "\"complete\": true")
-  message(FATAL_ERROR "the 2-rank summary.json does not say complete")
+  message(FATAL_ERROR "the ${RANKS}-rank summary.json does not say complete")
 endif()
 execute_process(COMMAND "${CMAKE_COMMAND}" -E compare_files "${OUT}/one/stats.csv" "${OUT}/ranks/stats.csv"
                 RESULT_VARIABLE differ)
 if(NOT differ EQUAL 0)
-  message(FATAL_ERROR "stats.csv differs between one process and 2 MPI ranks")
+  message(FATAL_ERROR "stats.csv differs between one process and ${RANKS} MPI ranks")
 endif()
