@@ -2,6 +2,10 @@
 
 #include "io/atomic_write.hpp"
 
+#include <fmt/format.h>
+
+#include <cmath>
+
 namespace ergopark::app {
 
 namespace fs = std::filesystem;
@@ -32,9 +36,25 @@ void write_checkpoint(const std::string& scenario_path, const scenario::Scenario
                       {"sumo_options", settings.sumo_options},
                       {"max_day_wall_s", settings.max_day_wall_s ? nlohmann::json(*settings.max_day_wall_s) : nlohmann::json()},
                       {"batches_merged", batches_merged}};
-  // Merged statistics, bit-exact (JSON numbers round-trip doubles); none before the first batch.
-  if (batches_merged > 0) j["statistics"] = loop::serialise(stats);
-  io::write_atomically(out / "checkpoint.json", j.dump() + "\n");
+  std::string text = j.dump();
+  // Merged statistics, bit-exact (shortest round-trip numbers); none before the first batch. They are
+  // most of the file, so they are formatted straight into its text: built as JSON values first, they
+  // took a tenth of a short abstract ensemble's time, on the thread that merges.
+  if (batches_merged > 0) {
+    text.pop_back();  // the closing brace
+    fmt::memory_buffer numbers;
+    fmt::format_to(std::back_inserter(numbers), ",\"statistics\":[");
+    const std::vector<double> flat = loop::serialise(stats);
+    for (std::size_t i = 0; i < flat.size(); ++i) {
+      if (i > 0) numbers.push_back(',');
+      // JSON has no NaN or infinity: null, as nlohmann writes them (a resume then refuses the checkpoint).
+      if (std::isfinite(flat[i])) fmt::format_to(std::back_inserter(numbers), "{}", flat[i]);
+      else fmt::format_to(std::back_inserter(numbers), "null");
+    }
+    text.append(numbers.data(), numbers.size());
+    text += "]}";
+  }
+  io::write_atomically(out / "checkpoint.json", text + "\n");
 }
 
 }  // namespace ergopark::app
