@@ -1,5 +1,6 @@
 // Speed of the abstract loop: the paper's ensemble end to end (statistics and stats.csv included), the
-// ensemble against the number of drivers, and raw driver decisions of a heterogeneous population.
+// ensemble against the number of drivers, raw driver decisions of a heterogeneous population, and the
+// merge of one batch's message.
 #include "abstract/abstract_plant.hpp"
 #include "app/output.hpp"
 #include "io/atomic_write.hpp"
@@ -81,6 +82,23 @@ void HeterogeneousDecisions(benchmark::State& state) {
       benchmark::Counter::kIsRate);
 }
 BENCHMARK(HeterogeneousDecisions)->Threads(1)->Threads(2)->UseRealTime();
+
+// Rank 0's own work for each batch another MPI rank sends (tools/bench_mpi_scaling.py's model): a paper
+// batch's table (1000 steps) read from its message and merged in order.
+void MergeBatchMessage(benchmark::State& state) {
+  const scenario::Scenario s = paper();
+  const loop::StepStatistics batch = run(s, loop::kRunsPerBatch, 1000, 1);
+  const std::vector<double> message = loop::serialise(batch);
+  loop::StepStatistics received(batch.steps(), batch.signals());
+  loop::OrderedMerge merge(loop::StepStatistics(batch.steps(), batch.signals()), 0);
+  std::size_t b = 0;
+  for (auto _ : state) {
+    received.read_flat(message);
+    merge.offer(b++, received);
+  }
+  state.counters["message_bytes"] = static_cast<double>(message.size() * sizeof(double));
+}
+BENCHMARK(MergeBatchMessage)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
