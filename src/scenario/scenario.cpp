@@ -281,6 +281,10 @@ std::optional<sumo::SumoSettings> parse_sumo(MapReader& pm, const std::filesyste
     if (*scale == "within_day") s.time_scale = sumo::TimeScale::within_day;
     else if (*scale != "day_to_day") pm.report("time_scale", "expected day_to_day or within_day, found '" + *scale + "'");
   }
+  if (auto model = pm.text("model", false)) {
+    if (*model == "meso") s.model = sumo::TrafficModel::meso;
+    else if (*model != "micro") pm.report("model", "expected micro or meso, found '" + *model + "'");
+  }
   if (auto profile = pm.text("profile", false)) {
     if (*profile == "uniform") s.profile = sumo::DepartureProfile::uniform;
     else if (*profile != "triangular") pm.report("profile", "expected uniform or triangular, found '" + *profile + "'");

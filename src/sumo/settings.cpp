@@ -10,6 +10,7 @@
 #include <fstream>
 #include <iterator>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 
 namespace ergopark::sumo {
@@ -140,6 +141,25 @@ void check_rerouters(const std::filesystem::path& file, const std::map<std::stri
   }
 }
 
+// What layout.rerouter_files and layout.search_alternatives say (settings.hpp): a rerouter acts on the
+// parking areas that lie on its edges.
+void read_rerouters(NetworkLayout& layout, const std::map<std::string, std::string>& area_edges) {
+  for (const auto& file : layout.additional_files) {
+    const auto rerouters = elements(read_text(file), "rerouter", "parkingAreaReroute");
+    if (rerouters.empty()) continue;
+    layout.rerouter_files.push_back(file);
+    for (const auto& [id, element] : rerouters) {
+      std::set<std::string> edges;
+      std::istringstream words(attribute(element.first, "edges"));
+      for (std::string edge; words >> edge;) edges.insert(edge);
+      std::vector<std::string> alternatives;
+      for (const auto& alternative : element.second) alternatives.push_back(attribute(alternative, "id"));
+      for (const auto& [area, edge] : area_edges)
+        if (edges.count(edge)) layout.search_alternatives[area] = alternatives;
+    }
+  }
+}
+
 }  // namespace
 
 
@@ -257,10 +277,15 @@ NetworkLayout load_network_layout(const std::filesystem::path& directory) {
   // A run stops at the first (home, area) pair without a route; name every one now.
   const auto before = car_predecessors(net_text);
   const auto parking_tags = elements(read_text(layout.parking_file), "parkingArea", "space");
-  std::map<std::string, std::vector<std::string>> unreachable;  // home -> areas
+  std::map<std::string, std::string> area_edges;
   for (const auto& [area, capacity] : layout.capacities) {
     const std::string lane = attribute(parking_tags.at(area).first, "lane");
-    const std::set<std::string> from = reaching(lane.substr(0, lane.rfind('_')), before);
+    area_edges[area] = lane.substr(0, lane.rfind('_'));
+  }
+  read_rerouters(layout, area_edges);
+  std::map<std::string, std::vector<std::string>> unreachable;  // home -> areas
+  for (const auto& [area, edge] : area_edges) {
+    const std::set<std::string> from = reaching(edge, before);
     for (const auto& home : layout.origins)
       if (!from.count(home)) unreachable[home].push_back(area);
   }

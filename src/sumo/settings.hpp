@@ -31,7 +31,16 @@ struct NetworkLayout {
   std::vector<std::string> origins;                                // home edges
   std::vector<int> origin_lanes;                                   // lanes of each home edge (from the net)
   std::vector<std::string> cbd_edges;
+  // The additional files that hold <rerouter>s (left out in meso, which refuses them), and for each parking
+  // area the areas its rerouter (the one on the area's edge) sends searchers to, in the rerouter's order.
+  std::vector<std::filesystem::path> rerouter_files;
+  std::map<std::string, std::vector<std::string>> search_alternatives;
 };
+
+// SUMO's traffic model: microscopic (car following, lane changes; SUMO's rerouters search for parking) or
+// mesoscopic (queues per edge segment, ~100x faster; ergopark searches for parking itself, see
+// parking_search.hpp, since SUMO 1.15's meso has neither parking rerouters nor parking-area capacities).
+enum class TrafficModel { micro, meso };
 
 // How ergopark reaches SUMO: in-process libsumo (default) or libtraci.
 struct Transport {
@@ -43,6 +52,7 @@ struct Transport {
 struct SumoSettings {
   NetworkLayout network;
   TimeScale time_scale = TimeScale::day_to_day;
+  TrafficModel model = TrafficModel::micro;
   double step_length_s = 1.0;
   double peak_start_s = 0.0;
   double peak_duration_s = 3600.0;

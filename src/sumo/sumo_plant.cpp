@@ -144,7 +144,12 @@ void SumoPlant::publish_outputs() {
 
 std::vector<std::string> SumoPlant::day_options(std::size_t day, std::uint64_t sumo_seed) const {
   const NetworkLayout& n = settings_.network;
-  std::vector<std::string> options{"-n", n.net_file.string(), "-a", join(additional_files_)};
+  const bool meso = settings_.model == TrafficModel::meso;
+  std::vector<std::filesystem::path> additional = additional_files_;
+  if (meso)  // SUMO 1.15's meso refuses parking rerouters ("parkingZoneReroute not implemented for meso")
+    std::erase_if(additional, [&n](const auto& f) { return std::count(n.rerouter_files.begin(), n.rerouter_files.end(), f) > 0; });
+  std::vector<std::string> options{"-n", n.net_file.string(), "-a", join(additional)};
+  if (meso) options.insert(options.end(), {"--mesosim", "true"});
   if (!n.route_files.empty()) options.insert(options.end(), {"-r", join(n.route_files)});  // a network may have none
   options.insert(options.end(), {"--seed", std::to_string(sumo_seed), "--step-length", fmt::format("{}", settings_.step_length_s),
                                  "--no-step-log", "true", "--duration-log.disable", "true"});
@@ -211,6 +216,13 @@ void SumoPlant::begin_day(std::size_t day, random::Rng& rng) {
   publish_outputs();  // the begin closed the previous day's
   if (area_edge_.empty())
     for (const auto& [area, location] : area_location_) area_edge_[area] = traffic_->parking_area_edge(area);
+  if (settings_.model == TrafficModel::meso) {
+    if (!search_)
+      search_.emplace(settings_.network.search_alternatives, [this](const std::string& from, const std::string& to) {
+        return traffic_->distance_m(area_edge_.at(from), area_edge_.at(to));
+      });
+    search_->reset(capacities_);
+  }
   route_ids_.clear();  // routes live in one simulation; their edges are kept for the run
   observed_steps_ = 0;  // each day samples emissions from its own first step, whatever ran before
   commuters_.clear();
@@ -265,6 +277,7 @@ void SumoPlant::depart(Commuter& c, std::size_t k, std::span<const double> offer
     traffic_->add_route(route->second, edges->second);
   }
   c.route = route->second;
+  c.target_area = c.chosen_area;
   c.vehicle = fmt::format("commuter{}", c.driver);
   traffic_->add_parking_vehicle(c.vehicle, route->second, settings_.vehicle_types.at(classes_[cls].name), c.chosen_area,
                                 settings_.parking_duration_s);
@@ -276,18 +289,7 @@ void SumoPlant::observe(double dt, StepTotals& totals) {
   for (const std::string& v : traffic_->parking_started()) {
     const auto it = vehicle_index_.find(v);
     if (it == vehicle_index_.end()) continue;  // not a commuter
-    Commuter& c = commuters_[it->second];
-    const std::string area = traffic_->next_parking_area(v);
-    c.parked = true;
-    c.en_route = false;
-    totals.trip_s += now - c.depart_s;
-    ++totals.trips;
-    totals.time_loss_s += traffic_->time_loss_s(v);
-    if (area != c.chosen_area) {
-      ++totals.overflows;
-      if (c.reached_target_s >= 0.0) totals.search_s += now - c.reached_target_s;
-    }
-    if (const auto l = area_location_.find(area); l != area_location_.end()) totals.paid_for[l->second] += 1.0;
+    count_parked(commuters_[it->second], traffic_->next_parking_area(v), now, totals);
   }
   for (const std::string& v : traffic_->arrived()) {
     const auto it = vehicle_index_.find(v);
@@ -296,14 +298,15 @@ void SumoPlant::observe(double dt, StepTotals& totals) {
     ++totals.failed;
   }
   // Per en-route commuter and step, at most one libsumo call: its road until it first reaches its
-  // chosen area (search time starts there), and its emission rates every kEmissionSampleSteps steps
-  // (SUMO computes emissions on demand; sampled, they cost a fifth and integrate the same over a trip).
+  // chosen area (search time starts there; meso: until it parks, since ergopark sees it arrive), and its
+  // emission rates every kEmissionSampleSteps steps (SUMO computes emissions on demand; sampled, they
+  // cost a fifth and integrate the same over a trip).
   const bool sample_emissions = ++observed_steps_ % kEmissionSampleSteps == 0;
   for (std::size_t i : en_route_) {
     Commuter& c = commuters_[i];
     if (!c.en_route) continue;
     totals.vehicle_s += dt;
-    if (c.reached_target_s < 0.0) {
+    if (c.reached_target_s < 0.0 || search_) {
       const std::string road = traffic_->road(c.vehicle);
       if (road.empty()) continue;  // waiting for insertion
       if (!c.inserted) {
@@ -312,8 +315,15 @@ void SumoPlant::observe(double dt, StepTotals& totals) {
         ++totals.insertions;
       }
       c.inserted = true;
-      if (road == area_edge_.at(c.chosen_area)) c.reached_target_s = now;
-    } else if (settings_.search_limit_s && now - c.reached_target_s >= *settings_.search_limit_s) {
+      if (road == area_edge_.at(c.target_area)) {
+        if (c.reached_target_s < 0.0) c.reached_target_s = now;
+        if (search_) {
+          reach_area(c, now, totals);
+          if (!c.en_route) continue;
+        }
+      }
+    }
+    if (c.reached_target_s >= 0.0 && settings_.search_limit_s && now - c.reached_target_s >= *settings_.search_limit_s) {
       give_up(c, now, totals);
       continue;
     }
@@ -339,6 +349,31 @@ void SumoPlant::give_up(Commuter& c, double now, StepTotals& totals) {
   traffic_->remove(c.vehicle);
   c.en_route = false;
   c.gave_up_s = now;
+}
+
+void SumoPlant::count_parked(Commuter& c, const std::string& area, double now, StepTotals& totals) {
+  c.parked = true;
+  c.en_route = false;
+  totals.trip_s += now - c.depart_s;
+  ++totals.trips;
+  totals.time_loss_s += traffic_->time_loss_s(c.vehicle);
+  if (area != c.chosen_area) {
+    ++totals.overflows;
+    if (c.reached_target_s >= 0.0) totals.search_s += now - c.reached_target_s;
+  }
+  if (const auto l = area_location_.find(area); l != area_location_.end()) totals.paid_for[l->second] += 1.0;
+}
+
+void SumoPlant::reach_area(Commuter& c, double now, StepTotals& totals) {
+  if (search_->park(c.target_area)) {
+    count_parked(c, c.target_area, now, totals);
+    return;
+  }
+  // Full: on to the next area, or (none with room) waiting here, searching, until it gives up.
+  if (const auto next = search_->next_area(c.target_area)) {
+    traffic_->change_parking_area(c.vehicle, *next, settings_.parking_duration_s);
+    c.target_area = *next;
+  }
 }
 
 void SumoPlant::advance_until(double end_s, std::size_t k, std::span<const double> offer, random::Rng& rng,
@@ -394,7 +429,8 @@ void SumoPlant::finish_step(std::span<const double> offer, StepTotals& totals, c
     write_demand(day_);
     closing_outputs_ = day_directory(day_);
   }
-  for (const auto& [area, location] : area_location_) out.occupancy[location] += traffic_->parked(area);
+  for (const auto& [area, location] : area_location_)
+    out.occupancy[location] += search_ ? search_->parked(area) : traffic_->parked(area);
   std::copy(totals.choices.begin(), totals.choices.end(), out.choices.begin());
   // Incentives are paid at the suburbs; the City's fee (offer[M]) is charged, not paid.
   for (std::size_t j = 0; j + 1 < out.occupancy.size(); ++j) totals.incentive_paid += offer[j] * totals.paid_for[j];

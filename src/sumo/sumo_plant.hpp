@@ -5,8 +5,9 @@
 // at a time drawn each day from the demand profile. At departure it samples its location from the logit
 // at the incentives in force (on step 0 from the run's random initial probabilities, as in the paper),
 // picks one of that location's parking areas in proportion to capacity, and drives there to park. A
-// driver who finds the area full searches, through SUMO's parking rerouters. What is fed back is
-// realised: occupancy y_l = vehicles parked in location l's areas as SUMO reports them.
+// driver who finds the area full searches, through SUMO's parking rerouters (micro) or by the same rule
+// in ergopark (meso, parking_search.hpp). What is fed back is realised: occupancy y_l = vehicles parked
+// in location l's areas as SUMO reports them (meso: as ergopark counts them).
 //
 // day_to_day: step k is one morning peak, SUMO reloaded afresh; y[k] at the end of the day.
 // within_day: a run is one day; step k covers [k, k+1) x control_period_s; y at the period's end.
@@ -16,6 +17,7 @@
 // Metrics (per step: the day, or the period), defined in README.md "Congestion metrics".
 #include "choice/population.hpp"
 #include "loop/plant.hpp"
+#include "sumo/parking_search.hpp"
 #include "sumo/settings.hpp"
 #include "sumo/step_totals.hpp"
 #include "sumo/traffic.hpp"
@@ -56,6 +58,7 @@ class SumoPlant final : public loop::Plant {
     double depart_s = 0.0;
     std::size_t chosen_location = 0;
     std::string chosen_area;
+    std::string target_area;   // where it drives to park now (meso: the search moves it on)
     std::string vehicle;       // SUMO ID, set at departure
     std::string route;         // SUMO route ID, set at departure
     double reached_target_s = -1.0;  // when it first reached its chosen area's edge
@@ -73,6 +76,9 @@ class SumoPlant final : public loop::Plant {
                      StepTotals& totals);
   void observe(double dt, StepTotals& totals);
   void give_up(Commuter& c, double now, StepTotals& totals);  // settings_.search_limit_s reached
+  void count_parked(Commuter& c, const std::string& area, double now, StepTotals& totals);
+  // Meso: a commuter on its target area's edge parks there if it has room, else searches on (search_).
+  void reach_area(Commuter& c, double now, StepTotals& totals);
   // day_over: the day ends with this step, so commuters not parked by now failed to park.
   void finish_step(std::span<const double> offer, StepTotals& totals, const loop::PlantOutput& out, bool day_over);
   // When SUMO gets the commuter: the first step at or after its departure (SUMO's own departure time).
@@ -106,6 +112,7 @@ class SumoPlant final : public loop::Plant {
   std::vector<double> initial_probabilities_;
   std::vector<std::size_t> homes_;  // per driver
   std::map<std::string, std::string> area_edge_;
+  std::optional<ParkingSearch> search_;  // meso only: ergopark counts parked cars and searches
   std::map<std::string, std::size_t> area_location_;
   std::map<std::pair<std::size_t, std::string>, std::string> route_ids_;  // (home, area) -> route, today
   std::map<std::string, std::vector<std::string>> route_edges_;           // route -> edges, this run

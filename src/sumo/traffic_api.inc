@@ -1,8 +1,11 @@
 // The Traffic interface over one SUMO client API. Included by traffic_libsumo.cpp with SUMO_API =
 // libsumo and by traffic_libtraci.cpp with SUMO_API = libtraci: the two transports share their C++
 // API (the same static classes in different namespaces), so one text serves both.
-// Expects: loop/interrupt.hpp, SUMO_API, and a function `void start_sumo(const std::vector<std::string>& options)` in the
-// including file that starts the simulation on the first begin().
+// Expects: loop/interrupt.hpp, SUMO_API, a function `void start_sumo(const std::vector<std::string>& options)` in the
+// including file that starts the simulation on the first begin(), and `constexpr bool kSubscribe`: whether
+// what the plant polls every step comes by subscription (libtraci: one round trip per step instead of one
+// per value, ~40 us each) or is read directly (libsumo: a direct read costs less than building the
+// subscription results).
 
 namespace {
 
@@ -102,6 +105,22 @@ class StderrCapture {
 // nothing, and summing that value gave negative CO2 per day.
 double emission(double rate) { return rate < 0.0 ? 0.0 : rate; }
 
+// The subscribed value of `variable` among `results`, if it is there (a subscription made this step
+// answers at once; a reload drops them all), of SUMO's type for it.
+template <class Value>
+const Value* subscribed(const libsumo::TraCIResults& results, int variable) {
+  const auto it = results.find(variable);
+  return it == results.end() ? nullptr : dynamic_cast<const Value*>(it->second.get());
+}
+
+// What the plant reads every step, by SUMO variable: the simulation's, each commuter's, each CBD edge's.
+const std::vector<int> kSimulationVariables{libsumo::VAR_TIME, libsumo::VAR_PARKING_STARTING_VEHICLES_IDS,
+                                            libsumo::VAR_ARRIVED_VEHICLES_IDS,
+                                            libsumo::VAR_TELEPORT_STARTING_VEHICLES_NUMBER};
+const std::vector<int> kVehicleVariables{libsumo::VAR_ROAD_ID, libsumo::VAR_CO2EMISSION, libsumo::VAR_FUELCONSUMPTION};
+const std::vector<int> kEdgeVariables{libsumo::LAST_STEP_VEHICLE_NUMBER, libsumo::LAST_STEP_MEAN_SPEED,
+                                      libsumo::LAST_STEP_VEHICLE_HALTING_NUMBER};
+
 class ApiTraffic : public Traffic {
  public:
   ~ApiTraffic() override { end(); }
@@ -114,6 +133,8 @@ class ApiTraffic : public Traffic {
         start_sumo(options);
         running_ = true;
       }
+      subscribed_edges_.clear();  // a load ends every subscription
+      if constexpr (kSubscribe) SUMO_API::Simulation::subscribe(kSimulationVariables);
     });
   }
 
@@ -128,7 +149,14 @@ class ApiTraffic : public Traffic {
   }
 
   void step() override { guarded("step", [] { SUMO_API::Simulation::step(); }); }
-  double time_s() override { return guarded("time", [] { return SUMO_API::Simulation::getTime(); }); }
+  double time_s() override {
+    return guarded("time", [] {
+      if constexpr (kSubscribe)
+        if (const auto* t = subscribed<libsumo::TraCIDouble>(SUMO_API::Simulation::getSubscriptionResults(), libsumo::VAR_TIME))
+          return t->value;
+      return SUMO_API::Simulation::getTime();
+    });
+  }
 
   std::vector<std::string> route(const std::string& from_edge, const std::string& to_edge) override {
     return guarded("route", [&] { return SUMO_API::Simulation::findRoute(from_edge, to_edge).edges; });
@@ -143,6 +171,7 @@ class ApiTraffic : public Traffic {
       SUMO_API::Vehicle::add(id, route_id, type, "now", "best", "base", "max");
       SUMO_API::Vehicle::setStop(id, parking_area, 1.0, 0, duration_s,
                                  libsumo::STOP_PARKING | libsumo::STOP_PARKING_AREA);
+      if constexpr (kSubscribe) SUMO_API::Vehicle::subscribe(id, kVehicleVariables);  // answered while pending too
     });
   }
 
@@ -151,16 +180,39 @@ class ApiTraffic : public Traffic {
   }
 
   std::vector<std::string> parking_started() override {
-    return guarded("events", [] { return SUMO_API::Simulation::getParkingStartingVehiclesIDList(); });
+    return guarded("events", [] {
+      if constexpr (kSubscribe)
+        if (const auto* ids = subscribed<libsumo::TraCIStringList>(SUMO_API::Simulation::getSubscriptionResults(),
+                                                                    libsumo::VAR_PARKING_STARTING_VEHICLES_IDS))
+          return ids->value;
+      return SUMO_API::Simulation::getParkingStartingVehiclesIDList();
+    });
   }
   int teleports_started() override {
-    return guarded("events", [] { return SUMO_API::Simulation::getStartingTeleportNumber(); });
+    return guarded("events", [] {
+      if constexpr (kSubscribe)
+        if (const auto* n = subscribed<libsumo::TraCIInt>(SUMO_API::Simulation::getSubscriptionResults(),
+                                                          libsumo::VAR_TELEPORT_STARTING_VEHICLES_NUMBER))
+          return n->value;
+      return SUMO_API::Simulation::getStartingTeleportNumber();
+    });
   }
   std::vector<std::string> arrived() override {
-    return guarded("events", [] { return SUMO_API::Simulation::getArrivedIDList(); });
+    return guarded("events", [] {
+      if constexpr (kSubscribe)
+        if (const auto* ids = subscribed<libsumo::TraCIStringList>(SUMO_API::Simulation::getSubscriptionResults(),
+                                                                    libsumo::VAR_ARRIVED_VEHICLES_IDS))
+          return ids->value;
+      return SUMO_API::Simulation::getArrivedIDList();
+    });
   }
   std::string road(const std::string& vehicle) override {
-    return guarded("vehicle", [&] { return SUMO_API::Vehicle::getRoadID(vehicle); });
+    return guarded("vehicle", [&] {
+      if constexpr (kSubscribe)
+        if (const auto* r = subscribed<libsumo::TraCIString>(SUMO_API::Vehicle::getSubscriptionResults(vehicle), libsumo::VAR_ROAD_ID))
+          return r->value;
+      return SUMO_API::Vehicle::getRoadID(vehicle);
+    });
   }
   std::string next_parking_area(const std::string& vehicle) override {
     return guarded("vehicle", [&] {
@@ -172,10 +224,20 @@ class ApiTraffic : public Traffic {
     return guarded("vehicle", [&] { return SUMO_API::Vehicle::getTimeLoss(vehicle); });
   }
   double co2_mg_per_s(const std::string& vehicle) override {
-    return emission(guarded("vehicle", [&] { return SUMO_API::Vehicle::getCO2Emission(vehicle); }));
+    return emission(guarded("vehicle", [&] {
+      if constexpr (kSubscribe)
+        if (const auto* r = subscribed<libsumo::TraCIDouble>(SUMO_API::Vehicle::getSubscriptionResults(vehicle), libsumo::VAR_CO2EMISSION))
+          return r->value;
+      return SUMO_API::Vehicle::getCO2Emission(vehicle);
+    }));
   }
   double fuel_per_s(const std::string& vehicle) override {
-    return emission(guarded("vehicle", [&] { return SUMO_API::Vehicle::getFuelConsumption(vehicle); }));
+    return emission(guarded("vehicle", [&] {
+      if constexpr (kSubscribe)
+        if (const auto* r = subscribed<libsumo::TraCIDouble>(SUMO_API::Vehicle::getSubscriptionResults(vehicle), libsumo::VAR_FUELCONSUMPTION))
+          return r->value;
+      return SUMO_API::Vehicle::getFuelConsumption(vehicle);
+    }));
   }
 
   int parked(const std::string& parking_area) override {
@@ -193,8 +255,27 @@ class ApiTraffic : public Traffic {
   }
   EdgeLoad edge_load(const std::string& edge) override {
     return guarded("edge", [&] {
+      if constexpr (kSubscribe) {
+        // Subscribed on first use in a simulation; the subscription answers at once.
+        if (subscribed_edges_.insert(edge).second) SUMO_API::Edge::subscribe(edge, kEdgeVariables);
+        const libsumo::TraCIResults results = SUMO_API::Edge::getSubscriptionResults(edge);
+        const auto* vehicles = subscribed<libsumo::TraCIInt>(results, libsumo::LAST_STEP_VEHICLE_NUMBER);
+        const auto* speed = subscribed<libsumo::TraCIDouble>(results, libsumo::LAST_STEP_MEAN_SPEED);
+        const auto* halting = subscribed<libsumo::TraCIInt>(results, libsumo::LAST_STEP_VEHICLE_HALTING_NUMBER);
+        if (vehicles && speed && halting) return EdgeLoad{vehicles->value, speed->value, halting->value};
+      }
       return EdgeLoad{SUMO_API::Edge::getLastStepVehicleNumber(edge), SUMO_API::Edge::getLastStepMeanSpeed(edge),
                       SUMO_API::Edge::getLastStepHaltingNumber(edge)};
+    });
+  }
+
+  double distance_m(const std::string& from_edge, const std::string& to_edge) override {
+    return guarded("route", [&] { return SUMO_API::Simulation::findRoute(from_edge, to_edge).length; });
+  }
+  void change_parking_area(const std::string& vehicle, const std::string& parking_area, double duration_s) override {
+    guarded("vehicle", [&] {
+      SUMO_API::Vehicle::replaceStop(vehicle, 0, parking_area, 1.0, 0, duration_s,
+                                     libsumo::STOP_PARKING | libsumo::STOP_PARKING_AREA);
     });
   }
 
@@ -216,6 +297,7 @@ class ApiTraffic : public Traffic {
 
   StderrCapture capture_;
   bool running_ = false;
+  std::set<std::string> subscribed_edges_;  // kSubscribe: edges subscribed in this simulation
 };
 
 }  // namespace

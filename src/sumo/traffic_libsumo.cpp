@@ -13,6 +13,7 @@
 #include <fstream>
 #include <iostream>
 #include <iterator>
+#include <set>
 #include <sstream>
 
 #include <libsumo/libsumo.h>
@@ -28,6 +29,7 @@ void start_sumo(const std::vector<std::string>& options) {
 
 }  // namespace
 
+constexpr bool kSubscribe = false;  // see traffic_api.inc
 #define SUMO_API libsumo
 #include "sumo/traffic_api.inc"
 #undef SUMO_API

@@ -13,6 +13,7 @@
 #include <fstream>
 #include <iostream>
 #include <iterator>
+#include <set>
 #include <sstream>
 
 #include <libsumo/libtraci.h>
@@ -55,6 +56,7 @@ void start_sumo(const std::vector<std::string>& options) {
 
 }  // namespace
 
+constexpr bool kSubscribe = true;  // see traffic_api.inc
 #define SUMO_API libtraci
 #include "sumo/traffic_api.inc"
 #undef SUMO_API

@@ -1,6 +1,6 @@
 # SUMO tests on networks/small (label "sumo"): each gtest case is its own ctest test, hence its own
 # process, since libsumo holds one simulation per process.
-foreach(name sumo_plant_test sumo_cli_test)
+foreach(name sumo_plant_test sumo_cli_test meso_plant_test)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE ergopark_sumo ergopark_scenario ergopark_app SUMO::libsumo
                         nlohmann_json::nlohmann_json GTest::gtest_main ergopark_options)
