@@ -37,6 +37,15 @@ constexpr const char* kUnfinished = ".part";
 
 constexpr std::size_t kEmissionSampleSteps = 5;
 
+// The edge a route enters `area_edge` from, first after `from` (where the car is); "" when the route
+// starts on it.
+std::string approach_edge(const std::vector<std::string>& route, const std::string& from, const std::string& area_edge) {
+  auto at = std::find(route.begin(), route.end(), from);
+  if (at == route.end()) at = route.begin();
+  const auto area = std::find(at, route.end(), area_edge);
+  return area == route.begin() || area == route.end() ? std::string() : *(area - 1);
+}
+
 }  // namespace
 
 
@@ -278,6 +287,7 @@ void SumoPlant::depart(Commuter& c, std::size_t k, std::span<const double> offer
   }
   c.route = route->second;
   c.target_area = c.chosen_area;
+  c.approach_edge = approach_edge(route_edges_.at(c.route), route_edges_.at(c.route).front(), area_edge_.at(c.chosen_area));
   c.vehicle = fmt::format("commuter{}", c.driver);
   traffic_->add_parking_vehicle(c.vehicle, route->second, settings_.vehicle_types.at(classes_[cls].name), c.chosen_area,
                                 settings_.parking_duration_s);
@@ -293,7 +303,8 @@ void SumoPlant::observe(double dt, StepTotals& totals) {
   }
   for (const std::string& v : traffic_->arrived()) {
     const auto it = vehicle_index_.find(v);
-    if (it == vehicle_index_.end() || !commuters_[it->second].en_route) continue;  // parked or gave up
+    if (it == vehicle_index_.end() || !commuters_[it->second].en_route || commuters_[it->second].off_road)
+      continue;  // parked, gave up, or searching off the road
     commuters_[it->second].en_route = false;  // left the network without parking (e.g. teleported past its stop)
     ++totals.failed;
   }
@@ -306,7 +317,7 @@ void SumoPlant::observe(double dt, StepTotals& totals) {
     Commuter& c = commuters_[i];
     if (!c.en_route) continue;
     totals.vehicle_s += dt;
-    if (c.reached_target_s < 0.0 || search_) {
+    if (!c.off_road && (c.reached_target_s < 0.0 || search_)) {
       const std::string road = traffic_->road(c.vehicle);
       if (road.empty()) continue;  // waiting for insertion
       if (!c.inserted) {
@@ -315,19 +326,18 @@ void SumoPlant::observe(double dt, StepTotals& totals) {
         ++totals.insertions;
       }
       c.inserted = true;
-      if (road == area_edge_.at(c.target_area)) {
-        if (c.reached_target_s < 0.0) c.reached_target_s = now;
-        if (search_) {
-          reach_area(c, now, totals);
-          if (!c.en_route) continue;
-        }
+      if (search_) {
+        search_step(c, road, now, totals);
+        if (!c.en_route) continue;
+      } else if (road == area_edge_.at(c.chosen_area)) {
+        c.reached_target_s = now;
       }
     }
     if (c.reached_target_s >= 0.0 && settings_.search_limit_s && now - c.reached_target_s >= *settings_.search_limit_s) {
       give_up(c, now, totals);
       continue;
     }
-    if (sample_emissions && c.inserted) {
+    if (sample_emissions && c.inserted && !c.off_road) {
       totals.co2_mg += traffic_->co2_mg_per_s(c.vehicle) * dt * static_cast<double>(kEmissionSampleSteps);
       totals.fuel_mg += traffic_->fuel_per_s(c.vehicle) * dt * static_cast<double>(kEmissionSampleSteps);
     }
@@ -343,10 +353,15 @@ void SumoPlant::observe(double dt, StepTotals& totals) {
 }
 
 void SumoPlant::give_up(Commuter& c, double now, StepTotals& totals) {
-  totals.time_loss_s += traffic_->time_loss_s(c.vehicle);
   totals.search_s += now - c.reached_target_s;
   ++totals.failed;
-  traffic_->remove(c.vehicle);
+  // Meso keeps the car in SUMO's traffic, uncounted: removing a driving car there can trip an assertion
+  // in MESegment::send (SUMO 1.15; Debian's build keeps assertions), as removing a stopped one does in
+  // MESegment::Queue::remove.
+  if (!c.off_road && !search_) {
+    totals.time_loss_s += traffic_->time_loss_s(c.vehicle);
+    traffic_->remove(c.vehicle);
+  }
   c.en_route = false;
   c.gave_up_s = now;
 }
@@ -364,16 +379,49 @@ void SumoPlant::count_parked(Commuter& c, const std::string& area, double now, S
   if (const auto l = area_location_.find(area); l != area_location_.end()) totals.paid_for[l->second] += 1.0;
 }
 
-void SumoPlant::reach_area(Commuter& c, double now, StepTotals& totals) {
-  if (search_->park(c.target_area)) {
-    count_parked(c, c.target_area, now, totals);
+// A car claims its space as it enters the edge before its area's: meso stops a car as soon as it reaches
+// its stop's segment, and a reached stop can no longer be replaced (SUMO's rerouter decides on the area's
+// edge itself). Finding the area full there, the car searches from then on and is sent to the next area.
+// With none free it drives on to its full area and stops there uncounted (as a micro searcher with nowhere
+// to go holds the road), searching in ergopark's books until it gives up or the day ends; SUMO 1.15's meso
+// cannot remove a stopped car (an assertion in MESegment::Queue::remove). It parks on its area's edge.
+void SumoPlant::search_step(Commuter& c, const std::string& road, double now, StepTotals& totals) {
+  const bool at_area = road == area_edge_.at(c.target_area);
+  if (c.claimed || (at_area && search_->park(c.target_area))) {  // at_area unclaimed: a route of one edge
+    c.claimed = true;
+    if (at_area) count_parked(c, c.target_area, now, totals);
     return;
   }
-  // Full: on to the next area, or (none with room) waiting here, searching, until it gives up.
-  if (const auto next = search_->next_area(c.target_area)) {
-    traffic_->change_parking_area(c.vehicle, *next, settings_.parking_duration_s);
-    c.target_area = *next;
+  if (at_area) {  // inserted on its full area's edge, already stopping there: it can neither go on nor leave
+    if (c.reached_target_s < 0.0) c.reached_target_s = now;
+    c.off_road = true;
+    return;
   }
+  if (road != c.approach_edge) return;
+  if (search_->park(c.target_area)) {
+    c.claimed = true;
+    return;
+  }
+  if (c.reached_target_s < 0.0) c.reached_target_s = now;
+  const auto next = search_->next_area(c.target_area);
+  if (!next) {
+    c.off_road = true;
+    return;
+  }
+  // On to the next area as a fresh vehicle from the edge after this one: in SUMO 1.15's meso, changing a
+  // driving car's stop or route (replaceStop) trips an assertion in MESegment::send, and so did a fresh
+  // vehicle inserted on the edge it left.
+  traffic_->remove(c.vehicle);
+  std::vector<std::string> edges = traffic_->route(road, area_edge_.at(*next));
+  if (edges.size() > 1) edges.erase(edges.begin());
+  c.vehicle = fmt::format("commuter{}_{}", c.driver, *next);
+  traffic_->add_route(c.vehicle, edges);
+  traffic_->add_parking_vehicle(c.vehicle, c.vehicle,
+                                settings_.vehicle_types.at(classes_[population_->class_of_driver(c.driver)].name), *next,
+                                settings_.parking_duration_s);
+  vehicle_index_[c.vehicle] = static_cast<std::size_t>(&c - commuters_.data());
+  c.target_area = *next;
+  c.approach_edge = approach_edge(edges, road, area_edge_.at(*next));
 }
 
 void SumoPlant::advance_until(double end_s, std::size_t k, std::span<const double> offer, random::Rng& rng,
@@ -413,7 +461,7 @@ void SumoPlant::finish_step(std::span<const double> offer, StepTotals& totals, c
       Commuter& c = commuters_[i];
       if (c.parked) continue;
       if (c.en_route) {
-        totals.time_loss_s += c.inserted ? traffic_->time_loss_s(c.vehicle) : 0.0;
+        totals.time_loss_s += c.inserted && !c.off_road ? traffic_->time_loss_s(c.vehicle) : 0.0;
         if (!c.inserted) {  // waited all day at its home edge
           totals.depart_delay_s += std::max(0.0, now - added_s(c));
           ++totals.insertions;

@@ -59,6 +59,11 @@ class SumoPlant final : public loop::Plant {
     std::size_t chosen_location = 0;
     std::string chosen_area;
     std::string target_area;   // where it drives to park now (meso: the search moves it on)
+    std::string approach_edge;  // meso: the edge before target_area's on its route, where it claims a space
+    bool claimed = false;       // meso: holds a space in target_area
+    // meso: found every area full; no longer watched in SUMO (it stops at its full area, uncounted),
+    // searching on in ergopark's books until it gives up or the day ends
+    bool off_road = false;
     std::string vehicle;       // SUMO ID, set at departure
     std::string route;         // SUMO route ID, set at departure
     double reached_target_s = -1.0;  // when it first reached its chosen area's edge
@@ -77,8 +82,8 @@ class SumoPlant final : public loop::Plant {
   void observe(double dt, StepTotals& totals);
   void give_up(Commuter& c, double now, StepTotals& totals);  // settings_.search_limit_s reached
   void count_parked(Commuter& c, const std::string& area, double now, StepTotals& totals);
-  // Meso: a commuter on its target area's edge parks there if it has room, else searches on (search_).
-  void reach_area(Commuter& c, double now, StepTotals& totals);
+  // Meso: ergopark's parking search for a commuter now on `road` (see the definition).
+  void search_step(Commuter& c, const std::string& road, double now, StepTotals& totals);
   // day_over: the day ends with this step, so commuters not parked by now failed to park.
   void finish_step(std::span<const double> offer, StepTotals& totals, const loop::PlantOutput& out, bool day_over);
   // When SUMO gets the commuter: the first step at or after its departure (SUMO's own departure time).

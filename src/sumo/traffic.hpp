@@ -58,12 +58,8 @@ class Traffic {
   virtual std::string parking_area_edge(const std::string& parking_area) = 0;
   virtual EdgeLoad edge_load(const std::string& edge) = 0;
 
-  // For ergopark's own parking search (meso, parking_search.hpp).
-  // The road distance of SUMO's fastest route between two edges (both included).
+  // For ergopark's own parking search (meso, parking_search.hpp): the road distance of SUMO's fastest route between two edges (both included).
   virtual double distance_m(const std::string& from_edge, const std::string& to_edge) = 0;
-  // Replaces a vehicle's next stop by parking in `parking_area` for `duration_s`; SUMO routes it there
-  // from where it is.
-  virtual void change_parking_area(const std::string& vehicle, const std::string& parking_area, double duration_s) = 0;
 };
 
 // SUMO inside this process. libsumo holds one simulation per process: make one at a time.

@@ -272,12 +272,6 @@ class ApiTraffic : public Traffic {
   double distance_m(const std::string& from_edge, const std::string& to_edge) override {
     return guarded("route", [&] { return SUMO_API::Simulation::findRoute(from_edge, to_edge).length; });
   }
-  void change_parking_area(const std::string& vehicle, const std::string& parking_area, double duration_s) override {
-    guarded("vehicle", [&] {
-      SUMO_API::Vehicle::replaceStop(vehicle, 0, parking_area, 1.0, 0, duration_s,
-                                     libsumo::STOP_PARKING | libsumo::STOP_PARKING_AREA);
-    });
-  }
 
  private:
   template <class F>

@@ -26,8 +26,9 @@ struct DayResult {
   std::map<std::string, double> metrics;
 };
 
-// Suburb incentives of the days compared: none (the CBD's 150 spaces bind for ~290 commuters), and a
-// large one for suburb1 (its 250 spaces bind and it overflows to suburb2, by the rerouters' rule).
+// Suburb incentives of the days compared: none (the CBD's 150 spaces bind for ~290 commuters; searchers
+// overflow between CBD areas by the rerouters' rule), and a large one for suburb1 (its 250 spaces bind;
+// in both models the 50 who find it full give up within the search limit before reaching suburb2).
 const std::vector<std::vector<double>> kIncentives{{0.0, 0.0}, {14.0, 0.0}};
 constexpr double kSearchLimitS = 300.0;  // searchers leave after 5 min in both models
 
@@ -61,6 +62,12 @@ TEST(MesoPlant, AgreesWithMicroOnTheSameDays) {
       std::printf("day %zu %-20s micro %10.3f meso %10.3f\n", k + 1, name.c_str(), value, meso[k].metrics.at(name));
     EXPECT_EQ(meso[k].choices, micro[k].choices);  // the same commuters chose the same
     EXPECT_EQ(meso[k].occupancy, micro[k].occupancy);  // exact: every location binds or takes all who came
+    EXPECT_EQ(meso[k].metrics.at("overflows") > 0, micro[k].metrics.at("overflows") > 0);
+    // Commuter time on the road agrees within 35 % (measured: 31 % and 26 % low: meso has no queues at
+    // the areas' entrances nor car following). CBD vehicle-km, speeds, halting, emissions and time loss are not compared: a micro
+    // searcher with nowhere to go cruises the CBD, a meso one waits at its full area (README.md).
+    EXPECT_NEAR(meso[k].metrics.at("vehicle_hours"), micro[k].metrics.at("vehicle_hours"),
+                0.35 * micro[k].metrics.at("vehicle_hours"));
   }
   // Which capacities bound: the CBD's on the first day, suburb1's on the second.
   EXPECT_EQ(micro[0].occupancy.back(), 150.0);

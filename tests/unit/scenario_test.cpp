@@ -376,6 +376,21 @@ TEST(ScenarioForms, SumoSearchLimit) {
   expect_one_problem(small_sumo("  search_limit_s: 0\n"), "plant.search_limit_s", 10, "a duration > 0");
 }
 
+// The traffic model (micro by default) and what the network's rerouters give meso's own search: small's
+// rerouters.add.xml holds them, and a CBD area's searchers try the CBD's areas only.
+TEST(ScenarioForms, SumoTrafficModel) {
+  const Scenario micro = parse_scenario(small_sumo(""), "test.yaml");
+  EXPECT_EQ(micro.sumo->model, ergopark::sumo::TrafficModel::micro);
+  const Scenario meso = parse_scenario(small_sumo("  model: meso\n"), "test.yaml");
+  EXPECT_EQ(meso.sumo->model, ergopark::sumo::TrafficModel::meso);
+  const auto& network = meso.sumo->network;
+  ASSERT_EQ(network.rerouter_files.size(), 1U);
+  EXPECT_EQ(network.rerouter_files[0].filename(), "rerouters.add.xml");
+  EXPECT_EQ(network.search_alternatives.at("pa_cbd_0"), network.parking_areas.at("city"));
+  EXPECT_EQ(network.search_alternatives.at("pa_s1"), (std::vector<std::string>{"pa_s1", "pa_s2"}));
+  expect_one_problem(small_sumo("  model: nano\n"), "plant.model", 10, "expected micro or meso, found 'nano'");
+}
+
 TEST(ScenarioForms, UnknownPlantType) {
   expect_one_problem(edited("city: city\n", "city: city\nplant: {type: magic}\n"), "plant.type", 3,
                      "found 'magic'");
