@@ -1,8 +1,10 @@
 #!/usr/bin/python3
-"""SUMO's mesoscopic model against its microscopic one on the same closed-loop days, side by side.
+"""SUMO's mesoscopic model against its microscopic one on the same closed-loop days, side by side; and
+libtraci against libsumo.
 
   /usr/bin/python3 tools/bench_meso.py [--scenario city] [--days 1] [--repeat 1]
   /usr/bin/python3 tools/bench_meso.py --compare --days 60 --runs 4     # the meso 60-day compare, timed
+  /usr/bin/python3 tools/bench_meso.py --traci --scenario small --repeat 3
 
 For each model, `ergopark run SCENARIO --days D --seed 1` on a copy of the scenario with `model:` set
 (the same seed: the same commuters, departures and choices on day 0). Prints, per day, the wall time of
@@ -10,11 +12,17 @@ the whole process (start-up included; medians over --repeat, the two models run 
 the machine's noise hits both), their ratio, and the realised occupancies and congestion metrics of
 both from stats.csv, with meso's relative difference.
 --compare times `ergopark compare` in meso instead (every policy of the scenario and `none`).
+--traci runs the scenario (micro) through libsumo and through libtraci: `--connect 127.0.0.1:PORT` to a
+`sumo --remote-port PORT` started here on the scenario's net (ergopark loads each day into it, as with
+--gui; the server starts while ergopark does). Per day: a 3-day run minus a 1-day run, over 2 (the same
+day 0: runs are deterministic), medians over --repeat with the transports alternating, their ratio, and
+whether the two stats.csv are identical (the transport must change nothing but the cost).
 """
 import argparse
 import csv
 import os
 import re
+import socket
 import statistics
 import subprocess
 import sys
@@ -41,9 +49,14 @@ def with_model(scenario, model, directory):
     return out
 
 
-def timed(cmd):
+def timed(cmd, server=None):
+    """Wall time of a command; `server` (a sumo --remote-port process) is waited for after it."""
     start = time.perf_counter()
-    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=ENV)
+    try:
+        subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=ENV)
+    finally:
+        if server:
+            server.wait(timeout=60)
     return time.perf_counter() - start
 
 
@@ -88,6 +101,40 @@ def timed_compare(scenario, days, runs):
         print(open(os.path.join(out, "comparison.md")).read())
 
 
+def traci_run(scenario, days, out):
+    """`ergopark run` through libtraci, against a sumo server of its own on loopback."""
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]
+    network = re.search(r"^  network: (\S+)$", open(scenario).read(), flags=re.M).group(1)
+    network = os.path.normpath(os.path.join(os.path.dirname(scenario), network))
+    net = os.path.join(network, os.path.basename(network) + ".net.xml")
+    server = subprocess.Popen(["sumo", "-n", net, "--remote-port", str(port)],
+                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=ENV)
+    return timed([ERGOPARK, "run", scenario, "--out", out, "--days", str(days), "--seed", "1", "-q",
+                  "--connect", f"127.0.0.1:{port}"], server)
+
+
+def transports(scenario, repeat):
+    per_day = {"libsumo": [], "libtraci": []}
+    with tempfile.TemporaryDirectory() as tmp:
+        for r in range(repeat):
+            for name in per_day:
+                def one_run(days):
+                    out = os.path.join(tmp, f"{name}{r}_{days}")
+                    if name == "libtraci":
+                        return traci_run(scenario, days, out)
+                    return timed([ERGOPARK, "run", scenario, "--out", out, "--days", str(days), "--seed", "1", "-q"])
+                per_day[name].append((one_run(3) - one_run(1)) / 2)
+        same = all(open(os.path.join(tmp, f"{n}0_3", "stats.csv")).read() ==
+                   open(os.path.join(tmp, "libsumo0_3", "stats.csv")).read() for n in per_day)
+    libsumo, libtraci = (statistics.median(per_day[n]) for n in ("libsumo", "libtraci"))
+    print("| scenario | libsumo, per day | libtraci, per day | ratio | stats.csv |")
+    print("|---|---:|---:|---:|---|")
+    name = os.path.splitext(os.path.basename(scenario))[0]
+    print(f"| {name} | {libsumo:.2f} s | {libtraci:.2f} s | {libtraci / libsumo:.2f} | {'identical' if same else 'DIFFER'} |")
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--scenario", default="city")
@@ -95,11 +142,14 @@ def main():
     p.add_argument("--repeat", type=int, default=1)
     p.add_argument("--compare", action="store_true")
     p.add_argument("--runs", type=int, default=4)
+    p.add_argument("--traci", action="store_true")
     a = p.parse_args()
     if not os.path.exists(ERGOPARK):
         sys.exit(f"error: {ERGOPARK} not built (cmake --preset release && cmake --build --preset release)")
     scenario = os.path.join(ROOT, "scenarios", f"{a.scenario}.yaml")
-    if a.compare:
+    if a.traci:
+        transports(scenario, a.repeat)
+    elif a.compare:
         timed_compare(scenario, a.days, a.runs)
     else:
         side_by_side(scenario, a.days, a.repeat)

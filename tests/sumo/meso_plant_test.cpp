@@ -2,7 +2,6 @@
 // (label "sumo"): the same seed and incentives give the same commuters, departures and choices, so where
 // a capacity binds both models must park exactly the same numbers in each location; congestion metrics
 // agree within the tolerances below (README.md, "Mesoscopic SUMO").
-#include "app/commands.hpp"
 #include "scenario/scenario.hpp"
 #include "support/test_support.hpp"
 #include "sumo/sumo_plant.hpp"
@@ -11,11 +10,7 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <map>
-#include <regex>
-#include <sstream>
 #include <vector>
 
 namespace ergopark {
@@ -72,76 +67,6 @@ TEST(MesoPlant, AgreesWithMicroOnTheSameDays) {
   // Which capacities bound: the CBD's on the first day, suburb1's on the second.
   EXPECT_EQ(micro[0].occupancy.back(), 150.0);
   EXPECT_EQ(micro[1].occupancy.front(), 250.0);
-}
-
-namespace fs = std::filesystem;
-
-std::string read_text(const fs::path& file) {
-  std::ifstream in(file);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-// scenarios/small.yaml with `model: meso`, in a fresh directory (its network by absolute path).
-fs::path meso_small(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("ergopark_meso_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  std::string text = read_text(test_support::source_path("scenarios/small.yaml"));
-  text = std::regex_replace(text, std::regex("  type: sumo\n  network: \\.\\./networks/small"),
-                            "  type: sumo\n  model: meso\n  network: " + test_support::source_path("networks/small").string());
-  EXPECT_NE(text.find("model: meso"), std::string::npos);
-  std::ofstream(dir / "small-meso.yaml") << text;
-  return dir / "small-meso.yaml";
-}
-
-int cli(std::vector<std::string> args) {
-  args.insert(args.begin(), "ergopark");
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  return app::run_cli(static_cast<int>(argv.size()), argv.data());
-}
-
-// `tune --identify` probes the meso plant as it probes micro: the measured sensitivities J near the
-// logit's (30 %, as the micro test allows: 8 probing days of 300 commuters).
-TEST(MesoCli, TuneIdentifiesTheMesoPlant) {
-  const fs::path scenario = meso_small("identify");
-  const fs::path out = scenario.parent_path() / "tuned.yaml";
-  ASSERT_EQ(cli({"tune", scenario.string(), "--out", out.string(), "--identify", "8"}), 0);
-  const std::string tuned = read_text(out);
-  EXPECT_NE(tuned.find("identified from 8 probing days in SUMO"), std::string::npos);
-  EXPECT_NE(tuned.find("model: meso"), std::string::npos);
-  const std::regex sensitivity(R"(J = ([0-9.]+) vehicles per unit \(logit: ([0-9.]+)\))");
-  std::size_t found = 0;
-  for (auto it = std::sregex_iterator(tuned.begin(), tuned.end(), sensitivity); it != std::sregex_iterator(); ++it) {
-    ++found;
-    EXPECT_NEAR(std::stod((*it)[1]), std::stod((*it)[2]), 0.3 * std::stod((*it)[2])) << it->str();
-  }
-  EXPECT_EQ(found, 2U);
-}
-
-// `compare` in meso: incentives move commuters out of the CBD and cut the search, as in micro.
-TEST(MesoCli, CompareRanksThePoliciesInMeso) {
-  const fs::path scenario = meso_small("compare");
-  const fs::path out = scenario.parent_path() / "compare";
-  ASSERT_EQ(cli({"compare", scenario.string(), "--out", out.string(), "--runs", "1", "--days", "6", "--seed", "2", "-q"}), 0);
-  std::map<std::string, std::map<std::string, double>> table;  // policy -> signal -> mean
-  std::istringstream csv(read_text(out / "comparison.csv"));
-  std::string line;
-  std::getline(csv, line);
-  while (std::getline(csv, line)) {
-    std::stringstream fields(line);
-    std::string policy, signal, mean;
-    std::getline(fields, policy, ',');
-    std::getline(fields, signal, ',');
-    std::getline(fields, mean, ',');
-    table[policy][signal] = std::stod(mean);
-  }
-  ASSERT_TRUE(table.count("none") && table.count("controlled") && table.count("fixed"));
-  EXPECT_LT(table.at("controlled").at("occupancy.city"), table.at("none").at("occupancy.city"));
-  EXPECT_LT(table.at("fixed").at("occupancy.city"), table.at("none").at("occupancy.city"));
-  EXPECT_LT(table.at("fixed").at("metric.search_time_h"), table.at("none").at("metric.search_time_h"));
 }
 
 }  // namespace

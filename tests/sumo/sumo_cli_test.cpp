@@ -7,6 +7,7 @@
 #include "app/commands.hpp"
 #include "app/experiment.hpp"
 #include "app/loop_analysis.hpp"
+#include "sumo/settings.hpp"
 #include "support/test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -56,11 +57,9 @@ std::map<std::string, std::map<std::string, double>> read_comparison(const fs::p
   return table;
 }
 
-TEST(SumoCompare, IncentivesMoveCommutersOutOfTheCbd) {
-  const fs::path out = fresh_directory("compare");
-  ASSERT_EQ(cli({"compare", test_support::source_path("scenarios/small.yaml").string(), "--out", out.string(),
-                 "--runs", "1", "--days", "6", "--seed", "2", "-q"}),
-            0);
+// `compare` on a small scenario: incentives move commuters out of the CBD and cut the search.
+void expect_incentives_move_commuters_out_of_the_cbd(const fs::path& scenario, const fs::path& out) {
+  ASSERT_EQ(cli({"compare", scenario.string(), "--out", out.string(), "--runs", "1", "--days", "6", "--seed", "2", "-q"}), 0);
   const auto table = read_comparison(out / "comparison.csv");
   ASSERT_TRUE(table.count("none") && table.count("controlled") && table.count("fixed"));
   EXPECT_EQ(table.at("none").at("incentive.suburb1"), 0.0);
@@ -69,6 +68,30 @@ TEST(SumoCompare, IncentivesMoveCommutersOutOfTheCbd) {
   EXPECT_LT(table.at("fixed").at("metric.search_time_h"), table.at("none").at("metric.search_time_h"));
   EXPECT_TRUE(fs::exists(out / "comparison.md"));
   for (const char* policy : {"none", "controlled", "fixed"}) EXPECT_TRUE(fs::exists(out / policy / "stats.csv"));
+}
+
+// scenarios/small.yaml with `model: meso` (SUMO's mesoscopic model), its network by absolute path.
+fs::path meso_small(const fs::path& dir) {
+  fs::create_directories(dir);
+  std::ifstream in(test_support::source_path("scenarios/small.yaml"));
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string meso = std::regex_replace(
+      text.str(), std::regex("  type: sumo\n  network: \\.\\./networks/small"),
+      "  type: sumo\n  model: meso\n  network: " + test_support::source_path("networks/small").string());
+  EXPECT_NE(meso.find("model: meso"), std::string::npos);
+  std::ofstream(dir / "small-meso.yaml") << meso;
+  return dir / "small-meso.yaml";
+}
+
+TEST(SumoCompare, IncentivesMoveCommutersOutOfTheCbd) {
+  expect_incentives_move_commuters_out_of_the_cbd(test_support::source_path("scenarios/small.yaml"),
+                                                  fresh_directory("compare"));
+}
+
+TEST(SumoCompare, IncentivesMoveCommutersOutOfTheCbdInMeso) {
+  const fs::path dir = fresh_directory("compare_meso");
+  expect_incentives_move_commuters_out_of_the_cbd(meso_small(dir), dir / "compare");
 }
 
 // Issue 10's SUMO target on the bundled small-events.yaml (a fare rise on day 10, a CBD car park closing
@@ -223,11 +246,10 @@ TEST(SumoTuned, WithinDayTracksItsReferencesWithoutWindUp) {
 
 // tune --identify probes SUMO around pi* and designs from the sensitivity it measured, which on small
 // is close to the logit's (no capacity binds near the references): within 30 %.
-TEST(SumoTuned, IdentifyMeasuresThePlantsSensitivity) {
-  const fs::path out = fresh_directory("identify") / "small-identified.yaml";
-  ASSERT_EQ(cli({"tune", test_support::source_path("scenarios/small.yaml").string(), "--out", out.string(),
-                 "--identify", "8"}),
-            0);
+// `tune --identify` on a small scenario: the sensitivities J measured from 8 probing days near the logit's
+// (30 %: 8 days of 300 commuters), and a stable loop designed from them.
+void expect_identified_near_the_logit(const fs::path& scenario, const fs::path& out) {
+  ASSERT_EQ(cli({"tune", scenario.string(), "--out", out.string(), "--identify", "8"}), 0);
   std::ifstream in(out);
   std::stringstream text;
   text << in.rdbuf();
@@ -242,6 +264,18 @@ TEST(SumoTuned, IdentifyMeasuresThePlantsSensitivity) {
   EXPECT_EQ(found, 2U);
   const scenario::Scenario s = scenario::load_scenario(out);  // the network path was re-pointed from /tmp
   EXPECT_TRUE(app::analyse_loop(s).loop.stable);
+}
+
+TEST(SumoTuned, IdentifyMeasuresThePlantsSensitivity) {
+  expect_identified_near_the_logit(test_support::source_path("scenarios/small.yaml"),
+                                   fresh_directory("identify") / "small-identified.yaml");
+}
+
+TEST(SumoTuned, IdentifyMeasuresTheMesoPlantsSensitivity) {
+  const fs::path dir = fresh_directory("identify_meso");
+  const fs::path out = dir / "small-meso-identified.yaml";
+  expect_identified_near_the_logit(meso_small(dir), out);
+  EXPECT_EQ(scenario::load_scenario(out).sumo->model, sumo::TrafficModel::meso);  // the tuned file keeps it
 }
 
 }  // namespace
