@@ -13,6 +13,11 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
 #include <array>
 #include <cstdlib>
 #include <filesystem>
@@ -269,6 +274,40 @@ void expect_identified_near_the_logit(const fs::path& scenario, const fs::path& 
 TEST(SumoTuned, IdentifyMeasuresThePlantsSensitivity) {
   expect_identified_near_the_logit(test_support::source_path("scenarios/small.yaml"),
                                    fresh_directory("identify") / "small-identified.yaml");
+}
+
+// libtraci (subscriptions for what the plant reads each step, src/sumo/traffic_api.inc) gives the same
+// days as libsumo: the same stats.csv, to the byte, for two days of small through `--connect` to a sumo
+// server on loopback.
+TEST(SumoTransport, LibtraciWithSubscriptionsGivesWhatLibsumoGives) {
+  const fs::path dir = fresh_directory("traci");
+  const std::string scenario = test_support::source_path("scenarios/small.yaml").string();
+  ASSERT_EQ(cli({"run", scenario, "--out", (dir / "libsumo").string(), "--days", "2", "--seed", "4", "-q"}), 0);
+  // A free port on loopback, for the server to take.
+  const int probe = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  socklen_t length = sizeof address;
+  ASSERT_EQ(::bind(probe, reinterpret_cast<sockaddr*>(&address), sizeof address), 0);
+  ASSERT_EQ(::getsockname(probe, reinterpret_cast<sockaddr*>(&address), &length), 0);
+  const int port = ntohs(address.sin_port);
+  ::close(probe);
+  const std::string server = "sumo -n " + test_support::source_path("networks/small/small.net.xml").string() +
+                             " --remote-port " + std::to_string(port) + " >/dev/null 2>&1 &";
+  ASSERT_EQ(std::system(server.c_str()), 0);
+  ASSERT_EQ(cli({"run", scenario, "--out", (dir / "libtraci").string(), "--days", "2", "--seed", "4", "-q",
+                 "--connect", "127.0.0.1:" + std::to_string(port)}),
+            0);
+  const auto text = [](const fs::path& file) {
+    std::ifstream in(file);
+    std::stringstream content;
+    content << in.rdbuf();
+    return content.str();
+  };
+  const std::string libsumo = text(dir / "libsumo" / "stats.csv");
+  EXPECT_FALSE(libsumo.empty());
+  EXPECT_EQ(text(dir / "libtraci" / "stats.csv"), libsumo);
 }
 
 TEST(SumoTuned, IdentifyMeasuresTheMesoPlantsSensitivity) {
