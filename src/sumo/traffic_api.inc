@@ -134,6 +134,7 @@ class ApiTraffic : public Traffic {
         running_ = true;
       }
       subscribed_edges_.clear();  // a load ends every subscription
+      subscribed_vehicles_.clear();
       if constexpr (kSubscribe) SUMO_API::Simulation::subscribe(kSimulationVariables);
     });
   }
@@ -171,7 +172,10 @@ class ApiTraffic : public Traffic {
       SUMO_API::Vehicle::add(id, route_id, type, "now", "best", "base", "max");
       SUMO_API::Vehicle::setStop(id, parking_area, 1.0, 0, duration_s,
                                  libsumo::STOP_PARKING | libsumo::STOP_PARKING_AREA);
-      if constexpr (kSubscribe) SUMO_API::Vehicle::subscribe(id, kVehicleVariables);  // answered while pending too
+      if constexpr (kSubscribe) {
+        SUMO_API::Vehicle::subscribe(id, kVehicleVariables);  // answered while pending too
+        subscribed_vehicles_.insert(id);
+      }
     });
   }
 
@@ -180,11 +184,15 @@ class ApiTraffic : public Traffic {
   }
 
   std::vector<std::string> parking_started() override {
-    return guarded("events", [] {
+    return guarded("events", [this] {
       if constexpr (kSubscribe)
         if (const auto* ids = subscribed<libsumo::TraCIStringList>(SUMO_API::Simulation::getSubscriptionResults(),
-                                                                    libsumo::VAR_PARKING_STARTING_VEHICLES_IDS))
+                                                                    libsumo::VAR_PARKING_STARTING_VEHICLES_IDS)) {
+          // A parked car's road and emissions are read no more: SUMO would send them every step all day.
+          for (const std::string& v : ids->value)
+            if (subscribed_vehicles_.erase(v)) SUMO_API::Vehicle::unsubscribe(v);
           return ids->value;
+        }
       return SUMO_API::Simulation::getParkingStartingVehiclesIDList();
     });
   }
@@ -291,7 +299,8 @@ class ApiTraffic : public Traffic {
 
   StderrCapture capture_;
   bool running_ = false;
-  std::set<std::string> subscribed_edges_;  // kSubscribe: edges subscribed in this simulation
+  std::set<std::string> subscribed_edges_;     // kSubscribe: edges subscribed in this simulation
+  std::set<std::string> subscribed_vehicles_;  // kSubscribe: commuters subscribed and not parked yet
 };
 
 }  // namespace
