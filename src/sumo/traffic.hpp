@@ -57,6 +57,9 @@ class Traffic {
   virtual int capacity(const std::string& parking_area) = 0;
   virtual std::string parking_area_edge(const std::string& parking_area) = 0;
   virtual EdgeLoad edge_load(const std::string& edge) = 0;
+
+  // For ergopark's own parking search (meso, parking_search.hpp): the road distance of SUMO's fastest route between two edges (both included).
+  virtual double distance_m(const std::string& from_edge, const std::string& to_edge) = 0;
 };
 
 // SUMO inside this process. libsumo holds one simulation per process: make one at a time.

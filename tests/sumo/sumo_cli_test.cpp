@@ -7,10 +7,16 @@
 #include "app/commands.hpp"
 #include "app/experiment.hpp"
 #include "app/loop_analysis.hpp"
+#include "sumo/settings.hpp"
 #include "support/test_support.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdlib>
@@ -56,11 +62,9 @@ std::map<std::string, std::map<std::string, double>> read_comparison(const fs::p
   return table;
 }
 
-TEST(SumoCompare, IncentivesMoveCommutersOutOfTheCbd) {
-  const fs::path out = fresh_directory("compare");
-  ASSERT_EQ(cli({"compare", test_support::source_path("scenarios/small.yaml").string(), "--out", out.string(),
-                 "--runs", "1", "--days", "6", "--seed", "2", "-q"}),
-            0);
+// `compare` on a small scenario: incentives move commuters out of the CBD and cut the search.
+void expect_incentives_move_commuters_out_of_the_cbd(const fs::path& scenario, const fs::path& out) {
+  ASSERT_EQ(cli({"compare", scenario.string(), "--out", out.string(), "--runs", "1", "--days", "6", "--seed", "2", "-q"}), 0);
   const auto table = read_comparison(out / "comparison.csv");
   ASSERT_TRUE(table.count("none") && table.count("controlled") && table.count("fixed"));
   EXPECT_EQ(table.at("none").at("incentive.suburb1"), 0.0);
@@ -69,6 +73,30 @@ TEST(SumoCompare, IncentivesMoveCommutersOutOfTheCbd) {
   EXPECT_LT(table.at("fixed").at("metric.search_time_h"), table.at("none").at("metric.search_time_h"));
   EXPECT_TRUE(fs::exists(out / "comparison.md"));
   for (const char* policy : {"none", "controlled", "fixed"}) EXPECT_TRUE(fs::exists(out / policy / "stats.csv"));
+}
+
+// scenarios/small.yaml with `model: meso` (SUMO's mesoscopic model), its network by absolute path.
+fs::path meso_small(const fs::path& dir) {
+  fs::create_directories(dir);
+  std::ifstream in(test_support::source_path("scenarios/small.yaml"));
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string meso = std::regex_replace(
+      text.str(), std::regex("  type: sumo\n  network: \\.\\./networks/small"),
+      "  type: sumo\n  model: meso\n  network: " + test_support::source_path("networks/small").string());
+  EXPECT_NE(meso.find("model: meso"), std::string::npos);
+  std::ofstream(dir / "small-meso.yaml") << meso;
+  return dir / "small-meso.yaml";
+}
+
+TEST(SumoCompare, IncentivesMoveCommutersOutOfTheCbd) {
+  expect_incentives_move_commuters_out_of_the_cbd(test_support::source_path("scenarios/small.yaml"),
+                                                  fresh_directory("compare"));
+}
+
+TEST(SumoCompare, IncentivesMoveCommutersOutOfTheCbdInMeso) {
+  const fs::path dir = fresh_directory("compare_meso");
+  expect_incentives_move_commuters_out_of_the_cbd(meso_small(dir), dir / "compare");
 }
 
 // Issue 10's SUMO target on the bundled small-events.yaml (a fare rise on day 10, a CBD car park closing
@@ -223,11 +251,10 @@ TEST(SumoTuned, WithinDayTracksItsReferencesWithoutWindUp) {
 
 // tune --identify probes SUMO around pi* and designs from the sensitivity it measured, which on small
 // is close to the logit's (no capacity binds near the references): within 30 %.
-TEST(SumoTuned, IdentifyMeasuresThePlantsSensitivity) {
-  const fs::path out = fresh_directory("identify") / "small-identified.yaml";
-  ASSERT_EQ(cli({"tune", test_support::source_path("scenarios/small.yaml").string(), "--out", out.string(),
-                 "--identify", "8"}),
-            0);
+// `tune --identify` on a small scenario: the sensitivities J measured from 8 probing days near the logit's
+// (30 %: 8 days of 300 commuters), and a stable loop designed from them.
+void expect_identified_near_the_logit(const fs::path& scenario, const fs::path& out) {
+  ASSERT_EQ(cli({"tune", scenario.string(), "--out", out.string(), "--identify", "8"}), 0);
   std::ifstream in(out);
   std::stringstream text;
   text << in.rdbuf();
@@ -242,6 +269,52 @@ TEST(SumoTuned, IdentifyMeasuresThePlantsSensitivity) {
   EXPECT_EQ(found, 2U);
   const scenario::Scenario s = scenario::load_scenario(out);  // the network path was re-pointed from /tmp
   EXPECT_TRUE(app::analyse_loop(s).loop.stable);
+}
+
+TEST(SumoTuned, IdentifyMeasuresThePlantsSensitivity) {
+  expect_identified_near_the_logit(test_support::source_path("scenarios/small.yaml"),
+                                   fresh_directory("identify") / "small-identified.yaml");
+}
+
+// libtraci (subscriptions for what the plant reads each step, src/sumo/traffic_api.inc) gives the same
+// days as libsumo: the same stats.csv, to the byte, for two days of small through `--connect` to a sumo
+// server on loopback.
+TEST(SumoTransport, LibtraciWithSubscriptionsGivesWhatLibsumoGives) {
+  const fs::path dir = fresh_directory("traci");
+  const std::string scenario = test_support::source_path("scenarios/small.yaml").string();
+  ASSERT_EQ(cli({"run", scenario, "--out", (dir / "libsumo").string(), "--days", "2", "--seed", "4", "-q"}), 0);
+  // A free port on loopback, for the server to take.
+  const int probe = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  socklen_t length = sizeof address;
+  ASSERT_EQ(::bind(probe, reinterpret_cast<sockaddr*>(&address), sizeof address), 0);
+  ASSERT_EQ(::getsockname(probe, reinterpret_cast<sockaddr*>(&address), &length), 0);
+  const int port = ntohs(address.sin_port);
+  ::close(probe);
+  const std::string server = "sumo -n " + test_support::source_path("networks/small/small.net.xml").string() +
+                             " --remote-port " + std::to_string(port) + " >/dev/null 2>&1 &";
+  ASSERT_EQ(std::system(server.c_str()), 0);
+  ASSERT_EQ(cli({"run", scenario, "--out", (dir / "libtraci").string(), "--days", "2", "--seed", "4", "-q",
+                 "--connect", "127.0.0.1:" + std::to_string(port)}),
+            0);
+  const auto text = [](const fs::path& file) {
+    std::ifstream in(file);
+    std::stringstream content;
+    content << in.rdbuf();
+    return content.str();
+  };
+  const std::string libsumo = text(dir / "libsumo" / "stats.csv");
+  EXPECT_FALSE(libsumo.empty());
+  EXPECT_EQ(text(dir / "libtraci" / "stats.csv"), libsumo);
+}
+
+TEST(SumoTuned, IdentifyMeasuresTheMesoPlantsSensitivity) {
+  const fs::path dir = fresh_directory("identify_meso");
+  const fs::path out = dir / "small-meso-identified.yaml";
+  expect_identified_near_the_logit(meso_small(dir), out);
+  EXPECT_EQ(scenario::load_scenario(out).sumo->model, sumo::TrafficModel::meso);  // the tuned file keeps it
 }
 
 }  // namespace
