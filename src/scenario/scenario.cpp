@@ -266,7 +266,7 @@ std::optional<sumo::SumoSettings> parse_sumo(MapReader& pm, const std::filesyste
   const std::size_t before = d.size();
   if (auto network = pm.text("network", true)) {
     try {
-      s.network = sumo::load_network_layout((base / *network).lexically_normal());
+      s.network = sumo::load_network_layout((base / *network).lexically_normal(), city);
       std::vector<std::string> locations = suburbs;
       locations.push_back(city);
       for (const auto& l : locations)

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <iterator>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 
 namespace ergopark::sumo {
@@ -125,18 +126,39 @@ std::map<std::string, int> parking_capacities(const std::filesystem::path& file)
   return capacities;
 }
 
-// Rerouters that send searchers to parking areas of no location: they would park where ergopark does
-// not count them (a scenario's own rerouters list the nearest areas, mostly outside ergopark's locations).
-void check_rerouters(const std::filesystem::path& file, const std::map<std::string, int>& located,
+// A rerouter may send searchers only to areas of a location (elsewhere ergopark does not count them; a
+// scenario's own rerouters list the nearest areas, mostly outside ergopark's locations), and only to its
+// own location's (that of the areas on its edges) but for a suburb's fallback to other suburbs: a City
+// searcher sent to a suburb, or a suburb's to the City, would be counted where it did not choose to go.
+void check_rerouters(const std::filesystem::path& file, const std::map<std::string, std::string>& location_of,
+                     const std::map<std::string, std::string>& edge_of_area, const std::string& city,
                      std::vector<std::string>& problems) {
+  std::map<std::string, std::set<std::string>> locations_on_edge;
+  for (const auto& [area, edge] : edge_of_area)
+    if (const auto l = location_of.find(area); l != location_of.end()) locations_on_edge[edge].insert(l->second);
   for (const auto& [id, element] : elements(read_text(file), "rerouter", "parkingAreaReroute")) {
-    std::vector<std::string> outside;
-    for (const auto& alternative : element.second)
-      if (!located.count(attribute(alternative, "id"))) outside.push_back(attribute(alternative, "id"));
+    std::set<std::string> own;
+    std::istringstream edges(attribute(element.first, "edges"));
+    for (std::string edge; edges >> edge;)
+      if (const auto it = locations_on_edge.find(edge); it != locations_on_edge.end()) own.insert(it->second.begin(), it->second.end());
+    std::vector<std::string> outside, leaving;
+    for (const auto& alternative : element.second) {
+      const auto it = location_of.find(attribute(alternative, "id"));
+      if (it == location_of.end()) outside.push_back(attribute(alternative, "id"));
+      else if (!own.empty() && !own.count(it->second) && (own.count(city) || it->second == city))
+        leaving.push_back("'" + it->first + "' of " + it->second);
+    }
     if (!outside.empty())
       problems.push_back(file.string() + ": rerouter '" + id + "' sends searchers to " + std::to_string(outside.size()) +
                          " parking areas of no location (first '" + outside.front() +
                          "'; expected only areas that layout.json's locations name)");
+    if (!leaving.empty()) {
+      std::string named;
+      for (const auto& l : own) named += (named.empty() ? "" : ", ") + l;
+      problems.push_back(file.string() + ": rerouter '" + id + "' of " + named + " sends searchers out of its location to " +
+                         std::to_string(leaving.size()) + " parking areas (first " + leaving.front() + "; expected " +
+                         (own.count(city) ? "only " + city + "'s areas" : "its own areas, then other suburbs'") + ")");
+    }
   }
 }
 
@@ -167,7 +189,7 @@ std::optional<std::string> insertion_warning(const SumoSettings& s, std::size_t 
                      kInsertionsPerLaneHour);
 }
 
-NetworkLayout load_network_layout(const std::filesystem::path& directory) {
+NetworkLayout load_network_layout(const std::filesystem::path& directory, const std::string& city) {
   namespace fs = std::filesystem;
   const fs::path layout_file = directory / "layout.json";
   std::ifstream in(layout_file);
@@ -239,7 +261,14 @@ NetworkLayout load_network_layout(const std::filesystem::path& directory) {
       problems.push_back("capacities." + area + ": " + std::to_string(capacity) + " spaces, but " +
                          layout.parking_file.string() + " gives it " + std::to_string(it->second));
   }
-  for (const auto& file : layout.additional_files) check_rerouters(file, layout.capacities, problems);
+  const auto parking_tags = elements(read_text(layout.parking_file), "parkingArea", "space");
+  std::map<std::string, std::string> edge_of_area;
+  for (const auto& [area, capacity] : layout.capacities)
+    if (const auto it = parking_tags.find(area); it != parking_tags.end()) {
+      const std::string lane = attribute(it->second.first, "lane");
+      edge_of_area[area] = lane.substr(0, lane.rfind('_'));
+    }
+  for (const auto& file : layout.additional_files) check_rerouters(file, location_of, edge_of_area, city, problems);
   const std::string net_text = read_text(layout.net_file);
   const std::set<std::string> edges = element_ids(net_text, "edge");
   const std::set<std::string> lanes = element_ids(net_text, "lane");
@@ -256,11 +285,9 @@ NetworkLayout load_network_layout(const std::filesystem::path& directory) {
   if (!problems.empty()) throw std::runtime_error(layout_file.string() + ": " + join(problems));
   // A run stops at the first (home, area) pair without a route; name every one now.
   const auto before = car_predecessors(net_text);
-  const auto parking_tags = elements(read_text(layout.parking_file), "parkingArea", "space");
   std::map<std::string, std::vector<std::string>> unreachable;  // home -> areas
   for (const auto& [area, capacity] : layout.capacities) {
-    const std::string lane = attribute(parking_tags.at(area).first, "lane");
-    const std::set<std::string> from = reaching(lane.substr(0, lane.rfind('_')), before);
+    const std::set<std::string> from = reaching(edge_of_area.at(area), before);
     for (const auto& home : layout.origins)
       if (!from.count(home)) unreachable[home].push_back(area);
   }

@@ -83,7 +83,8 @@ double period_starting_at(const SumoSettings& settings, double time_s);
 std::size_t periods_per_day(const SumoSettings& settings);
 
 // Reads DIR/layout.json and the files it names (or their defaults). Throws std::runtime_error
-// naming the file and what is wrong.
-NetworkLayout load_network_layout(const std::filesystem::path& directory);
+// naming the file and what is wrong. `city`: the CBD's location (a scenario's `city:`), whose rerouters
+// must keep their searchers in it.
+NetworkLayout load_network_layout(const std::filesystem::path& directory, const std::string& city);
 
 }  // namespace ergopark::sumo

@@ -242,6 +242,10 @@ ergopark_cli_test(check_small_homes "-DARGS=check|${PROJECT_SOURCE_DIR}/scenario
 # layout.json, whose files all sit outside the folder): every such rerouter at once, exit 2.
 ergopark_cli_test(check_rerouter_outside "-DARGS=check|${ERGOPARK_BAD}/partial_network.yaml" -DEXPECT_EXIT=2 -DSTDERR_LINES=1
                   "-DSTDERR_REGEX=rerouters.add.xml: rerouter 'rr_city' sends searchers to 4 parking areas of no location \\(first 'pa_cbd_2'.*rerouter 'rr_suburb1' sends searchers to 1 parking areas of no location \\(first 'pa_s2'.*rerouter 'rr_suburb2'")
+# Rerouters whose searchers leave their location (the City's to suburbs, a suburb's to the City) are refused,
+# each naming file, rerouter and first area; a suburb's fallback to another suburb (rr_suburb2) is not.
+ergopark_cli_test(check_rerouter_leaves "-DARGS=check|${ERGOPARK_BAD}/leaky_network.yaml" -DEXPECT_EXIT=2 -DSTDERR_LINES=1
+                  "-DSTDERR_REGEX=leaky_network/rerouters.add.xml: rerouter 'rr_city' of city sends searchers out of its location to 2 parking areas \\(first 'pa_s1' of suburb1; expected only city's areas\\); [^ ]*rerouters.add.xml: rerouter 'rr_suburb1' of suburb1 sends searchers out of its location to 1 parking areas \\(first 'pa_cbd_3' of city; expected its own areas, then other suburbs'\\)[^;]*$")
 # Homes that cannot reach every parking area by car: each named at once (a run would stop at the first).
 ergopark_cli_test(check_unreachable_homes "-DARGS=check|${ERGOPARK_BAD}/unreachable_network.yaml" -DEXPECT_EXIT=2 -DSTDERR_LINES=1
                   "-DSTDERR_REGEX=origins: no route from origin edge 'c' to parking area 'pa_city'.*no route from origin edge 'd' to parking area")
