@@ -38,6 +38,7 @@ COMMUTER_CLASS = "passenger"
 SECTORS = 8               # homes are spread over this many compass sectors around the City
 SPACE_M2 = 25.0           # an OSM parking lot without a capacity tag: one space per this much of its area
 NODE_SPACES = 10          # an amenity=parking node without a capacity tag (no area to go by)
+CHARGING_EFFICIENCY = 0.95  # the bundled networks' chargingStations
 # SUMO's own OSM import (tools/osmBuild.py, osmWebWizard.py): cars, pedestrians and buses.
 OSM_TYPEMAPS = ("osmNetconvert.typ.xml", "osmNetconvertUrbanDe.typ.xml", "osmNetconvertPedestrians.typ.xml")
 OSM_OPTIONS = ["--geometry.remove", "--roundabouts.guess", "--ramps.guess", "--junctions.join", "--tls.guess-signals",
@@ -447,6 +448,21 @@ def choose_homes(net, net_file, area_edges, centre, args, notes, workdir):
     return homes, removed
 
 
+def suburb_charging_stations(locations, parking, power_kw):
+    """A chargingStation `cs_<area>` over the whole range of each suburb area: an EV parked there charges."""
+    stations = {}
+    for loc, areas in locations.items():
+        if loc == CITY:
+            continue
+        for a in areas:
+            area = parking[a][0]
+            stations[f"cs_{a}"] = ET.Element("chargingStation", {
+                "id": f"cs_{a}", "lane": area.get("lane"), "startPos": area.get("startPos"),
+                "endPos": area.get("endPos"), "power": f"{power_kw * 1000:g}", "efficiency": f"{CHARGING_EFFICIENCY:g}",
+                "chargeDelay": "0"})
+    return stations
+
+
 def cbd_edges(net, city_points, radius_m):
     """Car edges whose middle lies within radius_m of a City parking area."""
     chosen = []
@@ -574,6 +590,10 @@ def finish(args, locations, fallback, out, name, net_in, additional, source, not
         # (a few nearest areas each, mostly outside ergopark's locations: slow, and they leave the location)
         lanes = {parking[a][0].get("lane") for a in chosen}
         stations = {c: el for c, (el, _) in charging.items() if el.get("lane") in lanes}
+        if args.osm and args.charging_kw > 0:
+            stations.update(suburb_charging_stations(locations, parking, args.charging_kw))
+            notes.append(f"charging: one {args.charging_kw:g} kW chargingStation over each suburb lot (OSM rarely tags "
+                         "them; SUMO 1.15 charges every EV parked on its range; give --charging-kw 0 for none)")
         elements = [ET.tostring(parking[a][0], encoding="unicode").strip() for a in chosen]
         elements += [ET.tostring(el, encoding="unicode").strip() for el in stations.values()]
         write(os.path.join(out, "parking.add.xml"), xml_doc("additional", elements))
@@ -641,6 +661,8 @@ def main(argv):
     p.add_argument("--cbd-radius", type=float, default=500.0, help="CBD: car edges within this many m of a City "
                                                                    "area (default 500)")
     p.add_argument("--cbd-edges", help="the CBD edges, comma-separated, instead of a radius")
+    p.add_argument("--charging-kw", type=float, default=22.0, help="OSM: a chargingStation of this power (kW) over "
+                   "each suburb lot (default 22; 0: none)")
     p.add_argument("--out", help="the network folder to write (its name names the net)")
     p.add_argument("--overwrite", action="store_true", help="replace a non-empty --out")
     def one_line(message):  # ergopark's convention: one line per problem, exit 2
@@ -657,6 +679,8 @@ def main(argv):
             raise InputError(f"{'--out' if not args.out else '--city'}: missing (required; --list-areas shows the areas)")
         if args.homes < 1 or args.cbd_radius <= 0 or args.home_min_length < 0:
             raise InputError("--homes: expected at least 1 home, a --cbd-radius > 0 and a --home-min-length >= 0")
+        if args.charging_kw < 0:
+            raise InputError(f"--charging-kw: expected a power >= 0 (kW), found {args.charging_kw:g}")
         return build(args)
     except InputError as e:
         print(f"error: {e}", file=sys.stderr)

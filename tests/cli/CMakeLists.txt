@@ -198,6 +198,7 @@ foreach(case IN ITEMS sumo osm)
     set(source "${small_source}")
     set(locations "--city|pa_cbd_0,pa_cbd_1,pa_cbd_2,pa_cbd_3,pa_cbd_4,pa_cbd_5|--suburb|suburb1=pa_s1|--suburb|suburb2=pa_s2")
     set(summary "8 parking areas in 3 locations \\(city 150, suburb1 250, suburb2 250 spaces\\), 24 homes, [0-9]+ CBD edges, 0 unreachable")
+    set(layout_regex "\"routes\": \\[\\],")
   else()
     set(BUILT_NETWORK town_built)
     set(SUBURB1 west)
@@ -205,13 +206,15 @@ foreach(case IN ITEMS sumo osm)
     set(source "--osm|${PROJECT_SOURCE_DIR}/tests/data/osm/town.osm.xml")
     set(locations "--city|201,301|--suburb|west=202|--suburb|east=203|--homes|6")
     set(summary "4 parking areas in 3 locations \\(city 55, west 332, east 120 spaces\\), 6 homes, [0-9]+ CBD edges, 0 unreachable")
+    # OSM tags no chargers here: the default one per suburb lot, none in the City
+    set(layout_regex "\"routes\": \\[\\],.*\"charging_stations\": {[^a-z0-9_\"]*\"west\": [^a-z0-9_\"]*\"cs_202\"[^a-z0-9_\"]*\"east\": [^a-z0-9_\"]*\"cs_203\"[^a-z0-9_\"]*}")
   endif()
   set(folder "${built}/${BUILT_NETWORK}")
   configure_file("${PROJECT_SOURCE_DIR}/tests/data/built_network.yaml.in" "${built}/${BUILT_NETWORK}.yaml" @ONLY)
   ergopark_cli_test(network_from_${case} "-DARGS=network|${source}|${locations}|--out|${folder}|--overwrite"
                     -DEXPECT_EXIT=0 "-DSTDOUT_REGEX=${summary}"
                     "-DEXPECT_FILES=${folder}/${BUILT_NETWORK}.net.xml|${folder}/parking.add.xml|${folder}/rerouters.add.xml|${folder}/vtypes.add.xml|${folder}/layout.json|${folder}/report.md"
-                    "-DFILE_REGEX=${folder}/layout.json=\"routes\": \\[\\],")
+                    "-DFILE_REGEX=${folder}/layout.json=${layout_regex}")
   set_tests_properties(cli.network_from_${case} PROPERTIES FIXTURES_SETUP built_${case})
   ergopark_cli_test(check_built_${case} "-DARGS=check|${built}/${BUILT_NETWORK}.yaml" -DEXPECT_EXIT=0
                     "-DSTDOUT_REGEX=is valid: 150 drivers in 2 classes, 2 suburbs")
