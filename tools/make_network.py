@@ -405,16 +405,31 @@ def unreachable_by_sumo(net_file, homes, area_edges, workdir):
     return [pairs[t] for t in pairs if t not in routed]
 
 
+def taz_edges(path, taz_id, option):
+    """The edges of TAZ `taz_id` in a SUMO TAZ file: its `edges` attribute and its tazSource/tazSink children."""
+    try:
+        root = ET.parse(path).getroot()
+    except (OSError, ET.ParseError) as e:
+        raise InputError(f"--taz: cannot read '{path}' ({e})")
+    for taz in root.iter("taz"):
+        if taz.get("id") == taz_id:
+            edges = taz.get("edges", "").split() + [c.get("id") for c in taz if c.tag in ("tazSource", "tazSink")]
+            if not edges:
+                raise InputError(f"{option}: TAZ '{taz_id}' in {path} has no edges")
+            return ",".join(dict.fromkeys(edges))
+    raise InputError(f"{option}: TAZ '{taz_id}' is not in {path} (expected a <taz id=\"{taz_id}\">)")
+
+
 def choose_homes(net, net_file, area_edges, centre, args, notes, workdir):
     """Homes: given, or fringe edges spread over directions; each must reach every area (sumolib, then duarouter)."""
     before = predecessors(net)
     reach = {a: reaching(net.getEdge(e), before) for a, e in area_edges.items()}
     removed = []
     if args.home_edges:
-        wanted = split_ids(args.home_edges, "--home-edges")
+        wanted = split_ids(args.home_edges, args.home_option)
         for h in wanted:
             if not net.hasEdge(h):
-                raise InputError(f"--home-edges: edge '{h}' is not in the net")
+                raise InputError(f"{args.home_option}: edge '{h}' is not in the net")
         candidates = [net.getEdge(h) for h in wanted]
     else:
         fringe, every = home_candidates(net, args.home_min_length)
@@ -440,7 +455,7 @@ def choose_homes(net, net_file, area_edges, centre, args, notes, workdir):
         removed += bad
         homes += [h for h in batch if h not in {b[0] for b in bad}][:count - len(homes)]
     if not homes:
-        raise InputError(f"--home-edges: no home edge reaches every parking area ({len(removed)} pairs unreachable)"
+        raise InputError(f"{args.home_option}: no home edge reaches every parking area ({len(removed)} pairs unreachable)"
                          if args.home_edges else
                          f"--net: no car edge reaches every chosen parking area ({len(removed)} pairs unreachable)")
     if len(homes) < count:
@@ -576,10 +591,10 @@ def finish(args, locations, fallback, out, name, net_in, additional, source, not
             notes.append(f"homes: {len(homes)} edges spread over {SECTORS} directions, farthest from the City first "
                          "(give --home-edges to choose)")
         if args.cbd_edges:
-            cbd = split_ids(args.cbd_edges, "--cbd-edges")
+            cbd = split_ids(args.cbd_edges, args.cbd_option)
             for e in cbd:
                 if not net.hasEdge(e):
-                    raise InputError(f"--cbd-edges: edge '{e}' is not in the net")
+                    raise InputError(f"{args.cbd_option}: edge '{e}' is not in the net")
         else:
             cbd = cbd_edges(net, city_points, args.cbd_radius)
             notes.append(f"CBD edges: car edges within {args.cbd_radius:g} m of a City area (give --cbd-edges or "
@@ -663,6 +678,9 @@ def main(argv):
     p.add_argument("--cbd-edges", help="the CBD edges, comma-separated, instead of a radius")
     p.add_argument("--charging-kw", type=float, default=22.0, help="OSM: a chargingStation of this power (kW) over "
                    "each suburb lot (default 22; 0: none)")
+    p.add_argument("--taz", help="a SUMO TAZ file (<taz id edges> or tazSource/tazSink) for --home-taz and --cbd-taz")
+    p.add_argument("--home-taz", metavar="ID", help="the homes: every edge of this TAZ that reaches every area")
+    p.add_argument("--cbd-taz", metavar="ID", help="the CBD edges: the edges of this TAZ")
     p.add_argument("--out", help="the network folder to write (its name names the net)")
     p.add_argument("--overwrite", action="store_true", help="replace a non-empty --out")
     def one_line(message):  # ergopark's convention: one line per problem, exit 2
@@ -679,6 +697,15 @@ def main(argv):
             raise InputError(f"{'--out' if not args.out else '--city'}: missing (required; --list-areas shows the areas)")
         if args.homes < 1 or args.cbd_radius <= 0 or args.home_min_length < 0:
             raise InputError("--homes: expected at least 1 home, a --cbd-radius > 0 and a --home-min-length >= 0")
+        # what the home and CBD edges came from, for messages: the edges given, or a TAZ's
+        args.home_option, args.cbd_option = "--home-edges", "--cbd-edges"
+        for option, taz_id, edges, named in (("--home-taz", args.home_taz, "home_edges", "home_option"),
+                                             ("--cbd-taz", args.cbd_taz, "cbd_edges", "cbd_option")):
+            if taz_id:
+                if not args.taz or getattr(args, edges):
+                    raise InputError(f"{option}: expected with --taz FILE and without {getattr(args, named)}")
+                setattr(args, edges, taz_edges(args.taz, taz_id, option))
+                setattr(args, named, f"{option} {taz_id} ({args.taz})")
         if args.charging_kw < 0:
             raise InputError(f"--charging-kw: expected a power >= 0 (kW), found {args.charging_kw:g}")
         return build(args)

@@ -224,10 +224,16 @@ foreach(case IN ITEMS sumo osm)
                     -DEXPECT_EXIT=0 "-DEXPECT_FILES=${day_out}/stats.csv")
   set_tests_properties(cli.run_built_${case} PROPERTIES FIXTURES_REQUIRED built_${case} LABELS "cli;sumo")
 endforeach()
+# Homes and CBD from the TAZs small's own builder writes: its 24 home edges and 48 CBD edges, exactly.
+ergopark_cli_test(network_from_taz "-DARGS=network|${small_source}|--city|pa_cbd_0,pa_cbd_1|--suburb|s1=pa_s1|--taz|${small_net}/districts.taz.xml|--home-taz|homes|--cbd-taz|cbd|--out|${built}/taz|--overwrite"
+                  -DEXPECT_EXIT=0 "-DSTDOUT_REGEX=3 parking areas in 2 locations \\(city 50, s1 250 spaces\\), 24 homes, 48 CBD edges, 0 unreachable"
+                  "-DFILE_REGEX=${built}/taz/layout.json=\"origins\": \\[[^]]*\"hwb_hwa\",[^]]*\"hsc_hse\"")
 set(bad_network "${built}/bad")
 foreach(bad IN ITEMS  # name@locations@what stderr says
         "unknown_area@--city|pa_cbd_0,pa_nope|--suburb|s=pa_s1@--city: parking area 'pa_nope' is not defined in parking.add.xml"
-        "area_twice@--city|pa_cbd_0|--suburb|s=pa_s1|--suburb|t=pa_s1@--suburb t: parking area 'pa_s1' is already in location s")
+        "area_twice@--city|pa_cbd_0|--suburb|s=pa_s1|--suburb|t=pa_s1@--suburb t: parking area 'pa_s1' is already in location s"
+        "unknown_taz@--city|pa_cbd_0|--taz|${small_net}/districts.taz.xml|--home-taz|nope@--home-taz: TAZ 'nope' is not in .*districts.taz.xml"
+        "taz_without_file@--city|pa_cbd_0|--cbd-taz|cbd@--cbd-taz: expected with --taz FILE and without --cbd-edges")
   string(REPLACE "@" ";" parts "${bad}")
   list(GET parts 0 name)
   list(GET parts 1 locations)
