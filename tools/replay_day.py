@@ -7,7 +7,8 @@ the day's own. Prints the replay's wall time, SUMO's start to its close, in seco
 tools/bench_sumo.py; also a way to rerun a day under sumo-gui (--gui). With --step-times it also prints
 the CPU time of SUMO's steps (this process's, so other jobs on the machine do not inflate it): median,
 99th percentile and the slowest (when, and in medians), to find a step where SUMO crawls (a parking
-rerouter with hundreds of alternatives did).
+rerouter with hundreds of alternatives did), and the steps in which a parking rerouter sent a searcher
+to another area (each routes to every alternative: the cost of the slowest steps on a large net).
 
   /usr/bin/python3 tools/replay_day.py OUT/sumo/run0/day1 [--end SECONDS] [--gui] [--step-times]
 """
@@ -53,8 +54,19 @@ def removals(day_dir):
     return out
 
 
+def reroutes(sumo, target):
+    """Vehicles whose next parking stop changed since the last call (`target`: vehicle -> area, updated)."""
+    changed = 0
+    for v in sumo.vehicle.getIDList():
+        stops = sumo.vehicle.getStops(v, 1)
+        area = stops[0].stoppingPlaceID if stops else ""
+        changed += target.get(v, area) != area
+        target[v] = area
+    return changed
+
+
 def replay(day_dir, end=None, gui=False, steps=None):
-    """Seconds from SUMO's start to its close; each step's (time, seconds) appended to `steps`."""
+    """Seconds from SUMO's start to its close; each step's (time, seconds, parking reroutes) appended to `steps`."""
     end = day_end(day_dir) if end is None else end
     remove_at = removals(day_dir)
     if gui:
@@ -63,11 +75,13 @@ def replay(day_dir, end=None, gui=False, steps=None):
         import libsumo as sumo
     start = time.perf_counter()
     sumo.start(["sumo-gui" if gui else "sumo"] + options_of(day_dir, end))
+    target = {}
     while sumo.simulation.getTime() < end - 1 and sumo.simulation.getMinExpectedNumber() > 0:
         before = time.process_time()
         sumo.simulationStep()
         if steps is not None:
-            steps.append((sumo.simulation.getTime(), time.process_time() - before))
+            seconds = time.process_time() - before
+            steps.append((sumo.simulation.getTime(), seconds, reroutes(sumo, target)))
         for v in remove_at.get(sumo.simulation.getTime(), ()):
             try:
                 sumo.vehicle.remove(v, sumo.constants.REMOVE_VAPORIZED)
@@ -90,12 +104,19 @@ def main():
     steps = [] if a.step_times else None
     print(f"{replay(a.day_dir, a.end, a.gui, steps):.3f}")
     if steps:
-        seconds = sorted(s for _, s in steps)
+        seconds = sorted(s for _, s, _ in steps)
         median, slowest = statistics.median(seconds), max(steps, key=lambda step: step[1])
         print(f"{len(steps)} steps: median {median * 1e3:.2f} ms, 99th percentile "
               f"{seconds[int(0.99 * (len(seconds) - 1))] * 1e3:.2f} ms, slowest {slowest[1] * 1e3:.2f} ms at "
               f"t = {slowest[0]:.0f} s ({slowest[1] / median:.1f} x the median); "
               f"{sum(s > 10 * median for s in seconds)} steps above 10 x the median")
+        with_reroute = [s for _, s, n in steps if n]
+        if with_reroute:
+            print(f"{len(with_reroute)} steps with a parking reroute: mean {statistics.mean(with_reroute) / median:.1f} x "
+                  f"the median, slowest {max(with_reroute) / median:.1f} x")
+        for t, s, n in steps:
+            if s > 10 * median:
+                print(f"  t = {t:.0f} s: {s / median:.1f} x the median, {n} parking reroutes")
 
 
 if __name__ == "__main__":
