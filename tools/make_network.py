@@ -39,11 +39,14 @@ SECTORS = 8               # homes are spread over this many compass sectors arou
 SPACE_M2 = 25.0           # an OSM parking lot without a capacity tag: one space per this much of its area
 NODE_SPACES = 10          # an amenity=parking node without a capacity tag (no area to go by)
 CHARGING_EFFICIENCY = 0.95  # the bundled networks' chargingStations
-# SUMO's own OSM import (tools/osmBuild.py, osmWebWizard.py): cars, pedestrians and buses.
+# SUMO's own OSM import (tools/osmBuild.py, osmWebWizard.py): cars, pedestrians and buses, then only the
+# edges cars may use are kept: ergopark simulates no pedestrians, and on Bad Hersfeld the sidewalks and
+# crossings made each step 2.5x slower and 93 commuters a day teleport (README.md, "Worked example").
 OSM_TYPEMAPS = ("osmNetconvert.typ.xml", "osmNetconvertUrbanDe.typ.xml", "osmNetconvertPedestrians.typ.xml")
 OSM_OPTIONS = ["--geometry.remove", "--roundabouts.guess", "--ramps.guess", "--junctions.join", "--tls.guess-signals",
                "--tls.discard-simple", "--tls.join", "--tls.default-type", "actuated", "--junctions.corner-detail", "5",
-               "--output.street-names", "--osm.sidewalks", "--crossings.guess", "--no-warnings"]
+               "--output.street-names", "--osm.sidewalks", "--crossings.guess", "--keep-edges.by-vclass", COMMUTER_CLASS,
+               "--no-warnings"]
 
 
 class InputError(Exception):
