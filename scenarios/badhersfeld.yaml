@@ -1,7 +1,7 @@
 # Day-to-day on a real town: Bad Hersfeld (Hesse), its network built from an OpenStreetMap extract by
 # `tools/get_badhersfeld.sh` (ergopark network --osm; networks/badhersfeld/report.md says what was guessed).
 # 1000 commuters (20 % electric) from 24 homes on the edges where the extract begins, all around the town;
-# the old town's five car parks hold 643 (without incentives half fail to park); two suburbs of
+# the old town's five car parks hold 643; two suburbs of
 # large lots, east (434 spaces) and north-east (242), asked for 250 and 150 commuters. The paper's two
 # classes with the small network's tastes. Controllers: the paper's lag form, designed by `ergopark tune` from the
 # logit (with --identify 6 the design overshot east; README.md, "Worked example").

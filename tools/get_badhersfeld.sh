@@ -1,7 +1,7 @@
 #!/bin/sh
 # The worked example's network: Bad Hersfeld (Hesse, ~30 000 inhabitants) from the OpenStreetMap extract
 # that DLR's sumo-scenarios repository ships (BadHersfeld/osm/osm_bbox.osm.xml.gz, 2.2 MB, OSM data (c)
-# OpenStreetMap contributors, ODbL). The extract and the 25 MB net built from it stay out of this
+# OpenStreetMap contributors, ODbL). The extract and the 7 MB net built from it stay out of this
 # repository (networks/badhersfeld/ is ignored); this script gets the one and builds the other.
 #
 #   tools/get_badhersfeld.sh [EXTRACT]     EXTRACT: a local copy instead of downloading it
