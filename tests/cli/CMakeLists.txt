@@ -198,6 +198,7 @@ foreach(case IN ITEMS sumo osm)
     set(source "${small_source}")
     set(locations "--city|pa_cbd_0,pa_cbd_1,pa_cbd_2,pa_cbd_3,pa_cbd_4,pa_cbd_5|--suburb|suburb1=pa_s1|--suburb|suburb2=pa_s2")
     set(summary "8 parking areas in 3 locations \\(city 150, suburb1 250, suburb2 250 spaces\\), 24 homes, [0-9]+ CBD edges, 0 unreachable")
+    set(layout_regex "\"routes\": \\[\\],")
   else()
     set(BUILT_NETWORK town_built)
     set(SUBURB1 west)
@@ -205,13 +206,15 @@ foreach(case IN ITEMS sumo osm)
     set(source "--osm|${PROJECT_SOURCE_DIR}/tests/data/osm/town.osm.xml")
     set(locations "--city|201,301|--suburb|west=202|--suburb|east=203|--homes|6")
     set(summary "4 parking areas in 3 locations \\(city 55, west 332, east 120 spaces\\), 6 homes, [0-9]+ CBD edges, 0 unreachable")
+    # OSM tags no chargers here: the default one per suburb lot, none in the City
+    set(layout_regex "\"routes\": \\[\\],.*\"charging_stations\": {[^a-z0-9_\"]*\"west\": [^a-z0-9_\"]*\"cs_202\"[^a-z0-9_\"]*\"east\": [^a-z0-9_\"]*\"cs_203\"[^a-z0-9_\"]*}")
   endif()
   set(folder "${built}/${BUILT_NETWORK}")
   configure_file("${PROJECT_SOURCE_DIR}/tests/data/built_network.yaml.in" "${built}/${BUILT_NETWORK}.yaml" @ONLY)
   ergopark_cli_test(network_from_${case} "-DARGS=network|${source}|${locations}|--out|${folder}|--overwrite"
                     -DEXPECT_EXIT=0 "-DSTDOUT_REGEX=${summary}"
                     "-DEXPECT_FILES=${folder}/${BUILT_NETWORK}.net.xml|${folder}/parking.add.xml|${folder}/rerouters.add.xml|${folder}/vtypes.add.xml|${folder}/layout.json|${folder}/report.md"
-                    "-DFILE_REGEX=${folder}/layout.json=\"routes\": \\[\\],")
+                    "-DFILE_REGEX=${folder}/layout.json=${layout_regex}")
   set_tests_properties(cli.network_from_${case} PROPERTIES FIXTURES_SETUP built_${case})
   ergopark_cli_test(check_built_${case} "-DARGS=check|${built}/${BUILT_NETWORK}.yaml" -DEXPECT_EXIT=0
                     "-DSTDOUT_REGEX=is valid: 150 drivers in 2 classes, 2 suburbs")
@@ -221,10 +224,16 @@ foreach(case IN ITEMS sumo osm)
                     -DEXPECT_EXIT=0 "-DEXPECT_FILES=${day_out}/stats.csv")
   set_tests_properties(cli.run_built_${case} PROPERTIES FIXTURES_REQUIRED built_${case} LABELS "cli;sumo")
 endforeach()
+# Homes and CBD from the TAZs small's own builder writes: its 24 home edges and 48 CBD edges, exactly.
+ergopark_cli_test(network_from_taz "-DARGS=network|${small_source}|--city|pa_cbd_0,pa_cbd_1|--suburb|s1=pa_s1|--taz|${small_net}/districts.taz.xml|--home-taz|homes|--cbd-taz|cbd|--out|${built}/taz|--overwrite"
+                  -DEXPECT_EXIT=0 "-DSTDOUT_REGEX=3 parking areas in 2 locations \\(city 50, s1 250 spaces\\), 24 homes, 48 CBD edges, 0 unreachable"
+                  "-DFILE_REGEX=${built}/taz/layout.json=\"origins\": \\[[^]]*\"hwb_hwa\",[^]]*\"hsc_hse\"")
 set(bad_network "${built}/bad")
 foreach(bad IN ITEMS  # name@locations@what stderr says
         "unknown_area@--city|pa_cbd_0,pa_nope|--suburb|s=pa_s1@--city: parking area 'pa_nope' is not defined in parking.add.xml"
-        "area_twice@--city|pa_cbd_0|--suburb|s=pa_s1|--suburb|t=pa_s1@--suburb t: parking area 'pa_s1' is already in location s")
+        "area_twice@--city|pa_cbd_0|--suburb|s=pa_s1|--suburb|t=pa_s1@--suburb t: parking area 'pa_s1' is already in location s"
+        "unknown_taz@--city|pa_cbd_0|--taz|${small_net}/districts.taz.xml|--home-taz|nope@--home-taz: TAZ 'nope' is not in .*districts.taz.xml"
+        "taz_without_file@--city|pa_cbd_0|--cbd-taz|cbd@--cbd-taz: expected with --taz FILE and without --cbd-edges")
   string(REPLACE "@" ";" parts "${bad}")
   list(GET parts 0 name)
   list(GET parts 1 locations)
@@ -242,6 +251,10 @@ ergopark_cli_test(check_small_homes "-DARGS=check|${PROJECT_SOURCE_DIR}/scenario
 # layout.json, whose files all sit outside the folder): every such rerouter at once, exit 2.
 ergopark_cli_test(check_rerouter_outside "-DARGS=check|${ERGOPARK_BAD}/partial_network.yaml" -DEXPECT_EXIT=2 -DSTDERR_LINES=1
                   "-DSTDERR_REGEX=rerouters.add.xml: rerouter 'rr_city' sends searchers to 4 parking areas of no location \\(first 'pa_cbd_2'.*rerouter 'rr_suburb1' sends searchers to 1 parking areas of no location \\(first 'pa_s2'.*rerouter 'rr_suburb2'")
+# Rerouters whose searchers leave their location (the City's to suburbs, a suburb's to the City) are refused,
+# each naming file, rerouter and first area; a suburb's fallback to another suburb (rr_suburb2) is not.
+ergopark_cli_test(check_rerouter_leaves "-DARGS=check|${ERGOPARK_BAD}/leaky_network.yaml" -DEXPECT_EXIT=2 -DSTDERR_LINES=1
+                  "-DSTDERR_REGEX=leaky_network/rerouters.add.xml: rerouter 'rr_city' of city sends searchers out of its location to 2 parking areas \\(first 'pa_s1' of suburb1; expected only city's areas\\); [^ ]*rerouters.add.xml: rerouter 'rr_suburb1' of suburb1 sends searchers out of its location to 1 parking areas \\(first 'pa_cbd_3' of city; expected its own areas, then other suburbs'\\)[^;]*$")
 # Homes that cannot reach every parking area by car: each named at once (a run would stop at the first).
 ergopark_cli_test(check_unreachable_homes "-DARGS=check|${ERGOPARK_BAD}/unreachable_network.yaml" -DEXPECT_EXIT=2 -DSTDERR_LINES=1
                   "-DSTDERR_REGEX=origins: no route from origin edge 'c' to parking area 'pa_city'.*no route from origin edge 'd' to parking area")
