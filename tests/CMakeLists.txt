@@ -39,7 +39,8 @@ foreach(source IN ITEMS
         unit/policy_test.cpp
         unit/city_policy_test.cpp
         unit/diagnose_statistics_test.cpp
-        unit/diagnose_test.cpp)
+        unit/diagnose_test.cpp
+        unit/bus_service_test.cpp)
   ergopark_add_gtest(${source} unit)
 endforeach()
 

@@ -2,7 +2,7 @@
 """Wall time of a closed-loop ergopark day against SUMO replaying the same vehicles on fixed routes and
 parking stops (the floor, tools/replay_day.py), side by side, plus ergopark's start-up cost.
 
-  /usr/bin/python3 tools/bench_sumo.py [--scenarios small city] [--repeat 3]
+  /usr/bin/python3 tools/bench_sumo.py [--scenarios small city] [--repeat 3] [--persons]
   /usr/bin/python3 tools/bench_sumo.py --scenarios city --commuters 100 1000 10000 [--same-load]
 
 For each scenario: `ergopark run SCENARIO --days 3` writes each day's demand (demand.rou.xml: every
@@ -15,6 +15,8 @@ Repetitions alternate the two so that machine noise hits both; the medians and t
 of commuters; with --same-load the peak (and the day's end) stretch with them and a copy of the
 network has its parking capacities (and the scenario its references) scaled alike, so that each
 commuter meets the scenario's traffic and odds of finding a space, rather than a saturated network.
+--persons runs each scenario with `plant.persons: true` (park-and-ride as real trips); the floor then
+replays the persons too (each a personTrip from where its car parked, in demand.rou.xml).
 """
 import argparse
 import json
@@ -96,6 +98,16 @@ def scaled_scenario(path, commuters, directory, same_load=False):
     return out
 
 
+def with_persons(path, directory):
+    """A copy of the scenario with persons on (its network by absolute path)."""
+    text = open(path).read()
+    network = os.path.join(ROOT, "networks", network_of(path))
+    text = re.sub(r"^  network: \S+$", f"  network: {network}\n  persons: true", text, flags=re.M)
+    out = os.path.join(directory, "persons_" + os.path.basename(path))
+    open(out, "w").write(text)
+    return out
+
+
 def floor_seconds(day_dir, env):
     """SUMO alone replaying the day (tools/replay_day.py), from SUMO's start to its close: the Python
     interpreter's own start-up is left out, so the floor is if anything low."""
@@ -153,6 +165,7 @@ def main():
     p.add_argument("--repeat", type=int, default=3)
     p.add_argument("--commuters", type=int, nargs="*", default=[],
                    help="time one day of the first scenario at these numbers of commuters")
+    p.add_argument("--persons", action="store_true", help="with persons (plant.persons: true)")
     p.add_argument("--same-load", action="store_true",
                    help="with --commuters: stretch the peak and scale parking capacities and references "
                         "with the commuters, so each meets the scenario's traffic and odds of a space")
@@ -170,8 +183,12 @@ def main():
         return
     print("| scenario | ergopark, per day | SUMO alone (floor), per day | ratio | ergopark start-up |")
     print("|---|---:|---:|---:|---:|")
-    for name in a.scenarios:
-        bench(os.path.join(ROOT, "scenarios", f"{name}.yaml"), a.repeat, name)
+    with tempfile.TemporaryDirectory() as tmp:
+        for name in a.scenarios:
+            scenario = os.path.join(ROOT, "scenarios", f"{name}.yaml")
+            if a.persons:
+                scenario = with_persons(scenario, tmp)
+            bench(scenario, a.repeat, name + (", with persons" if a.persons else ""))
 
 
 if __name__ == "__main__":

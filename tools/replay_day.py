@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """Replays one day of an ergopark SUMO run without ergopark: the day's own SUMO options
-(sumo_options.txt) with its commuters (demand.rou.xml: fixed routes and parking stops) added, in
+(sumo_options.txt) with its commuters (demand.rou.xml: fixed routes and parking stops, and with
+`plant.persons` each commuter's person, a personTrip by foot and bus from where and when its car parked) added, in
 libsumo, taking out at the same second each commuter that ergopark took out when it gave up searching
 (search_limit_s; the vehicle's `ergopark.gave_up_s` param). SUMO's outputs go to floor_*.xml beside
 the day's own. Prints the replay's wall time, SUMO's start to its close, in seconds. The floor of

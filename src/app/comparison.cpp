@@ -95,6 +95,33 @@ std::string change(double value, const SignalSummary& base) {
   return fmt::format("{:+.4g}", value - base.mean);
 }
 
+// What the incentive costs the commuters (door to door) beside what it buys the City (its congestion):
+// the trade-off a planner weighs first, where the plant measures it (SUMO).
+void trade_off(fmt::memory_buffer& md, const std::vector<PolicyOutcome>& outcomes, std::size_t from) {
+  static constexpr std::pair<const char*, const char*> kColumns[] = {
+      {"person_hours", "person-hours door to door"},   {"door_to_door_city_min", "to the City by car, min"},
+      {"door_to_door_suburbs_min", "park-and-ride, min"}, {"cbd_vehicle_km", "CBD vehicle-km"},
+      {"cbd_mean_speed_kmh", "CBD speed, km/h"},        {"cbd_halting", "CBD halting"},
+      {"denied_boardings", "denied boardings"},         {"energy_charged_kwh", "charged, kWh"}};
+  const auto out = std::back_inserter(md);
+  for (const auto& [metric, title] : kColumns)
+    if (!signal_index(outcomes.front().layout, std::string("metric.") + metric)) return;
+  fmt::format_to(out, "| policy |");
+  for (const auto& [metric, title] : kColumns) fmt::format_to(out, " {} |", title);
+  fmt::format_to(out, "\n|---|");
+  for (std::size_t i = 0; i < std::size(kColumns); ++i) fmt::format_to(out, "---:|");
+  fmt::format_to(out, "\n");
+  for (const PolicyOutcome& o : outcomes) {
+    fmt::format_to(out, "| {} |", o.name);
+    for (const auto& [metric, title] : kColumns)
+      fmt::format_to(out, " {:.4g} |", window_mean(o, *signal_index(o.layout, std::string("metric.") + metric), from));
+    fmt::format_to(out, "\n");
+  }
+  fmt::format_to(out, "\nThe trade-off, per step: person-hours door to door (in the car, then on foot, waiting and on "
+                      "the bus; without persons a trip ends at the car park) against the CBD's congestion. Door to door "
+                      "by where the commuters chose to park.\n\n");
+}
+
 }  // namespace
 
 std::string comparison_csv(const scenario::Scenario& s, const std::vector<PolicyOutcome>& outcomes, std::size_t from_step) {
@@ -127,7 +154,9 @@ std::string comparison_markdown(const scenario::Scenario& s, const std::vector<P
   if (!s.events.empty()) fmt::format_to(out, "; events at steps {}", fmt::join(s.events.steps, ", "));
   const bool city_regulated = s.city_control.reference.has_value();
   const bool priced = base.layout.priced_city();
-  fmt::format_to(out, ". Ranked by the RMS error of {}.\n\n",
+  fmt::format_to(out, ".\n\n");
+  trade_off(md, outcomes, from_step);
+  fmt::format_to(out, "Ranked by the RMS error of {}.\n\n",
                  city_regulated ? fmt::format("the {0}'s occupancy to its reference (the target of the policies that regulate the {0})", s.city)
                                 : std::string("the suburbs' occupancy to their references (their mean)"));
 

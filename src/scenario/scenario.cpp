@@ -324,6 +324,30 @@ std::optional<sumo::SumoSettings> parse_sumo(MapReader& pm, const std::filesyste
       for (std::string& problem : sumo::sumo_option_problems(s.sumo_options)) pm.report("sumo_options", std::move(problem));
     }
   }
+  s.persons = pm.boolean("persons", false).value_or(s.persons);
+  // bus_lines: {LINE: {period_s, capacity}}: the service a planner pairs with its incentives.
+  if (YAML::Node lines = pm.child("bus_lines", false); lines.IsDefined()) {
+    MapReader lm(d, lines, pm.key_path("bus_lines"));
+    for (const auto& entry : lm.node()) {
+      const std::string line = entry.first.Scalar();
+      if (std::find(s.network.bus_lines.begin(), s.network.bus_lines.end(), line) == s.network.bus_lines.end()) {
+        lm.child(line, false);
+        lm.report(line, fmt::format("expected a bus line of the network (layout.json bus_lines: {}), found '{}'",
+                                    fmt::join(s.network.bus_lines, ", "), line));
+        continue;
+      }
+      MapReader sm(d, lm.child(line, true), lm.key_path(line));
+      sumo::BusService& service = s.bus_lines[line];
+      service.period_s = sm.number("period_s", false);
+      if (service.period_s) sm.check("period_s", *service.period_s > 0.0, "a headway > 0 (seconds)", *service.period_s);
+      if (const auto capacity = sm.integer("capacity", false)) {
+        sm.check("capacity", *capacity >= 1, "a whole number of persons >= 1", static_cast<double>(*capacity));
+        service.capacity_persons = static_cast<int>(*capacity);
+      }
+      sm.finish();
+    }
+    lm.finish();
+  }
   if (pm.has("fixed_incentive")) {
     pm.child("fixed_incentive", false);
     pm.report("fixed_incentive", "a fixed incentive is a policy now, for every plant: "

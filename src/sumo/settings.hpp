@@ -31,6 +31,8 @@ struct NetworkLayout {
   std::vector<std::string> origins;                                // home edges
   std::vector<int> origin_lanes;                                   // lanes of each home edge (from the net)
   std::vector<std::string> cbd_edges;
+  std::vector<std::string> bus_stops;  // every location's (layout.json bus_stops), where persons wait
+  std::vector<std::string> bus_lines;  // the lines of the route files' buses
 };
 
 // How ergopark reaches SUMO: in-process libsumo (default) or libtraci.
@@ -38,6 +40,13 @@ struct Transport {
   bool traci = false;
   std::string binary = "sumo";         // with traci: sumo or sumo-gui
   std::optional<std::string> connect;  // host:port of a running `sumo --remote-port`
+};
+
+// A bus line's service as a scenario sets it (plant.bus_lines); what it leaves unset, the network's
+// route files say.
+struct BusService {
+  std::optional<double> period_s;          // between departures of the line's flows
+  std::optional<int> capacity_persons;     // of each of its buses (personCapacity)
 };
 
 struct SumoSettings {
@@ -60,6 +69,10 @@ struct SumoSettings {
   // A day that takes longer than this in wall time fails its run (--max-day-wall-s): a SUMO day can
   // crawl for hours (parking search in a gridlock) with nothing to show for it. None: no limit.
   std::optional<double> max_day_wall_s;
+  // Park-and-ride (README.md, "Persons"): every commuter is a SUMO person whose trip goes on from where
+  // its car parked, on foot and by bus, to its destination in the City. Off: a trip ends at the car park.
+  bool persons = false;
+  std::map<std::string, BusService> bus_lines;  // line -> its service, for the lines the scenario sets
 };
 
 // Parking capacities from a day on (events: a car park closes, a suburb adds spaces): every parking

@@ -8,10 +8,13 @@ namespace {
 // SUMO 1.15's HBEFA fuel consumption is in mg; petrol weighs about 745 g per litre.
 constexpr double kPetrolDensityMgPerLitre = 745e3;
 
-constexpr std::array<StepMetric, 15> kMetrics{{
+// A mean over a count, 0 when there is nothing to average.
+double per(double total, std::size_t count) { return count ? total / static_cast<double>(count) : 0.0; }
+
+constexpr std::array<StepMetric, 26> kMetrics{{
     {"vehicle_hours", [](const StepTotals& t) { return t.vehicle_s / 3600.0; }},
     {"time_loss_h", [](const StepTotals& t) { return t.time_loss_s / 3600.0; }},
-    {"mean_trip_min", [](const StepTotals& t) { return t.trips ? t.trip_s / static_cast<double>(t.trips) / 60.0 : 0.0; }},
+    {"mean_trip_min", [](const StepTotals& t) { return per(t.trip_s, t.trips) / 60.0; }},
     {"cbd_vehicle_km", [](const StepTotals& t) { return t.cbd_vehicle_m / 1000.0; }},
     {"cbd_mean_speed_kmh", [](const StepTotals& t) { return t.cbd_vehicle_s > 0.0 ? t.cbd_vehicle_m / t.cbd_vehicle_s * 3.6 : 0.0; }},
     {"cbd_halting", [](const StepTotals& t) { return t.cbd_halting_s / t.duration_s; }},
@@ -23,8 +26,19 @@ constexpr std::array<StepMetric, 15> kMetrics{{
     {"co2_kg", [](const StepTotals& t) { return t.co2_mg / 1e6; }},
     {"fuel_l", [](const StepTotals& t) { return t.fuel_mg / kPetrolDensityMgPerLitre; }},
     {"incentive_paid", [](const StepTotals& t) { return t.incentive_paid; }},
-    {"depart_delay_min",
-     [](const StepTotals& t) { return t.insertions ? t.depart_delay_s / static_cast<double>(t.insertions) / 60.0 : 0.0; }},
+    {"depart_delay_min", [](const StepTotals& t) { return per(t.depart_delay_s, t.insertions) / 60.0; }},
+    // Door to door: in the car (vehicle_hours) and, with persons, on foot and by bus after it parked.
+    {"person_hours", [](const StepTotals& t) { return (t.vehicle_s + t.walk_s + t.wait_s + t.ride_s) / 3600.0; }},
+    {"door_to_door_city_min", [](const StepTotals& t) { return per(t.door_to_door_s[0], t.arrivals[0]) / 60.0; }},
+    {"door_to_door_suburbs_min", [](const StepTotals& t) { return per(t.door_to_door_s[1], t.arrivals[1]) / 60.0; }},
+    {"walk_min", [](const StepTotals& t) { return per(t.walk_s, t.persons_set_off) / 60.0; }},
+    {"wait_min", [](const StepTotals& t) { return per(t.wait_s, t.persons_set_off) / 60.0; }},
+    {"bus_ride_min", [](const StepTotals& t) { return per(t.ride_s, t.persons_set_off) / 60.0; }},
+    {"bus_load_max", [](const StepTotals& t) { return t.bus_load_max; }},
+    {"bus_load_mean", [](const StepTotals& t) { return t.bus_s > 0.0 ? t.bus_person_s / t.bus_s : 0.0; }},
+    {"denied_boardings", [](const StepTotals& t) { return static_cast<double>(t.denied_boardings); }},
+    {"persons_not_arrived", [](const StepTotals& t) { return static_cast<double>(t.persons_not_arrived); }},
+    {"energy_charged_kwh", [](const StepTotals& t) { return t.energy_charged_wh / 1000.0; }},
 }};
 
 }  // namespace

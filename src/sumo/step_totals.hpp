@@ -21,6 +21,13 @@ struct StepTotals {
   double incentive_paid = 0.0;   // sum over suburbs of the incentive times the commuters who parked there
   double depart_delay_s = 0.0;   // waited for insertion, of the commuters counted in `insertions`
   std::size_t trips = 0, overflows = 0, failed = 0, teleports = 0, insertions = 0;
+  // Persons (onward_trips.hpp): on foot from their car park to their destination.
+  double walk_s = 0.0, wait_s = 0.0, ride_s = 0.0;  // person-seconds walking, waiting at bus stops, on buses
+  double door_to_door_s[2] = {0.0, 0.0};            // of the persons arrived, who chose the City / a suburb
+  std::size_t arrivals[2] = {0, 0};
+  std::size_t persons_set_off = 0, denied_boardings = 0, persons_not_arrived = 0;
+  double bus_s = 0.0, bus_person_s = 0.0, bus_load_max = 0.0;  // buses in service, persons aboard
+  double energy_charged_wh = 0.0;                               // by parked electric cars
 };
 
 struct StepMetric {

@@ -2,7 +2,9 @@
 
 #include "io/atomic_write.hpp"
 #include "loop/interrupt.hpp"
+#include "sumo/bus_service.hpp"
 #include "sumo/plant_factory.hpp"
+#include "sumo/xml_tags.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -10,9 +12,6 @@
 #include <stdlib.h>  // mkdtemp
 
 #include <utility>
-#include <fstream>
-#include <regex>
-#include <sstream>
 
 #include <algorithm>
 #include <cassert>
@@ -46,12 +45,14 @@ SumoPlant::SumoPlant(SumoSettings settings, std::vector<std::string> suburbs, st
     : settings_(std::move(settings)), locations_(std::move(suburbs)), classes_(std::move(classes)),
       class_changes_(std::move(class_changes)), capacity_changes_(std::move(capacity_changes)),
       capacities_(settings_.network.capacities), additional_files_(settings_.network.additional_files),
-      outputs_(std::move(outputs)) {
+      outputs_(std::move(outputs)),
+      traffic_(settings_.transport.traci ? make_libtraci_traffic(settings_.transport.binary, settings_.transport.connect)
+                                         : make_libsumo_traffic()),
+      onward_(*traffic_, settings_.persons, settings_.network.bus_stops) {
   locations_.push_back(std::move(city));
   for (std::size_t l = 0; l < locations_.size(); ++l)
     for (const auto& area : settings_.network.parking_areas.at(locations_[l])) area_location_[area] = l;
-  const Transport& t = settings_.transport;
-  traffic_ = t.traci ? make_libtraci_traffic(t.binary, t.connect) : make_libsumo_traffic();
+  if (!settings_.bus_lines.empty()) apply_bus_service();
 }
 
 SumoPlant::~SumoPlant() {
@@ -67,39 +68,45 @@ SumoPlant::~SumoPlant() {
 
 void SumoPlant::apply_capacities(const CapacitiesFrom& change) {
   // Kept with the day's outputs when there are any (sumo_options.txt names it, to replay the day).
-  std::filesystem::path directory;
-  if (outputs_) {
-    directory = day_directory(change.step);
-    std::filesystem::create_directories(directory);
-  } else if (!scratch_) {
-    std::string pattern = (std::filesystem::temp_directory_path() / "ergopark-capacities-XXXXXX").string();
-    if (!::mkdtemp(pattern.data())) throw std::runtime_error("cannot create a private directory for " + pattern);
-    scratch_ = pattern;
-  }
-  if (!outputs_) directory = *scratch_;
+  const std::filesystem::path directory = outputs_ ? day_directory(change.step) : scratch_directory();
+  std::filesystem::create_directories(directory);
   // The parking file with each area's roadsideCapacity replaced; everything else as the network has it.
-  std::ifstream in(settings_.network.parking_file, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string xml = text.str();
-  static const std::regex element(R"re(<parkingArea\b[^>]*>)re");
-  static const std::regex id(R"re(\bid="([^"]*)")re"), capacity(R"re(\broadsideCapacity="[^"]*")re");
-  std::string rewritten;
-  auto last = xml.cbegin();
-  for (std::sregex_iterator it(xml.begin(), xml.end(), element), end; it != end; ++it) {
-    std::string tag = it->str();
-    std::smatch match;
-    if (std::regex_search(tag, match, id) && change.capacities.count(match[1].str()))
-      tag = std::regex_replace(tag, capacity, fmt::format("roadsideCapacity=\"{}\"", change.capacities.at(match[1].str())));
-    rewritten.append(last, (*it)[0].first).append(tag);
-    last = (*it)[0].second;
-  }
-  rewritten.append(last, xml.cend());
+  const std::string rewritten = edit_tags(read_text(settings_.network.parking_file), "parkingArea", [&change](std::string tag) {
+    const auto spaces = change.capacities.find(attribute_of(tag, "id"));
+    return spaces == change.capacities.end() ? tag : with_attribute(tag, "roadsideCapacity", std::to_string(spaces->second));
+  });
   const std::filesystem::path file = directory / fmt::format("parking-from-day{}.add.xml", change.step);
   io::write_atomically(file, rewritten);
   additional_files_ = settings_.network.additional_files;
   std::replace(additional_files_.begin(), additional_files_.end(), settings_.network.parking_file, file);
   for (const auto& [area, spaces] : change.capacities) capacities_[area] = spaces;
+}
+
+std::filesystem::path SumoPlant::scratch_directory() {
+  if (!scratch_) {
+    std::string pattern = (std::filesystem::temp_directory_path() / "ergopark-plant-XXXXXX").string();
+    if (!::mkdtemp(pattern.data())) throw std::runtime_error("cannot create a private directory for " + pattern);
+    scratch_ = pattern;
+  }
+  return *scratch_;
+}
+
+void SumoPlant::apply_bus_service() {
+  std::string vehicle_types;
+  for (const auto& file : settings_.network.additional_files) vehicle_types += read_text(file);
+  // Kept beside the run's outputs when there are any (sumo_options.txt names it, to replay a day).
+  const std::filesystem::path directory = outputs_ ? *outputs_ : scratch_directory();
+  std::filesystem::create_directories(directory);
+  for (auto& file : settings_.network.route_files) {
+    const std::string xml = read_text(file);
+    std::map<std::string, BusService> here;  // the lines this file runs
+    for (const auto& [line, service] : settings_.bus_lines)
+      if (xml.find("line=\"" + line + "\"") != std::string::npos) here[line] = service;
+    if (here.empty()) continue;
+    const std::filesystem::path rewritten = directory / ("bus-service-" + file.filename().string());
+    io::write_atomically(rewritten, with_bus_service(xml, vehicle_types, here));
+    file = rewritten;
+  }
 }
 
 std::filesystem::path SumoPlant::day_directory(std::size_t day) const {
@@ -115,8 +122,20 @@ double SumoPlant::added_s(const Commuter& c) const {
 void SumoPlant::write_demand(std::size_t day) const {
   fmt::memory_buffer xml;
   fmt::format_to(std::back_inserter(xml), "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<routes>\n");
+  // Persons set off from where their car parked, routed by SUMO as the plant had them routed; written
+  // among the vehicles in order of departure, as SUMO reads a route file.
+  const auto& persons = onward_.set_off();
+  auto person = persons.begin();
+  const auto persons_until = [&](double time_s) {
+    for (; person != persons.end() && person->time_s <= time_s; ++person)
+      fmt::format_to(std::back_inserter(xml),
+                     "    <person id=\"{}\" depart=\"{}\" departPos=\"{}\">\n"
+                     "        <personTrip from=\"{}\" to=\"{}\" modes=\"public\"/>\n    </person>\n",
+                     person->person, person->time_s, person->from.pos_m, person->from.edge, person->to_edge);
+  };
   for (const Commuter& c : commuters_) {
     if (c.vehicle.empty()) continue;
+    persons_until(added_s(c));
     const std::string type = settings_.vehicle_types.at(classes_[population_->class_of_driver(c.driver)].name);
     fmt::format_to(std::back_inserter(xml),
                    "    <vehicle id=\"{}\" type=\"{}\" depart=\"{}\" departLane=\"best\" departSpeed=\"max\">\n"
@@ -129,6 +148,7 @@ void SumoPlant::write_demand(std::size_t day) const {
       fmt::format_to(std::back_inserter(xml), "        <param key=\"ergopark.gave_up_s\" value=\"{}\"/>\n", c.gave_up_s);
     fmt::format_to(std::back_inserter(xml), "    </vehicle>\n");
   }
+  persons_until(settings_.day_end_s);
   fmt::format_to(std::back_inserter(xml), "</routes>\n");
   io::write_atomically(day_directory(day) / "demand.rou.xml", std::string_view(xml.data(), xml.size()));
 }
@@ -187,6 +207,7 @@ void SumoPlant::start_run(std::uint64_t run, random::Rng& rng) {
   homes_.resize(population_->num_drivers());
   for (auto& home : homes_) home = static_cast<std::size_t>(rng() % settings_.network.origins.size());
   sumo_seed_ = rng() >> 34;
+  onward_.start_run(settings_.network.cbd_edges, homes_.size(), rng);
   if (settings_.time_scale == TimeScale::within_day) begin_day(0, rng);
 }
 
@@ -209,6 +230,7 @@ void SumoPlant::begin_day(std::size_t day, random::Rng& rng) {
   change_classes(day);
   traffic_->begin(day_options(day, sumo_seed_ + day));
   publish_outputs();  // the begin closed the previous day's
+  onward_.begin_day();
   if (area_edge_.empty())
     for (const auto& [area, location] : area_location_) area_edge_[area] = traffic_->parking_area_edge(area);
   route_ids_.clear();  // routes live in one simulation; their edges are kept for the run
@@ -288,6 +310,7 @@ void SumoPlant::observe(double dt, StepTotals& totals) {
       if (c.reached_target_s >= 0.0) totals.search_s += now - c.reached_target_s;
     }
     if (const auto l = area_location_.find(area); l != area_location_.end()) totals.paid_for[l->second] += 1.0;
+    onward_.parked(c.driver, v, now, c.depart_s, c.chosen_location + 1 == locations_.size(), totals);
   }
   for (const std::string& v : traffic_->arrived()) {
     const auto it = vehicle_index_.find(v);
@@ -330,6 +353,7 @@ void SumoPlant::observe(double dt, StepTotals& totals) {
     totals.cbd_vehicle_s += load.vehicles * dt;
     totals.cbd_halting_s += load.halting * dt;
   }
+  onward_.observe(now, dt, totals);
 }
 
 void SumoPlant::give_up(Commuter& c, double now, StepTotals& totals) {
@@ -355,8 +379,11 @@ void SumoPlant::advance_until(double end_s, std::size_t k, std::span<const doubl
     }
     traffic_->step();
     observe(dt, totals);
-    // A day ends early once every commuter has parked (or given up): nothing left to measure.
-    if (settings_.time_scale == TimeScale::day_to_day && next_departure_ == commuters_.size() && en_route_.empty()) break;
+    // A day ends early once every commuter has parked (or given up) and reached its destination:
+    // nothing left to measure.
+    if (settings_.time_scale == TimeScale::day_to_day && next_departure_ == commuters_.size() && en_route_.empty() &&
+        !onward_.travelling())
+      break;
   }
 }
 
@@ -394,6 +421,7 @@ void SumoPlant::finish_step(std::span<const double> offer, StepTotals& totals, c
     write_demand(day_);
     closing_outputs_ = day_directory(day_);
   }
+  onward_.finish_step(day_over, totals);
   for (const auto& [area, location] : area_location_) out.occupancy[location] += traffic_->parked(area);
   std::copy(totals.choices.begin(), totals.choices.end(), out.choices.begin());
   // Incentives are paid at the suburbs; the City's fee (offer[M]) is charged, not paid.

@@ -16,6 +16,7 @@
 // Metrics (per step: the day, or the period), defined in README.md "Congestion metrics".
 #include "choice/population.hpp"
 #include "loop/plant.hpp"
+#include "sumo/onward_trips.hpp"
 #include "sumo/settings.hpp"
 #include "sumo/step_totals.hpp"
 #include "sumo/traffic.hpp"
@@ -99,9 +100,12 @@ class SumoPlant final : public loop::Plant {
   std::vector<std::filesystem::path> additional_files_;   // in force today
   std::optional<std::filesystem::path> scratch_;          // a private directory for rewritten files
   void apply_capacities(const CapacitiesFrom& change);
+  void apply_bus_service();                // the scenario's bus_lines into the route files, once per plant
+  std::filesystem::path scratch_directory();  // private, removed with the plant
   std::optional<random::Rng> taste_rng_;  // the run's taste draws, replayed when classes change
   std::optional<std::filesystem::path> outputs_;
   std::unique_ptr<Traffic> traffic_;
+  OnwardTrips onward_;  // from the car park on: persons, buses, charging
   std::optional<choice::Population> population_;
   std::vector<double> initial_probabilities_;
   std::vector<std::size_t> homes_;  // per driver

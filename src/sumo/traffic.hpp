@@ -22,6 +22,18 @@ struct EdgeLoad {
   int halting = 0;            // slower than 0.1 m/s
 };
 
+// A place on the network: an edge and a position along it (m).
+struct Place {
+  std::string edge;
+  double pos_m = 0.0;
+};
+
+// A bus in service now: who rides it, and the bus stop it stands at ("" between stops).
+struct BusState {
+  int persons = 0;
+  std::string at_stop;
+};
+
 class Traffic {
  public:
   virtual ~Traffic() = default;
@@ -57,6 +69,22 @@ class Traffic {
   virtual int capacity(const std::string& parking_area) = 0;
   virtual std::string parking_area_edge(const std::string& parking_area) = 0;
   virtual EdgeLoad edge_load(const std::string& edge) = 0;
+
+  // Persons, the buses they ride and the batteries of electric cars (park-and-ride, park-and-charge).
+  // Where a parked car stands (SUMO keeps a parked car off its lane: its position, mapped back to the road).
+  virtual Place parked_place(const std::string& vehicle) = 0;
+  // A person appears now at `from` and goes to the middle of `to_edge` on foot and by public transport,
+  // the stages SUMO's intermodal router finds (walking only where that is quicker). Throws SumoError
+  // when it finds none.
+  virtual void add_person_trip(const std::string& person, const Place& from, const std::string& to_edge) = 0;
+  virtual std::vector<std::string> persons_arrived() = 0;  // this step
+  virtual int waiting_at(const std::string& bus_stop) = 0;  // persons waiting there now
+  virtual std::vector<std::string> departed() = 0;          // vehicles inserted this step
+  virtual std::string line(const std::string& vehicle) = 0;  // its public transport line, "" for none
+  virtual int person_capacity(const std::string& vehicle) = 0;
+  virtual BusState bus_state(const std::string& bus) = 0;
+  virtual bool has_battery(const std::string& vehicle) = 0;  // SUMO's battery device
+  virtual double battery_wh(const std::string& vehicle) = 0;  // its charge now
 };
 
 // SUMO inside this process. libsumo holds one simulation per process: make one at a time.

@@ -198,6 +198,61 @@ class ApiTraffic : public Traffic {
     });
   }
 
+  Place parked_place(const std::string& vehicle) override {
+    return guarded("vehicle", [&] {
+      const libsumo::TraCIPosition xy = SUMO_API::Vehicle::getPosition(vehicle);
+      const libsumo::TraCIRoadPosition road = SUMO_API::Simulation::convertRoad(xy.x, xy.y, false, "ignoring");
+      return Place{road.edgeID, road.pos};
+    });
+  }
+  void add_person_trip(const std::string& person, const Place& from, const std::string& to_edge) override {
+    guarded("person", [&] {
+      const auto stages = SUMO_API::Simulation::findIntermodalRoute(from.edge, to_edge, "public", SUMO_API::Simulation::getTime(),
+                                                                    0, -1.0, -1.0, from.pos_m);
+      if (stages.empty()) throw std::runtime_error("no way on foot or by bus from edge '" + from.edge + "' to '" + to_edge + "'");
+      SUMO_API::Person::add(person, from.edge, from.pos_m);
+      // Walks and rides appended as such (SUMO 1.15's router gives a ride's arrivalPos as its length,
+      // which the next walk would start from); a ride ends at its stop, a walk where the router said.
+      for (const auto& s : stages) {
+        if (s.type == libsumo::STAGE_DRIVING) SUMO_API::Person::appendDrivingStage(person, s.edges.back(), s.line, s.destStop);
+        else SUMO_API::Person::appendWalkingStage(person, s.edges, s.arrivalPos, -1.0, -1.0, s.destStop);
+      }
+    });
+  }
+  std::vector<std::string> persons_arrived() override {
+    return guarded("events", [] { return SUMO_API::Simulation::getArrivedPersonIDList(); });
+  }
+  int waiting_at(const std::string& bus_stop) override {
+    return guarded("bus stop", [&] { return SUMO_API::BusStop::getPersonCount(bus_stop); });
+  }
+  std::vector<std::string> departed() override {
+    return guarded("events", [] { return SUMO_API::Simulation::getDepartedIDList(); });
+  }
+  std::string line(const std::string& vehicle) override {
+    return guarded("vehicle", [&] { return SUMO_API::Vehicle::getLine(vehicle); });
+  }
+  int person_capacity(const std::string& vehicle) override {
+    return guarded("vehicle", [&] { return SUMO_API::VehicleType::getPersonCapacity(SUMO_API::Vehicle::getTypeID(vehicle)); });
+  }
+  BusState bus_state(const std::string& bus) override {
+    return guarded("vehicle", [&] {
+      BusState state{SUMO_API::Vehicle::getPersonNumber(bus), ""};
+      // getStopState is 1 (stopped) + 2 x the stop's flags: at a bus stop, 2 x STOP_BUS_STOP (checked in 1.15).
+      if (SUMO_API::Vehicle::getStopState(bus) & (2 * libsumo::STOP_BUS_STOP)) state.at_stop = SUMO_API::Vehicle::getStops(bus, 1).front().stoppingPlaceID;
+      return state;
+    });
+  }
+  bool has_battery(const std::string& vehicle) override {
+    return guarded("vehicle", [&] {
+      return SUMO_API::VehicleType::getParameter(SUMO_API::Vehicle::getTypeID(vehicle), "has.battery.device") == "true";
+    });
+  }
+  double battery_wh(const std::string& vehicle) override {
+    return guarded("vehicle", [&] {
+      return std::stod(SUMO_API::Vehicle::getParameter(vehicle, "device.battery.actualBatteryCapacity"));
+    });
+  }
+
  private:
   template <class F>
   auto guarded(const char* what, F&& f) -> decltype(f()) {

@@ -4,14 +4,18 @@
 #include "scenario/scenario.hpp"
 #include "support/test_support.hpp"
 #include "sumo/sumo_plant.hpp"
+#include "sumo/traffic.hpp"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <libsumo/libsumo.h>
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <regex>
+#include <cmath>
 #include <set>
 
 namespace ergopark {
@@ -40,16 +44,18 @@ struct Day {
   std::span<double> occupancy, choices, metrics;
 };
 
-sumo::SumoSettings with_search_limit(sumo::SumoSettings settings, std::optional<double> limit_s) {
-  settings.search_limit_s = limit_s;
+using SettingsEdit = std::function<void(sumo::SumoSettings&)>;
+
+sumo::SumoSettings edited(sumo::SumoSettings settings, const SettingsEdit& edit) {
+  if (edit) edit(settings);
   return settings;
 }
 
 class SmallPlant : public ::testing::Test {
  protected:
-  explicit SmallPlant(std::optional<double> search_limit_s = std::nullopt)
+  explicit SmallPlant(const SettingsEdit& edit = {})
       : s(small()), layout(s.signal_layout(sumo::metric_names())),
-        plant(with_search_limit(*s.sumo, search_limit_s), s.suburb_names(), s.city, s.classes, out) {}
+        plant(edited(*s.sumo, edit), s.suburb_names(), s.city, s.classes, out) {}
 
   Day run_day(std::size_t k, std::vector<double> incentive) {
     Day d{std::vector<double>(layout.size(), 0.0), {}, {}, {}};
@@ -119,7 +125,7 @@ TEST_F(SmallPlant, FullCbdMakesDriversSearchAndRealisedDiffersFromIntended) {
 class SmallPlantWithSearchLimit : public SmallPlant {
  protected:
   static constexpr double kLimitS = 300.0;
-  SmallPlantWithSearchLimit() : SmallPlant(kLimitS) {}
+  SmallPlantWithSearchLimit() : SmallPlant([](sumo::SumoSettings& settings) { settings.search_limit_s = kLimitS; }) {}
 };
 
 TEST_F(SmallPlantWithSearchLimit, DriversWhoSearchTooLongLeaveAndCountAsFailed) {
@@ -142,6 +148,136 @@ TEST_F(SmallPlantWithSearchLimit, DriversWhoSearchTooLongLeaveAndCountAsFailed) 
   // Nobody searched longer than the limit: without it, cars cruise until the day ends (~1 h each).
   EXPECT_LE(metric(day, "search_time_h"), (metric(day, "failed_parkings") + metric(day, "overflows")) * kLimitS / 3600.0);
   EXPECT_GT(metric(day, "search_time_h"), 0.0);
+}
+
+// One park-and-ride trip through the door to SUMO, against a hand computation from networks/small's
+// lane lengths and buses.rou.xml's timetable. Walkers without interaction and at exactly SUMO's default
+// 1.39 m/s (no speed deviation), so that a walk takes its length over that speed.
+TEST(PersonTrip, ParkAndRideFollowsWalkingDistancesAndTheTimetable) {
+  const fs::path net = test_support::source_path("networks/small");
+  auto traffic = sumo::make_libsumo_traffic();
+  traffic->begin({"-n", (net / "small.net.xml").string(), "-a",
+                  (net / "../vtypes.add.xml").string() + "," + (net / "parking.add.xml").string(), "-r",
+                  (net / "buses.rou.xml").string(), "--pedestrian.model", "nonInteracting", "--default.speeddev", "0",
+                  "--no-step-log", "true", "--no-warnings", "true"});
+  traffic->add_route("home_to_s1", traffic->route("hwb_hwa", "s1ol0a_s1ol0b"));
+  traffic->add_parking_vehicle("car", "home_to_s1", "commuter_electric", "pa_s1", 36000.0);
+  constexpr double kWalk = 1.39;
+  double parked_s = -1.0, at_stop_s = -1.0, bus_in_city_s = -1.0, arrived_s = -1.0;
+  sumo::Place place;
+  std::string bus;
+  int aboard = 0;  // the most persons on that bus on its way
+  for (int step = 0; step < 3600 && arrived_s < 0.0; ++step) {
+    traffic->step();
+    const double now = traffic->time_s();
+    for (const std::string& v : traffic->departed())
+      if (traffic->line(v) == "L12") bus = v;  // the line's latest bus
+    if (parked_s < 0.0 && !traffic->parking_started().empty()) {
+      parked_s = now;
+      place = traffic->parked_place("car");
+      EXPECT_EQ(place.edge, "s1ol0a_s1ol0b");
+      EXPECT_EQ(traffic->parked("pa_s1"), 1);  // the car holds its space while its driver rides on
+      traffic->add_person_trip("commuter", place, "cC2_cC3");
+    }
+    if (at_stop_s < 0.0 && parked_s >= 0.0 && traffic->waiting_at("bs_s1_in") == 1) at_stop_s = now;
+    if (bus_in_city_s < 0.0 && at_stop_s >= 0.0) {
+      const sumo::BusState state = traffic->bus_state(bus);
+      if (state.at_stop == "bs_cbd_eb") bus_in_city_s = now;  // and the commuter got off
+      else aboard = std::max(aboard, state.persons);
+    }
+    for (const std::string& p : traffic->persons_arrived())
+      if (p == "commuter") arrived_s = now;
+  }
+  ASSERT_GE(arrived_s, 0.0);
+  EXPECT_EQ(aboard, 1);
+  EXPECT_EQ(traffic->parked("pa_s1"), 1);
+  // To the bus stop: the rest of the car park's lane (500 m), s1ol0b_s1i (148.48 m), to the middle of
+  // bs_s1_in on s1i_hwm (22.5 m). Tolerance 5 s: SUMO's walk counts whole steps and the junctions.
+  EXPECT_NEAR(at_stop_s - parked_s, (500.0 - place.pos_m + 148.48 + 22.5) / kWalk, 5.0);
+  // The bus: flow bus_L12 departs every 600 s from 0 and leaves bs_s1_in at 149 s into its run at the
+  // earliest, reaching bs_cbd_eb (until 358 s, a dwell of 20 s) at 338 s; the commuter takes the first
+  // that leaves after it arrived. In traffic a bus runs up to 90 s behind its timetable (at most that late).
+  const double run_start_s = std::ceil((at_stop_s - 149.0) / 600.0) * 600.0;
+  EXPECT_EQ(bus, fmt::format("bus_L12.{}", static_cast<int>(run_start_s / 600.0)));
+  EXPECT_GE(bus_in_city_s, run_start_s + 338.0);
+  EXPECT_LE(bus_in_city_s, run_start_s + 338.0 + 90.0);
+  // From bs_cbd_eb (ends 164.2 m along cB1_cC1, 179.2 m long) over cC1_cC2 (179.2 m) to the middle of
+  // cC2_cC3 (89.6 m); the person gets off when the bus has stopped. Tolerance 5 s, as above.
+  EXPECT_NEAR(arrived_s - bus_in_city_s, (179.2 - 164.2 + 179.2 + 89.6) / kWalk, 5.0);
+  traffic->end();
+}
+
+// Park-and-ride: commuters go on from their car park on foot and by bus (the day long enough for the
+// last of them, who park about an hour into it, to ride in).
+void with_persons(sumo::SumoSettings& settings) {
+  settings.persons = true;
+  settings.day_end_s = 7200.0;
+}
+
+class SmallPlantWithPersons : public SmallPlant {
+ protected:
+  SmallPlantWithPersons() : SmallPlant(with_persons) {}
+};
+
+TEST_F(SmallPlantWithPersons, EveryCommuterWhoParkedArrivesAndTheTimesAddUp) {
+  plant.start_run(0, rng);
+  // Uncongested: small.yaml's feedforward incentives, at which every location has room (111 to the City
+  // for its 150 spaces in this run; 4.5 and 5.5 send ~200 there, 5.5 and 6.5 nobody).
+  const Day day = run_day(1, {5.1, 6.0});
+  ASSERT_GT(day.occupancy.back(), 50.0);
+  const double city = day.choices[layout.num_locations() - 1] + day.choices[2 * layout.num_locations() - 1];
+  const double drivers = static_cast<double>(s.num_drivers());
+  ASSERT_EQ(metric(day, "failed_parkings"), 0.0);
+  EXPECT_EQ(metric(day, "persons_not_arrived"), 0.0);
+  // Door to door is the car's part (vehicle_hours) plus walking, waiting and riding; summed per person
+  // it is person_hours. Tolerance 2 s per commuter: each is counted in whole steps from the step of its
+  // departure to that of its arrival.
+  const double door_to_door_s =
+      60.0 * (metric(day, "door_to_door_city_min") * city + metric(day, "door_to_door_suburbs_min") * (drivers - city));
+  EXPECT_NEAR(metric(day, "person_hours") * 3600.0, door_to_door_s, 2.0 * drivers);
+  const double on_foot_h = (metric(day, "walk_min") + metric(day, "wait_min") + metric(day, "bus_ride_min")) * drivers / 60.0;
+  EXPECT_NEAR(metric(day, "person_hours"), metric(day, "vehicle_hours") + on_foot_h, 1e-6 * metric(day, "person_hours"));
+  // Plausible: walking at 1.39 m/s, buses every 600 s. A suburb's car park is 490 m long and its bus
+  // stop 150-700 m on, the CBD stop to a CBD edge's middle 0.1-1 km on foot: a park-and-ride commuter
+  // walks at least 4 min; waits at most a headway, 5 min on average, when nobody is left behind; rides
+  // 3-5 min (the timetable's 189 s plus traffic). Driving to the City and walking from a City car park
+  // is quicker than all that.
+  EXPECT_EQ(metric(day, "denied_boardings"), 0.0);
+  EXPECT_LE(metric(day, "bus_load_max"), 70.0);
+  EXPECT_GT(metric(day, "bus_load_max"), 0.0);
+  EXPECT_GT(metric(day, "walk_min") * drivers, 4.0 * (drivers - city));
+  EXPECT_LT(metric(day, "wait_min") * drivers, 10.0 * (drivers - city));
+  EXPECT_GT(metric(day, "bus_ride_min") * drivers, 3.0 * (drivers - city));
+  EXPECT_LT(metric(day, "bus_ride_min") * drivers, 6.0 * (drivers - city));
+  EXPECT_GT(metric(day, "door_to_door_suburbs_min"), metric(day, "door_to_door_city_min"));
+  // Electric cars charge at the suburbs' 22 kW stations for the rest of the day.
+  EXPECT_GT(metric(day, "energy_charged_kwh"), 0.0);
+}
+
+TEST_F(SmallPlant, WithoutPersonsATripEndsAtTheCarPark) {
+  plant.start_run(0, rng);
+  const Day day = run_day(1, {4.5, 5.5});
+  EXPECT_EQ(metric(day, "person_hours"), metric(day, "vehicle_hours"));
+  for (const char* name : {"walk_min", "wait_min", "bus_ride_min", "bus_load_max", "denied_boardings", "door_to_door_city_min"})
+    EXPECT_EQ(metric(day, name), 0.0) << name;
+}
+
+class SmallPlantWithShortBuses : public SmallPlant {
+ protected:
+  SmallPlantWithShortBuses()
+      : SmallPlant([](sumo::SumoSettings& settings) {
+          with_persons(settings);
+          for (const char* line : {"L12", "L21"}) settings.bus_lines[line].capacity_persons = 10;
+        }) {}
+};
+
+TEST_F(SmallPlantWithShortBuses, FullBusesLeavePeopleAtTheStop) {
+  plant.start_run(0, rng);
+  const Day day = run_day(1, {5.1, 6.0});  // as above, where 70-person buses left nobody behind
+  EXPECT_EQ(metric(day, "bus_load_max"), 10.0);
+  EXPECT_GT(metric(day, "denied_boardings"), 50.0);
+  // Left behind, they wait for later buses: longer than with 70 persons a bus (3.2 min a person there).
+  EXPECT_GT(metric(day, "wait_min"), 6.0);
 }
 
 // The closed loop over days: suburban occupancy near the references on average. Tolerance: 25 % of

@@ -376,6 +376,25 @@ TEST(ScenarioForms, SumoSearchLimit) {
   expect_one_problem(small_sumo("  search_limit_s: 0\n"), "plant.search_limit_s", 10, "a duration > 0");
 }
 
+TEST(ScenarioForms, SumoPersonsAndBusLines) {
+  const Scenario plain = parse_scenario(small_sumo(""), "test.yaml");
+  EXPECT_FALSE(plain.sumo->persons);
+  EXPECT_TRUE(plain.sumo->bus_lines.empty());
+  const Scenario s = parse_scenario(small_sumo("  persons: true\n  bus_lines: {L12: {period_s: 300, capacity: 10}, L21: {capacity: 40}}\n"),
+                                    "test.yaml");
+  EXPECT_TRUE(s.sumo->persons);
+  ASSERT_EQ(s.sumo->bus_lines.size(), 2U);
+  EXPECT_EQ(*s.sumo->bus_lines.at("L12").period_s, 300.0);
+  EXPECT_EQ(*s.sumo->bus_lines.at("L12").capacity_persons, 10);
+  EXPECT_FALSE(s.sumo->bus_lines.at("L21").period_s.has_value());
+  EXPECT_EQ(s.sumo->network.bus_stops.size(), 6U);  // layout.json's, where persons wait
+  expect_one_problem(small_sumo("  bus_lines: {L99: {capacity: 10}}\n"), "plant.bus_lines.L99", 10,
+                     "expected a bus line of the network (layout.json bus_lines: L12, L21), found 'L99'");
+  expect_one_problem(small_sumo("  bus_lines: {L12: {capacity: 0}}\n"), "plant.bus_lines.L12.capacity", 10,
+                     "a whole number of persons >= 1");
+  expect_one_problem(small_sumo("  bus_lines: {L12: {headway: 300}}\n"), "plant.bus_lines.L12.headway", 10, "unknown");
+}
+
 TEST(ScenarioForms, UnknownPlantType) {
   expect_one_problem(edited("city: city\n", "city: city\nplant: {type: magic}\n"), "plant.type", 3,
                      "found 'magic'");
