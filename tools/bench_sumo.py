@@ -101,7 +101,8 @@ def scaled_scenario(path, commuters, directory, same_load=False):
 def with_persons(path, directory):
     """A copy of the scenario with persons on (its network by absolute path)."""
     text = open(path).read()
-    network = os.path.join(ROOT, "networks", network_of(path))
+    network = re.search(r"^  network: (\S+)$", text, flags=re.M).group(1)
+    network = os.path.normpath(os.path.join(os.path.dirname(path), network))
     text = re.sub(r"^  network: \S+$", f"  network: {network}\n  persons: true", text, flags=re.M)
     out = os.path.join(directory, "persons_" + os.path.basename(path))
     open(out, "w").write(text)
@@ -178,7 +179,9 @@ def main():
         with tempfile.TemporaryDirectory() as tmp:
             for n in a.commuters:
                 scenario = scaled_scenario(os.path.join(ROOT, "scenarios", f"{a.scenarios[0]}.yaml"), n, tmp, a.same_load)
-                rate = ", same load" if a.same_load else ""
+                if a.persons:
+                    scenario = with_persons(scenario, tmp)
+                rate = (", same load" if a.same_load else "") + (", with persons" if a.persons else "")
                 bench_one_day(scenario, a.repeat, f"{a.scenarios[0]}, {n} commuters{rate}, one day")
         return
     print("| scenario | ergopark, per day | SUMO alone (floor), per day | ratio | ergopark start-up |")

@@ -33,6 +33,7 @@ void OnwardTrips::parked(std::size_t driver, const std::string& vehicle, double 
 }
 
 void OnwardTrips::observe(double now, double dt, StepTotals& totals) {
+  if (!persons_on_ && charging_.empty()) return;
   const std::vector<std::string> left = traffic_.arrived();
   if (!charging_.empty())  // a car that left its car park charges no more
     std::erase_if(charging_, [&left](const Charging& c) { return std::find(left.begin(), left.end(), c.vehicle) != left.end(); });

@@ -236,6 +236,11 @@ endforeach()
 # check warns (exit 0) when the peak's departures outrun what the home edges insert; small.yaml's do not.
 ergopark_cli_test(check_saturated_homes "-DARGS=check|${PROJECT_SOURCE_DIR}/tests/data/saturated_homes.yaml" -DEXPECT_EXIT=0
                   "-DSTDERR_REGEX=the homes cannot absorb the peak's departures: 36000 commuters/h at the peak over 24 home edges is 1500/h per home")
+# Persons: the bundled scenario is valid; a bus line the network does not run is named (exit 2).
+ergopark_cli_test(check_small_persons "-DARGS=check|${PROJECT_SOURCE_DIR}/scenarios/small-persons.yaml" -DEXPECT_EXIT=0
+                  "-DSTDOUT_REGEX=is valid: 300 drivers" -DSTDERR_LINES=0)
+ergopark_cli_test(check_unknown_bus_line "-DARGS=check|${ERGOPARK_BAD}/unknown_bus_line.yaml" -DEXPECT_EXIT=2 -DSTDERR_LINES=1
+                  "-DSTDERR_REGEX=^error: .*unknown_bus_line.yaml:9:10: plant\\.bus_lines\\.L99: expected a bus line of the network \\(layout.json bus_lines: L12, L21\\), found 'L99'")
 ergopark_cli_test(check_small_homes "-DARGS=check|${PROJECT_SOURCE_DIR}/scenarios/small.yaml" -DEXPECT_EXIT=0
                   "-DSTDOUT_REGEX=is valid: 300 drivers" -DSTDERR_LINES=0)
 # A network whose rerouters send searchers to areas of no location (small's, with suburb2 left out of
