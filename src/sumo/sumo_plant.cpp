@@ -181,6 +181,10 @@ std::vector<std::string> SumoPlant::day_options(std::size_t day, std::uint64_t s
   } else {
     options.insert(options.end(), {"--no-warnings", "true"});
   }
+  // The bundled networks have no sidewalks: SUMO's default (striping) walkers share the car lanes, where
+  // on city crowds bound for the bus stops jammed and cars ran into them. Walkers that do not interact
+  // take their edges' length at their own speed, which is what door-to-door times need.
+  if (settings_.persons) options.insert(options.end(), {"--pedestrian.model", "nonInteracting"});
   options.insert(options.end(), settings_.sumo_options.begin(), settings_.sumo_options.end());
   if (outputs_) {
     // The options of the day, one per line, with the outputs' final names: with demand.rou.xml added
