@@ -16,6 +16,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <regex>
 #include <sstream>
@@ -67,7 +68,14 @@ TEST(SumoCompare, IncentivesMoveCommutersOutOfTheCbd) {
   EXPECT_LT(table.at("controlled").at("occupancy.city"), table.at("none").at("occupancy.city"));
   EXPECT_LT(table.at("fixed").at("occupancy.city"), table.at("none").at("occupancy.city"));
   EXPECT_LT(table.at("fixed").at("metric.search_time_h"), table.at("none").at("metric.search_time_h"));
-  EXPECT_TRUE(fs::exists(out / "comparison.md"));
+  // comparison.md leads with the trade-off: person-hours door to door beside the CBD's congestion.
+  std::ifstream md_file(out / "comparison.md");
+  const std::string md((std::istreambuf_iterator<char>(md_file)), std::istreambuf_iterator<char>());
+  const std::size_t trade_off = md.find("| policy | person-hours door to door |"), ranking = md.find("Ranked by");
+  ASSERT_NE(trade_off, std::string::npos);
+  EXPECT_LT(trade_off, ranking);
+  EXPECT_NE(md.find("CBD vehicle-km"), std::string::npos);
+  EXPECT_GT(table.at("none").at("metric.person_hours"), 0.0);
   for (const char* policy : {"none", "controlled", "fixed"}) EXPECT_TRUE(fs::exists(out / policy / "stats.csv"));
 }
 
