@@ -40,7 +40,8 @@ foreach(source IN ITEMS
         unit/city_policy_test.cpp
         unit/diagnose_statistics_test.cpp
         unit/diagnose_test.cpp
-        unit/parking_search_test.cpp)
+        unit/parking_search_test.cpp
+        unit/bus_service_test.cpp)
   ergopark_add_gtest(${source} unit)
 endforeach()
 
