@@ -313,7 +313,9 @@ void SumoPlant::depart(Commuter& c, std::size_t k, std::span<const double> offer
   }
   c.route = route->second;
   c.target_area = c.chosen_area;
-  c.approach_edge = approach_edge(route_edges_.at(c.route), route_edges_.at(c.route).front(), area_edge_.at(c.chosen_area));
+  c.driving = &route_edges_.at(c.route);
+  c.approach_edge = approach_edge(*c.driving, c.driving->front(), area_edge_.at(c.chosen_area));
+  c.watch_from_s = 0.0;
   c.vehicle = fmt::format("commuter{}", c.driver);
   traffic_->add_parking_vehicle(c.vehicle, route->second, settings_.vehicle_types.at(classes_[cls].name), c.chosen_area,
                                 settings_.parking_duration_s);
@@ -345,7 +347,7 @@ void SumoPlant::observe(double dt, StepTotals& totals) {
     Commuter& c = commuters_[i];
     if (!c.en_route) continue;
     totals.vehicle_s += dt;
-    if (!c.off_road && (c.reached_target_s < 0.0 || search_)) {
+    if (!c.off_road && (c.reached_target_s < 0.0 || search_) && now >= c.watch_from_s) {
       const std::string road = traffic_->road(c.vehicle);
       if (road.empty()) continue;  // waiting for insertion
       if (!c.inserted) {
@@ -357,6 +359,7 @@ void SumoPlant::observe(double dt, StepTotals& totals) {
       if (search_) {
         search_step(c, road, now, totals);
         if (!c.en_route) continue;
+        c.watch_from_s = earliest_at_approach(c, road, now);
       } else if (road == area_edge_.at(c.chosen_area)) {
         c.reached_target_s = now;
       }
@@ -444,12 +447,32 @@ void SumoPlant::search_step(Commuter& c, const std::string& road, double now, St
   if (edges.size() > 1) edges.erase(edges.begin());
   c.vehicle = fmt::format("commuter{}_{}", c.driver, *next);
   traffic_->add_route(c.vehicle, edges);
+  c.driving = &(route_edges_[c.vehicle] = std::move(edges));
   traffic_->add_parking_vehicle(c.vehicle, c.vehicle,
                                 settings_.vehicle_types.at(classes_[population_->class_of_driver(c.driver)].name), *next,
                                 settings_.parking_duration_s);
   vehicle_index_[c.vehicle] = static_cast<std::size_t>(&c - commuters_.data());
   c.target_area = *next;
-  c.approach_edge = approach_edge(edges, road, area_edge_.at(*next));
+  c.approach_edge = approach_edge(*c.driving, road, area_edge_.at(*next));
+}
+
+// Asked before each poll of a meso commuter's road (one libsumo call per commuter and step, a third of a
+// meso city day): a car crosses an edge no faster than its length over the speed limit times its speed
+// factor, so it cannot enter its approach edge before it has crossed every edge between at that pace.
+// Its road is not asked before then, which changes nothing it is seen to do: in meso its route changes
+// only by ergopark's search (SUMO's rerouters are not loaded). Claimed, it is watched every step.
+double SumoPlant::earliest_at_approach(const Commuter& c, const std::string& road, double now) {
+  const auto& edges = *c.driving;
+  const auto at = std::find(edges.begin(), edges.end(), road);
+  const auto approach = c.approach_edge.empty() ? edges.end() : std::find(at, edges.end(), c.approach_edge);
+  if (c.claimed || approach == edges.end()) return now;
+  double least_s = 0.0;
+  for (auto e = at + 1; e < approach; ++e) {
+    auto [time, fresh] = free_flow_s_.try_emplace(*e);
+    if (fresh) time->second = traffic_->free_flow_s(*e);
+    least_s += time->second;
+  }
+  return least_s > 0.0 ? now + least_s / traffic_->speed_factor(c.vehicle) - 1e-6 : now;  // no rounding past it
 }
 
 void SumoPlant::advance_until(double end_s, std::size_t k, std::span<const double> offer, random::Rng& rng,

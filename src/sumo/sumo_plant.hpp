@@ -62,6 +62,8 @@ class SumoPlant final : public loop::Plant {
     std::string target_area;   // where it drives to park now (meso: the search moves it on)
     std::string approach_edge;  // meso: the edge before target_area's on its route, where it claims a space
     bool claimed = false;       // meso: holds a space in target_area
+    const std::vector<std::string>* driving = nullptr;  // meso: the route of its vehicle now
+    double watch_from_s = 0.0;  // meso: it cannot reach approach_edge sooner, so its road is not asked before
     // meso: found every area full; no longer watched in SUMO (it stops at its full area, uncounted),
     // searching on in ergopark's books until it gives up or the day ends
     bool off_road = false;
@@ -85,6 +87,8 @@ class SumoPlant final : public loop::Plant {
   void count_parked(Commuter& c, const std::string& area, double now, StepTotals& totals);
   // Meso: ergopark's parking search for a commuter now on `road` (see the definition).
   void search_step(Commuter& c, const std::string& road, double now, StepTotals& totals);
+  // Meso: the earliest the commuter, on `road` now, could enter its approach edge.
+  double earliest_at_approach(const Commuter& c, const std::string& road, double now);
   // day_over: the day ends with this step, so commuters not parked by now failed to park.
   void finish_step(std::span<const double> offer, StepTotals& totals, const loop::PlantOutput& out, bool day_over);
   // When SUMO gets the commuter: the first step at or after its departure (SUMO's own departure time).
@@ -125,6 +129,7 @@ class SumoPlant final : public loop::Plant {
   std::map<std::string, std::size_t> area_location_;
   std::map<std::pair<std::size_t, std::string>, std::string> route_ids_;  // (home, area) -> route, today
   std::map<std::string, std::vector<std::string>> route_edges_;           // route -> edges, this run
+  std::unordered_map<std::string, double> free_flow_s_;                   // edge -> Traffic::free_flow_s (the network's)
   std::vector<Commuter> commuters_;  // sorted by departure
   std::size_t next_departure_ = 0;
   std::unordered_map<std::string, std::size_t> vehicle_index_;  // SUMO vehicle ID -> commuters_ index

@@ -72,6 +72,10 @@ class Traffic {
 
   // For ergopark's own parking search (meso, parking_search.hpp): the road distance of SUMO's fastest route between two edges (both included).
   virtual double distance_m(const std::string& from_edge, const std::string& to_edge) = 0;
+  // The least time a car could take to cross `edge` (its length over its fastest lane's speed limit,
+  // before the car's speed factor), and a car's speed factor (its multiple of the speed limits).
+  virtual double free_flow_s(const std::string& edge) = 0;
+  virtual double speed_factor(const std::string& vehicle) = 0;
 
   // Persons, the buses they ride and the batteries of electric cars (park-and-ride, park-and-charge).
   // Where a parked car stands (SUMO keeps a parked car off its lane: its position, mapped back to the road).

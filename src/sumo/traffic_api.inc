@@ -280,6 +280,17 @@ class ApiTraffic : public Traffic {
   double distance_m(const std::string& from_edge, const std::string& to_edge) override {
     return guarded("route", [&] { return SUMO_API::Simulation::findRoute(from_edge, to_edge).length; });
   }
+  double free_flow_s(const std::string& edge) override {
+    return guarded("edge", [&] {
+      double fastest = 0.0;
+      for (int i = 0, n = SUMO_API::Edge::getLaneNumber(edge); i < n; ++i)
+        fastest = std::max(fastest, SUMO_API::Lane::getMaxSpeed(edge + "_" + std::to_string(i)));
+      return SUMO_API::Lane::getLength(edge + "_0") / fastest;
+    });
+  }
+  double speed_factor(const std::string& vehicle) override {
+    return guarded("vehicle", [&] { return SUMO_API::Vehicle::getSpeedFactor(vehicle); });
+  }
 
   Place parked_place(const std::string& vehicle) override {
     return guarded("vehicle", [&] {
