@@ -41,7 +41,8 @@ foreach(source IN ITEMS
         unit/diagnose_statistics_test.cpp
         unit/diagnose_test.cpp
         unit/parking_search_test.cpp
-        unit/bus_service_test.cpp)
+        unit/bus_service_test.cpp
+        unit/learning_test.cpp)
   ergopark_add_gtest(${source} unit)
 endforeach()
 

@@ -215,9 +215,12 @@ void Population::sample_given(std::span<const double> class_probabilities, rando
   }
 }
 
-std::size_t Population::sample_driver(std::size_t driver, std::span<const double> offer, random::Rng& rng) const {
+std::size_t Population::sample_driver(std::size_t driver, std::span<const double> offer, random::Rng& rng,
+                                      std::span<const double> learned) const {
   std::vector<double> utility(num_locations());
   driver_utilities(driver, offer, utility);
+  assert(learned.empty() || learned.size() == utility.size());
+  for (std::size_t l = 0; l < learned.size(); ++l) utility[l] += learned[l];
   logit_probabilities(utility, utility);
   return draw_location(utility, rng);
 }

@@ -6,6 +6,7 @@
 // pi_j is suburb j's incentive and f the change of the City's parking fee (0 unless a CBD price policy
 // sets it): together the offer, M + 1 numbers, City last. gamma_C0 < 0 is the utility of a unit of fee.
 // Locations are indexed 0..M-1 for the suburbs and M for the City everywhere in ergopark.
+#include "choice/learning.hpp"
 #include "random/random.hpp"
 
 #include <Eigen/Core>
@@ -39,6 +40,8 @@ struct DriverClass {
   // gamma_C0, utility per unit of the City's fee; unset: minus the mean incentive weight (a unit of money
   // charged weighs what a unit paid does).
   std::optional<double> city_fee_weight;
+  // Attributes learned from the plant day to day (learning.hpp); attribute_utility holds their initial values.
+  std::vector<MeasuredAttribute> measured;
 };
 
 // The classes in force from a step on (events: a fare rise, demand growth, ...). A run starts with its
@@ -110,8 +113,10 @@ class Population {
   void sample_given(std::span<const double> class_probabilities, random::Rng& rng, Workspace& ws,
                     std::span<double> counts) const;
 
-  // One driver's draw at `offer` (a SUMO commuter choosing at departure). Returns the location.
-  std::size_t sample_driver(std::size_t driver, std::span<const double> offer, random::Rng& rng) const;
+  // One driver's draw at `offer` (a SUMO commuter choosing at departure), its utilities raised by
+  // `learned` per location when given (Learning::utility_shift). Returns the location.
+  std::size_t sample_driver(std::size_t driver, std::span<const double> offer, random::Rng& rng,
+                            std::span<const double> learned = {}) const;
 
  private:
   std::size_t group_of_driver(std::size_t driver) const;

@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <regex>
 #include <set>
@@ -152,7 +153,9 @@ std::optional<std::vector<double>> location_values(MapReader& map, std::string_v
 
 // sum_k gamma_lk X_lk per location, from `attributes: {location: {attribute: X}}` and
 // `weights: {attribute: gamma}` (the same at every location) or `weights: {location: {attribute: gamma}}`.
-std::optional<std::vector<double>> attribute_sums(MapReader& map, const std::vector<std::string>& locations) {
+// The attributes named in `measured` also keep their weight and value (the initial one) per location.
+std::optional<std::vector<double>> attribute_sums(MapReader& map, const std::vector<std::string>& locations,
+                                                  std::map<std::string, choice::MeasuredAttribute>& measured) {
   const YAML::Node attributes = map.child("attributes", true);
   const YAML::Node weights = map.child("weights", true);
   if (!attributes.IsDefined() || !weights.IsDefined()) return std::nullopt;
@@ -191,6 +194,10 @@ std::optional<std::vector<double>> attribute_sums(MapReader& map, const std::vec
         complete = false;
       }
       if (value && gamma) sum += *value * *gamma;
+      if (const auto m = measured.find(attribute); m != measured.end() && value && gamma) {
+        m->second.weight[sums.size()] = *gamma;
+        m->second.initial[sums.size()] = *value;
+      }
       complete = complete && value.has_value();
     }
     xm.finish();
@@ -200,6 +207,33 @@ std::optional<std::vector<double>> attribute_sums(MapReader& map, const std::vec
   am.finish();
   if (!complete) return std::nullopt;
   return sums;
+}
+
+// `measured: {attribute: smoothing}`: the class's attributes learned from the plant (choice/learning.hpp).
+// Attribute names are what the plant measures; their values in `attributes` are the initial ones.
+std::map<std::string, choice::MeasuredAttribute> parse_measured(MapReader& map, std::size_t locations) {
+  std::map<std::string, choice::MeasuredAttribute> measured;
+  const YAML::Node node = map.child("measured", false);
+  if (!node.IsDefined()) return measured;
+  MapReader mm(map.diagnostics(), node, map.key_path("measured"));
+  if (!mm.ok()) return measured;
+  static const std::map<std::string, choice::Measure> known{{"travel_time_min", choice::Measure::travel_time_min}};
+  for (const auto& entry : node) {
+    const std::string attribute = entry.first.as<std::string>("");
+    const auto smoothing = mm.number(attribute, true);
+    const auto measure = known.find(attribute);
+    if (measure == known.end()) {
+      mm.report(attribute, "expected a measured attribute: travel_time_min");
+      continue;
+    }
+    if (!smoothing) continue;
+    mm.check(attribute, *smoothing > 0.0 && *smoothing <= 1.0, "a smoothing weight in (0, 1]", *smoothing);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    measured[attribute] = choice::MeasuredAttribute{measure->second, *smoothing, std::vector<double>(locations, nan),
+                                                   std::vector<double>(locations, nan)};
+  }
+  mm.finish();
+  return measured;
 }
 
 std::optional<choice::DriverClass> parse_class(Diagnostics& d, const YAML::Node& node, const std::string& path,
@@ -229,12 +263,21 @@ std::optional<choice::DriverClass> parse_class(Diagnostics& d, const YAML::Node&
   if (sums && named) {
     map.report("utility", "give either utility (precomputed sums) or attributes with weights, not both");
   } else if (named) {
-    utility = attribute_sums(map, locations);
+    auto measured = parse_measured(map, locations.size());
+    utility = attribute_sums(map, locations, measured);
+    for (auto& [attribute, m] : measured) {
+      const auto missing = std::find_if(m.initial.begin(), m.initial.end(), [](double x) { return std::isnan(x); });
+      if (utility && missing != m.initial.end())
+        map.report("attributes", "expected measured attribute '" + attribute + "' at every location, missing at " +
+                                     locations[static_cast<std::size_t>(missing - m.initial.begin())]);
+      c.measured.push_back(std::move(m));
+    }
   } else {
     utility = location_values(map, "utility", locations, true);
   }
+  if (!named && map.has("measured")) map.report("measured", "measured attributes need attributes with weights");
   // Mark the alternative keys as known for the unknown-key check.
-  map.child("utility", false), map.child("attributes", false), map.child("weights", false);
+  map.child("utility", false), map.child("attributes", false), map.child("weights", false), map.child("measured", false);
   if (utility) c.attribute_utility = *utility;
 
   if (YAML::Node t = map.child("taste", false); t.IsDefined()) {
@@ -727,6 +770,11 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
     return parse_class(d, n, path, suburb_names, locations);
   });
 
+  const auto refuse_measured = [&](std::string_view why) {
+    for (std::size_t i = 0; i < s.classes.size(); ++i)
+      if (!s.classes[i].measured.empty())
+        d.report(root["classes"][i]["measured"].Mark(), fmt::format("classes[{}].measured", i), std::string(why));
+  };
   if (s.city_share) s.city_control.reference = *s.city_share * static_cast<double>(s.num_drivers());
 
   if (YAML::Node plant = top.child("plant", false); plant.IsDefined()) {
@@ -739,6 +787,9 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
     }
     pm.finish();
   }
+  if (!s.sumo) refuse_measured("measured attributes need plant: sumo (the abstract plant measures no trips)");
+  else if (s.sumo->time_scale == sumo::TimeScale::within_day)
+    refuse_measured("measured attributes need time_scale: day_to_day (they are learned from the previous day)");
 
   if (YAML::Node e = top.child("ensemble", false); e.IsDefined()) {
     MapReader em(d, e, "ensemble");

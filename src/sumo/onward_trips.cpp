@@ -21,14 +21,14 @@ void OnwardTrips::begin_day() {
   set_off_.clear();
 }
 
-void OnwardTrips::parked(std::size_t driver, const std::string& vehicle, double now, double depart_s, bool chose_city,
+void OnwardTrips::parked(std::size_t driver, const std::string& vehicle, double now, double depart_s, std::size_t chosen,
                          StepTotals& totals) {
   if (traffic_.has_battery(vehicle)) charging_.push_back({vehicle, traffic_.battery_wh(vehicle)});
   if (!persons_on_) return;
   const SetOff& trip = set_off_.emplace_back(SetOff{fmt::format("person{}", driver), now, traffic_.parked_place(vehicle),
                                                     destinations_[driver]});
   traffic_.add_person_trip(trip.person, trip.from, trip.to_edge);
-  persons_[trip.person] = Person{depart_s, chose_city};
+  persons_[trip.person] = Person{depart_s, chosen};
   ++totals.persons_set_off;
 }
 
@@ -41,9 +41,12 @@ void OnwardTrips::observe(double now, double dt, StepTotals& totals) {
   for (const std::string& p : traffic_.persons_arrived()) {
     const auto it = persons_.find(p);
     if (it == persons_.end()) continue;
-    const std::size_t group = it->second.chose_city ? 0 : 1;
+    const std::size_t chosen = it->second.chosen;
+    const std::size_t group = chosen + 1 == totals.trips_by_choice.size() ? 0 : 1;
     totals.door_to_door_s[group] += now - it->second.depart_s;
     ++totals.arrivals[group];
+    totals.trip_s_by_choice[chosen] += now - it->second.depart_s;
+    totals.trips_by_choice[chosen] += 1.0;
     persons_.erase(it);
   }
   for (const std::string& v : left) buses_.erase(v);

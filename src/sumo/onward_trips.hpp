@@ -12,7 +12,8 @@
 // Accumulated into StepTotals each step, for every person on foot:
 //   wait_s += dt x persons waiting at the bus stops;  ride_s += dt x persons on buses;
 //   walk_s += dt x (persons travelling - waiting - riding);
-//   per arrival: door_to_door_s[group] += arrival - departure from home (group: chose the City or a suburb);
+//   per arrival: door_to_door_s[group] += arrival - departure from home (group: chose the City or a suburb),
+//                and the same per location chosen into trip_s_by_choice, trips_by_choice;
 //   per departure of a full bus from a stop: denied_boardings += persons left waiting there;
 //   per bus in service: bus_s += dt, bus_person_s += dt x persons aboard, bus_load_max = max persons aboard.
 // Charging (with or without persons): for every parked car with a battery device, energy_wh += the rise
@@ -38,8 +39,8 @@ class OnwardTrips {
   // Draws each driver's destination among cbd_edges (persons only; draws nothing otherwise).
   void start_run(const std::vector<std::string>& cbd_edges, std::size_t drivers, random::Rng& rng);
   void begin_day();  // a fresh simulation: nobody on foot, no bus, no car parked
-  // A commuter's car began parking now; chose_city: its choice (for door_to_door_s's group).
-  void parked(std::size_t driver, const std::string& vehicle, double now, double depart_s, bool chose_city,
+  // A commuter's car began parking now; chosen: the location it chose (City last, for door_to_door_s's group).
+  void parked(std::size_t driver, const std::string& vehicle, double now, double depart_s, std::size_t chosen,
               StepTotals& totals);
   void observe(double now, double dt, StepTotals& totals);  // after each SUMO step
   // Reads the parked cars' charge; at the day's end counts the persons still travelling.
@@ -58,7 +59,7 @@ class OnwardTrips {
  private:
   struct Person {
     double depart_s = 0.0;
-    bool chose_city = false;
+    std::size_t chosen = 0;
   };
   struct Bus {
     int capacity = 0;

@@ -11,9 +11,14 @@
 namespace ergopark::sumo {
 
 struct StepTotals {
-  StepTotals(std::size_t classes, std::size_t locations) : choices(classes * locations, 0.0), paid_for(locations, 0.0) {}
+  StepTotals(std::size_t classes, std::size_t locations)
+      : choices(classes * locations, 0.0), paid_for(locations, 0.0), trip_s_by_choice(locations, 0.0),
+        trips_by_choice(locations, 0.0) {}
   std::vector<double> choices;   // classes x locations, intended at departure
   std::vector<double> paid_for;  // commuters who parked in each location
+  // Per location chosen, the trips ended and their seconds: door to door with persons, else by car from
+  // home to wherever the car parked (what measured attributes learn, choice/learning.hpp).
+  std::vector<double> trip_s_by_choice, trips_by_choice;
   double start_s = 0.0, duration_s = 0.0;  // the step's simulated span (at least one SUMO step)
   double vehicle_s = 0.0, time_loss_s = 0.0, trip_s = 0.0, search_s = 0.0;
   double cbd_vehicle_m = 0.0, cbd_vehicle_s = 0.0, cbd_halting_s = 0.0, co2_mg = 0.0, fuel_mg = 0.0;

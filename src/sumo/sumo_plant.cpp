@@ -220,6 +220,7 @@ void SumoPlant::start_run(std::uint64_t run, random::Rng& rng) {
   route_edges_.clear();  // routing results stay within a run, so runs do not depend on each other
   taste_rng_ = rng;
   population_.emplace(classes_, rng);
+  learning_.emplace(classes_);
   initial_probabilities_ =
       choice::random_choice_probabilities(population_->num_classes(), population_->num_locations(), rng);
   homes_.resize(population_->num_drivers());
@@ -233,6 +234,7 @@ void SumoPlant::change_classes(std::size_t k) {
   if (const choice::ClassesFrom* change = choice::change_at(class_changes_, k)) {
     random::Rng taste = *taste_rng_;  // the same drivers keep the same tastes
     population_.emplace(change->classes, taste);
+    learning_->adopt(change->classes);
   }
 }
 
@@ -280,7 +282,7 @@ void SumoPlant::depart(Commuter& c, std::size_t k, std::span<const double> offer
   const std::size_t cls = population_->class_of_driver(c.driver);
   const std::size_t n_locations = locations_.size();
   c.chosen_location = k == 0 ? choice::draw_location(std::span(initial_probabilities_).subspan(cls * n_locations, n_locations), rng)
-                             : population_->sample_driver(c.driver, offer, rng);
+                             : population_->sample_driver(c.driver, offer, rng, learning_->utility_shift(cls));
   totals.choices[cls * n_locations + c.chosen_location] += 1.0;
   // One of the location's areas, in proportion to capacity.
   const auto& areas = settings_.network.parking_areas.at(locations_[c.chosen_location]);
@@ -327,7 +329,7 @@ void SumoPlant::observe(double dt, StepTotals& totals) {
     if (it == vehicle_index_.end()) continue;  // not a commuter
     Commuter& c = commuters_[it->second];
     count_parked(c, traffic_->next_parking_area(v), now, totals);
-    onward_.parked(c.driver, v, now, c.depart_s, c.chosen_location + 1 == locations_.size(), totals);
+    onward_.parked(c.driver, v, now, c.depart_s, c.chosen_location, totals);
   }
   for (const std::string& v : traffic_->arrived()) {
     const auto it = vehicle_index_.find(v);
@@ -400,6 +402,10 @@ void SumoPlant::count_parked(Commuter& c, const std::string& area, double now, S
   c.en_route = false;
   totals.trip_s += now - c.depart_s;
   ++totals.trips;
+  if (!settings_.persons) {  // with persons, the trip ends at the destination (onward_trips.hpp)
+    totals.trip_s_by_choice[c.chosen_location] += now - c.depart_s;
+    totals.trips_by_choice[c.chosen_location] += 1.0;
+  }
   totals.time_loss_s += traffic_->time_loss_s(c.vehicle);
   if (area != c.chosen_area) {
     ++totals.overflows;
@@ -509,6 +515,11 @@ void SumoPlant::finish_step(std::span<const double> offer, StepTotals& totals, c
     closing_outputs_ = day_directory(day_);
   }
   onward_.finish_step(day_over, totals);
+  if (day_over) {
+    std::vector<double> trip_min = totals.trip_s_by_choice;
+    for (double& t : trip_min) t /= 60.0;
+    learning_->end_day(choice::Measure::travel_time_min, trip_min, totals.trips_by_choice);
+  }
   for (const auto& [area, location] : area_location_)
     out.occupancy[location] += search_ ? search_->parked(area) : traffic_->parked(area);
   std::copy(totals.choices.begin(), totals.choices.end(), out.choices.begin());

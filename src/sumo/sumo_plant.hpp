@@ -118,6 +118,7 @@ class SumoPlant final : public loop::Plant {
   std::unique_ptr<Traffic> traffic_;
   OnwardTrips onward_;  // from the car park on: persons, buses, charging
   std::optional<choice::Population> population_;
+  std::optional<choice::Learning> learning_;  // measured attributes, learned day to day
   std::vector<double> initial_probabilities_;
   std::vector<std::size_t> homes_;  // per driver
   std::map<std::string, std::string> area_edge_;

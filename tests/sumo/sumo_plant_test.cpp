@@ -17,6 +17,7 @@
 #include <regex>
 #include <cmath>
 #include <set>
+#include <sstream>
 
 namespace ergopark {
 namespace {
@@ -278,6 +279,79 @@ TEST_F(SmallPlantWithShortBuses, FullBusesLeavePeopleAtTheStop) {
   EXPECT_GT(metric(day, "denied_boardings"), 50.0);
   // Left behind, they wait for later buses: longer than with 70 persons a bus (3.2 min a person there).
   EXPECT_GT(metric(day, "wait_min"), 6.0);
+}
+
+// Day-to-day learning (choice/learning.hpp): small.yaml's utilities written as attributes, with a
+// travel_time_min of 20 at every location (so the fixed scenario chooses exactly as small.yaml does)
+// weighing -0.5 a minute; `measured` learns it from the plant with smoothing 1.
+std::string small_with_travel_times(bool measured) {
+  std::ifstream in(test_support::source_path("scenarios/small.yaml"));
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = std::regex_replace(text.str(), std::regex("network: \\.\\./networks/small"),
+                                        "network: " + test_support::source_path("networks/small").string());
+  const std::string learn = measured ? "    measured: {travel_time_min: 1}\n" : "";
+  const auto attributes = [&](double s1, double s2, double city) {
+    return fmt::format("    attributes:\n      suburb1: {{base: {}, travel_time_min: 20}}\n"
+                       "      suburb2: {{base: {}, travel_time_min: 20}}\n      city: {{base: {}, travel_time_min: 20}}\n"
+                       "    weights: {{base: 1, travel_time_min: -0.5}}\n{}",
+                       s1 + 10.0, s2 + 10.0, city + 10.0, learn);
+  };
+  yaml = std::regex_replace(yaml, std::regex("    utility: \\{suburb1: -62.28, suburb2: -66, city: -53.12\\}\n"),
+                            attributes(-62.28, -66, -53.12));
+  yaml = std::regex_replace(yaml, std::regex("    utility: \\{suburb1: -51.5, suburb2: -61, city: -35\\}\n"),
+                            attributes(-51.5, -61, -35));
+  return yaml;
+}
+
+// Commuters choosing a suburb on day 1 after day 0 with 10-person buses (same seed, same day 0), and
+// day 0's mean door-to-door minutes of those who chose a suburb and the City.
+struct LearnedDay {
+  double suburbs = 0.0, suburb_min = 0.0, city_min = 0.0;
+};
+LearnedDay day_after_short_buses(bool measured) {
+  const scenario::Scenario s = scenario::parse_scenario(small_with_travel_times(measured), "learning.yaml");
+  EXPECT_EQ(s.classes[0].measured.size(), measured ? 1U : 0U);
+  sumo::SumoSettings settings = *s.sumo;
+  with_persons(settings);
+  for (const char* line : {"L12", "L21"}) settings.bus_lines[line].capacity_persons = 10;
+  const loop::SignalLayout layout = s.signal_layout(sumo::metric_names());
+  sumo::SumoPlant plant(settings, s.suburb_names(), s.city, s.classes, std::nullopt);
+  random::Rng rng = random::make_rng(3, 0);
+  plant.start_run(0, rng);
+  LearnedDay result;
+  for (std::size_t k = 0; k < 2; ++k) {
+    std::vector<double> row(layout.size(), 0.0);
+    const loop::PlantOutput out{layout.occupancy(row), layout.choices(row), layout.metrics(row)};
+    const std::vector<double> offer{5.1, 6.0};
+    plant.step(k, offer, rng, out);
+    const auto& names = layout.metrics();
+    const auto metric = [&](const char* name) {
+      return out.metrics[static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin())];
+    };
+    if (k == 0) {
+      result.suburb_min = metric("door_to_door_suburbs_min");
+      result.city_min = metric("door_to_door_city_min");
+    }
+    const std::size_t locations = layout.num_locations();
+    if (k == 1)
+      for (std::size_t c = 0; c < s.classes.size(); ++c)
+        for (std::size_t l = 0; l + 1 < locations; ++l) result.suburbs += out.choices[c * locations + l];
+  }
+  return result;
+}
+
+// Crowded buses make park-and-ride slow; commuters who learn that choose the suburbs less the next day
+// than those who keep the fixed times. Day 0 is the same in both (random initial choices); with the
+// measured times the suburbs' utility falls by 0.5 (suburb minutes - 20) and the City's by 0.5 (City
+// minutes - 20), so the suburbs lose whenever park-and-ride took longer than driving to the City.
+// Tolerance: 30 of ~190 suburban choices, several binomial standard deviations (~8).
+TEST(SumoLearning, SlowParkAndRideTodayMeansFewerInTheSuburbsTomorrow) {
+  const LearnedDay fixed = day_after_short_buses(false);
+  const LearnedDay learned = day_after_short_buses(true);
+  EXPECT_EQ(fixed.suburb_min, learned.suburb_min);  // day 0 is the same draw
+  ASSERT_GT(learned.suburb_min, learned.city_min);
+  EXPECT_LT(learned.suburbs, fixed.suburbs - 30.0);
 }
 
 // The closed loop over days: suburban occupancy near the references on average. Tolerance: 25 % of

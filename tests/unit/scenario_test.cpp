@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -410,6 +411,50 @@ TEST(ScenarioForms, SumoPersonsAndBusLines) {
   expect_one_problem(small_sumo("  bus_lines: {L12: {capacity: 0}}\n"), "plant.bus_lines.L12.capacity", 10,
                      "a whole number of persons >= 1");
   expect_one_problem(small_sumo("  bus_lines: {L12: {headway: 300}}\n"), "plant.bus_lines.L12.headway", 10, "unknown");
+}
+
+// Measured attributes (choice/learning.hpp): the attribute's weight and value per location are kept,
+// the value as the initial one; only a day-to-day SUMO plant measures them.
+const std::string kTimes = "    utility: {s1: -62.28, city: -53.12}\n";
+std::string with_measured(const std::string& measured, const std::string& city_attributes = "{time: 35, travel_time_min: 20}") {
+  return edited(kTimes, "    attributes:\n"
+                        "      s1: {time: 45, travel_time_min: 30}\n"
+                        "      city: " + city_attributes + "\n"
+                        "    weights: {time: -1, travel_time_min: -0.5}\n"
+                        "    measured: " + measured + "\n");
+}
+
+TEST(ScenarioForms, MeasuredAttributesNeedASumoPlantAndAreChecked) {
+  expect_one_problem(with_measured("{travel_time_min: 0.5}"), "classes[0].measured", 17,
+                     "measured attributes need plant: sumo");
+  expect_one_problem(with_measured("{fare: 0.5}"), "classes[0].measured.fare", 17, "expected a measured attribute");
+  expect_one_problem(with_measured("{travel_time_min: 0}"), "classes[0].measured.travel_time_min", 17,
+                     "a smoothing weight in (0, 1]");
+  expect_one_problem(with_measured("{travel_time_min: 0.5}", "{time: 35}"), "classes[0].attributes", 14,
+                     "expected measured attribute 'travel_time_min' at every location, missing at city");
+  expect_one_problem(edited(kTimes, "    utility: {s1: -62.28, city: -53.12}\n    measured: {travel_time_min: 1}\n"),
+                     "classes[0].measured", 14, "measured attributes need attributes with weights");
+}
+
+TEST(ScenarioForms, SumoMeasuredAttributes) {
+  const std::string learn = "    measured: {travel_time_min: 0.5}\n";
+  const std::string utility = "    utility: {suburb1: -62.28, suburb2: -66, city: -53.12}\n";
+  const std::string attributes = "    attributes: {suburb1: {travel_time_min: 30}, suburb2: {travel_time_min: 40},"
+                                 " city: {travel_time_min: 10}}\n    weights: {travel_time_min: -0.5}\n";
+  const Scenario s = parse_scenario(edited(utility, attributes + learn, small_sumo("")), "test.yaml");
+  ASSERT_EQ(s.classes[0].measured.size(), 1U);
+  const ergopark::choice::MeasuredAttribute& m = s.classes[0].measured[0];
+  EXPECT_EQ(m.measure, ergopark::choice::Measure::travel_time_min);
+  EXPECT_EQ(m.smoothing, 0.5);
+  EXPECT_EQ(m.initial, (std::vector<double>{30.0, 40.0, 10.0}));
+  EXPECT_EQ(m.weight, (std::vector<double>{-0.5, -0.5, -0.5}));
+  EXPECT_EQ(s.classes[0].attribute_utility, (std::vector<double>{-15.0, -20.0, -5.0}));
+  EXPECT_TRUE(s.classes[1].measured.empty());
+  const auto problems = problems_of(edited(utility, attributes + learn,
+                                           edited("time_scale: day_to_day", "time_scale: within_day", small_sumo(""))));
+  const auto refused = std::find_if(problems.begin(), problems.end(), [](const Problem& p) { return p.key == "classes[0].measured"; });
+  ASSERT_NE(refused, problems.end()) << describe(problems);
+  EXPECT_NE(refused->message.find("time_scale: day_to_day"), std::string::npos) << refused->to_string();
 }
 
 TEST(ScenarioForms, UnknownPlantType) {
