@@ -770,11 +770,6 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
     return parse_class(d, n, path, suburb_names, locations);
   });
 
-  const auto refuse_measured = [&](std::string_view why) {
-    for (std::size_t i = 0; i < s.classes.size(); ++i)
-      if (!s.classes[i].measured.empty())
-        d.report(root["classes"][i]["measured"].Mark(), fmt::format("classes[{}].measured", i), std::string(why));
-  };
   if (s.city_share) s.city_control.reference = *s.city_share * static_cast<double>(s.num_drivers());
 
   if (YAML::Node plant = top.child("plant", false); plant.IsDefined()) {
@@ -787,9 +782,16 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
     }
     pm.finish();
   }
-  if (!s.sumo) refuse_measured("measured attributes need plant: sumo (the abstract plant measures no trips)");
-  else if (s.sumo->time_scale == sumo::TimeScale::within_day)
-    refuse_measured("measured attributes need time_scale: day_to_day (they are learned from the previous day)");
+  // Why no class may learn from the plant, if none may.
+  const std::string no_learning =
+      !s.sumo ? "measured attributes need plant: sumo (the abstract plant measures no trips)"
+      : s.sumo->time_scale == sumo::TimeScale::within_day
+          ? "measured attributes need time_scale: day_to_day (they are learned from the previous day)"
+          : "";
+  if (!no_learning.empty())
+    for (std::size_t i = 0; i < s.classes.size(); ++i)
+      if (!s.classes[i].measured.empty())
+        d.report(root["classes"][i]["measured"].Mark(), fmt::format("classes[{}].measured", i), no_learning);
 
   if (YAML::Node e = top.child("ensemble", false); e.IsDefined()) {
     MapReader em(d, e, "ensemble");
@@ -810,6 +812,11 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
   if (d.empty()) {
     parse_policies(top, s);
     parse_events(top, root, s, locations);
+    if (!no_learning.empty())
+      for (const auto& change : s.events.classes)
+        for (std::size_t c = 0; c < change.classes.size(); ++c)
+          if (!change.classes[c].measured.empty() && s.classes[c].measured.empty())  // else refused above
+            d.report(root["events"].Mark(), "events", no_learning + ", found in class " + change.classes[c].name);
     add_reference_profiles(top, root, s);
   } else {
     top.child("policies", false), top.child("events", false);  // known keys; parsed once the rest is valid

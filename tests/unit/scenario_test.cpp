@@ -434,6 +434,11 @@ TEST(ScenarioForms, MeasuredAttributesNeedASumoPlantAndAreChecked) {
                      "expected measured attribute 'travel_time_min' at every location, missing at city");
   expect_one_problem(edited(kTimes, "    utility: {s1: -62.28, city: -53.12}\n    measured: {travel_time_min: 1}\n"),
                      "classes[0].measured", 14, "measured attributes need attributes with weights");
+  // An event cannot bring in what the plant does not measure either.
+  const std::string learning_event = "events:\n  - step: 5\n    classes:\n      ev: {measured: {travel_time_min: 1}}\n";
+  std::string without = with_measured("{travel_time_min: 1}");
+  without = edited("    measured: {travel_time_min: 1}\n", "", without) + learning_event;
+  expect_one_problem(without, "events", 19, "measured attributes need plant: sumo (the abstract plant measures no trips), found in class ev");
 }
 
 TEST(ScenarioForms, SumoMeasuredAttributes) {
