@@ -423,6 +423,35 @@ def taz_edges(path, taz_id, option):
     raise InputError(f"{option}: TAZ '{taz_id}' is not in {path} (expected a <taz id=\"{taz_id}\">)")
 
 
+def parse_polygon(words, option):
+    """A polygon `x1,y1 x2,y2 ...` in the net's coordinates (metres, as sumo-gui shows them): 3+ distinct points
+    enclosing an area."""
+    points = []
+    for w in " ".join(words).split():
+        try:
+            x, y = (float(v) for v in w.split(","))
+        except ValueError:
+            raise InputError(f"{option}: expected points X,Y in the net's coordinates (m), found '{w}'")
+        if not (math.isfinite(x) and math.isfinite(y)):
+            raise InputError(f"{option}: expected finite coordinates, found '{w}'")
+        points.append((x, y))
+    if len(set(points)) < 3 or polygon_area(points) <= 0:
+        raise InputError(f"{option}: expected at least 3 points X,Y enclosing an area, found {len(points)} point(s)"
+                         + (" on a line" if len(set(points)) >= 3 else ""))
+    return points
+
+
+def edges_in_polygon(net, polygon, option):
+    """The car edges whose whole shape lies inside the polygon, comma-separated as --home-edges/--cbd-edges take them."""
+    inside = [e.getID() for e in net.getEdges() if e.allows(COMMUTER_CLASS) and e.getFunction() == ""
+              and all(sumolib.geomhelper.isWithin(p, polygon) for p in e.getShape())]
+    if not inside:
+        xs, ys = zip(*(p for e in net.getEdges() for p in e.getShape()))
+        raise InputError(f"{option}: no car edge lies wholly inside the polygon (the net spans x {math.floor(min(xs))}..{math.ceil(max(xs))},"
+                         f" y {math.floor(min(ys))}..{math.ceil(max(ys))} m)")
+    return ",".join(sorted(inside))
+
+
 def choose_homes(net, net_file, area_edges, centre, args, notes, workdir):
     """Homes: given, or fringe edges spread over directions; each must reach every area (sumolib, then duarouter)."""
     before = predecessors(net)
@@ -589,6 +618,12 @@ def finish(args, locations, fallback, out, name, net_in, additional, source, not
                 notes.append(f"edge `{edge}` holds areas of {', '.join(sorted(locs))}: their rerouters overlap there")
         city_points = [area_point(net, parking[a][0]) for a in locations[CITY]]
         centre = (sum(p[0] for p in city_points) / len(city_points), sum(p[1] for p in city_points) / len(city_points))
+        for polygon, edges in ((args.home_polygon, "home_edges"), (args.cbd_polygon, "cbd_edges")):
+            if polygon:  # only now is the net there (OSM: netconvert has just built it)
+                option = f"--{edges.split('_')[0]}-polygon"
+                setattr(args, edges, edges_in_polygon(net, polygon, option))
+                notes.append(f"{option}: the {args.__dict__[edges].count(',') + 1} car edges wholly inside its "
+                             f"{len(polygon)} points")
         homes, removed = choose_homes(net, net_file, area_edges, centre, args, notes, workdir)
         if not args.home_edges:
             notes.append(f"homes: {len(homes)} edges spread over {SECTORS} directions, farthest from the City first "
@@ -684,6 +719,10 @@ def main(argv):
     p.add_argument("--taz", help="a SUMO TAZ file (<taz id edges> or tazSource/tazSink) for --home-taz and --cbd-taz")
     p.add_argument("--home-taz", metavar="ID", help="the homes: every edge of this TAZ that reaches every area")
     p.add_argument("--cbd-taz", metavar="ID", help="the CBD edges: the edges of this TAZ")
+    p.add_argument("--home-polygon", nargs="+", metavar="X,Y", help="the homes: every car edge wholly inside this "
+                   "polygon (3+ points in the net's coordinates, m) that reaches every area")
+    p.add_argument("--cbd-polygon", nargs="+", metavar="X,Y", help="the CBD edges: every car edge wholly inside "
+                   "this polygon (net coordinates, m)")
     p.add_argument("--out", help="the network folder to write (its name names the net)")
     p.add_argument("--overwrite", action="store_true", help="replace a non-empty --out")
     def one_line(message):  # ergopark's convention: one line per problem, exit 2
@@ -709,6 +748,13 @@ def main(argv):
                     raise InputError(f"{option}: expected with --taz FILE and without {getattr(args, named)}")
                 setattr(args, edges, taz_edges(args.taz, taz_id, option))
                 setattr(args, named, f"{option} {taz_id} ({args.taz})")
+        for option, polygon, edges, named in (("--home-polygon", "home_polygon", "home_edges", "home_option"),
+                                              ("--cbd-polygon", "cbd_polygon", "cbd_edges", "cbd_option")):
+            if getattr(args, polygon):
+                if getattr(args, edges):
+                    raise InputError(f"{option}: expected without {getattr(args, named)}")
+                setattr(args, polygon, parse_polygon(getattr(args, polygon), option))
+                setattr(args, named, option)
         if args.charging_kw < 0:
             raise InputError(f"--charging-kw: expected a power >= 0 (kW), found {args.charging_kw:g}")
         return build(args)

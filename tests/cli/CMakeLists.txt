@@ -228,12 +228,23 @@ endforeach()
 ergopark_cli_test(network_from_taz "-DARGS=network|${small_source}|--city|pa_cbd_0,pa_cbd_1|--suburb|s1=pa_s1|--taz|${small_net}/districts.taz.xml|--home-taz|homes|--cbd-taz|cbd|--out|${built}/taz|--overwrite"
                   -DEXPECT_EXIT=0 "-DSTDOUT_REGEX=3 parking areas in 2 locations \\(city 50, s1 250 spaces\\), 24 homes, 48 CBD edges, 0 unreachable"
                   "-DFILE_REGEX=${built}/taz/layout.json=\"origins\": \\[[^]]*\"hwb_hwa\",[^]]*\"hsc_hse\"")
+# Homes and CBD from polygons in the net's coordinates (town's west entry road both ways; the main street's
+# middle four edges); a point with a negative coordinate needs the --option=... form.
+set(town_polygons "${built}/town_polygons")
+ergopark_cli_test(network_from_polygons "-DARGS=network|--osm|${PROJECT_SOURCE_DIR}/tests/data/osm/town.osm.xml|--city|201,301|--suburb|west=202|--suburb|east=203|--home-polygon=-10,1000 760,1000 760,1200 -10,1200|--cbd-polygon|700,1000|2300,1000|2300,1200|700,1200|--out|${town_polygons}|--overwrite"
+                  -DEXPECT_EXIT=0 "-DSTDOUT_REGEX=2 homes, 4 CBD edges, 0 unreachable"
+                  "-DFILE_REGEX=${town_polygons}/layout.json=\"origins\": \\[[^]\"]*\"-100#0\",[^]\"]*\"100#0\"[^]\"]*\\],[^]\"]*\"cbd_edges\": \\[[^]\"]*\"-100#1\",[^]\"]*\"-100#2\",[^]\"]*\"100#1\",[^]\"]*\"100#2\"[^]\"]*\\]")
 set(bad_network "${built}/bad")
 foreach(bad IN ITEMS  # name@locations@what stderr says
         "unknown_area@--city|pa_cbd_0,pa_nope|--suburb|s=pa_s1@--city: parking area 'pa_nope' is not defined in parking.add.xml"
         "area_twice@--city|pa_cbd_0|--suburb|s=pa_s1|--suburb|t=pa_s1@--suburb t: parking area 'pa_s1' is already in location s"
         "unknown_taz@--city|pa_cbd_0|--taz|${small_net}/districts.taz.xml|--home-taz|nope@--home-taz: TAZ 'nope' is not in .*districts.taz.xml"
-        "taz_without_file@--city|pa_cbd_0|--cbd-taz|cbd@--cbd-taz: expected with --taz FILE and without --cbd-edges")
+        "taz_without_file@--city|pa_cbd_0|--cbd-taz|cbd@--cbd-taz: expected with --taz FILE and without --cbd-edges"
+        "polygon_two_points@--city|pa_cbd_0|--home-polygon|1,2|3,4@--home-polygon: expected at least 3 points X,Y enclosing an area, found 2 point\\(s\\)$"
+        "polygon_on_a_line@--city|pa_cbd_0|--cbd-polygon|1,1|2,2|3,3@--cbd-polygon: expected at least 3 points X,Y enclosing an area, found 3 point\\(s\\) on a line$"
+        "polygon_not_a_point@--city|pa_cbd_0|--home-polygon|1,2|x,4|5,6@--home-polygon: expected points X,Y in the net's coordinates \\(m\\), found 'x,4'$"
+        "polygon_and_edges@--city|pa_cbd_0|--cbd-edges|e|--cbd-polygon|0,0|1,0|0,1@--cbd-polygon: expected without --cbd-edges$"
+        "polygon_outside@--city|pa_cbd_0|--home-polygon|90000,0|91000,0|91000,1000@--home-polygon: no car edge lies wholly inside the polygon \\(the net spans x [-0-9]+\\.\\.[0-9]+, y [-0-9]+\\.\\.[0-9]+ m\\)$")
   string(REPLACE "@" ";" parts "${bad}")
   list(GET parts 0 name)
   list(GET parts 1 locations)
