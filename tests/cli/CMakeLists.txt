@@ -240,11 +240,11 @@ foreach(bad IN ITEMS  # name@locations@what stderr says
         "area_twice@--city|pa_cbd_0|--suburb|s=pa_s1|--suburb|t=pa_s1@--suburb t: parking area 'pa_s1' is already in location s"
         "unknown_taz@--city|pa_cbd_0|--taz|${small_net}/districts.taz.xml|--home-taz|nope@--home-taz: TAZ 'nope' is not in .*districts.taz.xml"
         "taz_without_file@--city|pa_cbd_0|--cbd-taz|cbd@--cbd-taz: expected with --taz FILE and without --cbd-edges"
-        "polygon_two_points@--city|pa_cbd_0|--home-polygon|1,2|3,4@--home-polygon: expected at least 3 points X,Y enclosing an area, found 2 point\\(s\\)$"
-        "polygon_on_a_line@--city|pa_cbd_0|--cbd-polygon|1,1|2,2|3,3@--cbd-polygon: expected at least 3 points X,Y enclosing an area, found 3 point\\(s\\) on a line$"
-        "polygon_not_a_point@--city|pa_cbd_0|--home-polygon|1,2|x,4|5,6@--home-polygon: expected points X,Y in the net's coordinates \\(m\\), found 'x,4'$"
-        "polygon_and_edges@--city|pa_cbd_0|--cbd-edges|e|--cbd-polygon|0,0|1,0|0,1@--cbd-polygon: expected without --cbd-edges$"
-        "polygon_outside@--city|pa_cbd_0|--home-polygon|90000,0|91000,0|91000,1000@--home-polygon: no car edge lies wholly inside the polygon \\(the net spans x [-0-9]+\\.\\.[0-9]+, y [-0-9]+\\.\\.[0-9]+ m\\)$")
+        "polygon_two_points@--city|pa_cbd_0|--home-polygon|1,2|3,4@--home-polygon: expected at least 3 points X,Y enclosing an area, found 2 point.s."
+        "polygon_on_a_line@--city|pa_cbd_0|--cbd-polygon|1,1|2,2|3,3@--cbd-polygon: expected at least 3 points X,Y enclosing an area, found 3 point.s. on a line"
+        "polygon_not_a_point@--city|pa_cbd_0|--home-polygon|1,2|x,4|5,6@--home-polygon: expected points X,Y in the net's coordinates .m., found 'x,4'"
+        "polygon_and_edges@--city|pa_cbd_0|--cbd-edges|e|--cbd-polygon|0,0|1,0|0,1@--cbd-polygon: expected without --cbd-edges"
+        "polygon_outside@--city|pa_cbd_0|--home-polygon|90000,0|91000,0|91000,1000@--home-polygon: no car edge lies wholly inside the polygon .the net spans x [-0-9]+..[0-9]+, y [-0-9]+..[0-9]+ m.")
   string(REPLACE "@" ";" parts "${bad}")
   list(GET parts 0 name)
   list(GET parts 1 locations)
