@@ -234,6 +234,14 @@ set(town_polygons "${built}/town_polygons")
 ergopark_cli_test(network_from_polygons "-DARGS=network|--osm|${PROJECT_SOURCE_DIR}/tests/data/osm/town.osm.xml|--city|201,301|--suburb|west=202|--suburb|east=203|--home-polygon=-10,1000 760,1000 760,1200 -10,1200|--cbd-polygon|700,1000|2300,1000|2300,1200|700,1200|--out|${town_polygons}|--overwrite"
                   -DEXPECT_EXIT=0 "-DSTDOUT_REGEX=2 homes, 4 CBD edges, 0 unreachable"
                   "-DFILE_REGEX=${town_polygons}/layout.json=\"origins\": \\[[^]\"]*\"-100#0\",[^]\"]*\"100#0\"[^]\"]*\\],[^]\"]*\"cbd_edges\": \\[[^]\"]*\"-100#1\",[^]\"]*\"-100#2\",[^]\"]*\"100#1\",[^]\"]*\"100#2\"[^]\"]*\\]")
+set_tests_properties(cli.network_from_polygons PROPERTIES FIXTURES_SETUP built_polygons)
+set(BUILT_NETWORK town_polygons)
+set(SUBURB1 west)
+set(SUBURB2 east)
+configure_file("${PROJECT_SOURCE_DIR}/tests/data/built_network.yaml.in" "${built}/town_polygons.yaml" @ONLY)
+ergopark_cli_test(check_built_polygons "-DARGS=check|${built}/town_polygons.yaml" -DEXPECT_EXIT=0
+                  "-DSTDOUT_REGEX=is valid: 150 drivers in 2 classes, 2 suburbs")
+set_tests_properties(cli.check_built_polygons PROPERTIES FIXTURES_REQUIRED built_polygons)
 set(bad_network "${built}/bad")
 foreach(bad IN ITEMS  # name@locations@what stderr says
         "unknown_area@--city|pa_cbd_0,pa_nope|--suburb|s=pa_s1@--city: parking area 'pa_nope' is not defined in parking.add.xml"
