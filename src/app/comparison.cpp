@@ -9,6 +9,7 @@
 #include <cmath>
 #include <numeric>
 #include <optional>
+#include <tuple>
 
 namespace ergopark::app {
 namespace {
@@ -96,30 +97,44 @@ std::string change(double value, const SignalSummary& base) {
 }
 
 // What the incentive costs the commuters (door to door) beside what it buys the City (its congestion):
-// the trade-off a planner weighs first, where the plant measures it (SUMO).
-void trade_off(fmt::memory_buffer& md, const std::vector<PolicyOutcome>& outcomes, std::size_t from) {
-  static constexpr std::pair<const char*, const char*> kColumns[] = {
-      {"person_hours", "person-hours door to door"},   {"door_to_door_city_min", "to the City by car, min"},
-      {"door_to_door_suburbs_min", "park-and-ride, min"}, {"cbd_vehicle_km", "CBD vehicle-km"},
-      {"cbd_mean_speed_kmh", "CBD speed, km/h"},        {"cbd_halting", "CBD halting"},
-      {"denied_boardings", "denied boardings"},         {"energy_charged_kwh", "charged, kWh"}};
+// the trade-off a planner weighs first, where the plant measures it (SUMO). Columns the plant does not
+// measure are left out rather than shown as 0: door-to-door times by choice and bus crowding need
+// persons, charging needs micro (meso runs no battery devices).
+void trade_off(fmt::memory_buffer& md, const scenario::Scenario& s, const std::vector<PolicyOutcome>& outcomes,
+               std::size_t from) {
+  enum class Needs { nothing, persons, micro };
+  static constexpr std::tuple<const char*, const char*, Needs> kColumns[] = {
+      {"person_hours", "person-hours door to door", Needs::nothing},
+      {"door_to_door_city_min", "to the City by car, min", Needs::persons},
+      {"door_to_door_suburbs_min", "park-and-ride, min", Needs::persons},
+      {"cbd_vehicle_km", "CBD vehicle-km", Needs::nothing},
+      {"cbd_mean_speed_kmh", "CBD speed, km/h", Needs::nothing},
+      {"cbd_halting", "CBD halting", Needs::nothing},
+      {"denied_boardings", "denied boardings", Needs::persons},
+      {"energy_charged_kwh", "charged, kWh", Needs::micro}};
+  if (!s.sumo) return;
+  std::vector<std::pair<std::size_t, const char*>> columns;  // signal index, title
+  for (const auto& [metric, title, needs] : kColumns) {
+    if ((needs == Needs::persons && !s.sumo->persons) || (needs == Needs::micro && s.sumo->model != sumo::TrafficModel::micro))
+      continue;
+    const auto index = signal_index(outcomes.front().layout, std::string("metric.") + metric);
+    if (!index) return;
+    columns.emplace_back(*index, title);
+  }
   const auto out = std::back_inserter(md);
-  for (const auto& [metric, title] : kColumns)
-    if (!signal_index(outcomes.front().layout, std::string("metric.") + metric)) return;
   fmt::format_to(out, "| policy |");
-  for (const auto& [metric, title] : kColumns) fmt::format_to(out, " {} |", title);
+  for (const auto& [index, title] : columns) fmt::format_to(out, " {} |", title);
   fmt::format_to(out, "\n|---|");
-  for (std::size_t i = 0; i < std::size(kColumns); ++i) fmt::format_to(out, "---:|");
+  for (std::size_t i = 0; i < columns.size(); ++i) fmt::format_to(out, "---:|");
   fmt::format_to(out, "\n");
   for (const PolicyOutcome& o : outcomes) {
     fmt::format_to(out, "| {} |", o.name);
-    for (const auto& [metric, title] : kColumns)
-      fmt::format_to(out, " {:.4g} |", window_mean(o, *signal_index(o.layout, std::string("metric.") + metric), from));
+    for (const auto& [index, title] : columns) fmt::format_to(out, " {:.4g} |", window_mean(o, index, from));
     fmt::format_to(out, "\n");
   }
   fmt::format_to(out, "\nThe trade-off, per step: person-hours door to door (in the car, then on foot, waiting and on "
-                      "the bus; without persons a trip ends at the car park) against the CBD's congestion. Door to door "
-                      "by where the commuters chose to park.\n\n");
+                      "the bus; without persons a trip ends at the car park) against the CBD's congestion.{}\n\n",
+                 s.sumo->persons ? " Door to door by where the commuters chose to park." : "");
 }
 
 }  // namespace
@@ -155,7 +170,7 @@ std::string comparison_markdown(const scenario::Scenario& s, const std::vector<P
   const bool city_regulated = s.city_control.reference.has_value();
   const bool priced = base.layout.priced_city();
   fmt::format_to(out, ".\n\n");
-  trade_off(md, outcomes, from_step);
+  trade_off(md, s, outcomes, from_step);
   fmt::format_to(out, "Ranked by the RMS error of {}.\n\n",
                  city_regulated ? fmt::format("the {0}'s occupancy to its reference (the target of the policies that regulate the {0})", s.city)
                                 : std::string("the suburbs' occupancy to their references (their mean)"));

@@ -79,6 +79,9 @@ void expect_incentives_move_commuters_out_of_the_cbd(const fs::path& scenario, c
   ASSERT_NE(trade_off, std::string::npos);
   EXPECT_LT(trade_off, ranking);
   EXPECT_NE(md.find("CBD vehicle-km"), std::string::npos);
+  // Without persons nobody walks or rides: those columns are left out, not shown as 0.
+  EXPECT_EQ(md.find("park-and-ride, min"), std::string::npos);
+  EXPECT_EQ(md.find("denied boardings"), std::string::npos);
   EXPECT_GT(table.at("none").at("metric.person_hours"), 0.0);
   for (const char* policy : {"none", "controlled", "fixed"}) EXPECT_TRUE(fs::exists(out / policy / "stats.csv"));
 }
