@@ -99,7 +99,7 @@ std::string change(double value, const SignalSummary& base) {
 // What the incentive costs the commuters (door to door) beside what it buys the City (its congestion):
 // the trade-off a planner weighs first, where the plant measures it (SUMO). Columns the plant does not
 // measure are left out rather than shown as 0: door-to-door times by choice and bus crowding need
-// persons, charging needs micro (meso runs no battery devices).
+// persons, charging needs micro (read from the cars SUMO reports parking; meso reports none).
 void trade_off(fmt::memory_buffer& md, const scenario::Scenario& s, const std::vector<PolicyOutcome>& outcomes,
                std::size_t from) {
   enum class Needs { nothing, persons, micro };
