@@ -257,9 +257,10 @@ foreach(bad IN ITEMS  # name@locations@what stderr says
   list(GET parts 0 name)
   list(GET parts 1 locations)
   list(GET parts 2 message)
-  ergopark_cli_test(network_${name} "-DARGS=network|${small_source}|${locations}|--out|${bad_network}"
+  # A folder per case: ctest runs them side by side, and one's folder must not be seen by another.
+  ergopark_cli_test(network_${name} "-DARGS=network|${small_source}|${locations}|--out|${bad_network}_${name}"
                     -DEXPECT_EXIT=2 -DSTDERR_LINES=1 "-DSTDERR_REGEX=^error: ${message}"
-                    "-DREMOVE_FIRST=${bad_network}" "-DEXPECT_ABSENT=${bad_network}")
+                    "-DREMOVE_FIRST=${bad_network}_${name}" "-DEXPECT_ABSENT=${bad_network}_${name}")
 endforeach()
 # check warns (exit 0) when the peak's departures outrun what the home edges insert; small.yaml's do not.
 ergopark_cli_test(check_saturated_homes "-DARGS=check|${PROJECT_SOURCE_DIR}/tests/data/saturated_homes.yaml" -DEXPECT_EXIT=0
