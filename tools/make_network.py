@@ -39,14 +39,18 @@ SECTORS = 8               # homes are spread over this many compass sectors arou
 SPACE_M2 = 25.0           # an OSM parking lot without a capacity tag: one space per this much of its area
 NODE_SPACES = 10          # an amenity=parking node without a capacity tag (no area to go by)
 CHARGING_EFFICIENCY = 0.95  # the bundled networks' chargingStations
-# SUMO's own OSM import (tools/osmBuild.py, osmWebWizard.py): cars, pedestrians and buses, then only the
-# edges cars may use are kept: ergopark simulates no pedestrians, and on Bad Hersfeld the sidewalks and
-# crossings made each step 2.5x slower and 93 commuters a day teleport (README.md, "Worked example").
-OSM_TYPEMAPS = ("osmNetconvert.typ.xml", "osmNetconvertUrbanDe.typ.xml", "osmNetconvertPedestrians.typ.xml")
+# SUMO's own OSM import (tools/osmBuild.py, osmWebWizard.py) for cars and buses, keeping only the edges they may
+# use: ergopark's persons walk on the road lanes (the typemaps let pedestrians use every street but motorways
+# and trunk roads), so no sidewalks, footways or crossings; on Bad Hersfeld those made each step 2.5x slower
+# and 93 commuters a day teleport (README.md, "Worked example"). The stops and route relations OSM has come
+# out as busStops and ptLines (stops 20 m long, room for a bus).
+OSM_TYPEMAPS = ("osmNetconvert.typ.xml", "osmNetconvertUrbanDe.typ.xml")
 OSM_OPTIONS = ["--geometry.remove", "--roundabouts.guess", "--ramps.guess", "--junctions.join", "--tls.guess-signals",
                "--tls.discard-simple", "--tls.join", "--tls.default-type", "actuated", "--junctions.corner-detail", "5",
-               "--output.street-names", "--osm.sidewalks", "--crossings.guess", "--keep-edges.by-vclass", COMMUTER_CLASS,
-               "--no-warnings"]
+               "--output.street-names", "--keep-edges.by-vclass", f"{COMMUTER_CLASS},bus", "--ptline-clean-up",
+               "--osm.stop-output.length", "20", "--no-warnings"]
+BUS_PERIOD_S = 600        # a bus line OSM gives no interval: one bus every 10 min each way (ptlines2flows' -p)
+BUSES_END_S = 86400       # bus flows run all day: any day_end_s a scenario sets
 
 
 class InputError(Exception):
@@ -217,15 +221,15 @@ def copy_net(source, target):
         raise InputError(f"--net: cannot read '{source}' ({e.strerror or e})")
 
 
-def strip_generated_header(net_file):
-    """Drop netconvert's "generated on <date> ... <configuration>" comment: rebuilt nets are byte-identical."""
-    with open(net_file, encoding="utf-8") as f:
+def strip_generated_header(path):
+    """Drop a SUMO tool's "generated on <date> ... <configuration>" comment: rebuilt files are byte-identical."""
+    with open(path, encoding="utf-8") as f:
         text = f.read()
-    write(net_file, re.sub(r"<!-- generated on .*?-->\n\n", "", text, count=1, flags=re.S))
+    write(path, re.sub(r"<!-- generated on .*?-->\n\n", "", text, count=1, flags=re.S))
 
 
-def run_tool(command, what):
-    result = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+def run_tool(command, what, cwd=None):
+    result = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=cwd)
     if result.returncode != 0:
         tail = (result.stderr.strip().splitlines() or ["(no message)"])[-1]
         sys.exit(f"error: {what} failed (exit {result.returncode}): {tail}")
@@ -233,7 +237,7 @@ def run_tool(command, what):
 
 
 def convert_osm(osm, out, name):
-    """netconvert with SUMO's OSM typemaps; parkingAreas from amenity=parking (public transport is not imported)."""
+    """netconvert with SUMO's OSM typemaps; parkingAreas from amenity=parking; the bus lines (Transit, or None)."""
     if not os.path.isfile(osm):
         raise InputError(f"--osm: cannot read '{osm}' (no such file)")
     if osm.endswith(".gz"):  # netconvert 1.15 reads no nodes from a gzipped OSM file
@@ -243,13 +247,38 @@ def convert_osm(osm, out, name):
         osm = plain
     typemaps = ",".join(os.path.join(SUMO_HOME, "data", "typemap", t) for t in OSM_TYPEMAPS)
     net = os.path.join(out, f"{name}.net.xml")
-    run_tool(["netconvert", "--osm-files", osm, "--type-files", typemaps] + OSM_OPTIONS + ["--output-file", net],
-             "netconvert")
+    stops, lines = os.path.join(out, "osm_stops.add.xml"), os.path.join(out, "osm_ptlines.xml")
+    run_tool(["netconvert", "--osm-files", osm, "--type-files", typemaps] + OSM_OPTIONS +
+             ["--output-file", net, "--ptstop-output", stops, "--ptline-output", lines], "netconvert")
     strip_generated_header(net)
     parking = os.path.join(out, "osm_parking.add.xml")
-    lines, estimated = osm_parking_areas(osm, net, out)
-    write(parking, xml_doc("additional", lines))
-    return net, [parking], estimated
+    areas, estimated = osm_parking_areas(osm, net, out)
+    write(parking, xml_doc("additional", areas))
+    return net, [parking], estimated, osm_bus_lines(net, stops, lines, out)
+
+
+class Transit:
+    """An OSM extract's buses: the busStops file and the route file of bus flows that serve them."""
+
+    def __init__(self, stops, flows, found):
+        self.stops, self.flows, self.found = stops, flows, found
+
+
+def osm_bus_lines(net, stops, lines, workdir):
+    """Bus flows for the extract's bus route relations (SUMO's tools/ptlines2flows.py: each line's route through
+    its stops as netconvert matched them, a bus every BUS_PERIOD_S where OSM gives no interval, and `until` at
+    each stop from a trial run, which SUMO's person router needs to use a line). Returns a Transit, or a
+    sentence saying why there is none (no bus line with two stops on the net)."""
+    bus_lines = sum(1 for line in ET.parse(lines).getroot().iter("ptLine") if line.get("vClass") == "bus")
+    found = f"{sum(1 for _ in ET.parse(stops).getroot().iter('busStop'))} busStops and {bus_lines} bus ptLines"
+    flows = os.path.join(workdir, "buses.rou.xml")
+    if bus_lines:
+        run_tool([sys.executable, os.path.join(SUMO_HOME, "tools", "ptlines2flows.py"), "-n", net, "-s", stops,
+                  "-l", lines, "-o", flows, "-p", str(BUS_PERIOD_S), "-b", "0", "-e", str(BUSES_END_S),
+                  "--types", "bus", "--no-vtypes", "--ignore-errors"], "ptlines2flows.py", cwd=workdir)
+        if any(True for _ in ET.parse(flows).getroot().iter("flow")):
+            return Transit(stops, flows, found)
+    return f"the extract has {found} on the net, no bus line with two stops: no buses (`routes: []`)"
 
 
 def osm_parking_areas(osm, net_file, workdir):
@@ -510,6 +539,43 @@ def suburb_charging_stations(locations, parking, power_kw):
     return stations
 
 
+def bus_stops_by_location(net, transit, locations, parking, walk_m):
+    """The bus lines, the busStops they serve by location, and the report's section on them.
+
+    A served stop belongs to the location whose nearest parkingArea is closest (straight line between the
+    middles), if that is within walk_m: there its persons wait (layout.json bus_stops; a stop counted in one
+    location only). A location with no such stop is reported with its nearest one: its persons walk on.
+    """
+    stops = {el.get("id"): el for el in ET.parse(transit.stops).getroot().iter("busStop")}
+    routes = ET.parse(transit.flows).getroot()
+    stops_of_route = {r.get("id"): [s.get("busStop") for s in r.iter("stop")] for r in routes.iter("route")}
+    lines_at = {}
+    for flow in routes.iter("flow"):
+        for stop in stops_of_route.get(flow.get("route"), []) + [s.get("busStop") for s in flow.iter("stop")]:
+            lines_at.setdefault(stop, set()).add(flow.get("line"))
+    area_points = {loc: [area_point(net, parking[a][0]) for a in areas] for loc, areas in locations.items()}
+    distance = {(loc, stop): min(math.dist(area_point(net, stops[stop]), p) for p in points)
+                for stop in lines_at for loc, points in area_points.items()}
+    stops_of = {loc: [] for loc in locations}
+    for stop in sorted(lines_at):
+        loc = min(locations, key=lambda l: (distance[l, stop], l))
+        if distance[loc, stop] <= walk_m:
+            stops_of[loc].append(stop)
+    bus_lines = sorted({line for lines in lines_at.values() for line in lines})
+    md = [f"Public transport: {transit.found} in the extract; {len(bus_lines)} bus lines (one per direction and "
+          f"variant, SUMO's ptlines2flows.py) serve {len(lines_at)} stops. Stops where each location's persons wait "
+          f"(within {walk_m:g} m of its areas):", "", "| location | busStop | name | distance (m) | lines |",
+          "|---|---|---|---:|---|"]
+    for loc in locations:
+        stops_of[loc].sort(key=lambda stop: (distance[loc, stop], stop))
+        md += [f"| {loc} | `{stop}` | {stops[stop].get('name', '')} | {distance[loc, stop]:.0f} | "
+               f"{', '.join(sorted(lines_at[stop]))} |" for stop in stops_of[loc]]
+        if not stops_of[loc]:
+            nearest = min(lines_at, key=lambda stop: (distance[loc, stop], stop))
+            md.append(f"| {loc} | none (nearest `{nearest}` at {distance[loc, nearest]:.0f} m) | | | |")
+    return bus_lines, stops_of, md
+
+
 def cbd_edges(net, city_points, radius_m):
     """Car edges whose middle lies within radius_m of a City parking area."""
     chosen = []
@@ -525,7 +591,7 @@ def cbd_edges(net, city_points, radius_m):
 
 # ---------------------------------------------------------------- the folder
 
-def report_md(name, source, locations, capacities, area_edges, homes, removed, cbd, args, notes, centre, net):
+def report_md(name, source, locations, capacities, area_edges, homes, removed, cbd, args, notes, centre, net, transit_md):
     lines = [f"# Network `{name}`", "", f"Built by `ergopark network` from {source}.", "",
              "| location | parkingArea | edge | capacity |", "|---|---|---|---:|"]
     for loc, areas in locations.items():
@@ -542,31 +608,55 @@ def report_md(name, source, locations, capacities, area_edges, homes, removed, c
         lines.append(f"- ... and {len(removed) - 20} more")
     lines += ["", f"CBD edges: {len(cbd)}" + ("" if args.cbd_edges else f", every car edge within {args.cbd_radius:g} m "
                                                                       "of a City parking area"), ""]
+    lines += transit_md + ([""] if transit_md else [])
     lines += ["What was guessed:"] + [f"- {n}" for n in notes] if notes else ["Nothing was guessed."]
     return "\n".join(lines) + "\n"
 
 
 def build(args):
+    """Build the folder in a staging folder beside --out (same filesystem) and rename it to --out only once it is
+    complete: a failing or killed build leaves no half-written --out, and --overwrite keeps the old folder until
+    the new one has succeeded."""
     locations = parse_locations(args)
     fallback = parse_fallback(args, locations)
     out = os.path.normpath(args.out)
+    if os.path.exists(out) and not os.path.isdir(out):
+        raise InputError(f"--out: '{out}' is a file, not a folder")
+    if os.path.isdir(out) and os.listdir(out) and not args.overwrite:
+        raise InputError(f"--out: '{out}' is not empty (give --overwrite to replace it)")
+    parent = os.path.dirname(os.path.abspath(out))
+    os.makedirs(parent, exist_ok=True)
     name = os.path.basename(out)
-    if os.path.isdir(out) and os.listdir(out):
-        if not args.overwrite:
-            raise InputError(f"--out: '{out}' is not empty (give --overwrite to replace it)")
-        shutil.rmtree(out)
-    notes = []
+    staging = tempfile.mkdtemp(prefix=f".{name}.building-", dir=parent)
+    umask = os.umask(0)
+    os.umask(umask)
+    os.chmod(staging, 0o777 & ~umask)  # mkdtemp's 0700 would become the folder's
+    workdir = tempfile.mkdtemp(prefix="ergopark-network-")
+    try:
+        summary = assemble(args, locations, fallback, name, staging, workdir)
+        if os.path.isdir(out):  # moved aside, not deleted, until the new folder is in place
+            old = tempfile.mkdtemp(prefix=f".{name}.old-", dir=parent)
+            os.rename(out, os.path.join(old, name))
+            os.rename(staging, out)
+            shutil.rmtree(old)
+        else:
+            os.rename(staging, out)
+    finally:
+        shutil.rmtree(workdir, ignore_errors=True)
+        shutil.rmtree(staging, ignore_errors=True)  # gone already when the build succeeded
+    print(f"{out}: {summary}; see {os.path.join(out, 'report.md')}")
+    return 0
+
+
+def assemble(args, locations, fallback, name, folder, workdir):
+    """Everything the network folder holds, written to `folder`; returns the one-line summary."""
+    notes, transit = [], None
     if args.osm:
         source = f"the OSM extract `{os.path.basename(args.osm)}`"
-        staging = tempfile.mkdtemp(prefix="ergopark-osm-")
-        try:
-            net_in, additional, estimated = convert_osm(args.osm, staging, name)
-            notes += [f"capacity of `{a}` (no capacity tag): {how}" for a, how in sorted(estimated.items())
-                      if any(a in areas for areas in locations.values())]
-            return finish(args, locations, fallback, out, name, net_in, additional, source, notes)
-        finally:
-            shutil.rmtree(staging, ignore_errors=True)
-    if args.sumocfg:
+        net_in, additional, estimated, transit = convert_osm(args.osm, workdir, name)
+        notes += [f"capacity of `{a}` (no capacity tag): {how}" for a, how in sorted(estimated.items())
+                  if any(a in areas for areas in locations.values())]
+    elif args.sumocfg:
         net_in, additional = sumocfg_inputs(args.sumocfg)
         source = f"the SUMO configuration `{os.path.basename(args.sumocfg)}`"
     else:
@@ -574,10 +664,6 @@ def build(args):
             raise InputError("--net: expected --net NET and --additional FILE,... (or --sumocfg FILE, or --osm FILE)")
         net_in, additional = args.net, [a for f in args.additional for a in f.split(",") if a]
         source = f"the SUMO net `{os.path.basename(net_in)}` and `{'`, `'.join(map(os.path.basename, additional))}`"
-    return finish(args, locations, fallback, out, name, net_in, additional, source, notes)
-
-
-def finish(args, locations, fallback, out, name, net_in, additional, source, notes):
     if not os.path.isfile(net_in):
         raise InputError(f"--net: cannot read '{net_in}' (no such file)")
     parking, charging = read_stops(additional)
@@ -595,85 +681,89 @@ def finish(args, locations, fallback, out, name, net_in, additional, source, not
     if len(set(caps.values())) == 1 and len(caps) > 2:
         notes.append(f"every chosen area has {next(iter(caps.values()))} spaces: that looks like a generator's "
                      "default, not a count; check the capacities in the source")
-    workdir = tempfile.mkdtemp(prefix="ergopark-network-")
-    complete = False
-    try:
-        os.makedirs(out, exist_ok=True)
-        net_file = os.path.join(out, f"{name}.net.xml")
-        copy_net(net_in, net_file)
-        net = sumolib.net.readNet(net_file)
-        area_edges = {}
-        for a in chosen:
-            lane = parking[a][0].get("lane", "")
-            if not net.hasEdge(lane.rpartition("_")[0]) or not net.getLane(lane).allows(COMMUTER_CLASS):
-                raise InputError(f"{parking[a][1]}: parkingArea '{a}': lane '{lane}' is not a lane cars may use in "
-                                 f"{os.path.basename(net_in)}")
-            area_edges[a] = lane.rpartition("_")[0]
-        shared = {}
-        for loc, areas in locations.items():
-            for a in areas:
-                shared.setdefault(area_edges[a], set()).add(loc)
-        for edge, locs in sorted(shared.items()):
-            if len(locs) > 1:
-                notes.append(f"edge `{edge}` holds areas of {', '.join(sorted(locs))}: their rerouters overlap there")
-        city_points = [area_point(net, parking[a][0]) for a in locations[CITY]]
-        centre = (sum(p[0] for p in city_points) / len(city_points), sum(p[1] for p in city_points) / len(city_points))
-        for polygon, edges in ((args.home_polygon, "home_edges"), (args.cbd_polygon, "cbd_edges")):
-            if polygon:  # only now is the net there (OSM: netconvert has just built it)
-                option = f"--{edges.split('_')[0]}-polygon"
-                setattr(args, edges, edges_in_polygon(net, polygon, option))
-                notes.append(f"{option}: the {args.__dict__[edges].count(',') + 1} car edges wholly inside its "
-                             f"{len(polygon)} points")
-        homes, removed = choose_homes(net, net_file, area_edges, centre, args, notes, workdir)
-        if not args.home_edges:
-            notes.append(f"homes: {len(homes)} edges spread over {SECTORS} directions, farthest from the City first "
-                         "(give --home-edges to choose)")
-        if args.cbd_edges:
-            cbd = split_ids(args.cbd_edges, args.cbd_option)
-            for e in cbd:
-                if not net.hasEdge(e):
-                    raise InputError(f"{args.cbd_option}: edge '{e}' is not in the net")
-        else:
-            cbd = cbd_edges(net, city_points, args.cbd_radius)
-            notes.append(f"CBD edges: car edges within {args.cbd_radius:g} m of a City area (give --cbd-edges or "
-                         "--cbd-radius to choose)")
-        if not fallback and len(locations) > 2:
-            notes.append("suburb searchers try only their own suburb's areas (--suburb-fallback none)")
-        # the chosen areas and the charging stations on their lanes; the scenario's own rerouters are left out
-        # (a few nearest areas each, mostly outside ergopark's locations: slow, and they leave the location)
-        lanes = {parking[a][0].get("lane") for a in chosen}
-        stations = {c: el for c, (el, _) in charging.items() if el.get("lane") in lanes}
-        if args.osm and args.charging_kw > 0:
-            stations.update(suburb_charging_stations(locations, parking, args.charging_kw))
-            notes.append(f"charging: one {args.charging_kw:g} kW chargingStation over each suburb lot (OSM rarely tags "
-                         "them; SUMO 1.15 charges every EV parked on its range; give --charging-kw 0 for none)")
-        elements = [ET.tostring(parking[a][0], encoding="unicode").strip() for a in chosen]
-        elements += [ET.tostring(el, encoding="unicode").strip() for el in stations.values()]
-        write(os.path.join(out, "parking.add.xml"), xml_doc("additional", elements))
-        write(os.path.join(out, "rerouters.add.xml"), rerouters_xml(locations, area_edges, fallback))
-        write(os.path.join(out, "vtypes.add.xml"), vtypes_xml())
-        files = {"net": f"{name}.net.xml", "vehicle_types": "vtypes.add.xml", "parking": "parking.add.xml",
-                 "additional": ["rerouters.add.xml"], "routes": []}
-        station_of = {}
-        for c, el in stations.items():
-            loc = next(l for l, areas in locations.items() if any(parking[a][0].get("lane") == el.get("lane") for a in areas))
-            station_of.setdefault(loc, []).append(c)
-        ids = {"locations": locations, "capacities": caps}
-        ids.update({"charging_stations": station_of} if station_of else {})
-        ids.update({"origins": homes, "cbd_edges": cbd})
-        write(os.path.join(out, "layout.json"), layout_json(files, ids))
-        write(os.path.join(out, f"{name}.sumocfg"), sumocfg_xml(files))
-        write(os.path.join(out, "report.md"),
-              report_md(name, source, locations, caps, area_edges, homes, removed, cbd, args, notes, centre, net))
-        complete = True
-    finally:
-        shutil.rmtree(workdir, ignore_errors=True)
-        if not complete:  # bad input found late (a lane, an edge) leaves no half-written folder
-            shutil.rmtree(out, ignore_errors=True)
-    print(f"{out}: {len(chosen)} parking areas in {len(locations)} locations "
-          f"({', '.join(f'{l} {sum(caps[a] for a in locations[l])}' for l in locations)} spaces), {len(homes)} homes, "
-          f"{len(cbd)} CBD edges, {len(removed)} unreachable pairs removed; see {os.path.join(out, 'report.md')}")
-    return 0
+    net_file = os.path.join(folder, f"{name}.net.xml")
+    copy_net(net_in, net_file)
+    net = sumolib.net.readNet(net_file)
+    area_edges = {}
+    for a in chosen:
+        lane = parking[a][0].get("lane", "")
+        if not net.hasEdge(lane.rpartition("_")[0]) or not net.getLane(lane).allows(COMMUTER_CLASS):
+            raise InputError(f"{parking[a][1]}: parkingArea '{a}': lane '{lane}' is not a lane cars may use in "
+                             f"{os.path.basename(net_in)}")
+        area_edges[a] = lane.rpartition("_")[0]
+    shared = {}
+    for loc, areas in locations.items():
+        for a in areas:
+            shared.setdefault(area_edges[a], set()).add(loc)
+    for edge, locs in sorted(shared.items()):
+        if len(locs) > 1:
+            notes.append(f"edge `{edge}` holds areas of {', '.join(sorted(locs))}: their rerouters overlap there")
+    city_points = [area_point(net, parking[a][0]) for a in locations[CITY]]
+    centre = (sum(p[0] for p in city_points) / len(city_points), sum(p[1] for p in city_points) / len(city_points))
+    for polygon, edges in ((args.home_polygon, "home_edges"), (args.cbd_polygon, "cbd_edges")):
+        if polygon:  # only now is the net there (OSM: netconvert has just built it)
+            option = f"--{edges.split('_')[0]}-polygon"
+            setattr(args, edges, edges_in_polygon(net, polygon, option))
+            notes.append(f"{option}: the {args.__dict__[edges].count(',') + 1} car edges wholly inside its "
+                         f"{len(polygon)} points")
+    homes, removed = choose_homes(net, net_file, area_edges, centre, args, notes, workdir)
+    if not args.home_edges:
+        notes.append(f"homes: {len(homes)} edges spread over {SECTORS} directions, farthest from the City first "
+                     "(give --home-edges to choose)")
+    if args.cbd_edges:
+        cbd = split_ids(args.cbd_edges, args.cbd_option)
+        for e in cbd:
+            if not net.hasEdge(e):
+                raise InputError(f"{args.cbd_option}: edge '{e}' is not in the net")
+    else:
+        cbd = cbd_edges(net, city_points, args.cbd_radius)
+        notes.append(f"CBD edges: car edges within {args.cbd_radius:g} m of a City area (give --cbd-edges or "
+                     "--cbd-radius to choose)")
+    if not fallback and len(locations) > 2:
+        notes.append("suburb searchers try only their own suburb's areas (--suburb-fallback none)")
+    # the chosen areas and the charging stations on their lanes; the scenario's own rerouters are left out
+    # (a few nearest areas each, mostly outside ergopark's locations: slow, and they leave the location)
+    lanes = {parking[a][0].get("lane") for a in chosen}
+    stations = {c: el for c, (el, _) in charging.items() if el.get("lane") in lanes}
+    if args.osm and args.charging_kw > 0:
+        stations.update(suburb_charging_stations(locations, parking, args.charging_kw))
+        notes.append(f"charging: one {args.charging_kw:g} kW chargingStation over each suburb lot (OSM rarely tags "
+                     "them; SUMO 1.15 charges every EV parked on its range; give --charging-kw 0 for none)")
+    elements = [ET.tostring(parking[a][0], encoding="unicode").strip() for a in chosen]
+    elements += [ET.tostring(el, encoding="unicode").strip() for el in stations.values()]
+    write(os.path.join(folder, "parking.add.xml"), xml_doc("additional", elements))
+    write(os.path.join(folder, "rerouters.add.xml"), rerouters_xml(locations, area_edges, fallback))
+    write(os.path.join(folder, "vtypes.add.xml"), vtypes_xml())
+    files = {"net": f"{name}.net.xml", "vehicle_types": "vtypes.add.xml", "parking": "parking.add.xml",
+             "additional": ["rerouters.add.xml"], "routes": []}
+    transit_md = []
+    if isinstance(transit, Transit):
+        bus_lines, stops_of, transit_md = bus_stops_by_location(net, transit, locations, parking, args.stop_walk_m)
+        for source_file, target in ((transit.stops, "bus_stops.add.xml"), (transit.flows, "buses.rou.xml")):
+            shutil.copyfile(source_file, os.path.join(folder, target))
+            strip_generated_header(os.path.join(folder, target))
+        files.update({"additional": ["bus_stops.add.xml", "rerouters.add.xml"], "routes": ["buses.rou.xml"]})
+        notes.append(f"bus stops of a location: the busStops a line serves within --stop-walk-m {args.stop_walk_m:g} m "
+                     "(straight line) of its areas, each given to the nearest location")
+        notes.append(f"buses: every {BUS_PERIOD_S} s on each line OSM tags no interval for "
+                     "(plant.bus_lines sets a scenario's service)")
+    elif transit:
+        transit_md = [f"Public transport: {transit}."]
+    station_of = {}
+    for c, el in stations.items():
+        loc = next(l for l, areas in locations.items() if any(parking[a][0].get("lane") == el.get("lane") for a in areas))
+        station_of.setdefault(loc, []).append(c)
+    ids = {"locations": locations, "capacities": caps}
+    ids.update({"charging_stations": station_of} if station_of else {})
+    ids.update({"origins": homes, "cbd_edges": cbd})
+    ids.update({"bus_stops": stops_of, "bus_lines": bus_lines} if isinstance(transit, Transit) else {})
+    write(os.path.join(folder, "layout.json"), layout_json(files, ids))
+    write(os.path.join(folder, f"{name}.sumocfg"), sumocfg_xml(files))
+    write(os.path.join(folder, "report.md"),
+          report_md(name, source, locations, caps, area_edges, homes, removed, cbd, args, notes, centre, net, transit_md))
+    return (f"{len(chosen)} parking areas in {len(locations)} locations "
+            f"({', '.join(f'{l} {sum(caps[a] for a in locations[l])}' for l in locations)} spaces), {len(homes)} homes, "
+            f"{len(cbd)} CBD edges, {len(removed)} unreachable pairs removed")
 
 
 def list_areas(args):
@@ -681,7 +771,7 @@ def list_areas(args):
     if args.osm:
         staging = tempfile.mkdtemp(prefix="ergopark-osm-")
         try:
-            _, additional, _ = convert_osm(args.osm, staging, "list")
+            _, additional, _, _ = convert_osm(args.osm, staging, "list")
             parking, _ = read_stops(additional)
         finally:
             shutil.rmtree(staging, ignore_errors=True)
@@ -714,6 +804,8 @@ def main(argv):
     p.add_argument("--cbd-radius", type=float, default=500.0, help="CBD: car edges within this many m of a City "
                                                                    "area (default 500)")
     p.add_argument("--cbd-edges", help="the CBD edges, comma-separated, instead of a radius")
+    p.add_argument("--stop-walk-m", type=float, default=500.0, help="OSM: a location's bus stops are those a line "
+                   "serves within this many m of its areas (default 500)")
     p.add_argument("--charging-kw", type=float, default=22.0, help="OSM: a chargingStation of this power (kW) over "
                    "each suburb lot (default 22; 0: none)")
     p.add_argument("--taz", help="a SUMO TAZ file (<taz id edges> or tazSource/tazSink) for --home-taz and --cbd-taz")
@@ -755,6 +847,8 @@ def main(argv):
                     raise InputError(f"{option}: expected without {getattr(args, named)}")
                 setattr(args, polygon, parse_polygon(getattr(args, polygon), option))
                 setattr(args, named, option)
+        if args.stop_walk_m <= 0:
+            raise InputError(f"--stop-walk-m: expected a distance > 0 (m), found {args.stop_walk_m:g}")
         if args.charging_kw < 0:
             raise InputError(f"--charging-kw: expected a power >= 0 (kW), found {args.charging_kw:g}")
         return build(args)

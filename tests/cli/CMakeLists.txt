@@ -185,8 +185,9 @@ ergopark_cli_test(ensemble_progress_lines "-DARGS=ensemble|${ERGOPARK_PAPER}|--o
 
 # `ergopark network`: a folder from an existing SUMO scenario (the small network's own net and parking file,
 # its layout left behind) and from an OSM extract (tests/data/osm/town.osm.xml, a made-up town: netconvert,
-# polyconvert for its amenity=parking lots); `check` passes on a scenario naming each folder, and one day
-# runs on it (label sumo: SUMO simulates). Bad locations: one line naming the option and the ID, nothing written.
+# polyconvert for its amenity=parking lots, ptlines2flows.py for its bus line); `check` passes on a scenario
+# naming each folder, and one day runs on it (label sumo: SUMO simulates), on the town with persons who walk
+# on its car-only net and ride its buses. Bad locations: one line naming the option and the ID, nothing written.
 set(built "${ERGOPARK_CLI_OUT}/network")
 set(small_net "${PROJECT_SOURCE_DIR}/networks/small")
 set(small_source "--net|${small_net}/small.net.xml|--additional|${small_net}/parking.add.xml")
@@ -199,6 +200,9 @@ foreach(case IN ITEMS sumo osm)
     set(locations "--city|pa_cbd_0,pa_cbd_1,pa_cbd_2,pa_cbd_3,pa_cbd_4,pa_cbd_5|--suburb|suburb1=pa_s1|--suburb|suburb2=pa_s2")
     set(summary "8 parking areas in 3 locations \\(city 150, suburb1 250, suburb2 250 spaces\\), 24 homes, [0-9]+ CBD edges, 0 unreachable")
     set(layout_regex "\"routes\": \\[\\],")
+    set(PERSONS false)
+    set(pt_files "")
+    set(day_regex "metric.cbd_parked,[1-9]")
   else()
     set(BUILT_NETWORK town_built)
     set(SUBURB1 west)
@@ -206,14 +210,19 @@ foreach(case IN ITEMS sumo osm)
     set(source "--osm|${PROJECT_SOURCE_DIR}/tests/data/osm/town.osm.xml")
     set(locations "--city|201,301|--suburb|west=202|--suburb|east=203|--homes|6")
     set(summary "4 parking areas in 3 locations \\(city 55, west 332, east 120 spaces\\), 6 homes, [0-9]+ CBD edges, 0 unreachable")
-    # OSM tags no chargers here: the default one per suburb lot, none in the City
-    set(layout_regex "\"routes\": \\[\\],.*\"charging_stations\": {[^a-z0-9_\"]*\"west\": [^a-z0-9_\"]*\"cs_202\"[^a-z0-9_\"]*\"east\": [^a-z0-9_\"]*\"cs_203\"[^a-z0-9_\"]*}")
+    # OSM tags no chargers here: the default one per suburb lot, none in the City; each location has the stop
+    # of its own direction and the other's (both within 500 m), the bus line one flow per direction.
+    set(layout_regex "\"routes\": \\[[^]a-z]*\"buses.rou.xml\"[^]a-z]*\\],.*\"charging_stations\": {[^a-z0-9_\"]*\"west\": [^a-z0-9_\"]*\"cs_202\"[^a-z0-9_\"]*\"east\": [^a-z0-9_\"]*\"cs_203\"[^a-z0-9_\"]*}.*\"bus_stops\": {[^a-z]*\"city\": \\[[^]a-z]*\"-42\",[^]a-z]*\"42\"[^]a-z]*\\],[^a-z]*\"west\": \\[[^]a-z]*\"41\",[^]a-z]*\"-41\"[^]a-z]*\\],[^a-z]*\"east\": \\[[^]a-z]*\"43\",[^]a-z]*\"-43\"[^]a-z]*\\][^a-z]*},[^a-z]*\"bus_lines\": \\[[^]a-z]*\"1:0\",[^]a-z]*\"1:1\"[^]a-z]*\\]")
+    set(PERSONS true)
+    set(pt_files "|${built}/${BUILT_NETWORK}/bus_stops.add.xml|${built}/${BUILT_NETWORK}/buses.rou.xml")
+    # every person arrives, and some rode a bus (the west and east lots are 0.8-1.3 km from the City's edges)
+    set(day_regex "metric.bus_load_max,[1-9][0-9]*,.*metric.persons_not_arrived,0,")
   endif()
   set(folder "${built}/${BUILT_NETWORK}")
   configure_file("${PROJECT_SOURCE_DIR}/tests/data/built_network.yaml.in" "${built}/${BUILT_NETWORK}.yaml" @ONLY)
   ergopark_cli_test(network_from_${case} "-DARGS=network|${source}|${locations}|--out|${folder}|--overwrite"
                     -DEXPECT_EXIT=0 "-DSTDOUT_REGEX=${summary}"
-                    "-DEXPECT_FILES=${folder}/${BUILT_NETWORK}.net.xml|${folder}/parking.add.xml|${folder}/rerouters.add.xml|${folder}/vtypes.add.xml|${folder}/layout.json|${folder}/report.md"
+                    "-DEXPECT_FILES=${folder}/${BUILT_NETWORK}.net.xml|${folder}/parking.add.xml|${folder}/rerouters.add.xml|${folder}/vtypes.add.xml|${folder}/layout.json|${folder}/report.md${pt_files}"
                     "-DFILE_REGEX=${folder}/layout.json=${layout_regex}")
   set_tests_properties(cli.network_from_${case} PROPERTIES FIXTURES_SETUP built_${case})
   ergopark_cli_test(check_built_${case} "-DARGS=check|${built}/${BUILT_NETWORK}.yaml" -DEXPECT_EXIT=0
@@ -221,7 +230,7 @@ foreach(case IN ITEMS sumo osm)
   set_tests_properties(cli.check_built_${case} PROPERTIES FIXTURES_REQUIRED built_${case})
   set(day_out "${built}/${BUILT_NETWORK}_run")
   ergopark_cli_test(run_built_${case} "-DARGS=run|${built}/${BUILT_NETWORK}.yaml|--out|${day_out}|--days|1|--quiet|--overwrite"
-                    -DEXPECT_EXIT=0 "-DEXPECT_FILES=${day_out}/stats.csv")
+                    -DEXPECT_EXIT=0 "-DFILE_REGEX=${day_out}/stats.csv=${day_regex}")
   set_tests_properties(cli.run_built_${case} PROPERTIES FIXTURES_REQUIRED built_${case} LABELS "cli;sumo")
 endforeach()
 # Homes and CBD from the TAZs small's own builder writes: its 24 home edges and 48 CBD edges, exactly.
@@ -233,15 +242,35 @@ ergopark_cli_test(network_from_taz "-DARGS=network|${small_source}|--city|pa_cbd
 set(town_polygons "${built}/town_polygons")
 ergopark_cli_test(network_from_polygons "-DARGS=network|--osm|${PROJECT_SOURCE_DIR}/tests/data/osm/town.osm.xml|--city|201,301|--suburb|west=202|--suburb|east=203|--home-polygon=-10,1000 760,1000 760,1200 -10,1200|--cbd-polygon|700,1000|2300,1000|2300,1200|700,1200|--out|${town_polygons}|--overwrite"
                   -DEXPECT_EXIT=0 "-DSTDOUT_REGEX=2 homes, 4 CBD edges, 0 unreachable"
-                  "-DFILE_REGEX=${town_polygons}/layout.json=\"origins\": \\[[^]\"]*\"-100#0\",[^]\"]*\"100#0\"[^]\"]*\\],[^]\"]*\"cbd_edges\": \\[[^]\"]*\"-100#1\",[^]\"]*\"-100#2\",[^]\"]*\"100#1\",[^]\"]*\"100#2\"[^]\"]*\\]")
+                  "-DFILE_REGEX=${town_polygons}/layout.json=\"origins\": \\[[^]\"]*\"-100#0\",[^]\"]*\"100#0\"[^]\"]*\\],[^]\"]*\"cbd_edges\": \\[[^]\"]*\"-100#1\",[^]\"]*\"-106#0\",[^]\"]*\"100#1\",[^]\"]*\"106#0\"[^]\"]*\\]")
 set_tests_properties(cli.network_from_polygons PROPERTIES FIXTURES_SETUP built_polygons)
 set(BUILT_NETWORK town_polygons)
+set(PERSONS false)
 set(SUBURB1 west)
 set(SUBURB2 east)
 configure_file("${PROJECT_SOURCE_DIR}/tests/data/built_network.yaml.in" "${built}/town_polygons.yaml" @ONLY)
 ergopark_cli_test(check_built_polygons "-DARGS=check|${built}/town_polygons.yaml" -DEXPECT_EXIT=0
                   "-DSTDOUT_REGEX=is valid: 150 drivers in 2 classes, 2 suburbs")
 set_tests_properties(cli.check_built_polygons PROPERTIES FIXTURES_REQUIRED built_polygons)
+# An extract with stop positions but no route relation (the town without its bus line): netconvert makes no
+# busStops of them, the folder has no buses (routes: []), and the report says so.
+file(READ "${PROJECT_SOURCE_DIR}/tests/data/osm/town.osm.xml" town_osm)
+string(REGEX REPLACE "  <relation .*</relation>\n" "" town_osm "${town_osm}")
+file(WRITE "${built}/town_without_buses.osm.xml" "${town_osm}")
+set(town_no_buses "${built}/town_no_buses")
+ergopark_cli_test(network_from_osm_without_buses "-DARGS=network|--osm|${built}/town_without_buses.osm.xml|--city|201,301|--suburb|west=202|--suburb|east=203|--homes|6|--out|${town_no_buses}|--overwrite"
+                  -DEXPECT_EXIT=0 "-DEXPECT_ABSENT=${town_no_buses}/bu*"
+                  "-DFILE_REGEX=${town_no_buses}/report.md=Public transport: the extract has 0 busStops and 0 bus ptLines on the net, no bus line with two stops: no buses")
+# A build that fails late (the net already copied into its folder) with --overwrite leaves the old folder as it was, and no
+# staging folder beside it: the new one replaces it only once it is complete.
+set(kept "${built}/kept")
+ergopark_cli_test(network_to_keep "-DARGS=network|${small_source}|--city|pa_cbd_0|--suburb|s1=pa_s1|--homes|2|--out|${kept}|--overwrite"
+                  -DEXPECT_EXIT=0 "-DFILE_REGEX=${kept}/layout.json=\"origins\"")
+set_tests_properties(cli.network_to_keep PROPERTIES FIXTURES_SETUP kept_network)
+ergopark_cli_test(network_failed_overwrite "-DARGS=network|${small_source}|--city|pa_cbd_0|--suburb|s1=pa_s1|--cbd-edges|nope|--out|${kept}|--overwrite"
+                  -DEXPECT_EXIT=2 -DSTDERR_LINES=1 "-DSTDERR_REGEX=^error: --cbd-edges: edge 'nope' is not in the net"
+                  "-DFILE_REGEX=${kept}/layout.json=\"cbd_edges\": \\[[^]]*\"cA0_cA1\"" "-DEXPECT_ABSENT=${built}/.kept.*")
+set_tests_properties(cli.network_failed_overwrite PROPERTIES FIXTURES_REQUIRED kept_network)
 set(bad_network "${built}/bad")
 foreach(bad IN ITEMS  # name@locations@what stderr says
         "unknown_area@--city|pa_cbd_0,pa_nope|--suburb|s=pa_s1@--city: parking area 'pa_nope' is not defined in parking.add.xml"

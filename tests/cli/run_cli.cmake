@@ -8,7 +8,7 @@
 #   STDERR_LINES     exact number of lines on stderr (e.g. one per scenario problem)
 #   REMOVE_FIRST     path removed before running (a fresh output directory)
 #   WRITE_FIRST      FILE=TEXT: FILE written before running (after REMOVE_FIRST)
-#   EXPECT_ABSENT    path that must not exist afterwards
+#   EXPECT_ABSENT    path that must not exist afterwards (a glob: nothing may match it)
 #   EXPECT_FILES     '|'-separated files that must exist afterwards
 #   FIRST_LINE       FILE=LINE: the first line of FILE must be exactly LINE
 #   FILE_REGEX       FILE=REGEX: FILE's content must match REGEX
@@ -70,8 +70,11 @@ if(DEFINED STDERR_LINES)
     fail("stderr has ${lines} lines, expected ${STDERR_LINES}")
   endif()
 endif()
-if(DEFINED EXPECT_ABSENT AND EXISTS "${EXPECT_ABSENT}")
-  fail("${EXPECT_ABSENT} exists but should not")
+if(DEFINED EXPECT_ABSENT)
+  file(GLOB present LIST_DIRECTORIES true "${EXPECT_ABSENT}")
+  if(present)
+    fail("${present} exists but should not")
+  endif()
 endif()
 if(DEFINED EXPECT_FILES)
   string(REPLACE "|" ";" files "${EXPECT_FILES}")

@@ -1,6 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- A synthetic town for tests (made up, not OpenStreetMap data):
-     a primary road W-E, three cross streets, two rings, spurs N and S, four amenity=parking lots. -->
+     a primary road W-E, three cross streets, two rings, spurs N and S, four amenity=parking lots,
+     a bus line along the primary road (one route relation per direction, three stop positions). -->
 <osm version="0.6" generator="ergopark tests">
   <node id="1" lat="48.0000000" lon="11.0000000" version="1"/>
   <node id="2" lat="48.0000000" lon="11.0050000" version="1"/>
@@ -31,6 +32,21 @@
   <node id="1031" lat="47.9985000" lon="11.0360000" version="1"/>
   <node id="1032" lat="47.9990000" lon="11.0360000" version="1"/>
   <node id="1033" lat="47.9990000" lon="11.0340000" version="1"/>
+  <node id="41" lat="48.0000000" lon="11.0060000" version="1">
+    <tag k="public_transport" v="stop_position"/>
+    <tag k="bus" v="yes"/>
+    <tag k="name" v="P+R West"/>
+  </node>
+  <node id="42" lat="48.0000000" lon="11.0215000" version="1">
+    <tag k="public_transport" v="stop_position"/>
+    <tag k="bus" v="yes"/>
+    <tag k="name" v="Markt"/>
+  </node>
+  <node id="43" lat="48.0000000" lon="11.0340000" version="1">
+    <tag k="public_transport" v="stop_position"/>
+    <tag k="bus" v="yes"/>
+    <tag k="name" v="P+R Ost"/>
+  </node>
   <node id="301" lat="48.0008000" lon="11.0250000" version="1">
     <tag k="amenity" v="parking"/>
     <tag k="capacity" v="15"/>
@@ -39,11 +55,19 @@
   <way id="100" version="1">
     <nd ref="1"/>
     <nd ref="2"/>
+    <nd ref="41"/>
     <nd ref="3"/>
     <nd ref="4"/>
     <nd ref="5"/>
+    <tag k="highway" v="primary"/>
+    <tag k="name" v="Hauptstrasse"/>
+  </way>
+  <way id="106" version="1">
+    <nd ref="5"/>
+    <nd ref="42"/>
     <nd ref="6"/>
     <nd ref="7"/>
+    <nd ref="43"/>
     <nd ref="8"/>
     <nd ref="9"/>
     <tag k="highway" v="primary"/>
@@ -125,4 +149,28 @@
     <tag k="capacity" v="120"/>
     <tag k="name" v="P+R Ost"/>
   </way>
+  <relation id="501" version="1">
+    <member type="node" ref="41" role="stop"/>
+    <member type="node" ref="42" role="stop"/>
+    <member type="node" ref="43" role="stop"/>
+    <member type="way" ref="100" role=""/>
+    <member type="way" ref="106" role=""/>
+    <tag k="type" v="route"/>
+    <tag k="route" v="bus"/>
+    <tag k="ref" v="1"/>
+    <tag k="name" v="Bus 1: West =&gt; Ost"/>
+    <tag k="public_transport:version" v="2"/>
+  </relation>
+  <relation id="502" version="1">
+    <member type="node" ref="43" role="stop"/>
+    <member type="node" ref="42" role="stop"/>
+    <member type="node" ref="41" role="stop"/>
+    <member type="way" ref="106" role=""/>
+    <member type="way" ref="100" role=""/>
+    <tag k="type" v="route"/>
+    <tag k="route" v="bus"/>
+    <tag k="ref" v="1"/>
+    <tag k="name" v="Bus 1: Ost =&gt; West"/>
+    <tag k="public_transport:version" v="2"/>
+  </relation>
 </osm>
