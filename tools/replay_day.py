@@ -56,11 +56,13 @@ def removals(day_dir):
 
 
 def reroutes(sumo, target):
-    """Vehicles whose next parking stop changed since the last call (`target`: vehicle -> area, updated)."""
+    """Vehicles whose next parking stop changed since the last call (`target`: vehicle -> area, updated).
+    Only parkingArea stops count: a bus moving on to its next busStop is no reroute."""
     changed = 0
     for v in sumo.vehicle.getIDList():
         stops = sumo.vehicle.getStops(v, 1)
-        area = stops[0].stoppingPlaceID if stops else ""
+        parking = stops and stops[0].stopFlags & sumo.constants.STOP_PARKING_AREA
+        area = stops[0].stoppingPlaceID if parking else ""
         changed += target.get(v, area) != area
         target[v] = area
     return changed
