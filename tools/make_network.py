@@ -237,7 +237,8 @@ def run_tool(command, what, cwd=None):
 
 
 def convert_osm(osm, out, name):
-    """netconvert with SUMO's OSM typemaps; parkingAreas from amenity=parking; the bus lines (Transit, or None)."""
+    """netconvert with SUMO's OSM typemaps; parkingAreas from amenity=parking; the bus lines (a Transit, or why
+    there are none)."""
     if not os.path.isfile(osm):
         raise InputError(f"--osm: cannot read '{osm}' (no such file)")
     if osm.endswith(".gz"):  # netconvert 1.15 reads no nodes from a gzipped OSM file
@@ -278,7 +279,7 @@ def osm_bus_lines(net, stops, lines, workdir):
                   "--types", "bus", "--no-vtypes", "--ignore-errors"], "ptlines2flows.py", cwd=workdir)
         if any(True for _ in ET.parse(flows).getroot().iter("flow")):
             return Transit(stops, flows, found)
-    return f"the extract has {found} on the net, no bus line with two stops: no buses (`routes: []`)"
+    return f"netconvert found {found} in the extract, no bus line with two stops: no buses (`routes: []`)"
 
 
 def osm_parking_areas(osm, net_file, workdir):
@@ -562,8 +563,8 @@ def bus_stops_by_location(net, transit, locations, parking, walk_m):
         if distance[loc, stop] <= walk_m:
             stops_of[loc].append(stop)
     bus_lines = sorted({line for lines in lines_at.values() for line in lines})
-    md = [f"Public transport: {transit.found} in the extract; {len(bus_lines)} bus lines (one per direction and "
-          f"variant, SUMO's ptlines2flows.py) serve {len(lines_at)} stops. Stops where each location's persons wait "
+    md = [f"Public transport: netconvert found {transit.found} in the extract; {len(bus_lines)} bus lines "
+          f"(one per direction and variant, SUMO's ptlines2flows.py) serve {len(lines_at)} stops. Stops where each location's persons wait "
           f"(within {walk_m:g} m of its areas):", "", "| location | busStop | name | distance (m) | lines |",
           "|---|---|---|---:|---|"]
     for loc in locations:
@@ -591,7 +592,8 @@ def cbd_edges(net, city_points, radius_m):
 
 # ---------------------------------------------------------------- the folder
 
-def report_md(name, source, locations, capacities, area_edges, homes, removed, cbd, args, notes, centre, net, transit_md):
+def report_md(name, source, locations, capacities, area_edges, homes, removed, cbd, args, notes, centre, net,
+              transit_md):
     lines = [f"# Network `{name}`", "", f"Built by `ergopark network` from {source}.", "",
              "| location | parkingArea | edge | capacity |", "|---|---|---|---:|"]
     for loc, areas in locations.items():

@@ -260,7 +260,7 @@ file(WRITE "${built}/town_without_buses.osm.xml" "${town_osm}")
 set(town_no_buses "${built}/town_no_buses")
 ergopark_cli_test(network_from_osm_without_buses "-DARGS=network|--osm|${built}/town_without_buses.osm.xml|--city|201,301|--suburb|west=202|--suburb|east=203|--homes|6|--out|${town_no_buses}|--overwrite"
                   -DEXPECT_EXIT=0 "-DEXPECT_ABSENT=${town_no_buses}/bu*"
-                  "-DFILE_REGEX=${town_no_buses}/report.md=Public transport: the extract has 0 busStops and 0 bus ptLines on the net, no bus line with two stops: no buses")
+                  "-DFILE_REGEX=${town_no_buses}/report.md=Public transport: netconvert found 0 busStops and 0 bus ptLines in the extract, no bus line with two stops: no buses")
 # A build that fails late (the net already copied into its folder) with --overwrite leaves the old folder as it was, and no
 # staging folder beside it: the new one replaces it only once it is complete.
 set(kept "${built}/kept")
