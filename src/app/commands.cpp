@@ -60,23 +60,10 @@ struct RunArgs {
   std::optional<std::size_t> from_step;     // compare's window
 };
 
-// A SUMO scenario's every home routed to every parking area (SUMO's router, once): a pair with no route
-// fails a run on the first day that draws it, so all of them are named here instead (exit 2).
-void check_routes(const sumo::SumoSettings& settings) {
-  std::vector<Problem> problems;
-  const fs::path layout = settings.network.directory / "layout.json";
-  for (const sumo::UnreachablePair& p : sumo::unreachable_pairs(settings))
-    problems.push_back(Problem{layout.string(), 0, 0, "origins",
-                               fmt::format("no route from origin edge '{}' to parking area '{}' (on edge '{}') in {}",
-                                           p.origin, p.area, p.area_edge, settings.network.net_file.string())});
-  if (!problems.empty()) throw InputError(std::move(problems));
-}
-
 // Theorem 1's precondition (the blocks alone) and the linearised closed loop (blocks + drivers),
 // reported apart: the first can hold while the second herds, as with the paper's gains.
 int command_check(const std::string& path, bool json) {
   const scenario::Scenario s = scenario::load_scenario(path);
-  if (s.sumo) check_routes(*s.sumo);
   const LoopReport report = analyse_loop(s);
   if (json) {
     fmt::print("{}\n", report_json(s, report).dump(2));

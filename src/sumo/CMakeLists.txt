@@ -7,7 +7,7 @@ target_include_directories(ergopark_sumo_settings PUBLIC ${PROJECT_SOURCE_DIR}/s
 target_link_libraries(ergopark_sumo_settings PUBLIC ergopark_loop ergopark_choice
                       PRIVATE ergopark_options nlohmann_json::nlohmann_json fmt::fmt ${CMAKE_DL_LIBS})
 
-add_library(ergopark_sumo SHARED traffic_libsumo.cpp traffic_libtraci.cpp sumo_plant.cpp onward_trips.cpp reachability.cpp)
+add_library(ergopark_sumo SHARED traffic_libsumo.cpp traffic_libtraci.cpp sumo_plant.cpp onward_trips.cpp)
 target_include_directories(ergopark_sumo PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(ergopark_sumo
   PUBLIC ergopark_loop ergopark_choice ergopark_sumo_settings

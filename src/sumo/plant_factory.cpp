@@ -7,10 +7,9 @@
 #include <string>
 #include <utility>
 
-// The library's entry points (defined in sumo_plant.cpp and reachability.cpp).
+// The library's entry point (defined in sumo_plant.cpp).
 extern "C" {
 using MakeSumoPlant = ergopark::loop::Plant* (*)(const ergopark::sumo::PlantRequest*);
-using FindUnreachablePairs = void (*)(const ergopark::sumo::SumoSettings*, std::vector<ergopark::sumo::UnreachablePair>*);
 }
 
 namespace ergopark::sumo {
@@ -35,13 +34,6 @@ void* plant_library_symbol(const char* name) {
 std::unique_ptr<loop::Plant> make_sumo_plant(const PlantRequest& request) {
   static const auto make = reinterpret_cast<MakeSumoPlant>(plant_library_symbol("ergopark_make_sumo_plant"));
   return std::unique_ptr<loop::Plant>(make(&request));
-}
-
-std::vector<UnreachablePair> unreachable_pairs(const SumoSettings& settings) {
-  const auto find = reinterpret_cast<FindUnreachablePairs>(plant_library_symbol("ergopark_unreachable_pairs"));
-  std::vector<UnreachablePair> pairs;
-  find(&settings, &pairs);
-  return pairs;
 }
 
 }  // namespace ergopark::sumo

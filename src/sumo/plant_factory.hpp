@@ -29,16 +29,4 @@ struct PlantRequest {
 // cannot be loaded. The library is found at its build location, or at $ERGOPARK_SUMO_PLUGIN.
 std::unique_ptr<loop::Plant> make_sumo_plant(const PlantRequest& request);
 
-// A home that cannot reach a parking area: the plant would fail on the first day that pairs them.
-struct UnreachablePair {
-  std::string origin;     // edge
-  std::string area;       // parkingArea ID
-  std::string area_edge;  // the edge the area lies on
-};
-
-// Every pair of an origin edge and a parking area of any location with no route between them, by the
-// router the plant uses (SUMO's, started once in this process on the network and its additional
-// files). Throws std::runtime_error if SUMO cannot load them.
-std::vector<UnreachablePair> unreachable_pairs(const SumoSettings& settings);
-
 }  // namespace ergopark::sumo

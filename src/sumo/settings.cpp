@@ -1,5 +1,7 @@
 #include "sumo/settings.hpp"
 
+#include "sumo/xml_tags.hpp"
+
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
@@ -8,26 +10,12 @@
 #include <cstdlib>
 #include <map>
 #include <fstream>
-#include <iterator>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 
 namespace ergopark::sumo {
 namespace {
-
-std::string read_text(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
-
-// The value of attribute `name` in an element's opening tag, "" when it has none.
-std::string attribute(const std::string& tag, const std::string& name) {
-  const std::size_t v = tag.find(" " + name + "=\"");
-  if (v == std::string::npos) return "";
-  const std::size_t begin = v + name.size() + 3;
-  return tag.substr(begin, tag.find('"', begin) - begin);
-}
 
 // The id attributes of every <tag ...> element in an XML text (a plain scan: SUMO's files put the id
 // first, as netconvert and our builder write them).
@@ -42,21 +30,12 @@ std::set<std::string> element_ids(const std::string& text, const std::string& ta
   return ids;
 }
 
-// The opening tag of every <tag ...> element in an XML text.
-std::vector<std::string> opening_tags(const std::string& text, const std::string& tag) {
-  std::vector<std::string> tags;
-  const std::string open = "<" + tag + " ";
-  for (std::size_t at = text.find(open); at != std::string::npos; at = text.find(open, at + 1))
-    tags.push_back(text.substr(at, text.find('>', at) - at));
-  return tags;
-}
-
 // Whether a passenger car may use a lane: netconvert writes its permissions as allow or disallow lists.
 bool cars_may_use(const std::string& lane_tag) {
   const auto lists = [](const std::string& list, const char* word) {
     return (" " + list + " ").find(std::string(" ") + word + " ") != std::string::npos;
   };
-  const std::string allow = attribute(lane_tag, "allow"), disallow = attribute(lane_tag, "disallow");
+  const std::string allow = attribute_of(lane_tag, "allow"), disallow = attribute_of(lane_tag, "disallow");
   if (!allow.empty()) return lists(allow, "passenger") || lists(allow, "all");
   return !lists(disallow, "passenger") && !lists(disallow, "all");
 }
@@ -65,13 +44,13 @@ bool cars_may_use(const std::string& lane_tag) {
 // the graph SUMO's router searches for a car.
 std::map<std::string, std::vector<std::string>> car_predecessors(const std::string& net_text) {
   std::set<std::string> car_lanes;
-  for (const auto& lane : opening_tags(net_text, "lane"))
-    if (cars_may_use(lane)) car_lanes.insert(attribute(lane, "id"));
+  for (const auto& lane : tags_of(net_text, "lane"))
+    if (cars_may_use(lane)) car_lanes.insert(attribute_of(lane, "id"));
   std::map<std::string, std::vector<std::string>> before;
-  for (const auto& c : opening_tags(net_text, "connection")) {
-    const std::string from = attribute(c, "from"), to = attribute(c, "to");
-    if (!from.empty() && from[0] != ':' && car_lanes.count(from + "_" + attribute(c, "fromLane")) &&
-        car_lanes.count(to + "_" + attribute(c, "toLane")))
+  for (const auto& c : tags_of(net_text, "connection")) {
+    const std::string from = attribute_of(c, "from"), to = attribute_of(c, "to");
+    if (!from.empty() && from[0] != ':' && car_lanes.count(from + "_" + attribute_of(c, "fromLane")) &&
+        car_lanes.count(to + "_" + attribute_of(c, "toLane")))
       before[to].push_back(from);
   }
   return before;
@@ -106,7 +85,7 @@ std::map<std::string, std::pair<std::string, std::vector<std::string>>> elements
   for (std::size_t at = text.find("<" + tag + " "); at != std::string::npos; at = text.find("<" + tag + " ", at + 1)) {
     const std::size_t tag_end = text.find('>', at);
     if (tag_end == std::string::npos) break;
-    auto& [opening, children] = found[attribute(text.substr(at, tag_end - at), "id")];
+    auto& [opening, children] = found[attribute_of(text.substr(at, tag_end - at), "id")];
     opening = text.substr(at, tag_end - at);
     if (opening.back() == '/') continue;
     const std::size_t close = text.find("</" + tag + ">", tag_end);
@@ -120,63 +99,78 @@ std::map<std::string, std::pair<std::string, std::vector<std::string>>> elements
 std::map<std::string, int> parking_capacities(const std::filesystem::path& file) {
   std::map<std::string, int> capacities;
   for (const auto& [id, element] : elements(read_text(file), "parkingArea", "space")) {
-    const std::string roadside = attribute(element.first, "roadsideCapacity");
+    const std::string roadside = attribute_of(element.first, "roadsideCapacity");
     capacities[id] = (roadside.empty() ? 0 : std::atoi(roadside.c_str())) + static_cast<int>(element.second.size());
   }
   return capacities;
+}
+
+// A <rerouter> of an additional file: the edges it acts on and the parking areas it offers, in order.
+struct Rerouter {
+  std::string id;
+  std::set<std::string> edges;
+  std::vector<std::string> alternatives;
+};
+
+std::vector<Rerouter> rerouters_in(const std::filesystem::path& file) {
+  std::vector<Rerouter> rerouters;
+  for (const auto& [id, element] : elements(read_text(file), "rerouter", "parkingAreaReroute")) {
+    Rerouter& r = rerouters.emplace_back(Rerouter{id, {}, {}});
+    std::istringstream edges(attribute_of(element.first, "edges"));
+    for (std::string edge; edges >> edge;) r.edges.insert(edge);
+    for (const auto& alternative : element.second) r.alternatives.push_back(attribute_of(alternative, "id"));
+  }
+  return rerouters;
 }
 
 // A rerouter may send searchers only to areas of a location (elsewhere ergopark does not count them; a
 // scenario's own rerouters list the nearest areas, mostly outside ergopark's locations), and only to its
 // own location's (that of the areas on its edges) but for a suburb's fallback to other suburbs: a City
 // searcher sent to a suburb, or a suburb's to the City, would be counted where it did not choose to go.
-void check_rerouters(const std::filesystem::path& file, const std::map<std::string, std::string>& location_of,
-                     const std::map<std::string, std::string>& edge_of_area, const std::string& city,
-                     std::vector<std::string>& problems) {
-  std::map<std::string, std::set<std::string>> locations_on_edge;
-  for (const auto& [area, edge] : edge_of_area)
-    if (const auto l = location_of.find(area); l != location_of.end()) locations_on_edge[edge].insert(l->second);
-  for (const auto& [id, element] : elements(read_text(file), "rerouter", "parkingAreaReroute")) {
-    std::set<std::string> own;
-    std::istringstream edges(attribute(element.first, "edges"));
-    for (std::string edge; edges >> edge;)
-      if (const auto it = locations_on_edge.find(edge); it != locations_on_edge.end()) own.insert(it->second.begin(), it->second.end());
-    std::vector<std::string> outside, leaving;
-    for (const auto& alternative : element.second) {
-      const auto it = location_of.find(attribute(alternative, "id"));
-      if (it == location_of.end()) outside.push_back(attribute(alternative, "id"));
-      else if (!own.empty() && !own.count(it->second) && (own.count(city) || it->second == city))
-        leaving.push_back("'" + it->first + "' of " + it->second);
-    }
-    if (!outside.empty())
-      problems.push_back(file.string() + ": rerouter '" + id + "' sends searchers to " + std::to_string(outside.size()) +
-                         " parking areas of no location (first '" + outside.front() +
-                         "'; expected only areas that layout.json's locations name)");
-    if (!leaving.empty()) {
-      std::string named;
-      for (const auto& l : own) named += (named.empty() ? "" : ", ") + l;
-      problems.push_back(file.string() + ": rerouter '" + id + "' of " + named + " sends searchers out of its location to " +
-                         std::to_string(leaving.size()) + " parking areas (first " + leaving.front() + "; expected " +
-                         (own.count(city) ? "only " + city + "'s areas" : "its own areas, then other suburbs'") + ")");
-    }
+void check_rerouter(const std::filesystem::path& file, const Rerouter& rerouter,
+                    const std::map<std::string, std::string>& location_of,
+                    const std::map<std::string, std::set<std::string>>& locations_on_edge, const std::string& city,
+                    std::vector<std::string>& problems) {
+  std::set<std::string> own;
+  for (const auto& edge : rerouter.edges)
+    if (const auto it = locations_on_edge.find(edge); it != locations_on_edge.end()) own.insert(it->second.begin(), it->second.end());
+  std::vector<std::string> outside, leaving;
+  for (const auto& alternative : rerouter.alternatives) {
+    const auto it = location_of.find(alternative);
+    if (it == location_of.end()) outside.push_back(alternative);
+    else if (!own.empty() && !own.count(it->second) && (own.count(city) || it->second == city))
+      leaving.push_back("'" + it->first + "' of " + it->second);
+  }
+  const std::string where = file.string() + ": rerouter '" + rerouter.id + "' ";
+  if (!outside.empty())
+    problems.push_back(where + "sends searchers to " + std::to_string(outside.size()) +
+                       " parking areas of no location (first '" + outside.front() +
+                       "'; expected only areas that layout.json's locations name)");
+  if (!leaving.empty()) {
+    std::string named;
+    for (const auto& l : own) named += (named.empty() ? "" : ", ") + l;
+    problems.push_back(where + "of " + named + " sends searchers out of its location to " +
+                       std::to_string(leaving.size()) + " parking areas (first " + leaving.front() + "; expected " +
+                       (own.count(city) ? "only " + city + "'s areas" : "its own areas, then other suburbs'") + ")");
   }
 }
 
-// What layout.rerouter_files and layout.search_alternatives say (settings.hpp): a rerouter acts on the
-// parking areas that lie on its edges.
-void read_rerouters(NetworkLayout& layout, const std::map<std::string, std::string>& area_edges) {
+// Reads every rerouter once: checks it (problems) and fills layout.rerouter_files and
+// layout.search_alternatives (settings.hpp: a rerouter acts on the parking areas that lie on its edges).
+void read_rerouters(NetworkLayout& layout, const std::map<std::string, std::string>& location_of,
+                    const std::map<std::string, std::string>& edge_of_area, const std::string& city,
+                    std::vector<std::string>& problems) {
+  std::map<std::string, std::set<std::string>> locations_on_edge;
+  for (const auto& [area, edge] : edge_of_area)
+    if (const auto l = location_of.find(area); l != location_of.end()) locations_on_edge[edge].insert(l->second);
   for (const auto& file : layout.additional_files) {
-    const auto rerouters = elements(read_text(file), "rerouter", "parkingAreaReroute");
+    const std::vector<Rerouter> rerouters = rerouters_in(file);
     if (rerouters.empty()) continue;
     layout.rerouter_files.push_back(file);
-    for (const auto& [id, element] : rerouters) {
-      std::set<std::string> edges;
-      std::istringstream words(attribute(element.first, "edges"));
-      for (std::string edge; words >> edge;) edges.insert(edge);
-      std::vector<std::string> alternatives;
-      for (const auto& alternative : element.second) alternatives.push_back(attribute(alternative, "id"));
-      for (const auto& [area, edge] : area_edges)
-        if (edges.count(edge)) layout.search_alternatives[area] = alternatives;
+    for (const Rerouter& rerouter : rerouters) {
+      check_rerouter(file, rerouter, location_of, locations_on_edge, city, problems);
+      for (const auto& [area, edge] : edge_of_area)
+        if (rerouter.edges.count(edge)) layout.search_alternatives[area] = rerouter.alternatives;
     }
   }
 }
@@ -288,10 +282,10 @@ NetworkLayout load_network_layout(const std::filesystem::path& directory, const 
   std::map<std::string, std::string> edge_of_area;
   for (const auto& [area, capacity] : layout.capacities)
     if (const auto it = parking_tags.find(area); it != parking_tags.end()) {
-      const std::string lane = attribute(it->second.first, "lane");
+      const std::string lane = attribute_of(it->second.first, "lane");
       edge_of_area[area] = lane.substr(0, lane.rfind('_'));
     }
-  for (const auto& file : layout.additional_files) check_rerouters(file, location_of, edge_of_area, city, problems);
+  read_rerouters(layout, location_of, edge_of_area, city, problems);
   const std::string net_text = read_text(layout.net_file);
   const std::set<std::string> edges = element_ids(net_text, "edge");
   const std::set<std::string> lanes = element_ids(net_text, "lane");
@@ -308,14 +302,12 @@ NetworkLayout load_network_layout(const std::filesystem::path& directory, const 
   if (!problems.empty()) throw std::runtime_error(layout_file.string() + ": " + join(problems));
   // A run stops at the first (home, area) pair without a route; name every one now.
   const auto before = car_predecessors(net_text);
-  read_rerouters(layout, edge_of_area);
   std::map<std::string, std::vector<std::string>> unreachable;  // home -> areas
   for (const auto& [area, edge] : edge_of_area) {
     const std::set<std::string> from = reaching(edge, before);
     for (const auto& home : layout.origins)
       if (!from.count(home)) unreachable[home].push_back(area);
   }
-  // Named pair by pair, as `check` names what SUMO's own router cannot route.
   for (const auto& [home, areas] : unreachable)
     for (const auto& area : areas)
       problems.push_back("origins: no route from origin edge '" + home + "' to parking area '" + area + "' for cars in " +

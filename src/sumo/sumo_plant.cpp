@@ -128,6 +128,11 @@ double SumoPlant::added_s(const Commuter& c) const {
   return std::ceil(c.depart_s / settings_.step_length_s) * settings_.step_length_s;
 }
 
+double SumoPlant::insertion_wait_s(const Commuter& c, double entered_s) const {
+  const double steps = std::round((entered_s - added_s(c)) / settings_.step_length_s);
+  return std::max(0.0, steps) * settings_.step_length_s;
+}
+
 void SumoPlant::write_demand(std::size_t day) const {
   fmt::memory_buffer xml;
   fmt::format_to(std::back_inserter(xml), "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<routes>\n");
@@ -354,7 +359,7 @@ void SumoPlant::observe(double dt, StepTotals& totals) {
       if (road.empty()) continue;  // waiting for insertion
       if (!c.inserted) {
         // On the road after the step that began at now - dt: inserted at once, it waited nothing.
-        totals.depart_delay_s += std::max(0.0, now - dt - added_s(c));
+        totals.depart_delay_s += insertion_wait_s(c, now - dt);
         ++totals.insertions;
       }
       c.inserted = true;
@@ -523,7 +528,7 @@ void SumoPlant::finish_step(std::span<const double> offer, StepTotals& totals, c
       if (c.en_route) {
         totals.time_loss_s += c.inserted && !c.off_road ? traffic_->time_loss_s(c.vehicle) : 0.0;
         if (!c.inserted) {  // waited all day at its home edge
-          totals.depart_delay_s += std::max(0.0, now - added_s(c));
+          totals.depart_delay_s += insertion_wait_s(c, now);
           ++totals.insertions;
         }
         if (c.reached_target_s >= 0.0) totals.search_s += now - c.reached_target_s;

@@ -93,6 +93,10 @@ class SumoPlant final : public loop::Plant {
   void finish_step(std::span<const double> offer, StepTotals& totals, const loop::PlantOutput& out, bool day_over);
   // When SUMO gets the commuter: the first step at or after its departure (SUMO's own departure time).
   double added_s(const Commuter& c) const;
+  // How long the commuter waited for insertion if it entered (or still waits) at `entered_s`, in whole
+  // steps: both times are on SUMO's step grid, so their double difference is a multiple of the step but
+  // for rounding residue, which would otherwise read as a tiny delay where nothing waited.
+  double insertion_wait_s(const Commuter& c, double entered_s) const;
   std::vector<std::string> day_options(std::size_t day, std::uint64_t sumo_seed) const;
   std::filesystem::path day_directory(std::size_t day) const;
   // The day's commuters as plain SUMO demand (fixed routes and parking stops), to replay the day in

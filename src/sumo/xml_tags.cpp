@@ -1,5 +1,6 @@
 #include "sumo/xml_tags.hpp"
 
+#include <cctype>
 #include <fstream>
 #include <iterator>
 #include <regex>
@@ -29,17 +30,27 @@ std::string edit_tags(const std::string& xml, const std::string& name, const std
 }
 
 std::vector<std::string> tags_of(const std::string& xml, const std::string& name) {
+  // A plain scan rather than the regular expression edit_tags uses: this reads whole nets (megabytes of lanes).
   std::vector<std::string> tags;
-  edit_tags(xml, name, [&tags](std::string tag) {
-    tags.push_back(tag);
-    return tag;
-  });
+  const std::string open = "<" + name;
+  for (std::size_t at = xml.find(open); at != std::string::npos; at = xml.find(open, at + 1)) {
+    const char next = at + open.size() < xml.size() ? xml[at + open.size()] : '\0';
+    if (!std::isspace(static_cast<unsigned char>(next)) && next != '>' && next != '/') continue;  // <lanes for <lane
+    const std::size_t end = xml.find('>', at);
+    if (end == std::string::npos) break;
+    tags.push_back(xml.substr(at, end + 1 - at));
+  }
   return tags;
 }
 
 std::string attribute_of(const std::string& tag, const std::string& attribute) {
-  std::smatch match;
-  return std::regex_search(tag, match, assignment(attribute)) ? match[2].str() : std::string();
+  const std::string key = attribute + "=\"";
+  for (std::size_t at = tag.find(key); at != std::string::npos; at = tag.find(key, at + 1))
+    if (at > 0 && std::isspace(static_cast<unsigned char>(tag[at - 1]))) {  // not the tail of another name
+      const std::size_t begin = at + key.size();
+      return tag.substr(begin, tag.find('"', begin) - begin);
+    }
+  return "";
 }
 
 std::string with_attribute(std::string tag, const std::string& attribute, const std::string& value) {

@@ -1,6 +1,6 @@
 #pragma once
-// Plain-text edits of SUMO's XML files (a network's parking areas, its bus flows): opening tags found
-// by a regular expression and rewritten, everything else kept byte for byte.
+// Plain-text reads and edits of SUMO's XML files (a network's lanes and parking areas, its bus flows):
+// opening tags found and rewritten, everything else kept byte for byte.
 #include <filesystem>
 #include <functional>
 #include <vector>

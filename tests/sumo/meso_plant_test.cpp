@@ -49,6 +49,9 @@ std::vector<DayResult> run_days(sumo::TrafficModel model) {
 }
 
 TEST(MesoPlant, AgreesWithMicroOnTheSameDays) {
+  const scenario::Scenario small = scenario::load_scenario(test_support::source_path("scenarios/small.yaml"));
+  double commuters = 0;
+  for (const choice::DriverClass& c : small.classes) commuters += static_cast<double>(c.count);
   const std::vector<DayResult> micro = run_days(sumo::TrafficModel::micro);
   const std::vector<DayResult> meso = run_days(sumo::TrafficModel::meso);
   for (std::size_t k = 0; k < micro.size(); ++k) {
@@ -63,6 +66,13 @@ TEST(MesoPlant, AgreesWithMicroOnTheSameDays) {
     // searcher with nowhere to go cruises the CBD, a meso one waits at its full area (README.md).
     EXPECT_NEAR(meso[k].metrics.at("vehicle_hours"), micro[k].metrics.at("vehicle_hours"),
                 0.35 * micro[k].metrics.at("vehicle_hours"));
+    // Insertion waits are whole SUMO steps, so the mean is 0 or at least one step over all commuters: the
+    // rounding residue of step times once read as a delay of 1e-7 min where nobody waited.
+    const double one_step_min = small.sumo->step_length_s / (60.0 * commuters);
+    for (const DayResult* day : {&micro[k], &meso[k]}) {
+      const double delay = day->metrics.at("depart_delay_min");
+      EXPECT_TRUE(delay == 0.0 || delay >= one_step_min * (1 - 1e-9)) << "depart_delay_min " << delay;
+    }
   }
   // Which capacities bound: the CBD's on the first day, suburb1's on the second.
   EXPECT_EQ(micro[0].occupancy.back(), 150.0);
