@@ -29,6 +29,7 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PCG REQUIRED)
+find_package(Boost 1.74 REQUIRED)  # header-only: Boost.Random's exact binomial draws
 find_package(SUMO REQUIRED)
 if(ERGOPARK_MPI)
   find_package(MPI REQUIRED COMPONENTS CXX)

@@ -1,6 +1,6 @@
 // Speed of the abstract loop: the paper's ensemble end to end (statistics and stats.csv included), the
-// ensemble against the number of drivers, raw driver decisions of a heterogeneous population, and the
-// merge of one batch's message.
+// ensemble against the number of drivers, raw driver decisions of a heterogeneous population, a
+// homogeneous class's draws driver by driver against one multinomial, and the merge of one batch's message.
 #include "abstract/abstract_plant.hpp"
 #include "app/output.hpp"
 #include "io/atomic_write.hpp"
@@ -10,6 +10,7 @@
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
+#include <limits>
 
 namespace {
 
@@ -82,6 +83,23 @@ void HeterogeneousDecisions(benchmark::State& state) {
       benchmark::Counter::kIsRate);
 }
 BENCHMARK(HeterogeneousDecisions)->Threads(1)->Threads(2)->UseRealTime();
+
+// One step's draws of a homogeneous class of n drivers (the paper's combustion class scaled), driver by
+// driver (arg 0) or as one multinomial (arg 1): where they cross is choice::kMultinomialFrom.
+void GroupDraws(benchmark::State& state) {
+  std::vector<choice::DriverClass> classes{paper().classes.back()};
+  classes[0].count = static_cast<std::size_t>(state.range(0));
+  random::Rng rng = random::make_rng(1, 0);
+  const choice::Population population(classes, rng, state.range(1) == 1 ? 1 : std::numeric_limits<std::size_t>::max());
+  choice::Population::Workspace ws = population.make_workspace();
+  std::vector<double> counts(population.num_locations());
+  const std::vector<double> incentive{4.5, 5.5};
+  for (auto _ : state) {
+    population.sample(incentive, rng, ws, counts);
+    benchmark::DoNotOptimize(counts.data());
+  }
+}
+BENCHMARK(GroupDraws)->ArgsProduct({{16, 32, 64, 128, 256, 1024, 8192, 65536}, {0, 1}})->ArgNames({"drivers", "at_once"});
 
 // Rank 0's own work for each batch another MPI rank sends (tools/bench_mpi_scaling.py's model): a paper
 // batch's table (1000 steps) read from its message and merged in order.

@@ -2,6 +2,8 @@
 
 #include "choice/logit.hpp"
 
+#include <boost/random/binomial_distribution.hpp>
+
 #include <algorithm>
 #include <cassert>
 #include <stdexcept>
@@ -14,7 +16,8 @@ constexpr double kTwoTo32 = 4294967296.0;
 
 }  // namespace
 
-Population::Population(std::span<const DriverClass> classes, random::Rng& taste_rng) {
+Population::Population(std::span<const DriverClass> classes, random::Rng& taste_rng, std::size_t multinomial_from)
+    : multinomial_from_(multinomial_from) {
   if (classes.empty()) throw std::invalid_argument("population: no driver classes");
   num_suburbs_ = classes.front().incentive_weight.size();
   std::size_t groups = 0;
@@ -56,7 +59,8 @@ Population::Population(std::span<const DriverClass> classes, random::Rng& taste_
       group_end_driver_.push_back((group_end_driver_.empty() ? 0 : group_end_driver_.back()) + group_size_.back());
     }
     heterogeneous_class_.push_back(each_own);
-    if (!each_own && n_groups > 0) shared_groups_.push_back(static_cast<std::size_t>(g) - 1);
+    if (!each_own && n_groups > 0)
+      (dc.count >= multinomial_from_ ? multinomial_groups_ : shared_groups_).push_back(static_cast<std::size_t>(g) - 1);
     if (each_own && n_groups > 0)
       singleton_classes_.push_back(SingletonClass{c, static_cast<std::size_t>(g) - n_groups, n_groups});
   }
@@ -94,11 +98,12 @@ Population::Workspace Population::make_workspace() const {
   ws.thresholds.resize(num_suburbs_);
   ws.utility.resize(num_locations());
   // Random bits for every driver of the shared groups at once (and for any one group in sample_given).
-  std::size_t words = 0, largest = 0;
-  for (std::size_t g = 0; g < group_size_.size(); ++g) {
-    if (!heterogeneous_class_[group_class_[g]]) words += (group_size_[g] + 1) / 2;
+  std::size_t words = 0, largest = 1;  // a driver of a heterogeneous class is a group of one
+  for (const std::size_t g : shared_groups_) {
+    words += (group_size_[g] + 1) / 2;
     largest = std::max(largest, (group_size_[g] + 1) / 2);
   }
+  ws.probabilities.resize(num_locations());
   ws.bits.resize(std::max(words, largest));
   return ws;
 }
@@ -145,22 +150,14 @@ void Population::sample(std::span<const double> offer, random::Rng& rng, Workspa
     }
     sample_singletons(rng, ws, counts);
   }
-  if (shared_groups_.empty()) return;
   // Groups of identical drivers (homogeneous classes) are few: plain loops, and one draw of random bits
-  // for all their drivers.
-  rng.fill(ws.bits);
+  // for all the drivers of the groups drawn driver by driver.
+  if (!shared_groups_.empty()) rng.fill(ws.bits);
   std::size_t offset = 0;
   for (const std::size_t g : shared_groups_) {
-    const auto row = static_cast<Eigen::Index>(g);
-    double* u = ws.utility.data();
-    for (std::size_t l = 0; l < num_locations(); ++l) u[l] = base_(row, static_cast<Eigen::Index>(l));
-    for (std::size_t l = 0; l < offer.size(); ++l) u[l] += money_weight_(row, static_cast<Eigen::Index>(l)) * offer[l];
-    // Log-sum-exp: weights exp(U_l - max U), the largest exactly 1; thresholds scale the cumulative
-    // weights to 2^32 with one division.
-    const double top = *std::max_element(u, u + num_locations());
-    double total = 0.0;
-    for (std::size_t l = 0; l < num_locations(); ++l) total += u[l] = u[l] == top ? 1.0 : std::exp(u[l] - top);
-    const double scale = kTwoTo32 / total;
+    const double* u = ws.utility.data();
+    // Thresholds scale the cumulative weights to 2^32 with one division.
+    const double scale = kTwoTo32 / group_weights(g, offer, ws.utility);
     double cumulative = 0.0;
     for (std::size_t j = 0; j < num_suburbs_; ++j) {
       cumulative += u[j];
@@ -170,6 +167,20 @@ void Population::sample(std::span<const double> offer, random::Rng& rng, Workspa
     count_group(g, std::span<const std::uint64_t>(ws.bits).subspan(offset, words), ws, counts);
     offset += words;
   }
+  for (const std::size_t g : multinomial_groups_) {
+    const double total = group_weights(g, offer, ws.utility);
+    for (std::size_t l = 0; l < num_locations(); ++l) ws.probabilities[l] = ws.utility[l] / total;
+    draw_multinomial(group_size_[g], ws.probabilities, rng, counts.subspan(group_class_[g] * num_locations(), num_locations()));
+  }
+}
+
+double Population::group_weights(std::size_t g, std::span<const double> offer, std::span<double> weights) const {
+  // Log-sum-exp: weights exp(U_l - max U), the largest exactly 1.
+  group_utilities(g, offer, weights);
+  const double top = *std::max_element(weights.begin(), weights.end());
+  double total = 0.0;
+  for (double& w : weights) total += w = w == top ? 1.0 : std::exp(w - top);
+  return total;
 }
 
 void Population::sample_singletons(random::Rng& rng, Workspace& ws, std::span<double> counts) const {
@@ -204,6 +215,10 @@ void Population::sample_given(std::span<const double> class_probabilities, rando
   assert(class_probabilities.size() == num_classes() * locations && counts.size() == class_probabilities.size());
   for (std::size_t g = 0; g < group_size_.size(); ++g) {
     const double* p = class_probabilities.data() + group_class_[g] * locations;
+    if (!heterogeneous_class_[group_class_[g]] && group_size_[g] >= multinomial_from_) {
+      draw_multinomial(group_size_[g], std::span<const double>(p, locations), rng, counts.subspan(group_class_[g] * locations, locations));
+      continue;
+    }
     double cumulative = 0.0;
     for (std::size_t j = 0; j < num_suburbs_; ++j) {
       cumulative += p[j];
@@ -239,6 +254,22 @@ std::vector<double> random_choice_probabilities(std::size_t classes, std::size_t
     for (std::size_t l = 0; l < locations; ++l) row[l] /= sum;
   }
   return p;
+}
+
+void draw_multinomial(std::size_t n, std::span<const double> probabilities, random::Rng& rng, std::span<double> counts) {
+  assert(counts.size() == probabilities.size() && !probabilities.empty());
+  // Location l takes Binomial(left, p_l / (mass of l and those after it)) of the drivers left.
+  auto left = static_cast<long long>(n);
+  double mass = 1.0;
+  for (std::size_t l = 0; l + 1 < probabilities.size() && left > 0; ++l) {
+    // Rounding can leave `mass` a hair below probabilities[l] (or zero) on the last locations.
+    const double p = probabilities[l] <= 0.0 ? 0.0 : probabilities[l] >= mass ? 1.0 : probabilities[l] / mass;
+    const long long x = p == 0.0 ? 0 : p == 1.0 ? left : boost::random::binomial_distribution<long long, double>(left, p)(rng);
+    counts[l] += static_cast<double>(x);
+    left -= x;
+    mass -= probabilities[l];
+  }
+  counts.back() += static_cast<double>(left);
 }
 
 std::size_t draw_location(std::span<const double> probabilities, random::Rng& rng) {

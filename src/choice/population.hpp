@@ -61,6 +61,18 @@ std::vector<double> random_choice_probabilities(std::size_t classes, std::size_t
 // One draw from `probabilities` (summing to one): the index l with probability probabilities[l].
 std::size_t draw_location(std::span<const double> probabilities, random::Rng& rng);
 
+// Groups of at least this many identical drivers draw their counts from the multinomial distribution
+// at once (conditional binomials, exact in distribution) instead of one uniform per driver: a
+// multinomial costs about the same whatever the group's size, per-driver draws grow with it, and from
+// here on it is clearly faster (ergopark_bench's GroupDraws: 1.5x at 128 drivers, within noise at 64;
+// README "Benchmarks"). The paper's classes (20 and 80) stay below it, so their random stream is unchanged.
+inline constexpr std::size_t kMultinomialFrom = 128;
+
+// Adds to counts[l] (size of probabilities) a draw of the numbers of n drivers choosing each location l
+// with probability probabilities[l] (summing to one): Multinomial(n, p) as a binomial per location of
+// those left, each exact (Boost.Random's binomial_distribution).
+void draw_multinomial(std::size_t n, std::span<const double> probabilities, random::Rng& rng, std::span<double> counts);
+
 // The drivers of one run. Drivers with identical utilities form a group (a homogeneous class is one
 // group; a heterogeneous class is one group per driver), so the same code samples both at full speed.
 // Drivers are numbered class by class, in the order of the classes given.
@@ -68,8 +80,8 @@ std::size_t draw_location(std::span<const double> probabilities, random::Rng& rn
 class Population {
  public:
   // Throws std::invalid_argument on inconsistent sizes or an empty population. Heterogeneous tastes
-  // are drawn from taste_rng.
-  Population(std::span<const DriverClass> classes, random::Rng& taste_rng);
+  // are drawn from taste_rng. Groups of multinomial_from or more drivers draw their counts at once.
+  Population(std::span<const DriverClass> classes, random::Rng& taste_rng, std::size_t multinomial_from = kMultinomialFrom);
 
   std::size_t num_suburbs() const { return num_suburbs_; }
   std::size_t num_locations() const { return num_suburbs_ + 1; }
@@ -100,6 +112,7 @@ class Population {
     std::vector<double> utility;           // one group's utilities, then probabilities
     std::vector<std::uint64_t> thresholds;  // cumulative probabilities scaled to 2^32, per suburb
     std::vector<std::uint64_t> bits;        // random bits of the shared groups' drivers, two per entry
+    std::vector<double> probabilities;      // a multinomial group's, per location
   };
   Workspace make_workspace() const;
 
@@ -123,6 +136,8 @@ class Population {
   // Draws group g's drivers from ws.thresholds (cumulative probabilities scaled to 2^32), one 32-bit
   // uniform each from `bits`, and adds them to their class's row of counts.
   void count_group(std::size_t g, std::span<const std::uint64_t> bits, Workspace& ws, std::span<double> counts) const;
+  // Group g's logit weights exp(U_l - max U) at `offer` into weights (size M + 1); returns their sum.
+  double group_weights(std::size_t g, std::span<const double> offer, std::span<double> weights) const;
   // Draws every driver of the heterogeneous classes (groups of one) in one vectorised pass.
   void sample_singletons(random::Rng& rng, Workspace& ws, std::span<double> counts) const;
 
@@ -131,7 +146,9 @@ class Population {
   };
   std::vector<SingletonClass> singleton_classes_;  // heterogeneous classes: one group per driver
   std::vector<bool> heterogeneous_class_;
-  std::vector<std::size_t> shared_groups_;  // groups of the homogeneous classes
+  std::vector<std::size_t> shared_groups_;  // groups of the homogeneous classes, drawn driver by driver
+  std::vector<std::size_t> multinomial_groups_;  // groups of the homogeneous classes, drawn at once
+  std::size_t multinomial_from_;
 
   std::size_t num_suburbs_ = 0;
   std::size_t num_drivers_ = 0;

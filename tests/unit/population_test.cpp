@@ -267,6 +267,59 @@ TEST(PopulationSampling, SampleGivenDegenerateProbabilitiesAreExact) {
     }
 }
 
+// A homogeneous class of kMultinomialFrom or more drivers draws its counts as one multinomial: its
+// means follow the logit (the 5-SE rule above), and its step-to-step variances and the covariance of two
+// suburbs' counts are the multinomial's, n p (1 - p) and -n p_1 p_2, not those of independent binomials.
+// Over 4000 steps a sample variance has a relative standard error of sqrt(2 / 4000) = 2.2 % and a sample
+// correlation one of (1 - r^2) / sqrt(4000) < 0.016; the bounds, 12 % and 0.08, are 5 of them.
+TEST(PopulationSampling, LargeClassesDrawOneMultinomialWithTheLogitsMoments) {
+  const std::size_t n = 2 * ergopark::choice::kMultinomialFrom + 1;
+  const std::vector<DriverClass> classes{DriverClass{"c", n, {1.0, 1.0}, {0.3, -0.4, 0.0}, 0.2, {}, {}}};
+  const Population population = make_population(classes);
+  Population::Workspace ws = population.make_workspace();
+  const std::vector<double> incentive{0.5, 1.0};
+  const std::vector<double> p = class_probabilities(classes[0], incentive);
+  Rng rng = make_rng(17, 0);
+  const std::size_t steps = 4000;
+  std::vector<double> total(3, 0.0), sum_sq(3, 0.0), counts(3);
+  double sum_01 = 0.0;
+  for (std::size_t k = 0; k < steps; ++k) {
+    std::fill(counts.begin(), counts.end(), 0.0);
+    population.sample(incentive, rng, ws, counts);
+    ASSERT_EQ(counts[0] + counts[1] + counts[2], static_cast<double>(n));
+    for (std::size_t l = 0; l < 3; ++l) total[l] += counts[l], sum_sq[l] += counts[l] * counts[l];
+    sum_01 += counts[0] * counts[1];
+  }
+  expect_binomial(total, p, static_cast<double>(steps * n), "class c");
+  const double s = static_cast<double>(steps);
+  std::vector<double> variance(3);
+  for (std::size_t l = 0; l < 3; ++l) {
+    variance[l] = (sum_sq[l] - total[l] * total[l] / s) / (s - 1);
+    const double expected = static_cast<double>(n) * p[l] * (1 - p[l]);
+    EXPECT_NEAR(variance[l], expected, 0.12 * expected) << "location " << l;
+  }
+  const double correlation = (sum_01 - total[0] * total[1] / s) / (s - 1) / std::sqrt(variance[0] * variance[1]);
+  EXPECT_NEAR(correlation, -std::sqrt(p[0] * p[1] / ((1 - p[0]) * (1 - p[1]))), 0.08);
+}
+
+TEST(PopulationSampling, MultinomialDrawsAreExactWhereProbabilitiesAreZeroOrOne) {
+  Rng rng = make_rng(3, 3);
+  for (const std::vector<double>& p : {std::vector<double>{0.0, 1.0, 0.0}, std::vector<double>{0.0, 0.0, 1.0},
+                                       std::vector<double>{1.0, 0.0, 0.0}, std::vector<double>{0.5, 0.0, 0.5}}) {
+    std::vector<double> counts(3, 1.0);  // adds to what is there
+    ergopark::choice::draw_multinomial(10000, p, rng, counts);
+    EXPECT_EQ(counts[0] + counts[1] + counts[2], 10003.0);
+    for (std::size_t l = 0; l < 3; ++l)
+      if (p[l] == 0.0 || p[l] == 1.0) EXPECT_EQ(counts[l], 1.0 + 10000.0 * p[l]) << "location " << l;
+  }
+  const Population population = make_population(
+      {DriverClass{"c", ergopark::choice::kMultinomialFrom, {1.0, 1.0}, {0.3, -0.4, 0.0}, 0.2, {}, {}}});
+  Population::Workspace ws = population.make_workspace();
+  std::vector<double> counts(3, 0.0);
+  population.sample_given(std::vector<double>{0.0, 1.0, 0.0}, rng, ws, counts);
+  EXPECT_EQ(counts, (std::vector<double>{0.0, static_cast<double>(ergopark::choice::kMultinomialFrom), 0.0}));
+}
+
 TEST(PopulationSampling, SampleDriverMatchesTheDriversLogit) {
   const auto classes = paper_classes();
   const Population population = make_population(classes);
