@@ -15,6 +15,10 @@ plant:
   # The network's service (buses.rou.xml): a bus every 600 s, 70 persons each. Cut the capacity to
   # see the buses fill (metric.denied_boardings).
   bus_lines: {L12: {period_s: 600, capacity: 70}, L21: {period_s: 600, capacity: 70}}
+  # Without `chargers` every parked electric car charges, as SUMO's chargingStations do. Finite charge
+  # points per suburb make the rest wait, first come, first served (metric.charger_occupancy,
+  # metric.ev_queue):
+  # chargers: {suburb1: 10, suburb2: 10}
   vehicle_types: {electric: commuter_electric, combustion: commuter_combustion}
   sumo_options: [--time-to-teleport, "300"]
 city: city

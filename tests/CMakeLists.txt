@@ -42,7 +42,9 @@ foreach(source IN ITEMS
         unit/diagnose_test.cpp
         unit/parking_search_test.cpp
         unit/bus_service_test.cpp
-        unit/learning_test.cpp)
+        unit/learning_test.cpp
+        unit/charger_queue_test.cpp
+        unit/step_totals_test.cpp)
   ergopark_add_gtest(${source} unit)
 endforeach()
 

@@ -99,10 +99,11 @@ std::string change(double value, const SignalSummary& base) {
 // What the incentive costs the commuters (door to door) beside what it buys the City (its congestion):
 // the trade-off a planner weighs first, where the plant measures it (SUMO). Columns the plant does not
 // measure are left out rather than shown as 0: door-to-door times by choice and bus crowding need
-// persons, charging needs micro (read from the cars SUMO reports parking; meso reports none).
+// persons, charging needs micro (read from the cars SUMO reports parking; meso reports none), the chargers'
+// occupancy and queue need finite chargers (plant.chargers).
 void trade_off(fmt::memory_buffer& md, const scenario::Scenario& s, const std::vector<PolicyOutcome>& outcomes,
                std::size_t from) {
-  enum class Needs { nothing, persons, micro };
+  enum class Needs { nothing, persons, micro, chargers };
   static constexpr std::tuple<const char*, const char*, Needs> kColumns[] = {
       {"person_hours", "person-hours door to door", Needs::nothing},
       {"door_to_door_city_min", "to the City by car, min", Needs::persons},
@@ -111,11 +112,14 @@ void trade_off(fmt::memory_buffer& md, const scenario::Scenario& s, const std::v
       {"cbd_mean_speed_kmh", "CBD speed, km/h", Needs::nothing},
       {"cbd_halting", "CBD halting", Needs::nothing},
       {"denied_boardings", "denied boardings", Needs::persons},
-      {"energy_charged_kwh", "charged, kWh", Needs::micro}};
+      {"energy_charged_kwh", "charged, kWh", Needs::micro},
+      {"charger_occupancy", "share of chargers in use", Needs::chargers},
+      {"ev_queue", "EVs waiting for a charger", Needs::chargers}};
   if (!s.sumo) return;
   std::vector<std::pair<std::size_t, const char*>> columns;  // signal index, title
   for (const auto& [metric, title, needs] : kColumns) {
-    if ((needs == Needs::persons && !s.sumo->persons) || (needs == Needs::micro && s.sumo->model != sumo::TrafficModel::micro))
+    if ((needs == Needs::persons && !s.sumo->persons) || (needs == Needs::micro && s.sumo->model != sumo::TrafficModel::micro) ||
+        (needs == Needs::chargers && s.sumo->chargers.empty()))
       continue;
     const auto index = signal_index(outcomes.front().layout, std::string("metric.") + metric);
     if (!index) return;

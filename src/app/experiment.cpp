@@ -12,7 +12,6 @@
 #include "loop/step_statistics.hpp"
 #include "scenario/input_error.hpp"
 #include "sumo/plant_factory.hpp"
-#include "sumo/step_totals.hpp"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -35,7 +34,7 @@ namespace fs = std::filesystem;
 
 // The scenario's signals: a SUMO plant adds its congestion metrics.
 loop::SignalLayout layout_of(const scenario::Scenario& s) {
-  return s.signal_layout(s.sumo ? sumo::metric_names() : std::vector<std::string>{});
+  return s.signal_layout(s.plant_metrics());
 }
 
 // A SUMO run is long: one run per batch, so a stop loses at most the runs in progress.

@@ -6,7 +6,6 @@
 #include "scenario/input_error.hpp"
 #include "scenario/rewrite.hpp"
 #include "sumo/plant_factory.hpp"
-#include "sumo/step_totals.hpp"
 
 #include <Eigen/LU>
 #include <Eigen/QR>
@@ -57,7 +56,7 @@ PlantModel identify(const scenario::Scenario& s, const LoopReport& r, std::size_
     const double move = std::max(3.0 * floor[j], 0.1 * s.suburbs[j].control.reference);
     amplitude[j] = model_j(jj, jj) > 0.0 ? move / model_j(jj, jj) : 1.0;
   }
-  const loop::SignalLayout layout = s.signal_layout(sumo::metric_names());
+  const loop::SignalLayout layout = s.signal_layout(s.plant_metrics());
   auto plant = sumo::make_sumo_plant(sumo::PlantRequest{*s.sumo, s.suburb_names(), s.city, s.classes, std::nullopt});
   random::Rng rng = random::make_rng(seed, 0);
   plant->start_run(0, rng);

@@ -15,6 +15,7 @@ namespace ergopark::choice {
 // What the plant can measure, per location, of the commuters who chose it.
 enum class Measure {
   travel_time_min,  // mean minutes door to door (with persons; else by car to the car park)
+  charge_kwh,       // mean kWh charged by the electric cars that parked (SUMO's battery device)
 };
 
 struct MeasuredAttribute {

@@ -7,6 +7,7 @@
 #include "scenario/blocks.hpp"
 #include "scenario/yaml_reader.hpp"
 #include "sumo/option_policy.hpp"
+#include "sumo/step_totals.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -217,13 +218,14 @@ std::map<std::string, choice::MeasuredAttribute> parse_measured(MapReader& map, 
   if (!node.IsDefined()) return measured;
   MapReader mm(map.diagnostics(), node, map.key_path("measured"));
   if (!mm.ok()) return measured;
-  static const std::map<std::string, choice::Measure> known{{"travel_time_min", choice::Measure::travel_time_min}};
+  static const std::map<std::string, choice::Measure> known{{"travel_time_min", choice::Measure::travel_time_min},
+                                                             {"charge_kwh", choice::Measure::charge_kwh}};
   for (const auto& entry : node) {
     const std::string attribute = entry.first.as<std::string>("");
     const auto smoothing = mm.number(attribute, true);
     const auto measure = known.find(attribute);
     if (measure == known.end()) {
-      mm.report(attribute, "expected a measured attribute: travel_time_min");
+      mm.report(attribute, "expected a measured attribute: travel_time_min or charge_kwh");
       continue;
     }
     if (!smoothing) continue;
@@ -397,6 +399,29 @@ std::optional<sumo::SumoSettings> parse_sumo(MapReader& pm, const std::filesyste
       sm.finish();
     }
     lm.finish();
+  }
+  // chargers: {LOCATION: N}: charge points at a location's charging stations (finite chargers).
+  if (YAML::Node chargers = pm.child("chargers", false); chargers.IsDefined()) {
+    MapReader cm(d, chargers, pm.key_path("chargers"));
+    std::vector<std::string> charged;
+    for (const auto& [location, stations] : s.network.charging_stations) charged.push_back(location);
+    for (const auto& entry : cm.node()) {
+      const std::string location = entry.first.Scalar();
+      const auto count = cm.integer(location, true);
+      if (!s.network.charging_stations.count(location)) {
+        cm.report(location, fmt::format("expected a location with charging stations (layout.json charging_stations: "
+                                        "{}), found '{}'", charged.empty() ? "none" : fmt::format("{}", fmt::join(charged, ", ")),
+                                        location));
+        continue;
+      }
+      if (!count) continue;
+      cm.check(location, *count >= 1, "a whole number of chargers >= 1", static_cast<double>(*count));
+      s.chargers[location] = static_cast<int>(*count);
+    }
+    cm.finish();
+    // Meso measures no charging: it reports no parked cars.
+    if (s.model == sumo::TrafficModel::meso)
+      pm.report("chargers", "chargers need model: micro (SUMO 1.15's meso reports no parked cars to charge)");
   }
   if (pm.has("fixed_incentive")) {
     pm.child("fixed_incentive", false);
@@ -743,6 +768,11 @@ loop::SignalLayout Scenario::signal_layout(std::vector<std::string> metrics) con
   return loop::SignalLayout(suburb_names(), city, class_names(), std::move(metrics), priced);
 }
 
+std::vector<std::string> Scenario::plant_metrics() const {
+  if (!sumo) return {};
+  return sumo::metric_names(sumo::metric_shape(*sumo, signal_layout().locations()));
+}
+
 Scenario parse_scenario(const std::string& text, const std::string& file) {
   Diagnostics d(file);
   YAML::Node root;
@@ -792,6 +822,13 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
     for (std::size_t i = 0; i < s.classes.size(); ++i)
       if (!s.classes[i].measured.empty())
         d.report(root["classes"][i]["measured"].Mark(), fmt::format("classes[{}].measured", i), no_learning);
+  // Charging is read from the cars SUMO reports parking; meso reports none, so charge_kwh would never move.
+  if (no_learning.empty() && s.sumo->model == sumo::TrafficModel::meso)
+    for (std::size_t i = 0; i < s.classes.size(); ++i)
+      for (const auto& m : s.classes[i].measured)
+        if (m.measure == choice::Measure::charge_kwh)
+          d.report(root["classes"][i]["measured"]["charge_kwh"].Mark(), fmt::format("classes[{}].measured.charge_kwh", i),
+                   "charge_kwh needs model: micro (SUMO 1.15's meso reports no parked cars, so none is seen to charge)");
 
   if (YAML::Node e = top.child("ensemble", false); e.IsDefined()) {
     MapReader em(d, e, "ensemble");

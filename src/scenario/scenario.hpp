@@ -80,6 +80,8 @@ struct Scenario {
   loop::FeedbackLoop feedback_loop(std::string_view policy = "controlled") const;
   std::vector<std::string> policy_names() const;
   loop::SignalLayout signal_layout(std::vector<std::string> metrics = {}) const;
+  // The plant's metrics (signals metric.<name>): the SUMO plant's for these settings; none for the abstract one.
+  std::vector<std::string> plant_metrics() const;
 };
 
 // Parses and validates; throws InputError listing every problem found (file, line, column, key).

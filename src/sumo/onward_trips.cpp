@@ -5,8 +5,9 @@
 #include <algorithm>
 
 namespace ergopark::sumo {
-OnwardTrips::OnwardTrips(Traffic& traffic, bool persons, std::vector<std::string> bus_stops)
-    : traffic_(traffic), persons_on_(persons), bus_stops_(std::move(bus_stops)) {}
+OnwardTrips::OnwardTrips(Traffic& traffic, bool persons, std::vector<std::string> bus_stops,
+                         std::vector<std::string> bus_lines)
+    : traffic_(traffic), persons_on_(persons), bus_stops_(std::move(bus_stops)), bus_lines_(std::move(bus_lines)) {}
 
 void OnwardTrips::start_run(const std::vector<std::string>& cbd_edges, std::size_t drivers, random::Rng& rng) {
   destinations_.clear();
@@ -17,13 +18,11 @@ void OnwardTrips::start_run(const std::vector<std::string>& cbd_edges, std::size
 void OnwardTrips::begin_day() {
   persons_.clear();
   buses_.clear();
-  charging_.clear();
   set_off_.clear();
 }
 
 void OnwardTrips::parked(std::size_t driver, const std::string& vehicle, double now, double depart_s, std::size_t chosen,
                          StepTotals& totals) {
-  if (traffic_.has_battery(vehicle)) charging_.push_back({vehicle, traffic_.battery_wh(vehicle)});
   if (!persons_on_) return;
   const SetOff& trip = set_off_.emplace_back(SetOff{fmt::format("person{}", driver), now, traffic_.parked_place(vehicle),
                                                     destinations_[driver]});
@@ -32,11 +31,7 @@ void OnwardTrips::parked(std::size_t driver, const std::string& vehicle, double 
   ++totals.persons_set_off;
 }
 
-void OnwardTrips::observe(double now, double dt, StepTotals& totals) {
-  if (!persons_on_ && charging_.empty()) return;
-  const std::vector<std::string> left = traffic_.arrived();
-  if (!charging_.empty())  // a car that left its car park charges no more
-    std::erase_if(charging_, [&left](const Charging& c) { return std::find(left.begin(), left.end(), c.vehicle) != left.end(); });
+void OnwardTrips::observe(double now, double dt, const std::vector<std::string>& left, StepTotals& totals) {
   if (!persons_on_) return;
   for (const std::string& p : traffic_.persons_arrived()) {
     const auto it = persons_.find(p);
@@ -50,8 +45,13 @@ void OnwardTrips::observe(double now, double dt, StepTotals& totals) {
     persons_.erase(it);
   }
   for (const std::string& v : left) buses_.erase(v);
-  for (const std::string& v : traffic_.departed())
-    if (!traffic_.line(v).empty()) buses_[v] = Bus{traffic_.person_capacity(v), ""};
+  for (const std::string& v : traffic_.departed()) {
+    const std::string line = traffic_.line(v);
+    if (line.empty()) continue;
+    const auto known = std::find(bus_lines_.begin(), bus_lines_.end(), line);
+    // A line the layout does not list (a scenario's own route files) counts in the totals only.
+    buses_[v] = Bus{traffic_.person_capacity(v), static_cast<std::size_t>(known - bus_lines_.begin()), ""};
+  }
   int riding = 0;
   for (auto& [id, bus] : buses_) {
     const BusState state = traffic_.bus_state(id);
@@ -59,6 +59,11 @@ void OnwardTrips::observe(double now, double dt, StepTotals& totals) {
     totals.bus_s += dt;
     totals.bus_person_s += dt * state.persons;
     totals.bus_load_max = std::max(totals.bus_load_max, static_cast<double>(state.persons));
+    if (bus.line < bus_lines_.size()) {
+      totals.bus_s_by_line[bus.line] += dt;
+      totals.bus_person_s_by_line[bus.line] += dt * state.persons;
+      totals.bus_load_max_by_line[bus.line] = std::max(totals.bus_load_max_by_line[bus.line], static_cast<double>(state.persons));
+    }
     // A full bus that just left a stop left behind whoever still waits there.
     if (!bus.at_stop.empty() && state.at_stop.empty() && state.persons >= bus.capacity)
       totals.denied_boardings += static_cast<std::size_t>(traffic_.waiting_at(bus.at_stop));
@@ -71,13 +76,6 @@ void OnwardTrips::observe(double now, double dt, StepTotals& totals) {
   totals.walk_s += dt * std::max(0, static_cast<int>(persons_.size()) - waiting - riding);
 }
 
-void OnwardTrips::finish_step(bool day_over, StepTotals& totals) {
-  for (Charging& c : charging_) {
-    const double wh = traffic_.battery_wh(c.vehicle);
-    totals.energy_charged_wh += std::max(0.0, wh - c.last_wh);
-    c.last_wh = wh;
-  }
-  if (day_over) totals.persons_not_arrived = persons_.size();
-}
+void OnwardTrips::finish_day(StepTotals& totals) { totals.persons_not_arrived = persons_.size(); }
 
 }  // namespace ergopark::sumo

@@ -1,7 +1,7 @@
 #pragma once
 // What follows a commuter's parking in the SUMO plant: the trip on foot and by bus from the car park to
-// the commuter's destination in the City (park-and-ride), and the charge an electric car takes while it
-// stands (park-and-charge). See README.md, "Persons".
+// the commuter's destination in the City (park-and-ride; park-and-charge is charging.hpp). See README.md,
+// "Persons".
 //
 // With persons on, each commuter has a destination: one of the network's CBD edges (its middle), drawn
 // once per run. When its car parks, wherever the search ended, a SUMO person appears where the car
@@ -15,9 +15,8 @@
 //   per arrival: door_to_door_s[group] += arrival - departure from home (group: chose the City or a suburb),
 //                and the same per location chosen into trip_s_by_choice, trips_by_choice;
 //   per departure of a full bus from a stop: denied_boardings += persons left waiting there;
-//   per bus in service: bus_s += dt, bus_person_s += dt x persons aboard, bus_load_max = max persons aboard.
-// Charging (with or without persons): for every parked car with a battery device, energy_wh += the rise
-// of its charge since its parking began (read at parking and at each step's end).
+//   per bus in service: bus_s += dt, bus_person_s += dt x persons aboard, bus_load_max = max persons aboard,
+//                       and the same per line (bus_s_by_line, ...: bus_lines' order).
 #include "random/random.hpp"
 #include "sumo/settings.hpp"
 #include "sumo/step_totals.hpp"
@@ -33,18 +32,18 @@ namespace ergopark::sumo {
 
 class OnwardTrips {
  public:
-  // persons: whether commuters go on by foot and bus (else only charging is measured).
-  OnwardTrips(Traffic& traffic, bool persons, std::vector<std::string> bus_stops);
+  // persons: whether commuters go on by foot and bus (else nothing is measured); bus_lines: the network's.
+  OnwardTrips(Traffic& traffic, bool persons, std::vector<std::string> bus_stops, std::vector<std::string> bus_lines);
 
   // Draws each driver's destination among cbd_edges (persons only; draws nothing otherwise).
   void start_run(const std::vector<std::string>& cbd_edges, std::size_t drivers, random::Rng& rng);
-  void begin_day();  // a fresh simulation: nobody on foot, no bus, no car parked
+  void begin_day();  // a fresh simulation: nobody on foot, no bus
   // A commuter's car began parking now; chosen: the location it chose (City last, for door_to_door_s's group).
   void parked(std::size_t driver, const std::string& vehicle, double now, double depart_s, std::size_t chosen,
               StepTotals& totals);
-  void observe(double now, double dt, StepTotals& totals);  // after each SUMO step
-  // Reads the parked cars' charge; at the day's end counts the persons still travelling.
-  void finish_step(bool day_over, StepTotals& totals);
+  // After each SUMO step: `left` are the vehicles that left the network in it.
+  void observe(double now, double dt, const std::vector<std::string>& left, StepTotals& totals);
+  void finish_day(StepTotals& totals);  // counts the persons still travelling
   bool travelling() const { return !persons_.empty(); }  // persons who have not reached their destination
 
   // The day's persons as they set off, for the day's plain-SUMO demand (a replay routes them alike).
@@ -63,20 +62,17 @@ class OnwardTrips {
   };
   struct Bus {
     int capacity = 0;
-    std::string at_stop;  // where it stood in the last step ("" between stops)
-  };
-  struct Charging {
-    std::string vehicle;
-    double last_wh = 0.0;
+    std::size_t line = 0;  // index into bus_lines_
+    std::string at_stop;   // where it stood in the last step ("" between stops)
   };
 
   Traffic& traffic_;
   bool persons_on_;
   std::vector<std::string> bus_stops_;
+  std::vector<std::string> bus_lines_;
   std::vector<std::string> destinations_;                // per driver (CBD edge)
   std::unordered_map<std::string, Person> persons_;      // SUMO person ID -> its trip, while travelling
   std::unordered_map<std::string, Bus> buses_;           // in service
-  std::vector<Charging> charging_;                       // parked cars with a battery
   std::vector<SetOff> set_off_;                          // today
 };
 

@@ -246,6 +246,7 @@ NetworkLayout load_network_layout(const std::filesystem::path& directory, const 
   read("bus_stops", bus_stops, "a map from location to a list of busStop ids", false);
   for (const auto& [location, stops] : bus_stops) layout.bus_stops.insert(layout.bus_stops.end(), stops.begin(), stops.end());
   read("bus_lines", layout.bus_lines, "a list of public transport lines (the line attribute of the buses)", false);
+  read("charging_stations", layout.charging_stations, "a map from location to a list of chargingStation ids", false);
   // Every problem at once, on one line: a run would crash on an empty list (no origin to draw a home
   // from, no area to park in) or count an area listed twice for neither location correctly.
   std::vector<std::string> problems;

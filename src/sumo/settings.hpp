@@ -37,6 +37,9 @@ struct NetworkLayout {
   std::map<std::string, std::vector<std::string>> search_alternatives;
   std::vector<std::string> bus_stops;  // every location's (layout.json bus_stops), where persons wait
   std::vector<std::string> bus_lines;  // the lines of the route files' buses
+  // location -> the chargingStations over its parking areas (layout.json charging_stations): an electric
+  // car parked there charges.
+  std::map<std::string, std::vector<std::string>> charging_stations;
 };
 
 // SUMO's traffic model: microscopic (car following, lane changes; SUMO's rerouters search for parking) or
@@ -83,6 +86,10 @@ struct SumoSettings {
   // its car parked, on foot and by bus, to its destination in the City. Off: a trip ends at the car park.
   bool persons = false;
   std::map<std::string, BusService> bus_lines;  // line -> its service, for the lines the scenario sets
+  // Park-and-charge with finite chargers (README.md, "Persons"): location -> its charge points
+  // (plant.chargers). SUMO 1.15's chargingStation charges every car parked along it, so ergopark hands
+  // out the chargers (charger_queue.hpp); a location not named charges every electric car, as SUMO does.
+  std::map<std::string, int> chargers;
 };
 
 // Parking capacities from a day on (events: a car park closes, a suburb adds spaces): every parking

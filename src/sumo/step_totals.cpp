@@ -1,12 +1,18 @@
 #include "sumo/step_totals.hpp"
 
 #include <array>
+#include <string_view>
 
 namespace ergopark::sumo {
 namespace {
 
 // SUMO 1.15's HBEFA fuel consumption is in mg; petrol weighs about 745 g per litre.
 constexpr double kPetrolDensityMgPerLitre = 745e3;
+
+struct StepMetric {
+  std::string_view name;
+  double (*value)(const StepTotals&);
+};
 
 // A mean over a count, 0 when there is nothing to average.
 double per(double total, std::size_t count) { return count ? total / static_cast<double>(count) : 0.0; }
@@ -43,11 +49,34 @@ constexpr std::array<StepMetric, 26> kMetrics{{
 
 }  // namespace
 
-std::span<const StepMetric> step_metrics() { return kMetrics; }
+MetricShape metric_shape(const SumoSettings& settings, std::vector<std::string> locations) {
+  return MetricShape{std::move(locations), settings.network.bus_lines, settings.persons, !settings.chargers.empty()};
+}
 
-std::vector<std::string> metric_names() {
+std::vector<std::pair<std::string, double>> step_metrics(const StepTotals& t, const MetricShape& shape) {
+  std::vector<std::pair<std::string, double>> metrics;
+  for (const StepMetric& m : kMetrics) metrics.emplace_back(m.name, m.value(t));
+  if (shape.chargers) {
+    // Means over the step's simulated span: the share of charge points in use, the cars waiting for one.
+    metrics.emplace_back("charger_occupancy", t.chargers > 0.0 ? t.charger_s / (t.chargers * t.duration_s) : 0.0);
+    metrics.emplace_back("ev_queue", t.ev_queue_s / t.duration_s);
+  }
+  if (!shape.persons) return metrics;
+  for (std::size_t l = 0; l < shape.locations.size(); ++l)
+    metrics.emplace_back("mean_door_to_door_min." + shape.locations[l],
+                         t.trips_by_choice[l] > 0.0 ? t.trip_s_by_choice[l] / t.trips_by_choice[l] / 60.0 : 0.0);
+  for (std::size_t b = 0; b < shape.bus_lines.size(); ++b) {
+    metrics.emplace_back("bus_load_max." + shape.bus_lines[b], t.bus_load_max_by_line[b]);
+    metrics.emplace_back("bus_load_mean." + shape.bus_lines[b],
+                         t.bus_s_by_line[b] > 0.0 ? t.bus_person_s_by_line[b] / t.bus_s_by_line[b] : 0.0);
+  }
+  return metrics;
+}
+
+std::vector<std::string> metric_names(const MetricShape& shape) {
   std::vector<std::string> names;
-  for (const StepMetric& m : kMetrics) names.emplace_back(m.name);
+  const StepTotals none(0, shape.locations.size(), shape.bus_lines.size());
+  for (auto& [name, value] : step_metrics(none, shape)) names.push_back(std::move(name));
   return names;
 }
 

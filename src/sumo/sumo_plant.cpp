@@ -45,20 +45,27 @@ std::string approach_edge(const std::vector<std::string>& route, const std::stri
   return area == route.begin() || area == route.end() ? std::string() : *(area - 1);
 }
 
+// Locations in signal order: the suburbs, then the City.
+std::vector<std::string> with_city(std::vector<std::string> suburbs, std::string city) {
+  suburbs.push_back(std::move(city));
+  return suburbs;
+}
+
 }  // namespace
 
 
 SumoPlant::SumoPlant(SumoSettings settings, std::vector<std::string> suburbs, std::string city,
                      std::vector<choice::DriverClass> classes, std::optional<std::filesystem::path> outputs,
                      std::vector<choice::ClassesFrom> class_changes, std::vector<CapacitiesFrom> capacity_changes)
-    : settings_(std::move(settings)), locations_(std::move(suburbs)), classes_(std::move(classes)),
+    : settings_(std::move(settings)), locations_(with_city(std::move(suburbs), std::move(city))), classes_(std::move(classes)),
       class_changes_(std::move(class_changes)), capacity_changes_(std::move(capacity_changes)),
       capacities_(settings_.network.capacities), additional_files_(settings_.network.additional_files),
       outputs_(std::move(outputs)),
       traffic_(settings_.transport.traci ? make_libtraci_traffic(settings_.transport.binary, settings_.transport.connect)
                                          : make_libsumo_traffic()),
-      onward_(*traffic_, settings_.persons, settings_.network.bus_stops) {
-  locations_.push_back(std::move(city));
+      metric_shape_(metric_shape(settings_, locations_)),
+      onward_(*traffic_, settings_.persons, settings_.network.bus_stops, settings_.network.bus_lines),
+      charging_(*traffic_, locations_, settings_.chargers) {
   for (std::size_t l = 0; l < locations_.size(); ++l)
     for (const auto& area : settings_.network.parking_areas.at(locations_[l])) area_location_[area] = l;
   if (!settings_.bus_lines.empty()) apply_bus_service();
@@ -251,6 +258,7 @@ void SumoPlant::begin_day(std::size_t day, random::Rng& rng) {
   traffic_->begin(day_options(day, sumo_seed_ + day));
   publish_outputs();  // the begin closed the previous day's
   onward_.begin_day();
+  charging_.begin_day();
   if (area_edge_.empty())
     for (const auto& [area, location] : area_location_) area_edge_[area] = traffic_->parking_area_edge(area);
   if (settings_.model == TrafficModel::meso) {
@@ -330,10 +338,14 @@ void SumoPlant::observe(double dt, StepTotals& totals) {
     const auto it = vehicle_index_.find(v);
     if (it == vehicle_index_.end()) continue;  // not a commuter
     Commuter& c = commuters_[it->second];
-    count_parked(c, traffic_->next_parking_area(v), now, totals);
+    const std::string area = traffic_->next_parking_area(v);
+    count_parked(c, area, now, totals);
     onward_.parked(c.driver, v, now, c.depart_s, c.chosen_location, totals);
+    const auto at = area_location_.find(area);
+    charging_.parked(v, at == area_location_.end() ? std::nullopt : std::optional(at->second), c.chosen_location, totals);
   }
-  for (const std::string& v : traffic_->arrived()) {
+  const std::vector<std::string> left = traffic_->arrived();
+  for (const std::string& v : left) {
     const auto it = vehicle_index_.find(v);
     if (it == vehicle_index_.end() || !commuters_[it->second].en_route || commuters_[it->second].off_road)
       continue;  // parked, gave up, or searching off the road
@@ -383,7 +395,8 @@ void SumoPlant::observe(double dt, StepTotals& totals) {
     totals.cbd_vehicle_s += load.vehicles * dt;
     totals.cbd_halting_s += load.halting * dt;
   }
-  onward_.observe(now, dt, totals);
+  onward_.observe(now, dt, left, totals);
+  charging_.observe(dt, left, totals);
 }
 
 void SumoPlant::give_up(Commuter& c, double now, StepTotals& totals) {
@@ -537,11 +550,15 @@ void SumoPlant::finish_step(std::span<const double> offer, StepTotals& totals, c
     write_demand(day_);
     closing_outputs_ = day_directory(day_);
   }
-  onward_.finish_step(day_over, totals);
+  charging_.finish_step(totals);
   if (day_over) {
+    onward_.finish_day(totals);
     std::vector<double> trip_min = totals.trip_s_by_choice;
     for (double& t : trip_min) t /= 60.0;
     learning_->end_day(choice::Measure::travel_time_min, trip_min, totals.trips_by_choice);
+    std::vector<double> charged_kwh = totals.charged_wh_by_choice;
+    for (double& e : charged_kwh) e /= 1000.0;
+    learning_->end_day(choice::Measure::charge_kwh, charged_kwh, totals.electric_by_choice);
   }
   for (const auto& [area, location] : area_location_)
     out.occupancy[location] += search_ ? search_->parked(area) : traffic_->parked(area);
@@ -550,9 +567,9 @@ void SumoPlant::finish_step(std::span<const double> offer, StepTotals& totals, c
   for (std::size_t j = 0; j + 1 < out.occupancy.size(); ++j) totals.incentive_paid += offer[j] * totals.paid_for[j];
   totals.duration_s = std::max(now - totals.start_s, settings_.step_length_s);
   totals.cbd_parked = out.occupancy.back();
-  const auto metrics = step_metrics();
+  const auto metrics = step_metrics(totals, metric_shape_);
   assert(metrics.size() == out.metrics.size());
-  for (std::size_t i = 0; i < metrics.size(); ++i) out.metrics[i] = metrics[i].value(totals);
+  for (std::size_t i = 0; i < metrics.size(); ++i) out.metrics[i] = metrics[i].second;
 }
 
 void SumoPlant::measure(const loop::PlantOutput& out, std::span<double> measured) const {
@@ -573,7 +590,7 @@ void SumoPlant::measure(const loop::PlantOutput& out, std::span<double> measured
 }
 
 void SumoPlant::step(std::size_t k, std::span<const double> offer, random::Rng& rng, const loop::PlantOutput& out) {
-  StepTotals totals(classes_.size(), locations_.size());
+  StepTotals totals(classes_.size(), locations_.size(), settings_.network.bus_lines.size());
   bool day_over = true;
   if (settings_.time_scale == TimeScale::day_to_day) {
     begin_day(k, rng);

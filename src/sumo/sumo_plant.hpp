@@ -17,8 +17,9 @@
 // Metrics (per step: the day, or the period), defined in README.md "Congestion metrics".
 #include "choice/population.hpp"
 #include "loop/plant.hpp"
-#include "sumo/parking_search.hpp"
+#include "sumo/charging.hpp"
 #include "sumo/onward_trips.hpp"
+#include "sumo/parking_search.hpp"
 #include "sumo/settings.hpp"
 #include "sumo/step_totals.hpp"
 #include "sumo/traffic.hpp"
@@ -120,7 +121,9 @@ class SumoPlant final : public loop::Plant {
   std::optional<random::Rng> taste_rng_;  // the run's taste draws, replayed when classes change
   std::optional<std::filesystem::path> outputs_;
   std::unique_ptr<Traffic> traffic_;
-  OnwardTrips onward_;  // from the car park on: persons, buses, charging
+  MetricShape metric_shape_;  // which metrics this plant reports
+  OnwardTrips onward_;        // from the car park on: persons, buses
+  ParkAndCharge charging_;    // electric cars at the charging stations
   std::optional<choice::Population> population_;
   std::optional<choice::Learning> learning_;  // measured attributes, learned day to day
   std::vector<double> initial_probabilities_;

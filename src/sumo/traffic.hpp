@@ -92,6 +92,10 @@ class Traffic {
   virtual BusState bus_state(const std::string& bus) = 0;
   virtual bool has_battery(const std::string& vehicle) = 0;  // SUMO's battery device
   virtual double battery_wh(const std::string& vehicle) = 0;  // its charge now
+  // Its battery's capacity (maximumBatteryCapacity): SUMO charges it no further. Finite chargers set it to
+  // the charge of a car that waits for a charger (charging.hpp).
+  virtual double battery_capacity_wh(const std::string& vehicle) = 0;
+  virtual void set_battery_capacity_wh(const std::string& vehicle, double wh) = 0;
 };
 
 // SUMO inside this process. libsumo holds one simulation per process: make one at a time.

@@ -346,6 +346,16 @@ class ApiTraffic : public Traffic {
       return std::stod(SUMO_API::Vehicle::getParameter(vehicle, "device.battery.actualBatteryCapacity"));
     });
   }
+  double battery_capacity_wh(const std::string& vehicle) override {
+    return guarded("vehicle", [&] {
+      return std::stod(SUMO_API::Vehicle::getParameter(vehicle, "device.battery.maximumBatteryCapacity"));
+    });
+  }
+  void set_battery_capacity_wh(const std::string& vehicle, double wh) override {
+    guarded("vehicle", [&] {
+      SUMO_API::Vehicle::setParameter(vehicle, "device.battery.maximumBatteryCapacity", std::to_string(wh));
+    });
+  }
 
  private:
   template <class F>

@@ -270,6 +270,18 @@ ergopark_cli_test(check_small_persons "-DARGS=check|${PROJECT_SOURCE_DIR}/scenar
                   "-DSTDOUT_REGEX=is valid: 300 drivers" -DSTDERR_LINES=0)
 ergopark_cli_test(check_unknown_bus_line "-DARGS=check|${ERGOPARK_BAD}/unknown_bus_line.yaml" -DEXPECT_EXIT=2 -DSTDERR_LINES=1
                   "-DSTDERR_REGEX=^error: .*unknown_bus_line.yaml:9:10: plant\\.bus_lines\\.L99: expected a bus line of the network \\(layout.json bus_lines: L12, L21\\), found 'L99'")
+# Finite chargers (plant.chargers): only at a location with charging stations, at least one, and in
+# micro; each refused on one line naming the key (exit 2).
+ergopark_cli_test(check_unknown_charger_location "-DARGS=check|${ERGOPARK_BAD}/unknown_charger_location.yaml" -DEXPECT_EXIT=2
+                  -DSTDERR_LINES=1
+                  "-DSTDERR_REGEX=^error: .*unknown_charger_location.yaml:6:[0-9]+: plant\\.chargers\\.city: expected a location with charging stations \\(layout.json charging_stations: suburb1, suburb2\\), found 'city'")
+ergopark_cli_test(check_zero_chargers "-DARGS=check|${ERGOPARK_BAD}/zero_chargers.yaml" -DEXPECT_EXIT=2 -DSTDERR_LINES=1
+                  "-DSTDERR_REGEX=^error: .*zero_chargers.yaml:6:[0-9]+: plant\\.chargers\\.suburb2: .*a whole number of chargers >= 1")
+# ensemble refuses it as check does, before anything is created.
+ergopark_cli_test(ensemble_meso_chargers "-DARGS=ensemble|${ERGOPARK_BAD}/meso_chargers.yaml|--out|${ERGOPARK_CLI_OUT}/meso_chargers"
+                  -DEXPECT_EXIT=2 -DSTDERR_LINES=1 "-DREMOVE_FIRST=${ERGOPARK_CLI_OUT}/meso_chargers"
+                  "-DEXPECT_ABSENT=${ERGOPARK_CLI_OUT}/meso_chargers"
+                  "-DSTDERR_REGEX=^error: .*meso_chargers.yaml:7:[0-9]+: plant\\.chargers: chargers need model: micro")
 ergopark_cli_test(check_small_homes "-DARGS=check|${PROJECT_SOURCE_DIR}/scenarios/small.yaml" -DEXPECT_EXIT=0
                   "-DSTDOUT_REGEX=is valid: 300 drivers" -DSTDERR_LINES=0)
 # A network whose rerouters send searchers to areas of no location (small's, with suburb2 left out of

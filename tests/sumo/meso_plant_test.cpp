@@ -32,7 +32,7 @@ std::vector<DayResult> run_days(sumo::TrafficModel model) {
   sumo::SumoSettings settings = *s.sumo;
   settings.model = model;
   settings.search_limit_s = kSearchLimitS;
-  const loop::SignalLayout layout = s.signal_layout(sumo::metric_names());
+  const loop::SignalLayout layout = s.signal_layout(s.plant_metrics());
   sumo::SumoPlant plant(settings, s.suburb_names(), s.city, s.classes, std::nullopt);
   random::Rng rng = random::make_rng(5, 0);
   plant.start_run(0, rng);

@@ -82,23 +82,28 @@ void expect_incentives_move_commuters_out_of_the_cbd(const fs::path& scenario, c
   // Without persons nobody walks or rides: those columns are left out, not shown as 0.
   EXPECT_EQ(md.find("park-and-ride, min"), std::string::npos);
   EXPECT_EQ(md.find("denied boardings"), std::string::npos);
+  EXPECT_EQ(md.find("chargers in use"), std::string::npos);  // nor the chargers' without plant.chargers
   EXPECT_GT(table.at("none").at("metric.person_hours"), 0.0);
   for (const char* policy : {"none", "controlled", "fixed"}) EXPECT_TRUE(fs::exists(out / policy / "stats.csv"));
 }
 
-// scenarios/small.yaml with `model: meso` (SUMO's mesoscopic model), its network by absolute path.
-fs::path meso_small(const fs::path& dir) {
+// scenarios/small.yaml with `plant` lines added (e.g. "  model: meso\n"), its network by absolute path,
+// written to dir/name.
+fs::path small_with(const fs::path& dir, const std::string& name, const std::string& plant_lines) {
   fs::create_directories(dir);
   std::ifstream in(test_support::source_path("scenarios/small.yaml"));
   std::stringstream text;
   text << in.rdbuf();
-  const std::string meso = std::regex_replace(
+  const std::string edited = std::regex_replace(
       text.str(), std::regex("  type: sumo\n  network: \\.\\./networks/small"),
-      "  type: sumo\n  model: meso\n  network: " + test_support::source_path("networks/small").string());
-  EXPECT_NE(meso.find("model: meso"), std::string::npos);
-  std::ofstream(dir / "small-meso.yaml") << meso;
-  return dir / "small-meso.yaml";
+      "  type: sumo\n" + plant_lines + "  network: " + test_support::source_path("networks/small").string());
+  EXPECT_NE(edited.find(plant_lines), std::string::npos);
+  std::ofstream(dir / name) << edited;
+  return dir / name;
 }
+
+// scenarios/small.yaml with `model: meso` (SUMO's mesoscopic model).
+fs::path meso_small(const fs::path& dir) { return small_with(dir, "small-meso.yaml", "  model: meso\n"); }
 
 TEST(SumoCompare, IncentivesMoveCommutersOutOfTheCbd) {
   expect_incentives_move_commuters_out_of_the_cbd(test_support::source_path("scenarios/small.yaml"),
@@ -108,6 +113,27 @@ TEST(SumoCompare, IncentivesMoveCommutersOutOfTheCbd) {
 TEST(SumoCompare, IncentivesMoveCommutersOutOfTheCbdInMeso) {
   const fs::path dir = fresh_directory("compare_meso");
   expect_incentives_move_commuters_out_of_the_cbd(meso_small(dir), dir / "compare");
+}
+
+// Finite chargers (plant.chargers) put the chargers' share in use and the queue beside the energy in
+// comparison.md's trade-off, and among the signals; 2 charge points per suburb for small's 60 electric
+// cars, over both days (day 0's random initial choices send electric cars to both suburbs under every
+// policy).
+TEST(SumoCompare, FiniteChargersShowInTheTradeOff) {
+  const fs::path dir = fresh_directory("compare_chargers");
+  const fs::path scenario = small_with(dir, "small-chargers.yaml", "  chargers: {suburb1: 2, suburb2: 2}\n");
+  ASSERT_EQ(cli({"compare", scenario.string(), "--out", (dir / "compare").string(), "--runs", "1", "--days", "2",
+                 "--from-step", "0", "--seed", "2", "-q"}),
+            0);
+  std::ifstream md_file(dir / "compare" / "comparison.md");
+  const std::string md((std::istreambuf_iterator<char>(md_file)), std::istreambuf_iterator<char>());
+  EXPECT_NE(md.find("| charged, kWh | share of chargers in use | EVs waiting for a charger |"), std::string::npos) << md;
+  const auto table = read_comparison(dir / "compare" / "comparison.csv");
+  for (const char* policy : {"none", "controlled", "fixed"}) {
+    EXPECT_GT(table.at(policy).at("metric.charger_occupancy"), 0.0) << policy;
+    EXPECT_LE(table.at(policy).at("metric.charger_occupancy"), 1.0) << policy;
+  }
+  EXPECT_GT(table.at("fixed").at("metric.ev_queue"), 0.0);
 }
 
 // Issue 10's SUMO target on the bundled small-events.yaml (a fare rise on day 10, a CBD car park closing

@@ -11,9 +11,11 @@
 #include <libsumo/libsumo.h>
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <map>
 #include <regex>
 #include <cmath>
 #include <set>
@@ -52,11 +54,16 @@ sumo::SumoSettings edited(sumo::SumoSettings settings, const SettingsEdit& edit)
   return settings;
 }
 
+// The scenario's signals for a plant with these settings (edited ones report other metrics).
+loop::SignalLayout layout_for(const scenario::Scenario& s, const sumo::SumoSettings& settings) {
+  return s.signal_layout(sumo::metric_names(sumo::metric_shape(settings, s.signal_layout().locations())));
+}
+
 class SmallPlant : public ::testing::Test {
  protected:
   explicit SmallPlant(const SettingsEdit& edit = {})
-      : s(small()), layout(s.signal_layout(sumo::metric_names())),
-        plant(edited(*s.sumo, edit), s.suburb_names(), s.city, s.classes, out) {}
+      : s(small()), plant_settings(edited(*s.sumo, edit)), layout(layout_for(s, plant_settings)),
+        plant(plant_settings, s.suburb_names(), s.city, s.classes, out) {}
 
   Day run_day(std::size_t k, std::vector<double> incentive) {
     Day d{std::vector<double>(layout.size(), 0.0), {}, {}, {}};
@@ -73,6 +80,7 @@ class SmallPlant : public ::testing::Test {
 
   fs::path out = fresh_directory(::testing::UnitTest::GetInstance()->current_test_info()->name());
   scenario::Scenario s;
+  sumo::SumoSettings plant_settings;
   loop::SignalLayout layout;
   random::Rng rng = random::make_rng(3, 0);
   sumo::SumoPlant plant;
@@ -251,6 +259,22 @@ TEST_F(SmallPlantWithPersons, EveryCommuterWhoParkedArrivesAndTheTimesAddUp) {
   EXPECT_GT(metric(day, "bus_ride_min") * drivers, 3.0 * (drivers - city));
   EXPECT_LT(metric(day, "bus_ride_min") * drivers, 6.0 * (drivers - city));
   EXPECT_GT(metric(day, "door_to_door_suburbs_min"), metric(day, "door_to_door_city_min"));
+  // Per location chosen: the City's is door_to_door_city_min; the suburbs', weighted by the commuters
+  // who chose each, make door_to_door_suburbs_min (every commuter arrived). Tolerance: rounding only.
+  EXPECT_NEAR(metric(day, "mean_door_to_door_min.city"), metric(day, "door_to_door_city_min"), 1e-9);
+  double suburbs_min = 0.0;
+  for (std::size_t l = 0; l + 1 < layout.num_locations(); ++l)
+    suburbs_min += metric(day, "mean_door_to_door_min." + layout.locations()[l]) *
+                   (day.choices[l] + day.choices[layout.num_locations() + l]);
+  EXPECT_NEAR(suburbs_min / (drivers - city), metric(day, "door_to_door_suburbs_min"), 1e-9);
+  // Per line: the fullest bus of all is the fullest of some line, and the mean over all lies between
+  // the lines' means (a mean of them weighted by bus-seconds).
+  const double max_l12 = metric(day, "bus_load_max.L12"), max_l21 = metric(day, "bus_load_max.L21");
+  EXPECT_EQ(std::max(max_l12, max_l21), metric(day, "bus_load_max"));
+  const double mean_l12 = metric(day, "bus_load_mean.L12"), mean_l21 = metric(day, "bus_load_mean.L21");
+  EXPECT_GT(std::min(mean_l12, mean_l21), 0.0);  // both lines carry park-and-ride commuters into the City
+  EXPECT_GE(metric(day, "bus_load_mean"), std::min(mean_l12, mean_l21) - 1e-9);
+  EXPECT_LE(metric(day, "bus_load_mean"), std::max(mean_l12, mean_l21) + 1e-9);
   // Electric cars charge at the suburbs' 22 kW stations for the rest of the day.
   EXPECT_GT(metric(day, "energy_charged_kwh"), 0.0);
 }
@@ -261,6 +285,98 @@ TEST_F(SmallPlant, WithoutPersonsATripEndsAtTheCarPark) {
   EXPECT_EQ(metric(day, "person_hours"), metric(day, "vehicle_hours"));
   for (const char* name : {"walk_min", "wait_min", "bus_ride_min", "bus_load_max", "denied_boardings", "door_to_door_city_min"})
     EXPECT_EQ(metric(day, name), 0.0) << name;
+  // What the plant does not measure is left out: door to door per location and bus loads per line
+  // (persons), the chargers' occupancy and queue (finite chargers).
+  for (const char* name : {"mean_door_to_door_min.suburb1", "bus_load_max.L12", "charger_occupancy", "ev_queue"})
+    EXPECT_EQ(std::count(layout.metrics().begin(), layout.metrics().end(), name), 0) << name;
+}
+
+// How finite chargers keep a waiting car from charging (charging.hpp), through the door to SUMO: an
+// electric car parked at pa_s1, over cs_s1 (22 kW, efficiency 0.95), with its battery's capacity set to
+// its charge takes nothing for half an hour; given its capacity back it charges at 22 kW x 0.95. One
+// parked in the City, where there is no charger, draws nothing meanwhile (so a waiting car's charge
+// stays where it parked, rather than being drained and topped up to the capacity).
+TEST(ParkedBattery, ACapacityAtTheChargeStopsChargingAndGivingItBackResumesIt) {
+  const fs::path net = test_support::source_path("networks/small");
+  auto traffic = sumo::make_libsumo_traffic();
+  traffic->begin({"-n", (net / "small.net.xml").string(), "-a",
+                  (net / "../vtypes.add.xml").string() + "," + (net / "parking.add.xml").string(), "--no-step-log",
+                  "true", "--no-warnings", "true"});
+  traffic->add_route("home_to_s1", traffic->route("hwb_hwa", "s1ol0a_s1ol0b"));
+  traffic->add_parking_vehicle("car", "home_to_s1", "commuter_electric", "pa_s1", 36000.0);
+  traffic->add_route("home_to_city", traffic->route("hwb_hwa", traffic->parking_area_edge("pa_cbd_0")));
+  traffic->add_parking_vehicle("city_car", "home_to_city", "commuter_electric", "pa_cbd_0", 36000.0);
+  int parked = 0;
+  for (int step = 0; step < 1800 && parked < 2; ++step) {
+    traffic->step();
+    parked += static_cast<int>(traffic->parking_started().size());
+  }
+  ASSERT_EQ(parked, 2);
+  ASSERT_EQ(traffic->parked("pa_s1"), 1);
+  const double city_wh = traffic->battery_wh("city_car");
+  EXPECT_EQ(traffic->battery_capacity_wh("car"), 60000.0);  // networks/vtypes.add.xml
+  const double parked_wh = traffic->battery_wh("car");
+  traffic->set_battery_capacity_wh("car", parked_wh);
+  for (int step = 0; step < 1800; ++step) traffic->step();
+  // Tolerance: SUMO reports the charge to 0.01 Wh.
+  EXPECT_NEAR(traffic->battery_wh("car"), parked_wh, 0.01);
+  EXPECT_NEAR(traffic->battery_wh("city_car"), city_wh, 0.01);
+  traffic->set_battery_capacity_wh("car", 60000.0);
+  const double waited_wh = traffic->battery_wh("car");
+  for (int step = 0; step < 500; ++step) traffic->step();
+  // 500 s at 22 kW x 0.95 = 2902.78 Wh. Tolerance 0.01 Wh, the charge's precision: the capacity given
+  // back counts from the next step, which charges at once.
+  EXPECT_NEAR(traffic->battery_wh("car") - waited_wh, 22000.0 * 0.95 * 500.0 / 3600.0, 0.01);
+  traffic->end();
+}
+
+// Finite chargers: 2 charge points per suburb (plant.chargers) against SUMO's charging of every parked
+// electric car, the same commuters, departures and choices (seed 3; one within-day period, so step 0's
+// random initial choices send electric cars to both suburbs). The period runs to 3 h: the first cars on
+// a charger (parked at 30 of their 60 kWh, 86 min from full at 22 kW x 0.95) fill and hand it on.
+struct ChargingDay {
+  double energy_kwh = 0.0, occupancy = 0.0, queue = 0.0, duration_s = 0.0;
+};
+ChargingDay charging_day(const std::map<std::string, int>& chargers) {
+  const scenario::Scenario s = small();
+  sumo::SumoSettings settings = *s.sumo;
+  settings.chargers = chargers;
+  settings.time_scale = sumo::TimeScale::within_day;
+  settings.day_end_s = settings.control_period_s = 3.0 * 3600.0;
+  const loop::SignalLayout layout = layout_for(s, settings);
+  sumo::SumoPlant plant(settings, s.suburb_names(), s.city, s.classes, std::nullopt);
+  random::Rng rng = random::make_rng(3, 0);
+  plant.start_run(0, rng);
+  std::vector<double> row(layout.size(), 0.0);
+  const loop::PlantOutput out{layout.occupancy(row), layout.choices(row), layout.metrics(row)};
+  plant.step(0, std::vector<double>{5.1, 6.0}, rng, out);
+  const auto& names = layout.metrics();
+  const auto metric = [&](const char* name) {
+    const auto it = std::find(names.begin(), names.end(), name);
+    return it == names.end() ? -1.0 : out.metrics[static_cast<std::size_t>(it - names.begin())];
+  };
+  return ChargingDay{metric("energy_charged_kwh"), metric("charger_occupancy"), metric("ev_queue"),
+                     libsumo::Simulation::getTime()};  // the day began at 0
+}
+
+TEST(SumoChargers, FewChargersMakeAQueueAndChargeOnlyWhatTheyCan) {
+  const ChargingDay unlimited = charging_day({});
+  EXPECT_EQ(unlimited.queue, -1.0);  // left out without finite chargers
+  EXPECT_EQ(unlimited.occupancy, -1.0);
+  const ChargingDay few = charging_day({{"suburb1", 2}, {"suburb2", 2}});
+  EXPECT_GT(few.queue, 0.0);
+  EXPECT_GT(few.occupancy, 0.0);
+  EXPECT_LE(few.occupancy, 1.0);
+  EXPECT_LT(few.energy_kwh, unlimited.energy_kwh);
+  // Only cars on a charger charge: the energy is the chargers' time in use at 22 kW x 0.95. Tolerance
+  // two SUMO steps' charge (5.8 Wh each) per electric car: a car's charger time counts from the step in
+  // which it parked or took the charger, its charge from the next, and the step it fills charges less.
+  constexpr double kKw = 22.0 * 0.95;
+  const double charger_h = few.occupancy * 4.0 * few.duration_s / 3600.0;
+  EXPECT_NEAR(few.energy_kwh, charger_h * kKw, 60.0 * 2.0 * kKw / 3600.0);
+  // More cars charged than there are chargers (each takes at most its 30 missing kWh): full cars
+  // handed their chargers on.
+  EXPECT_GT(few.energy_kwh, 4.0 * 30.0);
 }
 
 class SmallPlantWithShortBuses : public SmallPlant {
@@ -281,77 +397,105 @@ TEST_F(SmallPlantWithShortBuses, FullBusesLeavePeopleAtTheStop) {
   EXPECT_GT(metric(day, "wait_min"), 6.0);
 }
 
-// Day-to-day learning (choice/learning.hpp): small.yaml's utilities written as attributes, with a
-// travel_time_min of 20 at every location (so the fixed scenario chooses exactly as small.yaml does)
-// weighing -0.5 a minute; `measured` learns it from the plant with smoothing 1.
-std::string small_with_travel_times(bool measured) {
+// Day-to-day learning (choice/learning.hpp): small.yaml's utilities written as attributes, with an
+// attribute of value initial[l] at location l weighing `weight` and a base that makes up for it (so the
+// fixed scenario chooses exactly as small.yaml does), for both classes or the electric one only;
+// `measured` learns it from the plant with smoothing 1.
+std::string small_with_attribute(const std::string& attribute, double weight, std::array<double, 3> initial,
+                                 bool measured, bool combustion_too) {
   std::ifstream in(test_support::source_path("scenarios/small.yaml"));
   std::stringstream text;
   text << in.rdbuf();
   std::string yaml = std::regex_replace(text.str(), std::regex("network: \\.\\./networks/small"),
                                         "network: " + test_support::source_path("networks/small").string());
-  const std::string learn = measured ? "    measured: {travel_time_min: 1}\n" : "";
-  const auto attributes = [&](double s1, double s2, double city) {
-    return fmt::format("    attributes:\n      suburb1: {{base: {}, travel_time_min: 20}}\n"
-                       "      suburb2: {{base: {}, travel_time_min: 20}}\n      city: {{base: {}, travel_time_min: 20}}\n"
-                       "    weights: {{base: 1, travel_time_min: -0.5}}\n{}",
-                       s1 + 10.0, s2 + 10.0, city + 10.0, learn);
+  const std::string learn = measured ? fmt::format("    measured: {{{}: 1}}\n", attribute) : "";
+  const auto attributes = [&](std::array<double, 3> utility) {
+    std::string block = "    attributes:\n";
+    const char* locations[] = {"suburb1", "suburb2", "city"};
+    for (std::size_t l = 0; l < 3; ++l)
+      block += fmt::format("      {}: {{base: {}, {}: {}}}\n", locations[l], utility[l] - weight * initial[l], attribute, initial[l]);
+    return block + fmt::format("    weights: {{base: 1, {}: {}}}\n", attribute, weight) + learn;
   };
   yaml = std::regex_replace(yaml, std::regex("    utility: \\{suburb1: -62.28, suburb2: -66, city: -53.12\\}\n"),
-                            attributes(-62.28, -66, -53.12));
-  yaml = std::regex_replace(yaml, std::regex("    utility: \\{suburb1: -51.5, suburb2: -61, city: -35\\}\n"),
-                            attributes(-51.5, -61, -35));
+                            attributes({-62.28, -66, -53.12}));
+  if (combustion_too)
+    yaml = std::regex_replace(yaml, std::regex("    utility: \\{suburb1: -51.5, suburb2: -61, city: -35\\}\n"),
+                              attributes({-51.5, -61, -35}));
   return yaml;
 }
 
-// Commuters choosing a suburb on day 1 after day 0 with 10-person buses (same seed, same day 0), and
-// day 0's mean door-to-door minutes of those who chose a suburb and the City.
-struct LearnedDay {
-  double suburbs = 0.0, suburb_min = 0.0, city_min = 0.0;
+// Two days of a scenario's plant, its settings edited, at the offer (5.1, 6.0) with seed 3: each day's
+// metric by name, and its choices (classes x locations).
+struct TwoDays {
+  std::vector<std::function<double(const std::string&)>> metric;
+  std::vector<std::vector<double>> choices;
 };
-LearnedDay day_after_short_buses(bool measured) {
-  const scenario::Scenario s = scenario::parse_scenario(small_with_travel_times(measured), "learning.yaml");
-  EXPECT_EQ(s.classes[0].measured.size(), measured ? 1U : 0U);
-  sumo::SumoSettings settings = *s.sumo;
-  with_persons(settings);
-  for (const char* line : {"L12", "L21"}) settings.bus_lines[line].capacity_persons = 10;
-  const loop::SignalLayout layout = s.signal_layout(sumo::metric_names());
+TwoDays two_days(const std::string& yaml, const SettingsEdit& edit) {
+  const scenario::Scenario s = scenario::parse_scenario(yaml, "learning.yaml");
+  const sumo::SumoSettings settings = edited(*s.sumo, edit);
+  const loop::SignalLayout layout = layout_for(s, settings);
   sumo::SumoPlant plant(settings, s.suburb_names(), s.city, s.classes, std::nullopt);
   random::Rng rng = random::make_rng(3, 0);
   plant.start_run(0, rng);
-  LearnedDay result;
+  TwoDays days;
   for (std::size_t k = 0; k < 2; ++k) {
     std::vector<double> row(layout.size(), 0.0);
     const loop::PlantOutput out{layout.occupancy(row), layout.choices(row), layout.metrics(row)};
-    const std::vector<double> offer{5.1, 6.0};
-    plant.step(k, offer, rng, out);
-    const auto& names = layout.metrics();
-    const auto metric = [&](const char* name) {
-      return out.metrics[static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin())];
-    };
-    if (k == 0) {
-      result.suburb_min = metric("door_to_door_suburbs_min");
-      result.city_min = metric("door_to_door_city_min");
-    }
-    const std::size_t locations = layout.num_locations();
-    if (k == 1)
-      for (std::size_t c = 0; c < s.classes.size(); ++c)
-        for (std::size_t l = 0; l + 1 < locations; ++l) result.suburbs += out.choices[c * locations + l];
+    plant.step(k, std::vector<double>{5.1, 6.0}, rng, out);
+    const std::vector<double> metrics(out.metrics.begin(), out.metrics.end());
+    days.metric.push_back([metrics, names = layout.metrics()](const std::string& name) {
+      return metrics[static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin())];
+    });
+    days.choices.emplace_back(out.choices.begin(), out.choices.end());
   }
-  return result;
+  return days;
+}
+
+// Commuters of the classes given choosing a suburb on day 1 (small: 2 suburbs, then the City).
+double to_suburbs(const std::vector<double>& choices, std::initializer_list<std::size_t> classes) {
+  double total = 0.0;
+  for (std::size_t c : classes) total += choices[c * 3] + choices[c * 3 + 1];
+  return total;
 }
 
 // Crowded buses make park-and-ride slow; commuters who learn that choose the suburbs less the next day
 // than those who keep the fixed times. Day 0 is the same in both (random initial choices); with the
-// measured times the suburbs' utility falls by 0.5 (suburb minutes - 20) and the City's by 0.5 (City
-// minutes - 20), so the suburbs lose whenever park-and-ride took longer than driving to the City.
-// Tolerance: 30 of ~190 suburban choices, several binomial standard deviations (~8).
+// measured times (travel_time_min, 20 at first, -0.5 a minute) the suburbs' utility falls by 0.5 (suburb
+// minutes - 20) and the City's by 0.5 (City minutes - 20), so the suburbs lose whenever park-and-ride
+// took longer than driving to the City. Tolerance: 30 of ~190 suburban choices, several binomial
+// standard deviations (~8).
 TEST(SumoLearning, SlowParkAndRideTodayMeansFewerInTheSuburbsTomorrow) {
-  const LearnedDay fixed = day_after_short_buses(false);
-  const LearnedDay learned = day_after_short_buses(true);
-  EXPECT_EQ(fixed.suburb_min, learned.suburb_min);  // day 0 is the same draw
-  ASSERT_GT(learned.suburb_min, learned.city_min);
-  EXPECT_LT(learned.suburbs, fixed.suburbs - 30.0);
+  const auto short_buses = [](sumo::SumoSettings& settings) {
+    with_persons(settings);
+    for (const char* line : {"L12", "L21"}) settings.bus_lines[line].capacity_persons = 10;
+  };
+  const auto learning = [&](bool measured) {
+    return two_days(small_with_attribute("travel_time_min", -0.5, {20, 20, 20}, measured, true), short_buses);
+  };
+  const TwoDays fixed = learning(false), learned = learning(true);
+  const double suburb_min = learned.metric[0]("door_to_door_suburbs_min");
+  EXPECT_EQ(fixed.metric[0]("door_to_door_suburbs_min"), suburb_min);  // day 0 is the same draw
+  ASSERT_GT(suburb_min, learned.metric[0]("door_to_door_city_min"));
+  EXPECT_LT(to_suburbs(learned.choices[1], {0, 1}), to_suburbs(fixed.choices[1], {0, 1}) - 30.0);
+}
+
+// Electric cars that learn charge_kwh (20 kWh expected in the suburbs, 0 in the City, +1 utility a kWh)
+// shun the suburbs after a day with 2 chargers per suburb, where most of them charged nothing (every
+// one is counted, waiting or not). Day 0 is the same draw for both; the combustion class keeps
+// small.yaml's utilities, and with common random numbers (every decision consumes the same draws) the
+// same choices. Tolerance 15 cars, a quarter of the class: learning moves far more (measured, seed 3:
+// day 0's 50 electric cars in the suburbs took 1.6 kWh each, a shift of about -18; the next day 60
+// chose a suburb with fixed attributes, 0 with learned ones).
+TEST(SumoLearning, FewChargersTodayMeanFewerElectricCarsInTheSuburbsTomorrow) {
+  const auto few_chargers = [](sumo::SumoSettings& settings) { settings.chargers = {{"suburb1", 2}, {"suburb2", 2}}; };
+  const auto learning = [&](bool measured) {
+    return two_days(small_with_attribute("charge_kwh", 1.0, {20, 20, 0}, measured, false), few_chargers);
+  };
+  const TwoDays fixed = learning(false), learned = learning(true);
+  EXPECT_EQ(fixed.metric[0]("energy_charged_kwh"), learned.metric[0]("energy_charged_kwh"));  // the same day 0
+  EXPECT_GT(learned.metric[0]("ev_queue"), 5.0);
+  EXPECT_LT(to_suburbs(learned.choices[1], {0}), to_suburbs(fixed.choices[1], {0}) - 15.0);
+  EXPECT_EQ(to_suburbs(learned.choices[1], {1}), to_suburbs(fixed.choices[1], {1}));  // it does not learn
 }
 
 // The closed loop over days: suburban occupancy near the references on average. Tolerance: 25 % of
@@ -359,7 +503,7 @@ TEST(SumoLearning, SlowParkAndRideTodayMeansFewerInTheSuburbsTomorrow) {
 // of the lag loop is of that order.
 TEST(SumoClosedLoop, MeanSuburbanOccupancyNearReferences) {
   const scenario::Scenario s = small();
-  const loop::SignalLayout layout = s.signal_layout(sumo::metric_names());
+  const loop::SignalLayout layout = s.signal_layout(s.plant_metrics());
   loop::EnsembleOptions options;
   options.runs = 1;
   options.steps = 14;

@@ -53,6 +53,23 @@ TEST(Learning, NewClassesKeepWhatWasLearned) {
   EXPECT_DOUBLE_EQ(learning.utility_shift(0)[1], 5.0);
 }
 
+// charge_kwh (the energy electric cars took where they chose to park) is learned apart from travel
+// time: each measure updates only its own attribute. Weight +0.2 a kWh: charging attracts.
+TEST(Learning, ChargeKwhIsLearnedApartFromTravelTime) {
+  DriverClass c = learning_class(1.0);
+  c.measured.push_back(MeasuredAttribute{Measure::charge_kwh, 0.5, {0.2, 0.2}, {20.0, 0.0}});
+  Learning learning(std::vector<DriverClass>{c});
+  // Day 0: 3 electric cars that chose the suburb took 15 kWh in all (5 each: they queued for chargers),
+  // 2 that chose the City none.
+  learning.end_day(Measure::charge_kwh, std::vector<double>{15.0, 0.0}, std::vector<double>{3.0, 2.0});
+  // suburb: 0.5 * 20 + 0.5 * 5 = 12.5, shift 0.2 * (12.5 - 20) = -1.5; the City stays at 0 kWh.
+  EXPECT_DOUBLE_EQ(learning.utility_shift(0)[0], -1.5);
+  EXPECT_DOUBLE_EQ(learning.utility_shift(0)[1], 0.0);
+  // Travel time next: 30 min at the suburb (weight -0.5, from 20): -5 more; the charge stays learned.
+  learning.end_day(Measure::travel_time_min, std::vector<double>{30.0, 0.0}, std::vector<double>{1.0, 0.0});
+  EXPECT_DOUBLE_EQ(learning.utility_shift(0)[0], -1.5 - 5.0);
+}
+
 // The shift enters the draw: a large enough one sends every driver to the City.
 TEST(Learning, ShiftedUtilitiesDecideTheDraw) {
   const std::vector<DriverClass> classes{learning_class(1.0)};

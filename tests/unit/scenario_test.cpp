@@ -413,6 +413,20 @@ TEST(ScenarioForms, SumoPersonsAndBusLines) {
   expect_one_problem(small_sumo("  bus_lines: {L12: {headway: 300}}\n"), "plant.bus_lines.L12.headway", 10, "unknown");
 }
 
+// Finite chargers per location with charging stations (layout.json charging_stations); none: unlimited.
+TEST(ScenarioForms, SumoChargers) {
+  EXPECT_TRUE(parse_scenario(small_sumo(""), "test.yaml").sumo->chargers.empty());
+  const Scenario s = parse_scenario(small_sumo("  chargers: {suburb1: 4, suburb2: 2}\n"), "test.yaml");
+  EXPECT_EQ(s.sumo->chargers, (std::map<std::string, int>{{"suburb1", 4}, {"suburb2", 2}}));
+  EXPECT_EQ(s.sumo->network.charging_stations.at("suburb1"), (std::vector<std::string>{"cs_s1"}));
+  expect_one_problem(small_sumo("  chargers: {city: 4}\n"), "plant.chargers.city", 10,
+                     "expected a location with charging stations (layout.json charging_stations: suburb1, suburb2), found 'city'");
+  expect_one_problem(small_sumo("  chargers: {suburb1: 0}\n"), "plant.chargers.suburb1", 10, "a whole number of chargers >= 1");
+  expect_one_problem(small_sumo("  chargers: {suburb1: 2.5}\n"), "plant.chargers.suburb1", 10, "expected an integer");
+  expect_one_problem(small_sumo("  model: meso\n  chargers: {suburb1: 4}\n"), "plant.chargers", 11,
+                     "chargers need model: micro");
+}
+
 // Measured attributes (choice/learning.hpp): the attribute's weight and value per location are kept,
 // the value as the initial one; only a day-to-day SUMO plant measures them.
 const std::string kTimes = "    utility: {s1: -62.28, city: -53.12}\n";
@@ -460,6 +474,22 @@ TEST(ScenarioForms, SumoMeasuredAttributes) {
   const auto refused = std::find_if(problems.begin(), problems.end(), [](const Problem& p) { return p.key == "classes[0].measured"; });
   ASSERT_NE(refused, problems.end()) << describe(problems);
   EXPECT_NE(refused->message.find("time_scale: day_to_day"), std::string::npos) << refused->to_string();
+}
+
+// charge_kwh: learned from the energy the electric cars took (micro only: meso reports no parked cars).
+TEST(ScenarioForms, SumoMeasuredChargeKwh) {
+  const std::string utility = "    utility: {suburb1: -62.28, suburb2: -66, city: -53.12}\n";
+  const std::string attributes = "    attributes: {suburb1: {charge_kwh: 20}, suburb2: {charge_kwh: 20}, city: {charge_kwh: 0}}\n"
+                                 "    weights: {charge_kwh: 0.2}\n    measured: {charge_kwh: 0.5}\n";
+  const Scenario s = parse_scenario(edited(utility, attributes, small_sumo("")), "test.yaml");
+  ASSERT_EQ(s.classes[0].measured.size(), 1U);
+  EXPECT_EQ(s.classes[0].measured[0].measure, ergopark::choice::Measure::charge_kwh);
+  EXPECT_EQ(s.classes[0].measured[0].initial, (std::vector<double>{20.0, 20.0, 0.0}));
+  EXPECT_EQ(s.classes[0].measured[0].weight, (std::vector<double>{0.2, 0.2, 0.2}));
+  const auto problems = problems_of(edited(utility, attributes, small_sumo("  model: meso\n")));
+  ASSERT_EQ(problems.size(), 1U) << describe(problems);
+  EXPECT_EQ(problems[0].key, "classes[0].measured.charge_kwh");
+  EXPECT_NE(problems[0].message.find("charge_kwh needs model: micro"), std::string::npos) << problems[0].to_string();
 }
 
 TEST(ScenarioForms, UnknownPlantType) {
