@@ -78,11 +78,13 @@ Outcome run_from(const scenario::Scenario& s, const std::string& scenario_path, 
   };
 
   // The checkpoint follows the merged runs, so a SIGKILL loses only the runs in progress. Abstract
-  // batches finish many times a second: for them it is rewritten at most once a second.
+  // batches finish many times a second: for them it is rewritten at most once a second, the first time a
+  // second after the start (the paper's whole ensemble takes less, and a checkpoint written at its first
+  // batch was ~10 ms of the merging thread's time for nothing).
   const nlohmann::json inputs = input_fingerprints(s, scenario_path);
   if (writes_outputs())
-    options.on_merged = [&, last = std::chrono::steady_clock::time_point{}](std::size_t merged,
-                                                                           const loop::StepStatistics& stats) mutable {
+    options.on_merged = [&, last = std::chrono::steady_clock::now()](std::size_t merged,
+                                                                    const loop::StepStatistics& stats) mutable {
       const auto now = std::chrono::steady_clock::now();
       if (!s.sumo && now - last < std::chrono::seconds(1)) return;
       last = now;

@@ -142,10 +142,11 @@ void wait_for_checkpoint(const fs::path& dir) {
 }
 
 // The checkpoint is written as batches merge: a SIGKILL, which nothing can catch, loses only the runs in
-// progress, and the resumption ends where an uninterrupted run does.
+// progress, and the resumption ends where an uninterrupted run does. Abstract checkpoints are written once
+// a second, the first a second in: 10000 runs take longer than that.
 TEST(Interrupt, SigkillKeepsTheCheckpointOfWhatFinished) {
   const std::vector<std::string> args{"ensemble", test_support::source_path("scenarios/paper.yaml").string(), "--runs",
-                                      "3000", "--steps", "1000", "--seed", "5", "-q", "--out"};
+                                      "10000", "--steps", "1000", "--seed", "5", "-q", "--out"};
   const fs::path whole = fresh("sigkill_whole"), cut = fresh("sigkill_cut");
   std::vector<std::string> a = args, b = args;
   a.push_back(whole.string());
@@ -220,10 +221,11 @@ TEST(Interrupt, ResumeRefusesOtherSettings) {
 }
 
 // An interrupted compare names `compare --resume DIR`, which finishes every policy and writes the same
-// comparison as an uninterrupted compare, leaving no checkpoint behind.
+// comparison as an uninterrupted compare, leaving no checkpoint behind (10000 runs a policy: longer than
+// the second before an abstract run's first checkpoint).
 TEST(Interrupt, CompareResumesToTheSameComparison) {
   const std::vector<std::string> args{"compare", test_support::source_path("scenarios/paper.yaml").string(), "--runs",
-                                      "3000", "--steps", "1000", "--seed", "6", "-q", "--out"};
+                                      "10000", "--steps", "1000", "--seed", "6", "-q", "--out"};
   const fs::path whole = fresh("compare_whole"), cut = fresh("compare_cut");
   std::vector<std::string> a = args, b = args;
   a.push_back(whole.string());
