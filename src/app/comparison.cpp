@@ -9,7 +9,7 @@
 #include <cmath>
 #include <numeric>
 #include <optional>
-#include <tuple>
+#include <utility>
 
 namespace ergopark::app {
 namespace {
@@ -96,31 +96,41 @@ std::string change(double value, const SignalSummary& base) {
   return fmt::format("{:+.4g}", value - base.mean);
 }
 
+// Whether the plant measures a metric: door-to-door times, walks, waits and bus crowding need persons,
+// charging needs micro (read from the cars SUMO reports parking; meso reports none), the chargers'
+// occupancy and queue need finite chargers (plant.chargers). A metric it does not measure is 0 in
+// stats.csv; comparison.md leaves it out rather than show 0 as a measurement.
+bool plant_measures(const scenario::Scenario& s, const std::string& metric) {
+  if (!s.sumo) return true;
+  static const char* const kPersons[] = {"door_to_door_city_min", "door_to_door_suburbs_min", "walk_min", "wait_min",
+                                         "bus_ride_min", "bus_load_max", "bus_load_mean", "denied_boardings",
+                                         "persons_not_arrived"};
+  if (std::any_of(std::begin(kPersons), std::end(kPersons), [&metric](const char* m) { return metric == m; }))
+    return s.sumo->persons;
+  if (metric == "energy_charged_kwh") return s.sumo->model == sumo::TrafficModel::micro;
+  if (metric == "charger_occupancy" || metric == "ev_queue") return !s.sumo->chargers.empty();
+  return true;
+}
+
 // What the incentive costs the commuters (door to door) beside what it buys the City (its congestion):
-// the trade-off a planner weighs first, where the plant measures it (SUMO). Columns the plant does not
-// measure are left out rather than shown as 0: door-to-door times by choice and bus crowding need
-// persons, charging needs micro (read from the cars SUMO reports parking; meso reports none), the chargers'
-// occupancy and queue need finite chargers (plant.chargers).
+// the trade-off a planner weighs first, where the plant measures it (SUMO).
 void trade_off(fmt::memory_buffer& md, const scenario::Scenario& s, const std::vector<PolicyOutcome>& outcomes,
                std::size_t from) {
-  enum class Needs { nothing, persons, micro, chargers };
-  static constexpr std::tuple<const char*, const char*, Needs> kColumns[] = {
-      {"person_hours", "person-hours door to door", Needs::nothing},
-      {"door_to_door_city_min", "to the City by car, min", Needs::persons},
-      {"door_to_door_suburbs_min", "park-and-ride, min", Needs::persons},
-      {"cbd_vehicle_km", "CBD vehicle-km", Needs::nothing},
-      {"cbd_mean_speed_kmh", "CBD speed, km/h", Needs::nothing},
-      {"cbd_halting", "CBD halting", Needs::nothing},
-      {"denied_boardings", "denied boardings", Needs::persons},
-      {"energy_charged_kwh", "charged, kWh", Needs::micro},
-      {"charger_occupancy", "share of chargers in use", Needs::chargers},
-      {"ev_queue", "EVs waiting for a charger", Needs::chargers}};
+  static constexpr std::pair<const char*, const char*> kColumns[] = {
+      {"person_hours", "person-hours door to door"},
+      {"door_to_door_city_min", "to the City by car, min"},
+      {"door_to_door_suburbs_min", "park-and-ride, min"},
+      {"cbd_vehicle_km", "CBD vehicle-km"},
+      {"cbd_mean_speed_kmh", "CBD speed, km/h"},
+      {"cbd_halting", "CBD halting"},
+      {"denied_boardings", "denied boardings"},
+      {"energy_charged_kwh", "charged, kWh"},
+      {"charger_occupancy", "share of chargers in use"},
+      {"ev_queue", "EVs waiting for a charger"}};
   if (!s.sumo) return;
   std::vector<std::pair<std::size_t, const char*>> columns;  // signal index, title
-  for (const auto& [metric, title, needs] : kColumns) {
-    if ((needs == Needs::persons && !s.sumo->persons) || (needs == Needs::micro && s.sumo->model != sumo::TrafficModel::micro) ||
-        (needs == Needs::chargers && s.sumo->chargers.empty()))
-      continue;
+  for (const auto& [metric, title] : kColumns) {
+    if (!plant_measures(s, metric)) continue;
     const auto index = signal_index(outcomes.front().layout, std::string("metric.") + metric);
     if (!index) return;
     columns.emplace_back(*index, title);
@@ -215,8 +225,13 @@ std::string comparison_markdown(const scenario::Scenario& s, const std::vector<P
 
   std::vector<std::vector<SignalSummary>> summaries;
   for (const PolicyOutcome& o : outcomes) summaries.push_back(summarise(o.layout, o.stats, from_step));
+  std::vector<std::string> unmeasured;
+  for (const SignalSummary& sum : summaries.front())
+    if (sum.name.rfind("metric.", 0) == 0 && !plant_measures(s, sum.name.substr(7))) unmeasured.push_back(sum.name.substr(7));
   fmt::format_to(out, "Every signal: mean over the steps and runs (+- the standard deviation across runs); change "
-                      "against none, in % only where none is far from zero.\n\n| signal |");
+                      "against none, in % only where none is far from zero.{}\n\n| signal |",
+                 unmeasured.empty() ? "" : fmt::format(" Not measured by this plant, so left out (0 in stats.csv): {}.",
+                                                       fmt::join(unmeasured, ", ")));
   for (const auto& o : outcomes) fmt::format_to(out, " {} |", o.name);
   for (std::size_t i = 1; i < outcomes.size(); ++i) fmt::format_to(out, " change ({}) |", outcomes[i].name);
   fmt::format_to(out, "\n|---|");
@@ -225,6 +240,7 @@ std::string comparison_markdown(const scenario::Scenario& s, const std::vector<P
   for (std::size_t k = 0; k < summaries.front().size(); ++k) {
     const std::string& name = summaries.front()[k].name;
     if (name.rfind("choices.", 0) == 0) continue;  // the table shows outcomes; choices are in the CSV
+    if (name.rfind("metric.", 0) == 0 && !plant_measures(s, name.substr(7))) continue;
     fmt::format_to(out, "| {} |", name);
     for (const auto& sum : summaries) fmt::format_to(out, " {:.4g} +- {:.3g} |", sum[k].mean, sum[k].std);
     for (std::size_t i = 1; i < summaries.size(); ++i) fmt::format_to(out, " {} |", change(summaries[i][k].mean, summaries.front()[k]));

@@ -83,6 +83,11 @@ void expect_incentives_move_commuters_out_of_the_cbd(const fs::path& scenario, c
   EXPECT_EQ(md.find("park-and-ride, min"), std::string::npos);
   EXPECT_EQ(md.find("denied boardings"), std::string::npos);
   EXPECT_EQ(md.find("chargers in use"), std::string::npos);  // nor the chargers' without plant.chargers
+  // Nor do the table of every signal show them as 0: it names them as not measured instead.
+  EXPECT_EQ(md.find("| metric.walk_min |"), std::string::npos);
+  EXPECT_EQ(md.find("| metric.ev_queue |"), std::string::npos);
+  EXPECT_NE(md.find("| metric.cbd_vehicle_km |"), std::string::npos);
+  EXPECT_NE(md.find("Not measured by this plant, so left out (0 in stats.csv): door_to_door_city_min,"), std::string::npos);
   EXPECT_GT(table.at("none").at("metric.person_hours"), 0.0);
   for (const char* policy : {"none", "controlled", "fixed"}) EXPECT_TRUE(fs::exists(out / policy / "stats.csv"));
 }
