@@ -553,10 +553,11 @@ TEST(Io, FullDiskNamesTheWriteThatFailedFirst) {
   rlimit previous{};
   getrlimit(RLIMIT_FSIZE, &previous);
   const rlimit small{200 * 1024, previous.rlim_max};
-  // The first checkpoint (with the statistics of 1000 steps) exceeds the limit; so would stats.csv.
+  // The first checkpoint (with the statistics of 1000 steps, written a second in: 10000 runs take
+  // longer) exceeds the limit; so would stats.csv.
   setrlimit(RLIMIT_FSIZE, &small);
   const auto old_handler = signal(SIGXFSZ, SIG_IGN);  // inherited: a write past the limit fails with EFBIG
-  const Process p = start({"ensemble", test_support::source_path("scenarios/paper.yaml").string(), "--runs", "64",
+  const Process p = start({"ensemble", test_support::source_path("scenarios/paper.yaml").string(), "--runs", "10000",
                            "--steps", "1000", "--threads", "1", "-q", "--out", dir.string()},
                           "full_disk");
   signal(SIGXFSZ, old_handler);
