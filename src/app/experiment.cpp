@@ -79,8 +79,8 @@ Outcome run_from(const scenario::Scenario& s, const std::string& scenario_path, 
 
   // The checkpoint follows the merged runs, so a SIGKILL loses only the runs in progress. Abstract
   // batches finish many times a second: for them it is rewritten at most once a second, the first time a
-  // second after the start (the paper's whole ensemble takes less, and a checkpoint written at its first
-  // batch was ~10 ms of the merging thread's time for nothing).
+  // second after the start (the paper's whole ensemble takes less: a checkpoint written at its first
+  // batch was work on the merging thread that the finished run deletes).
   const nlohmann::json inputs = input_fingerprints(s, scenario_path);
   if (writes_outputs())
     options.on_merged = [&, last = std::chrono::steady_clock::now()](std::size_t merged,

@@ -60,10 +60,14 @@ Population::Population(std::span<const DriverClass> classes, random::Rng& taste_
     }
     heterogeneous_class_.push_back(each_own);
     if (!each_own && n_groups > 0)
-      (dc.count >= multinomial_from_ ? multinomial_groups_ : shared_groups_).push_back(static_cast<std::size_t>(g) - 1);
+      (drawn_at_once(static_cast<std::size_t>(g) - 1) ? multinomial_groups_ : shared_groups_).push_back(static_cast<std::size_t>(g) - 1);
     if (each_own && n_groups > 0)
       singleton_classes_.push_back(SingletonClass{c, static_cast<std::size_t>(g) - n_groups, n_groups});
   }
+}
+
+bool Population::drawn_at_once(std::size_t g) const {
+  return !heterogeneous_class_[group_class_[g]] && group_size_[g] >= multinomial_from_;
 }
 
 std::size_t Population::group_of_driver(std::size_t driver) const {
@@ -215,7 +219,7 @@ void Population::sample_given(std::span<const double> class_probabilities, rando
   assert(class_probabilities.size() == num_classes() * locations && counts.size() == class_probabilities.size());
   for (std::size_t g = 0; g < group_size_.size(); ++g) {
     const double* p = class_probabilities.data() + group_class_[g] * locations;
-    if (!heterogeneous_class_[group_class_[g]] && group_size_[g] >= multinomial_from_) {
+    if (drawn_at_once(g)) {
       draw_multinomial(group_size_[g], std::span<const double>(p, locations), rng, counts.subspan(group_class_[g] * locations, locations));
       continue;
     }

@@ -133,6 +133,8 @@ class Population {
 
  private:
   std::size_t group_of_driver(std::size_t driver) const;
+  // Whether group g (of a homogeneous class, of multinomial_from or more drivers) draws its counts at once.
+  bool drawn_at_once(std::size_t g) const;
   // Draws group g's drivers from ws.thresholds (cumulative probabilities scaled to 2^32), one 32-bit
   // uniform each from `bits`, and adds them to their class's row of counts.
   void count_group(std::size_t g, std::span<const std::uint64_t> bits, Workspace& ws, std::span<double> counts) const;

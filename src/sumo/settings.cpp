@@ -11,22 +11,18 @@
 #include <map>
 #include <fstream>
 #include <set>
+#include <utility>
 #include <sstream>
 #include <stdexcept>
 
 namespace ergopark::sumo {
 namespace {
 
-// The id attributes of every <tag ...> element in an XML text (a plain scan: SUMO's files put the id
-// first, as netconvert and our builder write them).
+// The id attributes of every <tag ...> element in an XML text.
 std::set<std::string> element_ids(const std::string& text, const std::string& tag) {
   std::set<std::string> ids;
-  const std::string open = "<" + tag + " ";
-  for (std::size_t at = text.find(open); at != std::string::npos; at = text.find(open, at + 1)) {
-    const std::size_t id = text.find("id=\"", at);
-    const std::size_t end = id == std::string::npos ? id : text.find('"', id + 4);
-    if (end != std::string::npos && id < text.find('>', at)) ids.insert(text.substr(id + 4, end - id - 4));
-  }
+  for (const std::string& element : tags_of(text, tag))
+    if (std::string id = attribute_of(element, "id"); !id.empty()) ids.insert(std::move(id));
   return ids;
 }
 
@@ -77,7 +73,7 @@ std::string join(const std::vector<std::string>& problems) {
 }
 
 // Each <parkingArea> (or <rerouter>) of an additional file, by ID: its opening tag and the opening tags of
-// its children up to the closing tag (the same plain scan as element_ids).
+// its children up to the closing tag (a plain scan, as xml_tags' tags_of).
 std::map<std::string, std::pair<std::string, std::vector<std::string>>> elements(const std::string& text,
                                                                                  const std::string& tag,
                                                                                  const std::string& child) {
