@@ -9,6 +9,7 @@
 #include <mutex>
 #include <stdexcept>
 #include <thread>
+#include <utility>
 
 namespace ergopark::loop {
 
@@ -29,25 +30,29 @@ void run_batch(const FeedbackLoop& loop, Plant& plant, const SignalLayout& layou
   }
 }
 
-template <class Stats>
-void OrderedMerge::take_in(std::size_t batch, Stats&& stats) {
+void OrderedMerge::offer(std::size_t batch, StepStatistics& stats) {
   const std::size_t before = next_;
   if (batch == next_) {
     total_.merge(stats);
     ++next_;
   } else {
-    pending_.emplace(batch, std::forward<Stats>(stats));
+    StepStatistics next_table;
+    if (spare_.empty()) {
+      next_table = StepStatistics(stats.steps(), stats.signals());
+    } else {
+      next_table = std::move(spare_.back());
+      spare_.pop_back();
+    }
+    pending_.emplace(batch, std::exchange(stats, std::move(next_table)));
   }
   for (auto it = pending_.find(next_); it != pending_.end(); it = pending_.find(next_)) {
     total_.merge(it->second);
+    spare_.push_back(std::move(it->second));
     pending_.erase(it);
     ++next_;
   }
   if (next_ != before && on_merged_) on_merged_(next_, total_);
 }
-
-void OrderedMerge::offer(std::size_t batch, const StepStatistics& stats) { take_in(batch, stats); }
-void OrderedMerge::offer(std::size_t batch, StepStatistics&& stats) { take_in(batch, std::move(stats)); }
 
 namespace {
 

@@ -15,6 +15,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <vector>
 
 namespace ergopark::loop {
 
@@ -74,9 +75,12 @@ class OrderedMerge {
  public:
   OrderedMerge(StepStatistics start, std::size_t first_batch, MergeListener on_merged = {})
       : total_(std::move(start)), next_(first_batch), on_merged_(std::move(on_merged)) {}
-  // Merges at once when batch is the next one (no copy), else keeps a copy (or the moved table).
-  void offer(std::size_t batch, const StepStatistics& stats);
-  void offer(std::size_t batch, StepStatistics&& stats);
+  // Takes batch's table: merged at once when batch is the next one, else held until its predecessors
+  // come. stats is left holding a table of the same shape to fill next, its contents unspecified: its own
+  // when merged at once, else one that an earlier held batch left. Tables move, never copy, so an
+  // ensemble touches its memory once (a fresh page costs ~10 us in the VMs here, a batch's table is
+  // 120 of them).
+  void offer(std::size_t batch, StepStatistics& stats);
   std::size_t next() const { return next_; }        // the first batch not yet merged
   std::size_t pending() const { return pending_.size(); }
   const StepStatistics& total() const { return total_; }
@@ -86,10 +90,8 @@ class OrderedMerge {
   StepStatistics total_;
   std::size_t next_;
   std::map<std::size_t, StepStatistics> pending_;
+  std::vector<StepStatistics> spare_;  // tables of held batches since merged, to hand back
   MergeListener on_merged_;
-
-  template <class Stats>
-  void take_in(std::size_t batch, Stats&& stats);
 };
 
 // The result of a merge that stopped (or finished): error, if any, tells why it stopped.

@@ -176,7 +176,7 @@ class Dispatcher {
 
   void finished_steps(std::size_t n) { report(steps_done_ += n); }
 
-  void own_result(std::size_t b, const loop::StepStatistics& stats) {
+  void own_result(std::size_t b, loop::StepStatistics& stats) {
     std::lock_guard lock(mutex_);
     merge_.offer(b, stats);
     changed_.notify_all();

@@ -152,12 +152,18 @@ StepStatistics one_value(double x) {
 
 TEST(OrderedMerge, HoldsEarlyBatchesUntilTheirPredecessorsArrive) {
   loop::OrderedMerge merge(StepStatistics(1, 1), 0);
-  merge.offer(2, one_value(30.0));
-  merge.offer(1, one_value(20.0));
+  StepStatistics table = one_value(30.0);
+  merge.offer(2, table);
+  // Held: the caller gets another table of the same shape to fill next.
+  EXPECT_EQ(table.steps(), 1U);
+  EXPECT_EQ(table.signals(), 1U);
+  table = one_value(20.0);
+  merge.offer(1, table);
   EXPECT_EQ(merge.next(), 0U);
   EXPECT_EQ(merge.pending(), 2U);
   EXPECT_EQ(merge.total().count(0), 0U);
-  merge.offer(0, one_value(10.0));
+  table = one_value(10.0);
+  merge.offer(0, table);
   EXPECT_EQ(merge.next(), 3U);
   EXPECT_EQ(merge.pending(), 0U);
   // Same as merging in batch order.
@@ -166,6 +172,22 @@ TEST(OrderedMerge, HoldsEarlyBatchesUntilTheirPredecessorsArrive) {
   EXPECT_EQ(merge.total().raw().mean, in_order.raw().mean);
   EXPECT_EQ(merge.total().raw().m2, in_order.raw().m2);
   EXPECT_EQ(merge.take().count(0), 3U);
+}
+
+TEST(OrderedMerge, HandsBackTheTablesOfMergedBatchesInsteadOfAllocating) {
+  loop::OrderedMerge merge(StepStatistics(1, 1), 0);
+  StepStatistics table = one_value(20.0);
+  merge.offer(1, table);  // held; table is a new one
+  EXPECT_EQ(table.count(0), 0U);
+  table.add(0, std::vector<double>{10.0});
+  merge.offer(0, table);  // merged at once, then batch 1, whose table is kept for reuse
+  EXPECT_EQ(table.mean(0, 0), 10.0);  // merged at once: the caller keeps its own table
+  table.clear();
+  table.add(0, std::vector<double>{40.0});
+  merge.offer(3, table);  // held: the caller gets batch 1's table back, as it was
+  EXPECT_EQ(table.mean(0, 0), 20.0);
+  EXPECT_EQ(merge.total().count(0), 2U);
+  EXPECT_EQ(merge.pending(), 1U);
 }
 
 }  // namespace
