@@ -21,6 +21,7 @@ function(ergopark_add_gtest source label)
 endfunction()
 
 foreach(source IN ITEMS
+        unit/random_test.cpp
         unit/logit_test.cpp
         unit/population_test.cpp
         unit/state_space_test.cpp

@@ -1,0 +1,64 @@
+// The generator's words are exactly four pcg64_fast streams used round-robin, however they are drawn
+// (one at a time, in fills of any size, across the 256-word blocks), and the AVX-512 block generator
+// agrees with the scalar one.
+#include "random/random.hpp"
+
+#include <gtest/gtest.h>
+#include <pcg_random.hpp>
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace {
+
+using ergopark::random::Rng;
+
+std::array<Rng::State, 4> some_states() {
+  std::array<Rng::State, 4> states{};
+  for (std::size_t i = 0; i < 4; ++i)
+    states[i] = (static_cast<Rng::State>(0x9e3779b97f4a7c15ULL * (i + 1)) << 64) | (0x632be59bd9b4e019ULL + i);
+  return states;
+}
+
+// The reference: four pcg64_fast engines, word i from engine i mod 4.
+struct RoundRobin {
+  explicit RoundRobin(const std::array<Rng::State, 4>& s) : engines{pcg64_fast(s[0]), pcg64_fast(s[1]), pcg64_fast(s[2]), pcg64_fast(s[3])} {}
+  std::uint64_t operator()() { return engines[i++ % 4](); }
+  std::array<pcg64_fast, 4> engines;
+  std::size_t i = 0;
+};
+
+TEST(Rng, DrawsAndFillsOfAnySizeGivePcg64FastRoundRobin) {
+  Rng rng(some_states());
+  RoundRobin reference(some_states());
+  // Sizes around the block of 256 and the vectors of 8, from odd offsets into the stream.
+  for (const std::size_t n : {0, 1, 3, 7, 8, 9, 255, 256, 257, 1, 1000, 513, 2, 4096, 5}) {
+    std::vector<std::uint64_t> words(n);
+    rng.fill(words);
+    for (std::size_t k = 0; k < n; ++k) ASSERT_EQ(words[k], reference()) << "fill of " << n << ", word " << k;
+    ASSERT_EQ(rng(), reference()) << "draw after a fill of " << n;
+  }
+}
+
+TEST(Rng, ACopyReplaysTheSameWords) {
+  Rng rng(some_states());
+  for (int i = 0; i < 100; ++i) rng();
+  Rng copy = rng;
+  std::vector<std::uint64_t> a(700), b(700);
+  rng.fill(a);
+  copy.fill(b);
+  EXPECT_EQ(a, b);
+}
+
+TEST(Rng, BlockGeneratorAgreesWithScalarChains) {
+  Rng vector(some_states()), scalar(some_states());
+  std::array<std::uint64_t, Rng::kBuffered> a{}, b{};
+  for (int block = 0; block < 4; ++block) {
+    vector.generate(a.data());
+    scalar.generate_scalar(b.data());
+    ASSERT_EQ(a, b) << "block " << block;
+  }
+}
+
+}  // namespace
