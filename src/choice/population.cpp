@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -64,6 +66,12 @@ Population::Population(std::span<const DriverClass> classes, random::Rng& taste_
     if (each_own && n_groups > 0)
       singleton_classes_.push_back(SingletonClass{c, static_cast<std::size_t>(g) - n_groups, n_groups});
   }
+  for (const auto* list : {&shared_groups_, &multinomial_groups_})
+    for (const std::size_t h : *list) {
+      const auto row = static_cast<Eigen::Index>(h);
+      for (Eigen::Index l = 0; l < locations; ++l) homogeneous_rows_.push_back(base_(row, l));
+      for (Eigen::Index l = 0; l < locations; ++l) homogeneous_rows_.push_back(money_weight_(row, l));
+    }
 }
 
 bool Population::drawn_at_once(std::size_t g) const {
@@ -157,11 +165,13 @@ void Population::sample(std::span<const double> offer, random::Rng& rng, Workspa
   // Groups of identical drivers (homogeneous classes) are few: plain loops, and one draw of random bits
   // for all the drivers of the groups drawn driver by driver.
   if (!shared_groups_.empty()) rng.fill(ws.bits);
+  const double* row = homogeneous_rows_.data();
   std::size_t offset = 0;
   for (const std::size_t g : shared_groups_) {
     const double* u = ws.utility.data();
     // Thresholds scale the cumulative weights to 2^32 with one division.
-    const double scale = kTwoTo32 / group_weights(g, offer, ws.utility);
+    const double scale = kTwoTo32 / group_weights(row, offer, ws.utility);
+    row += 2 * num_locations();
     double cumulative = 0.0;
     for (std::size_t j = 0; j < num_suburbs_; ++j) {
       cumulative += u[j];
@@ -172,16 +182,25 @@ void Population::sample(std::span<const double> offer, random::Rng& rng, Workspa
     offset += words;
   }
   for (const std::size_t g : multinomial_groups_) {
-    const double total = group_weights(g, offer, ws.utility);
+    const double total = group_weights(row, offer, ws.utility);
+    row += 2 * num_locations();
     for (std::size_t l = 0; l < num_locations(); ++l) ws.probabilities[l] = ws.utility[l] / total;
     draw_multinomial(group_size_[g], ws.probabilities, rng, counts.subspan(group_class_[g] * num_locations(), num_locations()));
   }
 }
 
-double Population::group_weights(std::size_t g, std::span<const double> offer, std::span<double> weights) const {
-  // Log-sum-exp: weights exp(U_l - max U), the largest exactly 1.
-  group_utilities(g, offer, weights);
-  const double top = *std::max_element(weights.begin(), weights.end());
+double Population::group_weights(const double* row, std::span<const double> offer, std::span<double> weights) const {
+  // U_l = base_l + gamma_l0 offer_l (as group_utilities), then log-sum-exp: weights exp(U_l - max U), the
+  // largest exactly 1.
+  const std::size_t locations = num_locations();
+  const double* money = row + locations;
+  double top = -std::numeric_limits<double>::infinity();
+  for (std::size_t l = 0; l < locations; ++l) {
+    double u = row[l];
+    if (l < offer.size()) u += money[l] * offer[l];
+    weights[l] = u;
+    top = std::max(top, u);
+  }
   double total = 0.0;
   for (double& w : weights) total += w = w == top ? 1.0 : std::exp(w - top);
   return total;

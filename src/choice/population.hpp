@@ -138,8 +138,9 @@ class Population {
   // Draws group g's drivers from ws.thresholds (cumulative probabilities scaled to 2^32), one 32-bit
   // uniform each from `bits`, and adds them to their class's row of counts.
   void count_group(std::size_t g, std::span<const std::uint64_t> bits, Workspace& ws, std::span<double> counts) const;
-  // Group g's logit weights exp(U_l - max U) at `offer` into weights (size M + 1); returns their sum.
-  double group_weights(std::size_t g, std::span<const double> offer, std::span<double> weights) const;
+  // A homogeneous group's logit weights exp(U_l - max U) at `offer` into weights (size M + 1), from its
+  // row of homogeneous_rows_; returns their sum.
+  double group_weights(const double* row, std::span<const double> offer, std::span<double> weights) const;
   // Draws every driver of the heterogeneous classes (groups of one) in one vectorised pass.
   void sample_singletons(random::Rng& rng, Workspace& ws, std::span<double> counts) const;
 
@@ -151,6 +152,9 @@ class Population {
   std::vector<std::size_t> shared_groups_;  // groups of the homogeneous classes, drawn driver by driver
   std::vector<std::size_t> multinomial_groups_;  // groups of the homogeneous classes, drawn at once
   std::size_t multinomial_from_;
+  // Each homogeneous group's base_ row then money_weight_ row (2 (M + 1) values), in the order of
+  // shared_groups_ then multinomial_groups_: the per-group loops read them contiguously.
+  std::vector<double> homogeneous_rows_;
 
   std::size_t num_suburbs_ = 0;
   std::size_t num_drivers_ = 0;
