@@ -10,10 +10,14 @@ target_link_libraries(ergopark_app
   PRIVATE ergopark_options CLI11::CLI11 spdlog::spdlog fmt::fmt)
 
 if(ERGOPARK_MPI)
-  target_link_libraries(ergopark_app PUBLIC ergopark_mpi)
+  # MPI ensembles are a module loaded under mpirun (src/mpi/); the CLI knows only its interface.
   target_compile_definitions(ergopark_app PUBLIC ERGOPARK_WITH_MPI=1)
+  set_property(SOURCE process.cpp APPEND PROPERTY COMPILE_DEFINITIONS ERGOPARK_MPI_LIBRARY="$<TARGET_FILE:ergopark_mpi>")
 endif()
 
 add_executable(ergopark main.cpp)
 add_dependencies(ergopark ergopark_sumo)  # loaded at run time by SUMO scenarios
+if(ERGOPARK_MPI)
+  add_dependencies(ergopark ergopark_mpi)  # loaded at run time under mpirun
+endif()
 target_link_libraries(ergopark PRIVATE ergopark_app ergopark_options)

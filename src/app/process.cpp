@@ -10,6 +10,7 @@
 #include <memory>
 
 #ifdef ERGOPARK_WITH_MPI
+#include "io/module.hpp"
 #include "mpi/mpi_ensemble.hpp"
 #endif
 
@@ -42,7 +43,7 @@ loop::EnsembleResult run_anywhere(const loop::FeedbackLoop& loop, const loop::Pl
     loop::EnsembleOptions one = options;
     one.workers = 0;  // a rank is already a process of its own
     one.threads = 1;
-    return mpi::run_ensemble(*mpi_session, loop, make_plant, layout, one);
+    return mpi_session->run_ensemble(loop, make_plant, layout, one);
   }
 #endif
   return loop::run_ensemble_until_stopped(loop, make_plant, layout, options);
@@ -57,7 +58,10 @@ void wait_for_rank0_to_end_the_job() {
 void use_mpi_if_launched([[maybe_unused]] int& argc, [[maybe_unused]] char**& argv) {
 #ifdef ERGOPARK_WITH_MPI
   if (!mpi::launched_by_mpi()) return;
-  mpi_session = std::make_unique<mpi::Session>(argc, argv);
+  using Start = mpi::Session* (*)(int*, char***);
+  static const auto start = reinterpret_cast<Start>(
+      io::module_symbol("MPI ensembles", "ERGOPARK_MPI_PLUGIN", ERGOPARK_MPI_LIBRARY, "ergopark_mpi_start_session"));
+  mpi_session.reset(start(&argc, &argv));
   if (mpi_session->rank() != 0) spdlog::set_level(spdlog::level::off);
 #endif
 }

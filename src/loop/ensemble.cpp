@@ -122,9 +122,11 @@ EnsembleResult run_on_threads(const FeedbackLoop& loop, const PlantFactory& make
     }
   };
 
+  // The calling thread is one of the workers: one thread fewer to start (its stack, its malloc arena).
   std::vector<std::thread> threads;
   const std::size_t n_threads = std::max<std::size_t>(1, std::min(options.threads, batches - options.resume_batches));
-  for (std::size_t t = 0; t < n_threads; ++t) threads.emplace_back(worker);
+  for (std::size_t t = 1; t < n_threads; ++t) threads.emplace_back(worker);
+  worker();
   for (auto& t : threads) t.join();
   return make_result(merge, options, error);
 }

@@ -1,4 +1,5 @@
-# Ensembles over MPI ranks (OpenMPI from Debian), built when ERGOPARK_MPI is on.
-add_library(ergopark_mpi mpi_ensemble.cpp)
-target_include_directories(ergopark_mpi PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(ergopark_mpi PUBLIC ergopark_loop PRIVATE MPI::MPI_CXX ergopark_options)
+# Ensembles over MPI ranks (OpenMPI from Debian), built when ERGOPARK_MPI is on: a module the CLI loads
+# (io/module.hpp) only when a launcher started it, so OpenMPI's libraries are never mapped otherwise.
+add_library(ergopark_mpi MODULE mpi_ensemble.cpp)
+target_include_directories(ergopark_mpi PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(ergopark_mpi PRIVATE ergopark_loop MPI::MPI_CXX ergopark_options)

@@ -22,34 +22,50 @@
 
 namespace ergopark::mpi {
 
-bool launched_by_mpi() {
-  return std::getenv("OMPI_COMM_WORLD_SIZE") != nullptr || std::getenv("PMI_SIZE") != nullptr ||
-         std::getenv("PMIX_RANK") != nullptr;
-}
+namespace {
 
-Session::Session(int& argc, char**& argv) {
-  // Rank 0 talks to the other ranks from a thread of its own while its main thread runs batches.
-  int provided = MPI_THREAD_SINGLE;
-  MPI_Init_thread(&argc, &argv, MPI_THREAD_SERIALIZED, &provided);
-  if (provided < MPI_THREAD_SERIALIZED) {
-    MPI_Finalize();
-    throw std::runtime_error("MPI: this MPI library cannot serve calls from a second thread (MPI_THREAD_SERIALIZED)");
+class MpiSession final : public Session {
+ public:
+  MpiSession(int& argc, char**& argv) {
+    // Rank 0 talks to the other ranks from a thread of its own while its main thread runs batches.
+    int provided = MPI_THREAD_SINGLE;
+    MPI_Init_thread(&argc, &argv, MPI_THREAD_SERIALIZED, &provided);
+    if (provided < MPI_THREAD_SERIALIZED) {
+      MPI_Finalize();
+      throw std::runtime_error("MPI: this MPI library cannot serve calls from a second thread (MPI_THREAD_SERIALIZED)");
+    }
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
+    MPI_Comm_size(MPI_COMM_WORLD, &size_);
   }
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
-  MPI_Comm_size(MPI_COMM_WORLD, &size_);
-}
+  ~MpiSession() override { MPI_Finalize(); }
+  MpiSession(const MpiSession&) = delete;
+  MpiSession& operator=(const MpiSession&) = delete;
 
-Session::~Session() { MPI_Finalize(); }
+  int rank() const override { return rank_; }
+  int size() const override { return size_; }
 
-void Session::wait_to_be_ended() const {
-  MPI_Barrier(MPI_COMM_WORLD);  // rank 0 never comes: it ends every rank once it has written its results
-  std::abort();
-}
+  [[noreturn]] void abort(int code) const override {
+    MPI_Abort(MPI_COMM_WORLD, code);
+    std::abort();
+  }
 
-void Session::abort(int code) const {
-  MPI_Abort(MPI_COMM_WORLD, code);
-  std::abort();
-}
+  [[noreturn]] void wait_to_be_ended() const override {
+    MPI_Barrier(MPI_COMM_WORLD);  // rank 0 never comes: it ends every rank once it has written its results
+    std::abort();
+  }
+
+  void mark_unfinished() { unfinished_ = true; }
+  bool unfinished() const override { return unfinished_; }
+
+  loop::EnsembleResult run_ensemble(const loop::FeedbackLoop& loop, const loop::PlantFactory& make_plant,
+                                    const loop::SignalLayout& layout, const loop::EnsembleOptions& options) override;
+
+ private:
+  int rank_ = 0, size_ = 1;
+  bool unfinished_ = false;
+};
+
+}  // namespace
 
 namespace {
 
@@ -152,7 +168,7 @@ loop::EnsembleResult run_assigned(const loop::FeedbackLoop& loop, loop::Plant& p
 // the tables held for the merge.
 class Dispatcher {
  public:
-  Dispatcher(Session& session, const loop::EnsembleOptions& options, const loop::SignalLayout& layout,
+  Dispatcher(MpiSession& session, const loop::EnsembleOptions& options, const loop::SignalLayout& layout,
              std::size_t message)
       : session_(session), options_(options), ranks_(static_cast<std::size_t>(session.size())),
         batches_(options.batches()), window_(4 * ranks_), message_(message), next_(options.resume_batches),
@@ -267,7 +283,7 @@ class Dispatcher {
     report(steps_done_ += runs_in(options_, b) * options_.steps);
   }
 
-  Session& session_;
+  MpiSession& session_;
   const loop::EnsembleOptions& options_;
   const std::size_t ranks_, batches_, window_, message_;
   std::mutex mutex_;
@@ -285,14 +301,13 @@ class Dispatcher {
 
 }  // namespace
 
-loop::EnsembleResult run_ensemble(Session& session, const loop::FeedbackLoop& loop,
-                                  const loop::PlantFactory& make_plant, const loop::SignalLayout& layout,
-                                  const loop::EnsembleOptions& options) {
+loop::EnsembleResult MpiSession::run_ensemble(const loop::FeedbackLoop& loop, const loop::PlantFactory& make_plant,
+                                              const loop::SignalLayout& layout, const loop::EnsembleOptions& options) {
   const std::size_t message = 2 + loop::StepStatistics::flat_size(options.steps, layout.size());
   const std::unique_ptr<loop::Plant> plant = make_plant();
-  if (session.rank() != 0) return run_assigned(loop, *plant, layout, options, message);
+  if (rank_ != 0) return run_assigned(loop, *plant, layout, options, message);
 
-  Dispatcher dispatcher(session, options, layout, message);
+  Dispatcher dispatcher(*this, options, layout, message);
   std::thread communication([&] { dispatcher.serve(); });
   loop::StepStatistics stats(options.steps, layout.size());
   while (const std::optional<std::size_t> b = dispatcher.next_own()) {
@@ -308,3 +323,7 @@ loop::EnsembleResult run_ensemble(Session& session, const loop::FeedbackLoop& lo
 }
 
 }  // namespace ergopark::mpi
+
+ergopark::mpi::Session* ergopark_mpi_start_session(int* argc, char*** argv) {
+  return new ergopark::mpi::MpiSession(*argc, *argv);
+}

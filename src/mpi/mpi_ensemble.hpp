@@ -6,39 +6,40 @@
 // process would, so stats.csv is byte-identical to a single-process run whatever the ranks' speeds.
 #include "loop/ensemble.hpp"
 
+#include <cstdlib>
+
+// The MPI code is a module of its own (libergopark_mpi.so, io/module.hpp), loaded only when a launcher
+// started the process: a plain `ergopark` never maps OpenMPI.
 namespace ergopark::mpi {
 
 // True when a launcher (mpirun, srun) started this process; MPI is initialised only then, so a plain
 // `ergopark` pays nothing for it.
-bool launched_by_mpi();
+inline bool launched_by_mpi() {
+  return std::getenv("OMPI_COMM_WORLD_SIZE") != nullptr || std::getenv("PMI_SIZE") != nullptr ||
+         std::getenv("PMIX_RANK") != nullptr;
+}
 
-// MPI_Init .. MPI_Finalize for the process's lifetime.
+// MPI_Init .. MPI_Finalize for the session's lifetime, and the ensembles run in it.
 class Session {
  public:
-  Session(int& argc, char**& argv);
-  ~Session();
-  Session(const Session&) = delete;
-  Session& operator=(const Session&) = delete;
-  int rank() const { return rank_; }
-  int size() const { return size_; }
+  virtual ~Session() = default;
+  virtual int rank() const = 0;
+  virtual int size() const = 0;
   // Ends every rank at once (after rank 0 wrote what finished).
-  [[noreturn]] void abort(int code) const;
+  [[noreturn]] virtual void abort(int code) const = 0;
   // A rank other than 0 whose run failed: it told rank 0, and waits here for rank 0 to end it (so that
   // the failure's exit code, not this rank's, is the job's).
-  [[noreturn]] void wait_to_be_ended() const;
+  [[noreturn]] virtual void wait_to_be_ended() const = 0;
   // Set when a stop left another rank running: the process must then end them all (abort).
-  void mark_unfinished() { unfinished_ = true; }
-  bool unfinished() const { return unfinished_; }
-
- private:
-  int rank_ = 0, size_ = 1;
-  bool unfinished_ = false;
+  virtual bool unfinished() const = 0;
+  // The ensemble on all ranks; on rank 0 the merged result, on the others an empty one that tells
+  // whether this rank's share ran through, was interrupted or failed (the failure also went to rank 0).
+  virtual loop::EnsembleResult run_ensemble(const loop::FeedbackLoop& loop, const loop::PlantFactory& make_plant,
+                                            const loop::SignalLayout& layout, const loop::EnsembleOptions& options) = 0;
 };
 
-// The ensemble on all ranks; on rank 0 the merged result, on the others an empty one that tells
-// whether this rank's share ran through, was interrupted or failed (the failure also went to rank 0).
-loop::EnsembleResult run_ensemble(Session& session, const loop::FeedbackLoop& loop,
-                                  const loop::PlantFactory& make_plant, const loop::SignalLayout& layout,
-                                  const loop::EnsembleOptions& options);
-
 }  // namespace ergopark::mpi
+
+// The module's entry point: a new session (MPI_Init_thread with argc, argv). Throws std::runtime_error
+// if this MPI cannot serve a second thread.
+extern "C" ergopark::mpi::Session* ergopark_mpi_start_session(int* argc, char*** argv);

@@ -6,7 +6,7 @@ add_library(ergopark_sumo_settings settings.cpp option_policy.cpp plant_factory.
             charger_queue.cpp)
 target_include_directories(ergopark_sumo_settings PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(ergopark_sumo_settings PUBLIC ergopark_loop ergopark_choice
-                      PRIVATE ergopark_options nlohmann_json::nlohmann_json fmt::fmt ${CMAKE_DL_LIBS})
+                      PRIVATE ergopark_io ergopark_options nlohmann_json::nlohmann_json fmt::fmt)
 
 add_library(ergopark_sumo SHARED traffic_libsumo.cpp traffic_libtraci.cpp sumo_plant.cpp onward_trips.cpp charging.cpp)
 target_include_directories(ergopark_sumo PUBLIC ${PROJECT_SOURCE_DIR}/src)
