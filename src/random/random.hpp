@@ -17,10 +17,10 @@ namespace ergopark::random {
 
 // Four pcg64_fast streams used round-robin (word i of the stream comes from stream i mod 4). pcg64_fast
 // is a 128-bit multiplicative LCG: the state is multiplied by M, and the word is the XSL-RR output of
-// the new state. One chain is bound by that multiply's latency, so words are made 256 at a time into a buffer
-// that draws and fill() read in order: with AVX-512, eight chains at once (each stream split into its
-// even and odd words, stepped by M^2), ~0.35 ns a word against ~1 ns for four scalar chains. Either
-// way the words are exactly pcg64_fast's (tests/unit/random_test.cpp), and fill(out) gives what
+// the new state. One chain is bound by that multiply's latency, so words are made 256 at a time into a
+// buffer that draws and fill() read in order: with AVX-512, eight chains at once (each stream split
+// into its even and odd words, stepped by M^2), ~0.35 ns a word against ~1 ns for four scalar chains.
+// Either way the words are exactly pcg64_fast's (tests/unit/random_test.cpp), and fill(out) gives what
 // out.size() calls of operator() would.
 class Rng {
  public:
@@ -48,7 +48,8 @@ class Rng {
         refill();
       }
       const std::size_t n = std::min(kBuffered - next_, out.size() - i);
-      std::copy_n(buffer_.begin() + static_cast<std::ptrdiff_t>(next_), n, out.begin() + static_cast<std::ptrdiff_t>(i));
+      std::copy_n(buffer_.begin() + static_cast<std::ptrdiff_t>(next_), n,
+                  out.begin() + static_cast<std::ptrdiff_t>(i));
       next_ += n;
       i += n;
     }
@@ -56,7 +57,8 @@ class Rng {
 
   static constexpr std::size_t kBuffered = 256;  // a multiple of 8: every block starts at stream 0
 
-  // The next kBuffered words of the stream into out, advancing the streams (bypassing the buffer).
+  // The kBuffered words after those made so far, straight into out (fill() calls it when the buffer is
+  // used up, which keeps the stream in order).
   void generate(std::uint64_t* out);
   // The same by four scalar chains, whatever the CPU: the reference the vector path is tested against.
   void generate_scalar(std::uint64_t* out);

@@ -23,7 +23,8 @@ std::array<Rng::State, 4> some_states() {
 
 // The reference: four pcg64_fast engines, word i from engine i mod 4.
 struct RoundRobin {
-  explicit RoundRobin(const std::array<Rng::State, 4>& s) : engines{pcg64_fast(s[0]), pcg64_fast(s[1]), pcg64_fast(s[2]), pcg64_fast(s[3])} {}
+  explicit RoundRobin(const std::array<Rng::State, 4>& s)
+      : engines{pcg64_fast(s[0]), pcg64_fast(s[1]), pcg64_fast(s[2]), pcg64_fast(s[3])} {}
   std::uint64_t operator()() { return engines[i++ % 4](); }
   std::array<pcg64_fast, 4> engines;
   std::size_t i = 0;
