@@ -65,10 +65,6 @@ class MpiSession final : public Session {
   bool unfinished_ = false;
 };
 
-}  // namespace
-
-namespace {
-
 // The first double of every batch message: what the sender has to say.
 constexpr double kOk = 0.0, kInterrupted = 1.0, kFailed = 2.0;
 
