@@ -15,6 +15,9 @@ option(ERGOPARK_BUILD_TESTS "Build the tests" ON)
 # Our libraries are shared: the SUMO plant library, loaded at run time, must share the one loop
 # library (its stop flag, its types) with the executable that loads it.
 option(BUILD_SHARED_LIBS "Build ergopark's libraries as shared libraries" ON)
+# All in one directory: the loader then looks for each library it maps (libstdc++ too) in one run-path
+# directory, not in each block's.
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/lib")
 option(ERGOPARK_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(ERGOPARK_MPI "Build MPI ensembles (OpenMPI)" ON)
 option(ERGOPARK_FUZZ "Build the libFuzzer targets (clang; ASan + UBSan)" OFF)

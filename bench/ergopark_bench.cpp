@@ -3,7 +3,6 @@
 // homogeneous class's draws driver by driver against one multinomial, and the merge of one batch's message.
 #include "abstract/abstract_plant.hpp"
 #include "app/output.hpp"
-#include "io/atomic_write.hpp"
 #include "loop/ensemble.hpp"
 #include "scenario/scenario.hpp"
 
@@ -37,7 +36,7 @@ void PaperEnsemble(benchmark::State& state) {
   const std::filesystem::path out = std::filesystem::temp_directory_path() / "ergopark_bench_stats.csv";
   for (auto _ : state) {
     const loop::StepStatistics stats = run(s, 1000, 1000, threads);
-    io::write_atomically(out, app::stats_csv(s.signal_layout(), stats));
+    app::write_stats_csv(out, s.signal_layout(), stats);
   }
   state.counters["runs_per_s"] = benchmark::Counter(1000.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }

@@ -1,25 +1,45 @@
 #include "app/output.hpp"
 
+#include "io/atomic_write.hpp"
+
+#include <fmt/compile.h>
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <iterator>
+#include <string>
 
 namespace ergopark::app {
 
-std::string stats_csv(const loop::SignalLayout& layout, const loop::StepStatistics& stats) {
+void format_stats_csv(const loop::SignalLayout& layout, const loop::StepStatistics& stats,
+                      const std::function<void(std::string_view)>& sink) {
+  constexpr std::size_t piece = 64 * 1024;
+  fmt::basic_memory_buffer<char, piece + 1024> buffer;
+  fmt::format_to(std::back_inserter(buffer), FMT_COMPILE("step,signal,mean,std,min,max\n"));
   const auto& names = layout.names();
-  // Reserved once for the longest line: growing by copies would touch every page several times.
-  std::size_t longest_name = 0;
-  for (const auto& name : names) longest_name = std::max(longest_name, name.size());
-  std::string out;
-  out.reserve(64 + stats.steps() * names.size() * (longest_name + 4 * 25 + 26));
-  fmt::format_to(std::back_inserter(out), "step,signal,mean,std,min,max\n");
   for (std::size_t k = 0; k < stats.steps(); ++k)
-    for (std::size_t s = 0; s < names.size(); ++s)
-      fmt::format_to(std::back_inserter(out), "{},{},{},{},{},{}\n", k, names[s], stats.mean(k, s), stats.stddev(k, s),
-                     stats.min(k, s), stats.max(k, s));
+    for (std::size_t s = 0; s < names.size(); ++s) {
+      fmt::format_to(std::back_inserter(buffer), FMT_COMPILE("{},{},{},{},{},{}\n"), k, names[s], stats.mean(k, s),
+                     stats.stddev(k, s), stats.min(k, s), stats.max(k, s));
+      if (buffer.size() >= piece) {
+        sink({buffer.data(), buffer.size()});
+        buffer.clear();
+      }
+    }
+  sink({buffer.data(), buffer.size()});
+}
+
+std::string stats_csv(const loop::SignalLayout& layout, const loop::StepStatistics& stats) {
+  std::string out;
+  format_stats_csv(layout, stats, [&out](std::string_view piece) { out += piece; });
   return out;
+}
+
+void write_stats_csv(const std::filesystem::path& path, const loop::SignalLayout& layout,
+                     const loop::StepStatistics& stats) {
+  io::AtomicFile file(path);
+  format_stats_csv(layout, stats, [&file](std::string_view piece) { file.write(piece); });
+  file.commit();
 }
 
 std::vector<SignalSummary> summarise(const loop::SignalLayout& layout, const loop::StepStatistics& stats,

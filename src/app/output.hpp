@@ -4,6 +4,7 @@
 #include "loop/step_statistics.hpp"
 
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -11,7 +12,14 @@
 namespace ergopark::app {
 
 // Long form: step,signal,mean,std,min,max; std is the sample standard deviation across runs.
+// Formatted in pieces of about 64 KiB, each handed to `sink` in order: a string the size of the file
+// would be fresh memory, and touching a fresh page costs more here than formatting into it.
+void format_stats_csv(const loop::SignalLayout& layout, const loop::StepStatistics& stats,
+                      const std::function<void(std::string_view)>& sink);
+// The same as one string, and written to `path` through io::AtomicFile.
 std::string stats_csv(const loop::SignalLayout& layout, const loop::StepStatistics& stats);
+void write_stats_csv(const std::filesystem::path& path, const loop::SignalLayout& layout,
+                     const loop::StepStatistics& stats);
 
 // Per signal: mean over runs and steps K/2..K-1 (or from_step..K-1) of the per-step means, and the
 // per-step standard deviation across runs averaged over the same steps.

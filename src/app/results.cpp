@@ -37,7 +37,7 @@ void Trace::add(std::size_t k, std::span<const double> row) {
 void write_results(const scenario::Scenario& s, const std::string& scenario_path, const std::string& policy,
                    const RunSettings& settings, const fs::path& out, const loop::SignalLayout& layout,
                    const loop::EnsembleResult& result, double wall_s) {
-  io::write_atomically(out / "stats.csv", stats_csv(layout, result.stats));
+  write_stats_csv(out / "stats.csv", layout, result.stats);
   // Each location's reference as [[step, value], ...], one pair per change (events, profiles).
   nlohmann::json references = nlohmann::json::object();
   const loop::FeedbackLoop loop = s.feedback_loop();

@@ -4,11 +4,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <unistd.h>
 #include <vector>
 
@@ -43,6 +45,34 @@ TEST(Output, StatsCsvLongForm) {
   EXPECT_EQ(lines[14].rfind("1,swing.s,", 0), 0U);
 }
 
+// A file of many pieces: each piece ends a line, and the file written is the string.
+TEST(Output, StatsCsvComesInPiecesOfWholeLines) {
+  const SignalLayout layout = one_suburb();
+  StepStatistics stats(3000, layout.size());
+  for (std::size_t k = 0; k < stats.steps(); ++k)
+    for (int r = 0; r < 2; ++r) stats.add(k, std::vector<double>(layout.size(), 1.0 / (3.0 + k + r)));
+  std::vector<std::string> pieces;
+  ergopark::app::format_stats_csv(layout, stats, [&pieces](std::string_view piece) { pieces.emplace_back(piece); });
+  ASSERT_GT(pieces.size(), 4U);
+  std::string joined;
+  for (const auto& piece : pieces) {
+    ASSERT_FALSE(piece.empty());
+    EXPECT_EQ(piece.back(), '\n');
+    joined += piece;
+  }
+  const std::string csv = stats_csv(layout, stats);
+  EXPECT_EQ(joined, csv);
+  EXPECT_EQ(static_cast<std::size_t>(std::count(csv.begin(), csv.end(), '\n')), 1U + 3000U * layout.size());
+
+  const auto dir = std::filesystem::temp_directory_path() / ("ergopark_output_pieces_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  ergopark::app::write_stats_csv(dir / "stats.csv", layout, stats);
+  std::ifstream in(dir / "stats.csv");
+  EXPECT_EQ(std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()), csv);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Output, SummaryAveragesTheSecondHalfOfTheSteps) {
   const SignalLayout layout = one_suburb();
   StepStatistics stats(5, layout.size());  // steps 2, 3, 4 are summarised
@@ -75,6 +105,26 @@ TEST(Output, WriteAtomicallyReplacesTheFileAndLeavesNoTemporary) {
   for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(dir)) ++files;
   EXPECT_EQ(files, 1U);
   EXPECT_ANY_THROW(ergopark::io::write_atomically(dir / "missing" / "x.txt", "x"));
+  std::filesystem::remove_all(dir);
+}
+
+// A file abandoned before commit() (an exception while it was being written) leaves the target as it
+// was and no temporary.
+TEST(Output, AtomicFileWithoutCommitLeavesTheTargetAsItWas) {
+  const auto dir = std::filesystem::temp_directory_path() / ("ergopark_output_abandon_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  ergopark::io::write_atomically(dir / "out.txt", "old\n");
+  {
+    ergopark::io::AtomicFile file(dir / "out.txt");
+    file.write("new, ");
+    file.write("half written");
+  }
+  std::ifstream in(dir / "out.txt");
+  EXPECT_EQ(std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()), "old\n");
+  std::size_t files = 0;
+  for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(dir)) ++files;
+  EXPECT_EQ(files, 1U);
   std::filesystem::remove_all(dir);
 }
 
