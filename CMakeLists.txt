@@ -12,11 +12,11 @@ option(ERGOPARK_WARNINGS_AS_ERRORS "Treat warnings on ergopark's own targets as 
 option(ERGOPARK_NATIVE "Optimise for this machine's CPU (-march=native)" OFF)
 option(ERGOPARK_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(ERGOPARK_BUILD_TESTS "Build the tests" ON)
-# Our libraries are shared: the SUMO plant library, loaded at run time, must share the one loop
-# library (its stop flag, its types) with the executable that loads it.
-option(BUILD_SHARED_LIBS "Build ergopark's libraries as shared libraries" ON)
-# All in one directory: the loader then looks for each library it maps (libstdc++ too) in one run-path
-# directory, not in each block's.
+# The blocks are object libraries, linked into one shared libergopark (src/CMakeLists.txt); they are
+# position-independent for that.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+# All shared libraries in one directory: the loader then looks for each library it maps (libstdc++ too)
+# in one run-path directory.
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/lib")
 option(ERGOPARK_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(ERGOPARK_MPI "Build MPI ensembles (OpenMPI)" ON)

@@ -6,8 +6,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-set(ERGOPARK_TEST_LIBRARIES
-    ergopark_choice ergopark_control ergopark_loop ergopark_design ergopark_abstract ergopark_scenario ergopark_app)
+set(ERGOPARK_TEST_LIBRARIES ergopark_core)
 
 # One executable per <thing>_test.cpp, its gtest cases discovered as ctest tests with the given label.
 function(ergopark_add_gtest source label)

@@ -1,3 +1,3 @@
-add_library(ergopark_abstract abstract_plant.cpp)
+add_library(ergopark_abstract OBJECT abstract_plant.cpp)
 target_include_directories(ergopark_abstract PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(ergopark_abstract PUBLIC ergopark_loop ergopark_choice PRIVATE ergopark_options)

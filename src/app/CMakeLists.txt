@@ -1,4 +1,4 @@
-add_library(ergopark_app arguments.cpp inputs.cpp output.cpp progress.cpp experiment.cpp process.cpp results.cpp checkpoint.cpp
+add_library(ergopark_app OBJECT arguments.cpp inputs.cpp output.cpp progress.cpp experiment.cpp process.cpp results.cpp checkpoint.cpp
             commands.cpp loop_analysis.cpp tune.cpp comparison.cpp diagnose.cpp diagnose_statistics.cpp network.cpp)
 target_include_directories(ergopark_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(ergopark_app PRIVATE ERGOPARK_VERSION="${PROJECT_VERSION}")
@@ -20,4 +20,4 @@ add_dependencies(ergopark ergopark_sumo)  # loaded at run time by SUMO scenarios
 if(ERGOPARK_MPI)
   add_dependencies(ergopark ergopark_mpi)  # loaded at run time under mpirun
 endif()
-target_link_libraries(ergopark PRIVATE ergopark_app ergopark_options)
+target_link_libraries(ergopark PRIVATE ergopark_core ergopark_options)

@@ -3,4 +3,4 @@
 add_executable(scenario_fuzzer scenario_fuzzer.cpp)
 target_compile_options(scenario_fuzzer PRIVATE -fsanitize=fuzzer)
 target_link_options(scenario_fuzzer PRIVATE -fsanitize=fuzzer)
-target_link_libraries(scenario_fuzzer PRIVATE ergopark_scenario ergopark_options)
+target_link_libraries(scenario_fuzzer PRIVATE ergopark_core ergopark_options)

@@ -3,7 +3,7 @@
 # takes minutes alone; the timeout leaves room for a CI machine that is busy with something else.
 foreach(name sumo_plant_test sumo_cli_test meso_plant_test)
   add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE ergopark_sumo ergopark_scenario ergopark_app SUMO::libsumo
+  target_link_libraries(${name} PRIVATE ergopark_sumo SUMO::libsumo
                         nlohmann_json::nlohmann_json GTest::gtest_main ergopark_options)
   target_include_directories(${name} PRIVATE "${PROJECT_SOURCE_DIR}/tests")
   target_compile_definitions(${name} PRIVATE ERGOPARK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
