@@ -6,6 +6,10 @@ add_library(ergopark_options INTERFACE)
 target_compile_options(ergopark_options INTERFACE -UNDEBUG $<$<NOT:$<CONFIG:Debug>>:-DEIGEN_NO_DEBUG>)
 # Shared libraries: let calls within a library inline and bind locally (no interposition via the PLT).
 target_compile_options(ergopark_options INTERFACE -fno-semantic-interposition)
+# Functions start on a cache line, so that where the linker places one (which changes with any edit
+# elsewhere in the library) does not move its loops across the front end's 64-byte windows: unaligned,
+# the same sampling code ran 2.5 % slower after libergopark was relinked from the same objects.
+target_compile_options(ergopark_options INTERFACE -falign-functions=64)
 target_compile_options(ergopark_options INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion -Wnon-virtual-dtor
   -Wold-style-cast -Wcast-align -Woverloaded-virtual -Wdouble-promotion
