@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Sets up, builds and runs every test: the release build (unit, cli, regression and sumo tests), then
 # the unit tests again under AddressSanitizer + UndefinedBehaviorSanitizer, then 60 s of fuzzing the
-# scenario loader (libFuzzer).
+# scenario loader (libFuzzer), then the debug build with warnings as errors (built, not run: it is there
+# so that no warning in our code goes unseen).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 tools/setup.sh
@@ -14,3 +15,5 @@ cmake --preset asan
 cmake --build --preset asan -j "$jobs"
 ctest --preset asan -j "$jobs"
 tools/fuzz.sh 60
+cmake --preset dev
+cmake --build --preset dev -j "$jobs"

@@ -33,7 +33,7 @@ struct PlantModel {
 };
 
 PlantModel logit_model(const LoopReport& r) {
-  return {r.point.incentive, r.point.jacobian(), r.point.covariance(), "the drivers' logit model"};
+  return {r.point.incentive, r.point.jacobian(), r.point.covariance(), "the drivers' logit model", {}};
 }
 
 // Probes the SUMO plant: day 0 is the paper's random initial choice and is discarded; days 1..D offer
@@ -57,7 +57,7 @@ PlantModel identify(const scenario::Scenario& s, const LoopReport& r, std::size_
     amplitude[j] = model_j(jj, jj) > 0.0 ? move / model_j(jj, jj) : 1.0;
   }
   const loop::SignalLayout layout = s.signal_layout(s.plant_metrics());
-  auto plant = sumo::make_sumo_plant(sumo::PlantRequest{*s.sumo, s.suburb_names(), s.city, s.classes, std::nullopt});
+  auto plant = sumo::make_sumo_plant(sumo::PlantRequest{*s.sumo, s.suburb_names(), s.city, s.classes, std::nullopt, {}, {}});
   random::Rng rng = random::make_rng(seed, 0);
   plant->start_run(0, rng);
   std::vector<double> row(layout.size());

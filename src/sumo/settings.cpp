@@ -305,8 +305,8 @@ NetworkLayout load_network_layout(const std::filesystem::path& directory, const 
     for (const auto& home : layout.origins)
       if (!from.count(home)) unreachable[home].push_back(area);
   }
-  for (const auto& [home, areas] : unreachable)
-    for (const auto& area : areas)
+  for (const auto& [home, cut_off] : unreachable)
+    for (const auto& area : cut_off)
       problems.push_back("origins: no route from origin edge '" + home + "' to parking area '" + area + "' for cars in " +
                          layout.net_file.string() + " (expected every home to reach every area)");
   if (!problems.empty()) throw std::runtime_error(layout_file.string() + ": " + join(problems));

@@ -17,8 +17,8 @@ inline std::filesystem::path source_path(const std::string& relative) {
 // The paper's Section IV drivers: 20 electric and 80 combustion cars, gamma_j0 = 10, bias 35.
 inline std::vector<choice::DriverClass> paper_classes() {
   return {
-      choice::DriverClass{"electric", 20, {10.0, 10.0}, {-62.28, -66.0, -53.12}, 35.0, {}, {}},
-      choice::DriverClass{"combustion", 80, {10.0, 10.0}, {-51.5, -61.0, -35.0}, 35.0, {}, {}},
+      choice::DriverClass{"electric", 20, {10.0, 10.0}, {-62.28, -66.0, -53.12}, 35.0, {}, {}, {}},
+      choice::DriverClass{"combustion", 80, {10.0, 10.0}, {-51.5, -61.0, -35.0}, 35.0, {}, {}, {}},
   };
 }
 

@@ -28,7 +28,7 @@ DriverClass learning_class(double smoothing) {
 }
 
 TEST(Learning, ShiftIsTheWeightTimesTheLearnedChangeAndUnmeasuredLocationsKeepTheirValue) {
-  const std::vector<DriverClass> classes{learning_class(0.5), DriverClass{"fixed", 5, {1.0}, {0.0, 0.0}}};
+  const std::vector<DriverClass> classes{learning_class(0.5), DriverClass{"fixed", 5, {1.0}, {0.0, 0.0}, 0.0, {}, {}, {}}};
   Learning learning(classes);
   for (std::size_t c = 0; c < 2; ++c)
     for (double shift : learning.utility_shift(c)) EXPECT_EQ(shift, 0.0);  // initial values: no change

@@ -50,7 +50,7 @@ TEST(Output, StatsCsvComesInPiecesOfWholeLines) {
   const SignalLayout layout = one_suburb();
   StepStatistics stats(3000, layout.size());
   for (std::size_t k = 0; k < stats.steps(); ++k)
-    for (int r = 0; r < 2; ++r) stats.add(k, std::vector<double>(layout.size(), 1.0 / (3.0 + k + r)));
+    for (std::size_t r = 0; r < 2; ++r) stats.add(k, std::vector<double>(layout.size(), 1.0 / (3.0 + static_cast<double>(k + r))));
   std::vector<std::string> pieces;
   ergopark::app::format_stats_csv(layout, stats, [&pieces](std::string_view piece) { pieces.emplace_back(piece); });
   ASSERT_GT(pieces.size(), 4U);

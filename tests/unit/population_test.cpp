@@ -138,7 +138,7 @@ TEST(Population, DriverUtilitiesFollowTheModel) {
 }
 
 TEST(Population, PerSuburbIncentiveWeights) {
-  std::vector<DriverClass> classes{DriverClass{"c", 3, {2.0, 7.0}, {1.0, 2.0, 3.0}, -1.0, {}, {}}};
+  std::vector<DriverClass> classes{DriverClass{"c", 3, {2.0, 7.0}, {1.0, 2.0, 3.0}, -1.0, {}, {}, {}}};
   const Population population = make_population(classes);
   std::vector<double> u(3);
   population.driver_utilities(2, std::vector<double>{10.0, 100.0}, u);
@@ -191,7 +191,7 @@ TEST(PopulationSampling, OddAndBatchBoundaryGroupSizes) {
   // Group sizes around the sampler's batch of 256 drivers and odd sizes (two drivers share a 64-bit draw).
   for (std::size_t count : {1U, 7U, 255U, 256U, 257U, 513U}) {
     SCOPED_TRACE(testing::Message() << count << " drivers");
-    const std::vector<DriverClass> classes{DriverClass{"c", count, {1.0, 1.0}, {0.3, -0.4, 0.0}, 0.2, {}, {}}};
+    const std::vector<DriverClass> classes{DriverClass{"c", count, {1.0, 1.0}, {0.3, -0.4, 0.0}, 0.2, {}, {}, {}}};
     const Population population = make_population(classes);
     const std::vector<double> incentive{0.5, 1.0};
     Rng rng = make_rng(5, count);
@@ -274,7 +274,7 @@ TEST(PopulationSampling, SampleGivenDegenerateProbabilitiesAreExact) {
 // correlation one of (1 - r^2) / sqrt(4000) < 0.016; the bounds, 12 % and 0.08, are 5 of them.
 TEST(PopulationSampling, LargeClassesDrawOneMultinomialWithTheLogitsMoments) {
   const std::size_t n = 2 * ergopark::choice::kMultinomialFrom + 1;
-  const std::vector<DriverClass> classes{DriverClass{"c", n, {1.0, 1.0}, {0.3, -0.4, 0.0}, 0.2, {}, {}}};
+  const std::vector<DriverClass> classes{DriverClass{"c", n, {1.0, 1.0}, {0.3, -0.4, 0.0}, 0.2, {}, {}, {}}};
   const Population population = make_population(classes);
   Population::Workspace ws = population.make_workspace();
   const std::vector<double> incentive{0.5, 1.0};
@@ -310,10 +310,12 @@ TEST(PopulationSampling, MultinomialDrawsAreExactWhereProbabilitiesAreZeroOrOne)
     ergopark::choice::draw_multinomial(10000, p, rng, counts);
     EXPECT_EQ(counts[0] + counts[1] + counts[2], 10003.0);
     for (std::size_t l = 0; l < 3; ++l)
-      if (p[l] == 0.0 || p[l] == 1.0) EXPECT_EQ(counts[l], 1.0 + 10000.0 * p[l]) << "location " << l;
+      if (p[l] == 0.0 || p[l] == 1.0) {
+        EXPECT_EQ(counts[l], 1.0 + 10000.0 * p[l]) << "location " << l;
+      }
   }
   const Population population = make_population(
-      {DriverClass{"c", ergopark::choice::kMultinomialFrom, {1.0, 1.0}, {0.3, -0.4, 0.0}, 0.2, {}, {}}});
+      {DriverClass{"c", ergopark::choice::kMultinomialFrom, {1.0, 1.0}, {0.3, -0.4, 0.0}, 0.2, {}, {}, {}}});
   Population::Workspace ws = population.make_workspace();
   std::vector<double> counts(3, 0.0);
   population.sample_given(std::vector<double>{0.0, 1.0, 0.0}, rng, ws, counts);
@@ -402,8 +404,8 @@ TEST(DrawLocation, DrawsWithTheGivenProbabilities) {
 // A heterogeneous class (mixed logit) of n drivers with incentive_weight_sd = 2 and bias_sd = 3, plus a
 // homogeneous class of 10.
 std::vector<DriverClass> mixed_classes(std::size_t n) {
-  return {DriverClass{"mixed", n, {10.0, 10.0}, {-62.28, -66.0, -53.12}, 35.0, Taste{2.0, 3.0}, {}},
-          DriverClass{"plain", 10, {10.0, 10.0}, {-51.5, -61.0, -35.0}, 35.0, {}, {}}};
+  return {DriverClass{"mixed", n, {10.0, 10.0}, {-62.28, -66.0, -53.12}, 35.0, Taste{2.0, 3.0}, {}, {}},
+          DriverClass{"plain", 10, {10.0, 10.0}, {-51.5, -61.0, -35.0}, 35.0, {}, {}, {}}};
 }
 
 TEST(PopulationTastes, HeterogeneousDriversHaveTheirOwnUtilities) {

@@ -34,7 +34,7 @@ TEST(Rng, DrawsAndFillsOfAnySizeGivePcg64FastRoundRobin) {
   Rng rng(some_states());
   RoundRobin reference(some_states());
   // Sizes around the block of 256 and the vectors of 8, from odd offsets into the stream.
-  for (const std::size_t n : {0, 1, 3, 7, 8, 9, 255, 256, 257, 1, 1000, 513, 2, 4096, 5}) {
+  for (const std::size_t n : {0UL, 1UL, 3UL, 7UL, 8UL, 9UL, 255UL, 256UL, 257UL, 1UL, 1000UL, 513UL, 2UL, 4096UL, 5UL}) {
     std::vector<std::uint64_t> words(n);
     rng.fill(words);
     for (std::size_t k = 0; k < n; ++k) ASSERT_EQ(words[k], reference()) << "fill of " << n << ", word " << k;
