@@ -5,7 +5,7 @@
 # The blocks make one shared library, libergopark (target ergopark_core), which everything else links:
 # the CLI, the tests, the benchmarks and the modules loaded at run time (the SUMO plant, MPI), so a
 # process holds one copy of the loop (its stop flag, its types) and the loader maps one object of ours,
-# not twelve (~1.5 ms of every start here). Nothing links a block directly: its objects would be a
+# not twelve (~2 ms of every start here). Nothing links a block directly: its objects would be a
 # second copy.
 add_library(ergopark_core SHARED)
 set_target_properties(ergopark_core PROPERTIES OUTPUT_NAME ergopark)

@@ -26,7 +26,7 @@ void format_stats_csv(const loop::SignalLayout& layout, const loop::StepStatisti
         buffer.clear();
       }
     }
-  sink({buffer.data(), buffer.size()});
+  if (buffer.size() > 0) sink({buffer.data(), buffer.size()});
 }
 
 std::string stats_csv(const loop::SignalLayout& layout, const loop::StepStatistics& stats) {
