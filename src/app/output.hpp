@@ -1,5 +1,5 @@
 #pragma once
-// The data ergopark writes (each file through io::write_atomically, io/atomic_write.hpp).
+// The data ergopark writes (each file through io/atomic_write.hpp: write_atomically, or AtomicFile in pieces).
 #include "loop/signals.hpp"
 #include "loop/step_statistics.hpp"
 
