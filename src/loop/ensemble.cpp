@@ -122,12 +122,19 @@ EnsembleResult run_on_threads(const FeedbackLoop& loop, const PlantFactory& make
     }
   };
 
-  // The calling thread is one of the workers: one thread fewer to start (its stack, its malloc arena).
-  std::vector<std::thread> threads;
-  const std::size_t n_threads = std::max<std::size_t>(1, std::min(options.threads, batches - options.resume_batches));
-  for (std::size_t t = 1; t < n_threads; ++t) threads.emplace_back(worker);
-  worker();
-  for (auto& t : threads) t.join();
+  // Several workers run on threads of their own, never on the calling thread: what they share (the loop,
+  // its policy, the plant's description) was allocated by the calling thread, in its malloc arena, and a
+  // worker there would allocate its run's state beside it, so its writes would keep taking those cache
+  // lines from the other workers (false sharing: 2 threads were 1.0-1.6x over 1, by the heap's layout).
+  // A thread's own arena keeps what it writes away from what they all read.
+  const std::size_t n_threads = std::min(options.threads, batches - options.resume_batches);
+  if (n_threads <= 1) {
+    worker();
+  } else {
+    std::vector<std::thread> threads;
+    for (std::size_t t = 0; t < n_threads; ++t) threads.emplace_back(worker);
+    for (auto& t : threads) t.join();
+  }
   return make_result(merge, options, error);
 }
 
