@@ -15,7 +15,7 @@ namespace ergopark::loop {
 
 void run_batch(const FeedbackLoop& loop, Plant& plant, const SignalLayout& layout, const EnsembleOptions& options,
                std::size_t b, StepStatistics& batch, const std::function<void(std::size_t)>& finished_steps) {
-  batch.clear();
+  if (!batch.ensure_shape(options.steps, layout.size())) batch.clear();
   std::size_t run = b * options.runs_per_batch;
   const auto sink = [&](std::size_t k, std::span<const double> row) {
     batch.add(k, row);
@@ -30,23 +30,48 @@ void run_batch(const FeedbackLoop& loop, Plant& plant, const SignalLayout& layou
   }
 }
 
+OrderedMerge::OrderedMerge(StepStatistics start, std::size_t first_batch, MergeListener on_merged)
+    : total_(std::move(start)), has_total_(true), steps_(total_.steps()), signals_(total_.signals()),
+      next_(first_batch), on_merged_(std::move(on_merged)) {}
+
+OrderedMerge::OrderedMerge(std::size_t steps, std::size_t signals, MergeListener on_merged)
+    : has_total_(false), steps_(steps), signals_(signals), next_(0), on_merged_(std::move(on_merged)) {}
+
+OrderedMerge OrderedMerge::for_ensemble(const EnsembleOptions& options, std::size_t signals) {
+  if (options.resume) return OrderedMerge(*options.resume, options.resume_batches, options.on_merged);
+  return OrderedMerge(options.steps, signals, options.on_merged);
+}
+
+StepStatistics OrderedMerge::take() {
+  if (!has_total_) return StepStatistics(steps_, signals_);
+  has_total_ = false;
+  return std::move(total_);
+}
+
+void OrderedMerge::merge_next(StepStatistics& stats) {
+  if (has_total_) {
+    total_.merge(stats);
+  } else {
+    total_ = std::exchange(stats, StepStatistics());
+    has_total_ = true;
+  }
+}
+
 void OrderedMerge::offer(std::size_t batch, StepStatistics& stats) {
   const std::size_t before = next_;
   if (batch == next_) {
-    total_.merge(stats);
+    merge_next(stats);
     ++next_;
   } else {
     StepStatistics next_table;
-    if (spare_.empty()) {
-      next_table = StepStatistics(stats.steps(), stats.signals());
-    } else {
+    if (!spare_.empty()) {
       next_table = std::move(spare_.back());
       spare_.pop_back();
     }
     pending_.emplace(batch, std::exchange(stats, std::move(next_table)));
   }
   for (auto it = pending_.find(next_); it != pending_.end(); it = pending_.find(next_)) {
-    total_.merge(it->second);
+    merge_next(it->second);
     spare_.push_back(std::move(it->second));
     pending_.erase(it);
     ++next_;
@@ -100,7 +125,7 @@ EnsembleResult run_on_threads(const FeedbackLoop& loop, const PlantFactory& make
   const auto worker = [&] {
     try {
       const std::unique_ptr<Plant> plant = make_plant();
-      StepStatistics stats(options.steps, layout.size());
+      StepStatistics stats;  // made by run_batch, on this thread
       while (!failed) {
         const std::size_t b = next_batch++;
         if (b >= batches) break;
@@ -143,8 +168,7 @@ EnsembleResult run_on_threads(const FeedbackLoop& loop, const PlantFactory& make
 EnsembleResult run_ensemble_until_stopped(const FeedbackLoop& loop, const PlantFactory& make_plant,
                                           const SignalLayout& layout, const EnsembleOptions& options) {
   check(options, layout);
-  OrderedMerge merge(options.resume ? *options.resume : StepStatistics(options.steps, layout.size()),
-                     options.resume_batches, options.on_merged);
+  OrderedMerge merge = OrderedMerge::for_ensemble(options, layout.size());
   if (merge.next() == options.batches()) return make_result(merge, options, nullptr);
   if (options.workers > 0) {
     const std::exception_ptr error = run_in_worker_processes(loop, make_plant, layout, options, merge);

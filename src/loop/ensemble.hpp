@@ -64,8 +64,8 @@ struct EnsembleResult {
   std::exception_ptr error;
 };
 
-// The runs of batch b, in order, with one plant, into batch (cleared first; a table of steps x signals
-// reused from batch to batch); finished_steps(n) hears of n more steps done (every step if
+// The runs of batch b, in order, with one plant, into batch (cleared first, or made if it is not a table of
+// steps x signals: one table reused from batch to batch, made by its thread); finished_steps(n) hears of n more steps done (every step if
 // options.progress_every_step, else every run).
 void run_batch(const FeedbackLoop& loop, Plant& plant, const SignalLayout& layout, const EnsembleOptions& options,
                std::size_t b, StepStatistics& batch, const std::function<void(std::size_t)>& finished_steps);
@@ -73,21 +73,35 @@ void run_batch(const FeedbackLoop& loop, Plant& plant, const SignalLayout& layou
 // Merges batch results in batch order, holding early arrivals until their predecessors come.
 class OrderedMerge {
  public:
-  OrderedMerge(StepStatistics start, std::size_t first_batch, MergeListener on_merged = {})
-      : total_(std::move(start)), next_(first_batch), on_merged_(std::move(on_merged)) {}
+  // Batches [first_batch, ...) merged into `start`, the table of those before (a resumed ensemble's).
+  OrderedMerge(StepStatistics start, std::size_t first_batch, MergeListener on_merged = {});
+  // Batches [0, ...) of steps x signals from nothing: the first batch's table becomes the total (Chan's
+  // merge into an empty table is that table, bit for bit while squared means are finite), so no table is
+  // made before a batch is in.
+  OrderedMerge(std::size_t steps, std::size_t signals, MergeListener on_merged = {});
+  // The merge an ensemble of `options` starts with: its resumed table, else nothing.
+  static OrderedMerge for_ensemble(const EnsembleOptions& options, std::size_t signals);
+
   // Takes batch's table: merged at once when batch is the next one, else held until its predecessors
-  // come. stats is left holding a table of the same shape to fill next, its contents unspecified: its own
-  // when merged at once, else one that an earlier held batch left. Tables move, never copy, so an
-  // ensemble touches its memory once (a fresh page costs ~10 us in the VMs here, a batch's table is
-  // 120 of them).
+  // come. stats is left holding a table to fill next, its contents unspecified: its own when merged at
+  // once, else one that an earlier held batch left, else an empty one (none spare, or its own became the
+  // total) for the caller to size with StepStatistics::ensure_shape, outside the lock that guards the
+  // merge: a fresh table is ~120 fresh pages, ~10 us each in the VMs here. Tables move, never copy, so an
+  // ensemble touches its memory once.
   void offer(std::size_t batch, StepStatistics& stats);
   std::size_t next() const { return next_; }        // the first batch not yet merged
   std::size_t pending() const { return pending_.size(); }
+  // The merged table (empty until the first batch is in, in a merge from nothing).
   const StepStatistics& total() const { return total_; }
-  StepStatistics take() { return std::move(total_); }
+  // The merged table; one of nothing (steps x signals) if no batch is in.
+  StepStatistics take();
 
  private:
+  void merge_next(StepStatistics& stats);
+
   StepStatistics total_;
+  bool has_total_;
+  std::size_t steps_, signals_;
   std::size_t next_;
   std::map<std::size_t, StepStatistics> pending_;
   std::vector<StepStatistics> spare_;  // tables of held batches since merged, to hand back

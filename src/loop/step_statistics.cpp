@@ -21,6 +21,12 @@ void StepStatistics::clear() {
   std::fill(max_.begin(), max_.end(), -std::numeric_limits<double>::infinity());
 }
 
+bool StepStatistics::ensure_shape(std::size_t steps, std::size_t signals) {
+  if (steps == steps_ && signals == signals_) return false;
+  *this = StepStatistics(steps, signals);
+  return true;
+}
+
 void StepStatistics::add(std::size_t step, std::span<const double> row) {
   assert(step < steps_ && row.size() == signals_);
   const double inv_n = 1.0 / static_cast<double>(++count_[step]);

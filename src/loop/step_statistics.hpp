@@ -20,6 +20,9 @@ class StepStatistics {
   void add(std::size_t step, std::span<const double> row);
   void merge(const StepStatistics& other);
   void clear();
+  // Makes this a cleared table of steps x signals if it has another shape (such as the empty table an
+  // OrderedMerge hands back) and returns true; a table of that shape is left as it is (false).
+  bool ensure_shape(std::size_t steps, std::size_t signals);
 
   std::size_t count(std::size_t step) const { return count_[step]; }
   double mean(std::size_t step, std::size_t signal) const { return mean_[at(step, signal)]; }

@@ -56,7 +56,7 @@ void send(int fd, Message type, std::uint64_t value, const void* payload = nullp
                        const SignalLayout& layout, const EnsembleOptions& options) {
   try {
     const std::unique_ptr<Plant> plant = make_plant();
-    StepStatistics stats(options.steps, layout.size());
+    StepStatistics stats;  // made by run_batch
     std::vector<double> data(StepStatistics::flat_size(options.steps, layout.size()));
     std::uint64_t b = 0;
     while (read_all(orders, &b, sizeof b)) {
@@ -195,7 +195,7 @@ std::exception_ptr run_in_worker_processes(const FeedbackLoop& loop, const Plant
 
   std::exception_ptr error;
   std::size_t steps_done = first * options.runs_per_batch * options.steps;
-  StepStatistics received(options.steps, layout.size());  // each batch's table, read in place
+  StepStatistics received;  // each batch's table, read in place
   const auto fail = [&](std::exception_ptr e) {
     if (!error) error = e;
     next_batch = options.batches();
@@ -251,6 +251,7 @@ std::exception_ptr run_in_worker_processes(const FeedbackLoop& loop, const Plant
       } else {
         if (!error) {
           const std::span<const double> data(reinterpret_cast<const double*>(payload.data()), payload.size() / sizeof(double));
+          received.ensure_shape(options.steps, layout.size());  // the merge may have kept the last one
           received.read_flat(data);
           try {
             merge.offer(h.value, received);  // may write a checkpoint, which may fail (a full disk)

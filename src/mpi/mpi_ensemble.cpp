@@ -124,7 +124,7 @@ std::size_t runs_in(const loop::EnsembleOptions& options, std::size_t b) {
 // Every result it sends earns one more answer; a stop earns none, and ends it.
 loop::EnsembleResult run_assigned(const loop::FeedbackLoop& loop, loop::Plant& plant, const loop::SignalLayout& layout,
                                   const loop::EnsembleOptions& options, std::size_t message) {
-  loop::StepStatistics stats(options.steps, layout.size());
+  loop::StepStatistics stats;  // made by run_batch
   // Two send buffers: the next batch runs while the last one's message is still on its way.
   std::array<std::vector<double>, 2> out{std::vector<double>(message), std::vector<double>(message)};
   std::array<MPI_Request, 2> sending{MPI_REQUEST_NULL, MPI_REQUEST_NULL};
@@ -169,9 +169,7 @@ class Dispatcher {
       : session_(session), options_(options), ranks_(static_cast<std::size_t>(session.size())),
         batches_(options.batches()), window_(4 * ranks_), message_(message), next_(options.resume_batches),
         steps_done_(options.resume_batches * options.runs_per_batch * options.steps),
-        merge_(options.resume ? *options.resume : loop::StepStatistics(options.steps, layout.size()),
-               options.resume_batches, options.on_merged),
-        received_(options.steps, layout.size()), answers_owed_(ranks_, kHeld), held_(ranks_, 0), stopped_(ranks_, false) {
+        signals_(layout.size()), merge_(loop::OrderedMerge::for_ensemble(options, signals_)), answers_owed_(ranks_, kHeld), held_(ranks_, 0), stopped_(ranks_, false) {
     // Rank 0 takes the first batch, the others the next ones in rank order (a fixed start, so that a short
     // ensemble shares the same way every time).
     if (next_ < batches_) own_first_ = next_++;
@@ -273,6 +271,7 @@ class Dispatcher {
     }
     ++answers_owed_[q];
     if (error_) return;
+    received_.ensure_shape(options_.steps, signals_);  // the merge may have kept the last one
     received_.read_flat(message.subspan(2));
     merge_.offer(b, received_);
     changed_.notify_all();
@@ -287,6 +286,7 @@ class Dispatcher {
   std::size_t next_;  // the first batch not handed out
   std::optional<std::size_t> own_first_;
   std::atomic<std::size_t> steps_done_;
+  const std::size_t signals_;
   loop::OrderedMerge merge_;
   loop::StepStatistics received_;  // one table reused for every message
   std::vector<std::size_t> answers_owed_, held_;  // per rank: answers it waits for, batches it runs
@@ -305,7 +305,7 @@ loop::EnsembleResult MpiSession::run_ensemble(const loop::FeedbackLoop& loop, co
 
   Dispatcher dispatcher(*this, options, layout, message);
   std::thread communication([&] { dispatcher.serve(); });
-  loop::StepStatistics stats(options.steps, layout.size());
+  loop::StepStatistics stats;  // made by run_batch
   while (const std::optional<std::size_t> b = dispatcher.next_own()) {
     if (std::exception_ptr why = compute(loop, *plant, layout, options, *b, stats,
                                          [&](std::size_t n) { dispatcher.finished_steps(n); })) {

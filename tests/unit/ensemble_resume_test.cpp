@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -154,9 +155,8 @@ TEST(OrderedMerge, HoldsEarlyBatchesUntilTheirPredecessorsArrive) {
   loop::OrderedMerge merge(StepStatistics(1, 1), 0);
   StepStatistics table = one_value(30.0);
   merge.offer(2, table);
-  // Held: the caller gets another table of the same shape to fill next.
-  EXPECT_EQ(table.steps(), 1U);
-  EXPECT_EQ(table.signals(), 1U);
+  // Held, and no table spare: the caller gets an empty one to size.
+  EXPECT_EQ(table.steps(), 0U);
   table = one_value(20.0);
   merge.offer(1, table);
   EXPECT_EQ(merge.next(), 0U);
@@ -177,17 +177,47 @@ TEST(OrderedMerge, HoldsEarlyBatchesUntilTheirPredecessorsArrive) {
 TEST(OrderedMerge, HandsBackTheTablesOfMergedBatchesInsteadOfAllocating) {
   loop::OrderedMerge merge(StepStatistics(1, 1), 0);
   StepStatistics table = one_value(20.0);
-  merge.offer(1, table);  // held; table is a new one
+  merge.offer(1, table);  // held; none spare, so the caller sizes an empty one
+  EXPECT_TRUE(table.ensure_shape(1, 1));
   EXPECT_EQ(table.count(0), 0U);
   table.add(0, std::vector<double>{10.0});
   merge.offer(0, table);  // merged at once, then batch 1, whose table is kept for reuse
   EXPECT_EQ(table.mean(0, 0), 10.0);  // merged at once: the caller keeps its own table
+  EXPECT_FALSE(table.ensure_shape(1, 1));  // its shape: left as it is
+  EXPECT_EQ(table.mean(0, 0), 10.0);
   table.clear();
   table.add(0, std::vector<double>{40.0});
   merge.offer(3, table);  // held: the caller gets batch 1's table back, as it was
   EXPECT_EQ(table.mean(0, 0), 20.0);
   EXPECT_EQ(merge.total().count(0), 2U);
   EXPECT_EQ(merge.pending(), 1U);
+}
+
+// From nothing, the first batch's table becomes the total: bit for bit what merging it into a table of
+// nothing gives (also for values whose merge could round: thirds, -0, 1e150s), and a merge that took no
+// batch still hands back a table of its shape.
+TEST(OrderedMerge, FromNothingTheFirstBatchIsTheTotalAsMergingWouldGiveIt) {
+  StepStatistics first(2, 2), second(2, 2);
+  for (double x : {1.0 / 3.0, 2.0 / 3.0, 1e150}) {
+    first.add(0, std::vector<double>{x, -x});
+    first.add(1, std::vector<double>{x * 7.0, 0.1});
+    second.add(0, std::vector<double>{x + 1.0, -0.0});
+  }
+  StepStatistics merged(2, 2);
+  merged.merge(first);
+  merged.merge(second);
+
+  loop::OrderedMerge merge(2, 2);
+  EXPECT_EQ(merge.take().steps(), 2U);  // nothing in: a table of nothing of the merge's shape
+  loop::OrderedMerge from_nothing(2, 2);
+  StepStatistics table = first;
+  from_nothing.offer(0, table);
+  EXPECT_EQ(table.steps(), 0U);  // it became the total: the caller sizes a new one
+  table = second;
+  from_nothing.offer(1, table);
+  const std::vector<double> total = loop::serialise(from_nothing.take()), expected = loop::serialise(merged);
+  ASSERT_EQ(total.size(), expected.size());
+  EXPECT_EQ(std::memcmp(total.data(), expected.data(), total.size() * sizeof(double)), 0);  // bits, not ==
 }
 
 }  // namespace
