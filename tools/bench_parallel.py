@@ -16,6 +16,10 @@ cores of their own from measured CPU times (which a busy machine does not stretc
   T(P) = max(ceil(B / P) t_b, B (t_b + t_m) / P, B t_m)
 (the last batch's granularity, the work shared, rank 0's communication thread): the ranks stop gaining
 where B t_m reaches the shared work, P = t_b / t_m + 1, or where P reaches the batches B.
+The two cores of the VMs here sometimes differ in speed by 1.5-2.5x for minutes, which moves a 1 / 2 ratio
+by more than most changes do: before every repetition the script times a loop pinned to each core and
+waits (up to --alike-wait seconds) until they agree within --alike percent; it says how often it waited and
+how many repetitions ran on unlike cores all the same (--alike 0: no check).
 Cases: the paper scenario (abstract plant) on --threads 1/2 and `mpirun -n 1/2`; scenarios/small.yaml
 (SUMO, 2 days a run) on --workers 1/2 and `mpirun -n 1/2`. Each repetition runs the 1 and the 2 side
 by side, so machine noise hits both. One process per rank, so the MPI cases pass --threads 1 / --workers 1
@@ -40,6 +44,54 @@ NUMPY_MODEL = ["/usr/bin/python3", os.path.join(ROOT, "tools", "paper_numpy.py")
 MPIRUN = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-n"]
 
 
+class Cores:
+    """Waits before a repetition until every core runs a pinned loop alike, and counts what that took."""
+
+    def __init__(self, percent, wait_s):
+        self.percent, self.wait_s = percent, wait_s
+        self.waited, self.waited_s, self.unlike, self.repetitions = 0, 0.0, 0, 0
+
+    @staticmethod
+    def speeds():
+        mine = os.sched_getaffinity(0)
+        times = []
+        try:
+            for core in sorted(mine):
+                os.sched_setaffinity(0, {core})
+                start = time.perf_counter()
+                x = 0
+                for i in range(3_000_000):
+                    x += i
+                times.append(time.perf_counter() - start)
+        finally:
+            os.sched_setaffinity(0, mine)
+        return times
+
+    def alike(self):
+        t = self.speeds()
+        return max(t) / min(t) - 1.0 <= self.percent / 100.0
+
+    def before_repetition(self):
+        self.repetitions += 1
+        if self.percent <= 0 or self.alike():
+            return
+        self.waited += 1
+        start = time.perf_counter()
+        while time.perf_counter() - start < self.wait_s:
+            time.sleep(1.0)
+            if self.alike():
+                self.waited_s += time.perf_counter() - start
+                return
+        self.waited_s += time.perf_counter() - start
+        self.unlike += 1
+
+    def report(self):
+        if self.percent <= 0:
+            return "cores not checked"
+        return (f"cores alike within {self.percent:g} % before {self.repetitions - self.unlike} of {self.repetitions} "
+                f"repetitions ({self.waited} waited, {self.waited_s:.0f} s in all)")
+
+
 def run(cmd, env):
     """(ensemble seconds as logged, wall seconds) of one command."""
     start = time.perf_counter()
@@ -61,7 +113,7 @@ def timed(cmd, env):
     return wall, after.ru_utime - before.ru_utime + after.ru_stime - before.ru_stime
 
 
-def whole_process(paper, repeat, env):
+def whole_process(paper, repeat, env, cores):
     """The paper ensemble from start to stats.csv: NumPy against ergopark on 1 and 2 threads and ranks."""
     cases = {"NumPy": lambda o: NUMPY_MODEL + [os.path.join(ROOT, "scenarios", "paper.yaml"), o],
              "1 thread": lambda o: paper + ["--out", o, "--threads", "1"],
@@ -72,6 +124,7 @@ def whole_process(paper, repeat, env):
     cpu = {name: [] for name in cases}
     with tempfile.TemporaryDirectory() as tmp:
         for r in range(repeat):
+            cores.before_repetition()
             for name, cmd in cases.items():
                 w, c = timed(cmd(os.path.join(tmp, f"{name}{r}".replace(" ", "_"))), env)
                 wall[name].append(w)
@@ -84,7 +137,7 @@ def whole_process(paper, repeat, env):
     print("| CPU (user + system) | " + " | ".join(f"{c[n]:.3f} s" for n in cases) + " |")
     print(f"\nNumPy / 1 thread {m['NumPy'] / m['1 thread']:.2f}, NumPy / 2 threads {m['NumPy'] / m['2 threads']:.2f}, "
           f"1 / 2 threads {m['1 thread'] / m['2 threads']:.2f}, 1 / 2 ranks {m['1 rank'] / m['2 ranks']:.2f} (wall); "
-          f"NumPy / 1 thread {c['NumPy'] / c['1 thread']:.2f} (CPU)\n", flush=True)
+          f"NumPy / 1 thread {c['NumPy'] / c['1 thread']:.2f} (CPU); {cores.report()}\n", flush=True)
 
 
 def scaling(paper, ranks, runs, env):
@@ -113,10 +166,11 @@ def scaling(paper, ranks, runs, env):
         print(f"| {n} | {ens:.2f} s | {wall:.2f} s | {wall - ens:.2f} s | {model:.3f} s | {t1 / model:.1f} |", flush=True)
 
 
-def case(label, one, two, repeat, env):
+def case(label, one, two, repeat, env, cores):
     ens1, ens2, wall1, wall2 = [], [], [], []
     with tempfile.TemporaryDirectory() as tmp:
         for r in range(repeat):
+            cores.before_repetition()
             for cmd, ens, wall, name in ((one, ens1, wall1, "one"), (two, ens2, wall2, "two")):
                 e, w = run(cmd(os.path.join(tmp, f"{name}{r}")), env)
                 ens.append(e)
@@ -133,7 +187,11 @@ def main():
     p.add_argument("--sumo-runs", type=int, default=16, help="runs of the SUMO (small) ensemble, 2 days each")
     p.add_argument("--only", choices=["whole", "abstract", "sumo"])
     p.add_argument("--scaling", type=int, nargs="+", metavar="P", help="ranks of the scaling table (alone)")
+    p.add_argument("--alike", type=float, default=8.0, metavar="PERCENT",
+                   help="before each repetition, wait until the cores run a pinned loop within this of each other (0: no check)")
+    p.add_argument("--alike-wait", type=float, default=120.0, metavar="S", help="the longest wait for alike cores")
     a = p.parse_args()
+    cores = Cores(a.alike, a.alike_wait)
     if not os.path.exists(ERGOPARK):
         sys.exit(f"error: {ERGOPARK} not built (cmake --preset release && cmake --build --preset release)")
     env = dict(os.environ, SUMO_HOME="/usr/share/sumo")
@@ -144,7 +202,7 @@ def main():
         scaling(paper, a.scaling, a.runs, env)
         return
     if a.only in (None, "whole"):
-        whole_process([ERGOPARK, "ensemble", os.path.join(ROOT, "scenarios", "paper.yaml"), "--quiet"], a.repeat, env)
+        whole_process([ERGOPARK, "ensemble", os.path.join(ROOT, "scenarios", "paper.yaml"), "--quiet"], a.repeat, env, cores)
     if a.only == "whole":
         return
     print("| ensemble | 1 | 2 | ratio | wall, 1 | wall, 2 |")
@@ -152,15 +210,16 @@ def main():
     if a.only != "sumo":
         what = f"paper (abstract), {a.runs} runs x 1000 steps"
         case(f"{what}, threads", lambda o: paper + ["--out", o, "--threads", "1"],
-             lambda o: paper + ["--out", o, "--threads", "2"], a.repeat, env)
+             lambda o: paper + ["--out", o, "--threads", "2"], a.repeat, env, cores)
         case(f"{what}, MPI ranks", lambda o: MPIRUN + ["1"] + paper + ["--out", o, "--threads", "1"],
-             lambda o: MPIRUN + ["2"] + paper + ["--out", o, "--threads", "1"], a.repeat, env)
+             lambda o: MPIRUN + ["2"] + paper + ["--out", o, "--threads", "1"], a.repeat, env, cores)
     if a.only != "abstract":
         what = f"small (SUMO), {a.sumo_runs} runs x 2 days"
         case(f"{what}, worker processes", lambda o: small + ["--out", o, "--workers", "1"],
-             lambda o: small + ["--out", o, "--workers", "2"], max(1, a.repeat // 2), env)
+             lambda o: small + ["--out", o, "--workers", "2"], max(1, a.repeat // 2), env, cores)
         case(f"{what}, MPI ranks", lambda o: MPIRUN + ["1"] + small + ["--out", o, "--workers", "1"],
-             lambda o: MPIRUN + ["2"] + small + ["--out", o, "--workers", "1"], max(1, a.repeat // 2), env)
+             lambda o: MPIRUN + ["2"] + small + ["--out", o, "--workers", "1"], max(1, a.repeat // 2), env, cores)
+    print(f"\n{cores.report()}")
 
 
 if __name__ == "__main__":
