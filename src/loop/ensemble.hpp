@@ -64,9 +64,9 @@ struct EnsembleResult {
   std::exception_ptr error;
 };
 
-// The runs of batch b, in order, with one plant, into batch (cleared first, or made if it is not a table of
-// steps x signals: one table reused from batch to batch, made by its thread); finished_steps(n) hears of n more steps done (every step if
-// options.progress_every_step, else every run).
+// The runs of batch b, in order, with one plant, into batch (cleared first, or made if it is not a table
+// of steps x signals: one table reused from batch to batch, made by its thread); finished_steps(n) hears
+// of n more steps done (every step if options.progress_every_step, else every run).
 void run_batch(const FeedbackLoop& loop, Plant& plant, const SignalLayout& layout, const EnsembleOptions& options,
                std::size_t b, StepStatistics& batch, const std::function<void(std::size_t)>& finished_steps);
 

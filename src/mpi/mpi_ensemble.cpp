@@ -169,7 +169,8 @@ class Dispatcher {
       : session_(session), options_(options), ranks_(static_cast<std::size_t>(session.size())),
         batches_(options.batches()), window_(4 * ranks_), message_(message), next_(options.resume_batches),
         steps_done_(options.resume_batches * options.runs_per_batch * options.steps),
-        signals_(layout.size()), merge_(loop::OrderedMerge::for_ensemble(options, signals_)), answers_owed_(ranks_, kHeld), held_(ranks_, 0), stopped_(ranks_, false) {
+        signals_(layout.size()), merge_(loop::OrderedMerge::for_ensemble(options, signals_)),
+        answers_owed_(ranks_, kHeld), held_(ranks_, 0), stopped_(ranks_, false) {
     // Rank 0 takes the first batch, the others the next ones in rank order (a fixed start, so that a short
     // ensemble shares the same way every time).
     if (next_ < batches_) own_first_ = next_++;
