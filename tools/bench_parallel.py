@@ -77,13 +77,14 @@ class Cores:
             return
         self.waited += 1
         start = time.perf_counter()
-        while time.perf_counter() - start < self.wait_s:
+        while True:
             time.sleep(1.0)
             if self.alike():
-                self.waited_s += time.perf_counter() - start
-                return
+                break
+            if time.perf_counter() - start >= self.wait_s:
+                self.unlike += 1
+                break
         self.waited_s += time.perf_counter() - start
-        self.unlike += 1
 
     def report(self):
         if self.percent <= 0:
