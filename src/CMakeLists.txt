@@ -1,7 +1,8 @@
 # One object library per block of the paper's Fig. 2; dependencies point one way:
 # random, choice, control <- policy <- loop <- design, abstract, sumo <- scenario <- app
 # (the YAML reader, ergopark_yaml in scenario/, sits under policy: policies read their own entries;
-# io, the one atomic file write, sits under sumo and app).
+# io, the one atomic file write, sits under sumo and app; stats, the output analysis of replications,
+# sits at the bottom beside random: it depends on nothing of ours).
 # The blocks make one shared library, libergopark (target ergopark_core), which everything else links:
 # the CLI, the tests, the benchmarks and the modules loaded at run time (the SUMO plant, MPI), so a
 # process holds one copy of the loop (its stop flag, its types) and the loader maps one object of ours,
@@ -11,6 +12,7 @@ add_library(ergopark_core SHARED)
 set_target_properties(ergopark_core PROPERTIES OUTPUT_NAME ergopark)
 add_subdirectory(io)
 add_subdirectory(random)
+add_subdirectory(stats)
 add_subdirectory(choice)
 add_subdirectory(control)
 add_subdirectory(policy)
@@ -25,5 +27,5 @@ add_subdirectory(scenario)
 add_subdirectory(app)
 
 target_link_libraries(ergopark_core PUBLIC
-  ergopark_io ergopark_random ergopark_choice ergopark_control ergopark_yaml ergopark_blocks ergopark_policy
-  ergopark_loop ergopark_design ergopark_abstract ergopark_sumo_settings ergopark_scenario ergopark_app)
+  ergopark_io ergopark_random ergopark_stats ergopark_choice ergopark_control ergopark_yaml ergopark_blocks
+  ergopark_policy ergopark_loop ergopark_design ergopark_abstract ergopark_sumo_settings ergopark_scenario ergopark_app)

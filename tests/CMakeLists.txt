@@ -44,7 +44,8 @@ foreach(source IN ITEMS
         unit/bus_service_test.cpp
         unit/learning_test.cpp
         unit/charger_queue_test.cpp
-        unit/step_totals_test.cpp)
+        unit/step_totals_test.cpp
+        unit/output_analysis_test.cpp)
   ergopark_add_gtest(${source} unit)
 endforeach()
 

@@ -31,6 +31,7 @@ void write_checkpoint(const std::string& scenario_path, const scenario::Scenario
                       {"seed", settings.seed},
                       {"threads", settings.threads},
                       {"workers", settings.workers},
+                      {"window_from", settings.window_from},
                       {"sumo_outputs", settings.sumo_outputs},
                       {"trace", settings.trace},
                       {"sumo_options", settings.sumo_options},

@@ -10,6 +10,7 @@
 #include "app/network.hpp"
 #include "app/output.hpp"
 #include "app/progress.hpp"
+#include "app/results.hpp"
 #include "app/tune.hpp"
 #include "choice/logit.hpp"
 #include "io/atomic_write.hpp"
@@ -59,6 +60,42 @@ struct RunArgs {
   std::vector<std::string> policies;        // compare (default: every policy of the scenario)
   std::optional<std::size_t> from_step;     // compare's window
 };
+
+// compare's statistics: the confidence of its intervals, and how many runs it makes.
+struct CompareArgs {
+  double confidence = 0.95;
+  std::vector<std::string> metrics;
+  std::optional<std::string> precision;
+  std::optional<std::size_t> max_runs;
+  bool select_best = false;
+  std::optional<double> delta;
+  std::string metric = kRankingMetric;
+  bool larger_is_better = false;
+  std::size_t first_runs = 10;
+  bool first_runs_given = false;
+};
+
+// The first round of `--precision` without --runs, and the most runs either sequential design makes
+// without --max-runs.
+constexpr std::size_t kDefaultFirstRuns = 10;
+constexpr std::size_t kDefaultMaxRuns = 200;
+
+// --precision P: "5%" (relative to the mean) or "0.5" (in the metric's unit); exit 2 otherwise.
+Precision parse_precision(const std::string& text) {
+  const bool relative = !text.empty() && text.back() == '%';
+  const std::string number = relative ? text.substr(0, text.size() - 1) : text;
+  std::size_t used = 0;
+  double value = 0.0;
+  try {
+    value = std::stod(number, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != number.size() || !std::isfinite(value) || value <= 0.0 || (relative && value >= 100.0))
+    bad_argument("--precision", fmt::format("expected a relative half-width such as 5% (above 0 %, below 100 %) or an "
+                                            "absolute one above 0 in the metric's unit, found '{}'", text));
+  return relative ? Precision{value / 100.0, true} : Precision{value, false};
+}
 
 // Theorem 1's precondition (the blocks alone) and the linearised closed loop (blocks + drivers),
 // reported apart: the first can hold while the second herds, as with the paper's gains.
@@ -113,6 +150,7 @@ RunSettings settings_for(const scenario::Scenario& s, const RunArgs& args, std::
   // The scenario's defaults face the same limits as the options.
   check_count("--runs", r.runs, kRuns);
   check_count("--steps", r.steps, kSteps);
+  r.window_from = r.steps / 2;
   r.quiet = args.quiet;
   r.sumo_outputs = args.sumo_outputs;
   r.transport = transport_for(args.gui, args.connect);
@@ -172,41 +210,240 @@ int command_ensemble(const RunArgs& args, bool single_run) {
 // Writes DIR/comparison.csv and DIR/comparison.md, then drops what let an interrupted comparison
 // resume (compare.json and the policies' checkpoints).
 void write_comparison(const fs::path& out, const scenario::Scenario& s, const std::vector<PolicyOutcome>& outcomes,
-                      std::size_t from_step) {
-  io::write_atomically(out / "comparison.csv", comparison_csv(s, outcomes, from_step));
-  io::write_atomically(out / "comparison.md", comparison_markdown(s, outcomes, from_step));
+                      const ComparisonSettings& settings) {
+  std::vector<RunRows> rows;
+  for (const auto& o : outcomes) rows.push_back({o.name, &o.stats});
+  io::write_atomically(out / "runs.csv", runs_csv(run_columns(s, outcomes.front().layout), rows));
+  io::write_atomically(out / "comparison.csv", comparison_csv(s, outcomes, settings));
+  io::write_atomically(out / "comparison.json", comparison_json(s, outcomes, settings).dump(2) + "\n");
+  io::write_atomically(out / "comparison.md", comparison_markdown(s, outcomes, settings));
   for (const auto& o : outcomes) fs::remove(out / o.name / "checkpoint.json");
   fs::remove(out / "compare.json");
-  spdlog::info("comparison of {} policies in {} (comparison.csv, comparison.md)", outcomes.size(), out.string());
+  spdlog::info("comparison of {} policies in {} (comparison.md, comparison.csv, comparison.json, runs.csv)",
+               outcomes.size(), out.string());
+}
+
+// What compare was asked besides its policies: the window and confidence of its tables, and how many
+// runs it makes: a fixed number, in rounds until a precision (--precision), or as Kim and Nelson's
+// procedure decides (--select-best). Recorded in compare.json, so that a resume finishes the same study.
+struct StudyDesign {
+  std::size_t from_step = 0;
+  double confidence = 0.95;
+  std::vector<std::string> metrics;        // named by --metrics (runs-needed, --precision)
+  std::optional<Precision> precision;      // --precision
+  std::size_t max_runs = 0;                // --precision, --select-best
+  bool select_best = false;
+  std::string metric = kRankingMetric;     // --select-best's
+  bool larger_is_better = false;
+  double delta = 0.0;
+  std::size_t first_runs = 0;
+
+  nlohmann::json to_json() const {
+    nlohmann::json j = {{"from_step", from_step}, {"confidence", confidence}, {"metrics", metrics},
+                        {"max_runs", max_runs},   {"select_best", select_best}, {"metric", metric},
+                        {"larger_is_better", larger_is_better}, {"delta", delta}, {"first_runs", first_runs}};
+    j["precision"] = precision ? nlohmann::json{{"value", precision->value}, {"relative", precision->relative}}
+                               : nlohmann::json();
+    return j;
+  }
+  static StudyDesign from_json(const nlohmann::json& j, const fs::path& file) {
+    StudyDesign d;
+    d.from_step = checkpoint_count(j, "from_step", kSteps, file);
+    d.confidence = checkpoint_value<double>(j, "confidence", "a number", file);
+    d.metrics = checkpoint_value<std::vector<std::string>>(j, "metrics", "a list of metric names", file);
+    d.max_runs = checkpoint_count(j, "max_runs", {0, kRuns.max, "runs"}, file);
+    d.select_best = checkpoint_value<bool>(j, "select_best", "true or false", file);
+    d.metric = checkpoint_value<std::string>(j, "metric", "a metric name", file);
+    d.larger_is_better = checkpoint_value<bool>(j, "larger_is_better", "true or false", file);
+    d.delta = checkpoint_value<double>(j, "delta", "a number", file);
+    d.first_runs = checkpoint_count(j, "first_runs", {0, kRuns.max, "runs"}, file);
+    const auto p = j.value("precision", nlohmann::json());
+    if (!p.is_null())
+      d.precision = Precision{checkpoint_value<double>(p, "value", "a number", file),
+                              checkpoint_value<bool>(p, "relative", "true or false", file)};
+    return d;
+  }
+};
+
+std::size_t whole_batches(std::size_t runs, std::size_t per_batch) { return (runs + per_batch - 1) / per_batch * per_batch; }
+
+// A metric named on the command line, as the comparison knows it (exit 2 naming the option otherwise).
+std::string known_metric(const Observations& o, const std::string& option, const std::string& name) {
+  if (o.find(name)) return name;
+  if (o.find("metric." + name)) return "metric." + name;
+  std::vector<std::string> names;
+  for (const auto& m : o.metrics)
+    if (m.rfind("choices.", 0) != 0) names.push_back(m);
+  bad_argument(option, fmt::format("no metric '{}'; expected one of {}", name, fmt::join(names, ", ")));
+}
+
+// The policies' outcomes after their first round (run, or resumed from their checkpoints), taken on as
+// the design asks: in rounds to a precision, or by Kim and Nelson's procedure. Each step is a pure
+// function of the runs so far, so a resumed study decides exactly as an uninterrupted one.
+std::vector<PolicyOutcome> carry_on(const scenario::Scenario& s, const fs::path& out, const StudyDesign& d,
+                                    std::vector<PolicyOutcome> outcomes, bool quiet, ComparisonSettings& settings) {
+  const std::size_t per_batch = runs_per_batch(s);
+  const auto extend = [&](std::size_t p, std::size_t runs) {
+    if (outcomes[p].stats.runs() >= runs) return;
+    Outcome o = resume_experiment(out / outcomes[p].name, quiet, runs);
+    outcomes[p].stats = std::move(o.stats);
+  };
+  const auto observed = [&] {
+    std::vector<Observations> obs;
+    for (const auto& o : outcomes) obs.push_back(observations(s, o));
+    return obs;
+  };
+  if (d.precision) {
+    std::vector<std::string> metrics;
+    for (const auto& m : d.metrics.empty() ? std::vector<std::string>{kRankingMetric} : d.metrics)
+      metrics.push_back(known_metric(observations(s, outcomes.front()), "--metrics", m));
+    for (;;) {
+      // A round interrupted half-way left some policies ahead: the others catch up first.
+      std::size_t runs = 0;
+      for (const auto& o : outcomes) runs = std::max(runs, o.stats.runs());
+      for (std::size_t p = 0; p < outcomes.size(); ++p) extend(p, runs);
+      const PrecisionCheck check = check_precision(observed(), metrics, *d.precision, d.confidence);
+      settings.goal = PrecisionGoal{*d.precision, metrics, d.max_runs, check.met};
+      if (check.met || runs >= d.max_runs) break;
+      const std::size_t next = std::min(d.max_runs, whole_batches(std::max(check.runs_needed, runs + 1), per_batch));
+      spdlog::info("--precision {}: {} runs are not enough; about {} needed, running to {}", d.precision->text(), runs,
+                   check.runs_needed == std::numeric_limits<std::size_t>::max() ? std::string("unboundedly many")
+                                                                                : fmt::format("{}", check.runs_needed),
+                   next);
+      for (std::size_t p = 0; p < outcomes.size(); ++p) extend(p, next);
+    }
+  }
+  if (d.select_best) {
+    const std::string metric = known_metric(observations(s, outcomes.front()), "--metric", d.metric);
+    stats::KimNelson kn(outcomes.size(), d.first_runs, d.confidence, d.delta, !d.larger_is_better);
+    std::vector<double> values(outcomes.size(), 0.0);
+    std::vector<Observations> obs = observed();
+    bool truncated = false;
+    for (std::size_t r = 0; !kn.done(); ++r) {
+      if (r == d.max_runs) {
+        truncated = true;
+        break;
+      }
+      bool extended = false;
+      for (std::size_t p = 0; p < outcomes.size(); ++p)
+        if (kn.in_contention(p) && outcomes[p].stats.runs() <= r) {
+          extend(p, std::min(d.max_runs, whole_batches(std::max(r + 1, d.first_runs), per_batch)));
+          extended = true;
+        }
+      if (extended) obs = observed();
+      for (std::size_t p = 0; p < outcomes.size(); ++p)
+        values[p] = kn.in_contention(p) ? (*obs[p].find(metric))[r] : 0.0;
+      kn.add(values);
+    }
+    Selection sel;
+    sel.metric = metric;
+    sel.smallest = !d.larger_is_better;
+    sel.delta = d.delta;
+    sel.first_runs = d.first_runs;
+    sel.steps = outcomes.front().stats.steps();
+    for (std::size_t p = 0; p < outcomes.size(); ++p) {
+      sel.eliminated_at.push_back(kn.eliminated_at(p));
+      sel.runs_used.push_back(kn.eliminated_at(p).value_or(kn.observations()));
+      sel.runs_made += outcomes[p].stats.runs();
+    }
+    std::size_t best = 0;
+    if (kn.done()) {
+      best = kn.selected();
+    } else {  // --max-runs cut it short: the best mean among those left, without the guarantee
+      std::optional<double> best_mean;
+      for (std::size_t p = 0; p < outcomes.size(); ++p) {
+        if (!kn.in_contention(p)) continue;
+        const auto x = std::span(*obs[p].find(metric)).first(kn.observations());
+        const double m = stats::mean_std(x).mean * (d.larger_is_better ? -1.0 : 1.0);
+        if (!best_mean || m < *best_mean) best = p, best_mean = m;
+      }
+    }
+    sel.selected = outcomes[best].name;
+    sel.truncated = truncated;
+    sel.runs_spent = kn.total_observations();
+    sel.fixed_design_runs = stats::fixed_design_runs(kn);
+    settings.selection = sel;
+  }
+  return outcomes;
+}
+
+// The comparison of a study's outcomes, as its design asks.
+ComparisonSettings comparison_settings(const StudyDesign& d) {
+  ComparisonSettings c;
+  c.from_step = d.from_step;
+  c.confidence = d.confidence;
+  if (d.precision) c.precision = *d.precision;
+  c.headline = d.metrics;
+  return c;
 }
 
 // `compare --resume DIR`: every policy continues from its checkpoint (a finished one returns at once,
-// one not begun starts), then the comparison is written, as by an uninterrupted compare.
+// one not begun starts), the study goes on as its design asks, then the comparison is written, as by an
+// uninterrupted compare.
 int finish_comparison(const fs::path& out, bool quiet) {
   const fs::path file = out / "compare.json";
   std::ifstream in(file);
   const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
-  if (!in || j.is_discarded() || !j.contains("scenario_text") || !j.contains("policies"))
+  if (!in || j.is_discarded() || !j.contains("scenario_text") || !j.contains("policies") || !j.contains("design"))
     throw InputError({Problem{file.string(), 0, 0, "", "no interrupted comparison to resume (not written by compare?)"}});
   const auto path = checkpoint_value<std::string>(j, "scenario_path", "a path", file);
   const scenario::Scenario s =
       scenario::parse_scenario(checkpoint_value<std::string>(j, "scenario_text", "a scenario's text", file), path);
   const auto policies = checkpoint_value<std::vector<std::string>>(j, "policies", "a list of policy names", file);
-  const auto from_step = checkpoint_count(j, "from_step", kSteps, file);
+  const StudyDesign design = StudyDesign::from_json(j.at("design"), file);
   std::vector<PolicyOutcome> outcomes;
   for (const auto& p : policies) {
     Outcome o = resume_experiment(out / p, quiet);
     outcomes.push_back({p, std::move(o.layout), std::move(o.stats)});
   }
-  if (writes_outputs()) write_comparison(out, s, outcomes, from_step);
+  ComparisonSettings settings = comparison_settings(design);
+  outcomes = carry_on(s, out, design, std::move(outcomes), quiet, settings);
+  if (writes_outputs()) write_comparison(out, s, outcomes, settings);
   return 0;
+}
+
+// The design a compare's options ask for (exit 2 for options that contradict).
+StudyDesign study_design(const RunArgs& args, const CompareArgs& c, const scenario::Scenario& s, RunSettings& settings) {
+  StudyDesign d;
+  d.from_step = args.from_step.value_or(settings.steps / 2);
+  d.confidence = c.confidence;
+  d.metrics = c.metrics;
+  const std::size_t per_batch = runs_per_batch(s);
+  if (on_mpi() && (c.precision || c.select_best))
+    bad_argument(c.precision ? "--precision" : "--select-best",
+                 "the sequential designs run on threads or worker processes, not MPI ranks (run a fixed --runs there)");
+  if (c.precision && c.select_best) bad_argument("--precision", "expected either --precision or --select-best, not both");
+  if (c.max_runs && !c.precision && !c.select_best)
+    bad_argument("--max-runs", "expected --precision or --select-best (a fixed compare runs --runs)");
+  d.max_runs = c.max_runs.value_or(kDefaultMaxRuns);
+  if (c.precision) {
+    d.precision = parse_precision(*c.precision);
+    // Rounds come in whole batches, so that run r's batch is the same whatever the rounds.
+    settings.runs = whole_batches(args.runs.value_or(kDefaultFirstRuns), per_batch);
+    if (settings.runs < 2) settings.runs = whole_batches(2, per_batch);
+    if (settings.runs > d.max_runs) bad_argument("--max-runs", fmt::format("expected at least the first round's {} runs", settings.runs));
+  }
+  if (c.select_best) {
+    if (args.runs) bad_argument("--runs", "expected no --runs with --select-best (the procedure decides; --first-runs is its first stage)");
+    if (!c.delta) bad_argument("--delta", "--select-best needs the indifference zone: the smallest difference worth detecting, in the metric's unit");
+    d.select_best = true;
+    d.metric = c.metric;
+    d.larger_is_better = c.larger_is_better;
+    d.delta = *c.delta;
+    d.first_runs = c.first_runs;
+    settings.runs = std::min(d.max_runs, whole_batches(c.first_runs, per_batch));
+    if (c.first_runs > d.max_runs) bad_argument("--max-runs", fmt::format("expected at least --first-runs ({})", c.first_runs));
+  } else if (c.delta || c.metric != kRankingMetric || c.larger_is_better || c.first_runs_given) {
+    bad_argument("--delta", "--delta, --metric, --larger-is-better and --first-runs go with --select-best");
+  }
+  return d;
 }
 
 // The same demand and random numbers under each policy (common random numbers: run r of every policy
 // draws from make_rng(seed, r), and every decision consumes the same draws whatever its outcome).
 // Every policy is planned (a checkpoint with nothing finished) before the first runs, so that an
 // interrupted comparison resumes with `compare --resume DIR`.
-int command_compare(const RunArgs& args) {
+int command_compare(const RunArgs& args, const CompareArgs& c) {
   if (args.resume) {
     refuse_with_resume(args);
     return finish_comparison(*args.resume, args.quiet);
@@ -219,11 +456,13 @@ int command_compare(const RunArgs& args) {
     s.feedback_loop(name);  // throws InputError for a policy the scenario does not have
     if (std::find(policies.begin(), policies.end(), name) == policies.end()) policies.push_back(name);
   }
+  if (c.select_best && policies.size() < 2) bad_argument("--select-best", "expected at least two policies to choose from");
   RunSettings settings = settings_for(s, args, s.ensemble.runs);
   if (args.from_step && *args.from_step >= settings.steps)
     bad_argument("--from-step", fmt::format("expected a step before the last ({}), found {}", settings.steps - 1,
                                             *args.from_step));
-  const std::size_t from = args.from_step.value_or(settings.steps / 2);
+  const StudyDesign design = study_design(args, c, s, settings);
+  settings.window_from = design.from_step;
   const fs::path out(args.out);
   if (writes_outputs()) claim_output_directory(out, args.overwrite, args.scenario);
   settings.keep_checkpoint = true;
@@ -231,19 +470,21 @@ int command_compare(const RunArgs& args) {
   if (writes_outputs()) {
     for (const auto& name : policies) plan_experiment(s, args.scenario, settings, out / name, name);
     io::write_atomically(out / "compare.json",
-                     nlohmann::json{{"scenario_path", fs::absolute(args.scenario).lexically_normal().string()},
-                                    {"scenario_text", s.source},
-                                    {"policies", policies},
-                                    {"from_step", from}}
-                             .dump(2) +
-                         "\n");
+                         nlohmann::json{{"scenario_path", fs::absolute(args.scenario).lexically_normal().string()},
+                                        {"scenario_text", s.source},
+                                        {"policies", policies},
+                                        {"design", design.to_json()}}
+                                 .dump(2) +
+                             "\n");
   }
   std::vector<PolicyOutcome> outcomes;
   for (const auto& name : policies) {
     Outcome o = run_experiment(s, args.scenario, settings, out / name, name);
     outcomes.push_back({name, std::move(o.layout), std::move(o.stats)});
   }
-  if (writes_outputs()) write_comparison(out, s, outcomes, from);
+  ComparisonSettings comparison = comparison_settings(design);
+  outcomes = carry_on(s, out, design, std::move(outcomes), args.quiet, comparison);
+  if (writes_outputs()) write_comparison(out, s, outcomes, comparison);
   return 0;
 }
 
@@ -398,6 +639,37 @@ int run_cli(int argc, char** argv) {
       ->delimiter(',');
   compare->add_option("--from-step", cmp.from_step, "First step of the window the tables summarise (default: the "
                                                     "second half)");
+  CompareArgs cmp_stats;
+  compare->add_option("--confidence", cmp_stats.confidence, "Confidence of every interval, and of --select-best's "
+                                                            "guarantee")
+      ->capture_default_str()
+      ->check(CLI::Range(0.5, 0.9999));
+  compare->add_option("--precision", cmp_stats.precision,
+                      "Run in rounds until every named interval (each policy's mean, and its difference against none) "
+                      "has this half-width: 5% (of the mean; against none, of none's mean) or 0.5 (in the metric's "
+                      "unit); --runs is the first round (default 10)");
+  compare->add_option("--metrics", cmp_stats.metrics, "Metrics --precision applies to and comparison.md states runs "
+                                                      "needed for (default: rms_error, the ranking metric; e.g. "
+                                                      "cbd_vehicle_km,to_city)")
+      ->delimiter(',');
+  compare->add_option("--max-runs", cmp_stats.max_runs, "--precision or --select-best: the most runs of a policy "
+                                                        "(default 200); reaching it is said")
+      ->check(count_check(kRuns));
+  compare->add_flag("--select-best", cmp_stats.select_best,
+                    "Pick the best policy by Kim and Nelson's fully sequential procedure: runs one more of each "
+                    "policy still in contention until one is left; best, or within --delta of the best, with "
+                    "probability >= --confidence");
+  compare->add_option("--delta", cmp_stats.delta, "--select-best's indifference zone: the smallest difference worth "
+                                                  "telling, in the metric's unit")
+      ->check(positive_check(1e12));
+  compare->add_option("--metric", cmp_stats.metric, "--select-best's metric (default rms_error, the ranking metric; "
+                                                    "smaller is better)");
+  compare->add_flag("--larger-is-better", cmp_stats.larger_is_better, "--select-best: the largest mean is best "
+                                                                      "(e.g. cbd_mean_speed_kmh)");
+  compare->add_option("--first-runs", cmp_stats.first_runs, "--select-best's first stage: runs of every policy "
+                                                            "before any is dropped (at least 2)")
+      ->capture_default_str()
+      ->check(count_check({2, kRuns.max, "runs"}));
 
   ProbabilityArgs prob;
   CLI::App* probabilities = app.add_subcommand(
@@ -434,7 +706,10 @@ int run_cli(int argc, char** argv) {
   }
   if (*ensemble) return command_ensemble(ens, false);
   if (*run_cmd) return command_ensemble(run, true);
-  if (*compare) return command_compare(cmp);
+  if (*compare) {
+    cmp_stats.first_runs_given = compare->count("--first-runs") > 0;
+    return command_compare(cmp, cmp_stats);
+  }
   if (*diagnose) return command_diagnose(diagnose_args);
   if (*network) return command_network(network->remaining());
   return command_probabilities(prob);

@@ -20,6 +20,7 @@
 #include <chrono>
 #include <fstream>
 #include <memory>
+#include <stdexcept>
 
 
 namespace ergopark::app {
@@ -37,8 +38,6 @@ loop::SignalLayout layout_of(const scenario::Scenario& s) {
   return s.signal_layout(s.plant_metrics());
 }
 
-// A SUMO run is long: one run per batch, so a stop loses at most the runs in progress.
-std::size_t runs_per_batch(const scenario::Scenario& s) { return s.sumo ? 1 : loop::kRunsPerBatch; }
 
 loop::PlantFactory plant_factory(const scenario::Scenario& s, const RunSettings& settings, const fs::path& out) {
   if (!s.sumo) return [&s] { return std::make_unique<abstract::AbstractPlant>(s.classes, std::nullopt, s.events.classes); };
@@ -130,7 +129,7 @@ Outcome run_from(const scenario::Scenario& s, const std::string& scenario_path, 
     if (settings.keep_checkpoint)
       write_checkpoint(scenario_path, s, policy, settings, inputs, result.batches_merged, result.stats, out);
     else fs::remove(out / "checkpoint.json");
-    spdlog::info("{} runs in {:.3f} s; results in {} (stats.csv, summary.json{}{})", settings.runs, wall_s,
+    spdlog::info("{} runs in {:.3f} s; results in {} (stats.csv, runs.csv, summary.json{}{})", settings.runs, wall_s,
                  out.string(), settings.trace ? ", trace.csv" : "", settings.sumo_outputs && s.sumo ? ", sumo/" : "");
     return Outcome{layout, std::move(result.stats)};
   }
@@ -145,6 +144,8 @@ Outcome run_from(const scenario::Scenario& s, const std::string& scenario_path, 
 }
 
 }  // namespace
+
+std::size_t runs_per_batch(const scenario::Scenario& s) { return s.sumo ? 1 : loop::kRunsPerBatch; }
 
 void plan_experiment(const scenario::Scenario& s, const std::string& scenario_path, const RunSettings& settings,
                      const fs::path& out, const std::string& policy) {
@@ -165,7 +166,7 @@ Outcome run_experiment(const scenario::Scenario& s, const std::string& scenario_
 
 
 
-Outcome resume_experiment(const fs::path& out, bool quiet) {
+Outcome resume_experiment(const fs::path& out, bool quiet, std::optional<std::size_t> runs) {
   const fs::path file = out / "checkpoint.json";
   std::ifstream in(file);
   if (!in)
@@ -188,6 +189,7 @@ Outcome resume_experiment(const fs::path& out, bool quiet) {
   settings.seed = checkpoint_count(j, "seed", kSeed, file);
   settings.threads = checkpoint_count(j, "threads", kThreads, file);
   settings.workers = checkpoint_count(j, "workers", kWorkers, file);
+  settings.window_from = checkpoint_count(j, "window_from", {0, settings.steps - 1, "steps"}, file);
   settings.sumo_outputs = checkpoint_value<bool>(j, "sumo_outputs", "true or false", file);
   settings.trace = checkpoint_value<bool>(j, "trace", "true or false", file);
   settings.sumo_options = checkpoint_value<std::vector<std::string>>(j, "sumo_options", "a list of words", file);
@@ -210,12 +212,19 @@ Outcome resume_experiment(const fs::path& out, bool quiet) {
   shape.runs = settings.runs;
   shape.runs_per_batch = runs_per_batch(s);
   const auto batches = checkpoint_count(j, "batches_merged", {0, shape.batches(), "batches"}, file);
+  if (runs && *runs != settings.runs) {
+    // More runs: the batches so far must be whole, or run numbers would shift.
+    if (*runs < settings.runs || batches != shape.batches() || settings.runs % shape.runs_per_batch != 0)
+      throw std::logic_error("extending " + out.string() + ": its runs so far are not whole batches, or more than asked");
+    settings.runs = *runs;
+  }
   std::optional<loop::StepStatistics> stats;
   const std::size_t signals = layout_of(s).size();
   if (batches > 0)
     stats = loop::deserialise(settings.steps, signals,
                               checkpoint_value<std::vector<double>>(j, "statistics", "a list of numbers", file));
-  spdlog::info("resuming {} after {} finished batches", out.string(), batches);
+  if (runs && *runs != shape.runs) spdlog::info("{}: {} runs more, to {}", out.string(), *runs - shape.runs, *runs);
+  else spdlog::info("resuming {} after {} finished batches", out.string(), batches);
   const auto policy = checkpoint_value<std::string>(j, "policy", "a policy name", file);
   s.feedback_loop(policy);  // a policy the scenario does not have is the checkpoint's fault
   return run_from(s, path, settings, out, policy, std::move(stats), batches);

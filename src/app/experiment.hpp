@@ -46,6 +46,13 @@ void plan_experiment(const scenario::Scenario& s, const std::string& scenario_pa
                      const std::filesystem::path& out, const std::string& policy);
 
 // Continues the stopped experiment in DIR (its checkpoint.json names the scenario, policy and settings).
-Outcome resume_experiment(const std::filesystem::path& out, bool quiet);
+// With runs, a finished experiment that kept its checkpoint goes on to that many runs in all: run r keeps
+// its seed and the batches their composition, so the result is that of an experiment of `runs` runs
+// (compare's rounds); its runs so far must fill whole batches (runs_per_batch).
+Outcome resume_experiment(const std::filesystem::path& out, bool quiet, std::optional<std::size_t> runs = std::nullopt);
+
+// Runs in a batch for this scenario: one for SUMO (a stop loses at most the runs in progress), else
+// loop::kRunsPerBatch. Rounds of compare come in whole batches.
+std::size_t runs_per_batch(const scenario::Scenario& s);
 
 }  // namespace ergopark::app

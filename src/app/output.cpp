@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <iterator>
+#include <stdexcept>
 #include <string>
 
 namespace ergopark::app {
@@ -40,6 +41,22 @@ void write_stats_csv(const std::filesystem::path& path, const loop::SignalLayout
   io::AtomicFile file(path);
   format_stats_csv(layout, stats, [&file](std::string_view piece) { file.write(piece); });
   file.commit();
+}
+
+std::string runs_csv(const std::vector<std::string>& columns, std::span<const RunRows> policies) {
+  fmt::memory_buffer csv;
+  fmt::format_to(std::back_inserter(csv), FMT_COMPILE("policy,run,signal,value\n"));
+  for (const RunRows& p : policies) {
+    if (p.stats->runs() > 0 && p.stats->run_columns() != columns.size())
+      throw std::logic_error("runs.csv: the runs' rows do not have the window's columns");
+    for (std::size_t i = 0; i < p.stats->runs(); ++i) {
+      const std::span<const double> row = p.stats->run_means(i);
+      for (std::size_t c = 0; c < columns.size(); ++c)
+        fmt::format_to(std::back_inserter(csv), FMT_COMPILE("{},{},{},{}\n"), p.policy, p.stats->first_run() + i,
+                       columns[c], row[c]);
+    }
+  }
+  return fmt::to_string(csv);
 }
 
 std::vector<SignalSummary> summarise(const loop::SignalLayout& layout, const loop::StepStatistics& stats,

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <functional>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -20,6 +21,14 @@ void format_stats_csv(const loop::SignalLayout& layout, const loop::StepStatisti
 std::string stats_csv(const loop::SignalLayout& layout, const loop::StepStatistics& stats);
 void write_stats_csv(const std::filesystem::path& path, const loop::SignalLayout& layout,
                      const loop::StepStatistics& stats);
+
+// Long form: policy,run,signal,value, each run's means over the window (columns: loop::RunWindow's),
+// every number exact (shortest round trip), so that any interval can be recomputed from it.
+struct RunRows {
+  std::string policy;
+  const loop::StepStatistics* stats;
+};
+std::string runs_csv(const std::vector<std::string>& columns, std::span<const RunRows> policies);
 
 // Per signal: mean over runs and steps K/2..K-1 (or from_step..K-1) of the per-step means, and the
 // per-step standard deviation across runs averaged over the same steps.

@@ -2,6 +2,7 @@
 
 #include "app/output.hpp"
 #include "io/atomic_write.hpp"
+#include "loop/run_window.hpp"
 
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
@@ -34,10 +35,15 @@ void Trace::add(std::size_t k, std::span<const double> row) {
   io::write_atomically(file_, std::string_view(text_.data(), text_.size()));
 }
 
+std::vector<std::string> run_columns(const scenario::Scenario& s, const loop::SignalLayout& layout) {
+  return loop::RunWindow::columns(s.feedback_loop(), layout);
+}
+
 void write_results(const scenario::Scenario& s, const std::string& scenario_path, const std::string& policy,
                    const RunSettings& settings, const fs::path& out, const loop::SignalLayout& layout,
                    const loop::EnsembleResult& result, double wall_s) {
   write_stats_csv(out / "stats.csv", layout, result.stats);
+  io::write_atomically(out / "runs.csv", runs_csv(run_columns(s, layout), {{RunRows{policy, &result.stats}}}));
   // Each location's reference as [[step, value], ...], one pair per change (events, profiles).
   nlohmann::json references = nlohmann::json::object();
   const loop::FeedbackLoop loop = s.feedback_loop();
@@ -53,7 +59,7 @@ void write_results(const scenario::Scenario& s, const std::string& scenario_path
     add(s.suburbs[j].name, [&](std::size_t k) { return loop.references_at(k)[j]; });
   if (s.city_control.reference) add(s.city, [&](std::size_t k) { return loop.city_reference_at(k); });
   nlohmann::json signals = nlohmann::json::object();
-  for (const SignalSummary& e : summarise(layout, result.stats)) signals[e.name] = {{"mean", e.mean}, {"std", e.std}};
+  for (const SignalSummary& e : summarise(layout, result.stats, settings.window_from)) signals[e.name] = {{"mean", e.mean}, {"std", e.std}};
   const nlohmann::json summary = {{"scenario", {{"name", s.name}, {"path", scenario_path}, {"text", s.source}}},
                                   {"plant", s.sumo ? "sumo" : "abstract"},
                                   {"policy", policy},
@@ -63,7 +69,7 @@ void write_results(const scenario::Scenario& s, const std::string& scenario_path
                                   {"runs", result.runs_merged},
                                   {"runs_requested", settings.runs},
                                   {"steps", settings.steps},
-                                  {"summary_steps", {settings.steps / 2, settings.steps - 1}},
+                                  {"summary_steps", {settings.window_from, settings.steps - 1}},
                                   {"references", references},
                                   {"signals", signals},
                                   {"versions", versions()},

@@ -1,6 +1,7 @@
 #include "loop/ensemble.hpp"
 
 #include "loop/interrupt.hpp"
+#include "loop/run_window.hpp"
 #include "loop/worker_processes.hpp"
 
 #include <algorithm>
@@ -17,8 +18,10 @@ void run_batch(const FeedbackLoop& loop, Plant& plant, const SignalLayout& layou
                std::size_t b, StepStatistics& batch, const std::function<void(std::size_t)>& finished_steps) {
   if (!batch.ensure_shape(options.steps, layout.size())) batch.clear();
   std::size_t run = b * options.runs_per_batch;
+  RunWindow window(loop, layout, options.window_from, options.steps);
   const auto sink = [&](std::size_t k, std::span<const double> row) {
     batch.add(k, row);
+    window.add(k, row);
     if (options.on_row) options.on_row(run, k, row);
     if (options.progress_every_step) finished_steps(1);
     else if (k + 1 == options.steps) finished_steps(options.steps);
@@ -27,6 +30,7 @@ void run_batch(const FeedbackLoop& loop, Plant& plant, const SignalLayout& layou
   for (; run < end; ++run) {
     random::Rng rng = random::make_rng(options.seed, run);
     loop.simulate(run, options.steps, plant, rng, layout, sink);
+    batch.add_run(run, window.finish());
   }
 }
 
@@ -84,6 +88,7 @@ namespace {
 void check(const EnsembleOptions& options, const SignalLayout& layout) {
   if (options.threads == 0) throw std::invalid_argument("ensemble: threads must be at least 1");
   if (options.runs_per_batch == 0) throw std::invalid_argument("ensemble: runs_per_batch must be at least 1");
+  if (options.window_from >= options.steps) throw std::invalid_argument("ensemble: the window must start before the last step");
   if (options.resume && (options.resume->steps() != options.steps || options.resume->signals() != layout.size() ||
                          options.resume_batches > options.batches()))
     throw std::invalid_argument("ensemble: the resumed statistics do not fit this ensemble");

@@ -33,6 +33,8 @@ struct EnsembleShape {
   std::uint64_t seed = 0;
   std::size_t threads = 1;  // in-process threads, each with its own plant
   std::size_t workers = 0;  // > 0: forked worker processes instead of threads (for libsumo)
+  // Each run's means are taken over steps [window_from, steps) (RunWindow): the rows comparisons use.
+  std::size_t window_from = 0;
 };
 
 struct EnsembleOptions : EnsembleShape {
@@ -65,8 +67,9 @@ struct EnsembleResult {
 };
 
 // The runs of batch b, in order, with one plant, into batch (cleared first, or made if it is not a table
-// of steps x signals: one table reused from batch to batch, made by its thread); finished_steps(n) hears
-// of n more steps done (every step if options.progress_every_step, else every run).
+// of steps x signals: one table reused from batch to batch, made by its thread), each run's window means
+// (RunWindow) as its row; finished_steps(n) hears of n more steps done (every step if
+// options.progress_every_step, else every run).
 void run_batch(const FeedbackLoop& loop, Plant& plant, const SignalLayout& layout, const EnsembleOptions& options,
                std::size_t b, StepStatistics& batch, const std::function<void(std::size_t)>& finished_steps);
 

@@ -19,6 +19,9 @@ void StepStatistics::clear() {
   std::fill(m2_.begin(), m2_.end(), 0.0);
   std::fill(min_.begin(), min_.end(), std::numeric_limits<double>::infinity());
   std::fill(max_.begin(), max_.end(), -std::numeric_limits<double>::infinity());
+  first_run_ = 0;
+  run_columns_ = 0;
+  run_means_.clear();
 }
 
 bool StepStatistics::ensure_shape(std::size_t steps, std::size_t signals) {
@@ -44,9 +47,29 @@ void StepStatistics::add(std::size_t step, std::span<const double> row) {
   }
 }
 
+void StepStatistics::add_run(std::size_t run, std::span<const double> means) {
+  if (means.empty()) throw std::invalid_argument("step statistics: a run's row of means is empty");
+  if (runs() == 0) {
+    first_run_ = run;
+    run_columns_ = means.size();
+  } else if (run != first_run_ + runs() || means.size() != run_columns_) {
+    throw std::invalid_argument("step statistics: runs' rows out of order or of different lengths");
+  }
+  run_means_.insert(run_means_.end(), means.begin(), means.end());
+}
+
 void StepStatistics::merge(const StepStatistics& other) {
   if (other.steps_ != steps_ || other.signals_ != signals_)
     throw std::invalid_argument("step statistics: merging tables of different shapes");
+  // The runs' rows first: a table whose rows do not follow on is refused before anything is changed.
+  if (other.runs() > 0 && runs() > 0 &&
+      (other.first_run_ != first_run_ + runs() || other.run_columns_ != run_columns_))
+    throw std::invalid_argument("step statistics: merging runs that do not follow on");
+  if (other.runs() > 0 && runs() == 0) {
+    first_run_ = other.first_run_;
+    run_columns_ = other.run_columns_;
+  }
+  run_means_.insert(run_means_.end(), other.run_means_.begin(), other.run_means_.end());
   for (std::size_t k = 0; k < steps_; ++k) {
     const std::size_t nb = other.count_[k];
     if (nb == 0) continue;
@@ -73,18 +96,30 @@ double StepStatistics::stddev(std::size_t step, std::size_t signal) const {
 }
 
 StepStatistics::Raw StepStatistics::raw() const {
-  return Raw{std::vector<double>(count_.begin(), count_.end()), mean_, m2_, min_, max_};
+  return Raw{std::vector<double>(count_.begin(), count_.end()), mean_, m2_, min_, max_, run_means_};
 }
 
 void StepStatistics::write_flat(std::span<double> out) const {
-  if (out.size() != flat_size(steps_, signals_)) throw std::invalid_argument("step statistics: flat array of the wrong size");
+  if (out.size() != flat_size()) throw std::invalid_argument("step statistics: flat array of the wrong size");
   std::transform(count_.begin(), count_.end(), out.begin(), [](std::size_t n) { return static_cast<double>(n); });
   double* at = out.data() + steps_;
   for (const auto* part : {&mean_, &m2_, &min_, &max_}) at = std::copy(part->begin(), part->end(), at);
+  *at++ = static_cast<double>(first_run_);
+  *at++ = static_cast<double>(runs());
+  *at++ = static_cast<double>(run_columns_);
+  std::copy(run_means_.begin(), run_means_.end(), at);
 }
 
 void StepStatistics::read_flat(std::span<const double> in) {
-  if (in.size() != flat_size(steps_, signals_)) throw std::invalid_argument("step statistics: flat array of the wrong size");
+  const std::size_t fixed = flat_size(steps_, signals_, 0, 0);
+  const auto whole = [](double x) { return x >= 0.0 && x < 9.0e15 && x == std::floor(x); };
+  if (in.size() < fixed || !whole(in[fixed - 3]) || !whole(in[fixed - 2]) || !whole(in[fixed - 1]))
+    throw std::invalid_argument("step statistics: flat array of the wrong size");
+  const auto runs = static_cast<std::size_t>(in[fixed - 2]);
+  const auto columns = static_cast<std::size_t>(in[fixed - 1]);
+  if ((runs > 0 && columns == 0) || (columns > 0 && runs > (in.size() - fixed) / columns) ||
+      in.size() != flat_size(steps_, signals_, columns, runs))
+    throw std::invalid_argument("step statistics: flat array of the wrong size");
   std::transform(in.begin(), in.begin() + static_cast<std::ptrdiff_t>(steps_), count_.begin(),
                  [](double n) { return static_cast<std::size_t>(n); });
   const double* at = in.data() + steps_;
@@ -92,10 +127,13 @@ void StepStatistics::read_flat(std::span<const double> in) {
     std::copy(at, at + part->size(), part->begin());
     at += part->size();
   }
+  first_run_ = static_cast<std::size_t>(in[fixed - 3]);
+  run_columns_ = runs == 0 ? 0 : columns;
+  run_means_.assign(in.begin() + static_cast<std::ptrdiff_t>(fixed), in.end());
 }
 
 std::vector<double> serialise(const StepStatistics& stats) {
-  std::vector<double> data(StepStatistics::flat_size(stats.steps(), stats.signals()));
+  std::vector<double> data(stats.flat_size());
   stats.write_flat(data);
   return data;
 }

@@ -57,10 +57,11 @@ void send(int fd, Message type, std::uint64_t value, const void* payload = nullp
   try {
     const std::unique_ptr<Plant> plant = make_plant();
     StepStatistics stats;  // made by run_batch
-    std::vector<double> data(StepStatistics::flat_size(options.steps, layout.size()));
+    std::vector<double> data;
     std::uint64_t b = 0;
     while (read_all(orders, &b, sizeof b)) {
       run_batch(loop, *plant, layout, options, b, stats, [fd](std::size_t n) { send(fd, Message::steps, n); });
+      data.resize(stats.flat_size());  // the last batch may hold fewer runs
       stats.write_flat(data);
       send(fd, Message::batch, b, data.data(), data.size() * sizeof(double));
     }

@@ -1,6 +1,7 @@
 #include "mpi/mpi_ensemble.hpp"
 
 #include "loop/interrupt.hpp"
+#include "loop/run_window.hpp"
 
 #include <mpi.h>
 
@@ -145,7 +146,7 @@ loop::EnsembleResult run_assigned(const loop::FeedbackLoop& loop, loop::Plant& p
       write_stop(why, std::span(buffer).subspan(1));
     } else {
       buffer[1] = kOk;
-      stats.write_flat(std::span(buffer).subspan(2));
+      stats.write_flat(std::span(buffer).subspan(2, stats.flat_size()));
       ++answers_due;
     }
     MPI_Isend(buffer.data(), static_cast<int>(message), MPI_DOUBLE, 0, kResultTag, MPI_COMM_WORLD, &sending[n++ % 2]);
@@ -165,11 +166,11 @@ loop::EnsembleResult run_assigned(const loop::FeedbackLoop& loop, loop::Plant& p
 class Dispatcher {
  public:
   Dispatcher(MpiSession& session, const loop::EnsembleOptions& options, const loop::SignalLayout& layout,
-             std::size_t message)
+             std::size_t run_columns, std::size_t message)
       : session_(session), options_(options), ranks_(static_cast<std::size_t>(session.size())),
         batches_(options.batches()), window_(4 * ranks_), message_(message), next_(options.resume_batches),
         steps_done_(options.resume_batches * options.runs_per_batch * options.steps),
-        signals_(layout.size()), merge_(loop::OrderedMerge::for_ensemble(options, signals_)),
+        signals_(layout.size()), run_columns_(run_columns), merge_(loop::OrderedMerge::for_ensemble(options, signals_)),
         answers_owed_(ranks_, kHeld), held_(ranks_, 0), stopped_(ranks_, false) {
     // Rank 0 takes the first batch, the others the next ones in rank order (a fixed start, so that a short
     // ensemble shares the same way every time).
@@ -273,7 +274,8 @@ class Dispatcher {
     ++answers_owed_[q];
     if (error_) return;
     received_.ensure_shape(options_.steps, signals_);  // the merge may have kept the last one
-    received_.read_flat(message.subspan(2));
+    received_.read_flat(message.subspan(2, loop::StepStatistics::flat_size(options_.steps, signals_, run_columns_,
+                                                                          runs_in(options_, b))));
     merge_.offer(b, received_);
     changed_.notify_all();
     report(steps_done_ += runs_in(options_, b) * options_.steps);
@@ -287,7 +289,7 @@ class Dispatcher {
   std::size_t next_;  // the first batch not handed out
   std::optional<std::size_t> own_first_;
   std::atomic<std::size_t> steps_done_;
-  const std::size_t signals_;
+  const std::size_t signals_, run_columns_;
   loop::OrderedMerge merge_;
   loop::StepStatistics received_;  // one table reused for every message
   std::vector<std::size_t> answers_owed_, held_;  // per rank: answers it waits for, batches it runs
@@ -300,11 +302,14 @@ class Dispatcher {
 
 loop::EnsembleResult MpiSession::run_ensemble(const loop::FeedbackLoop& loop, const loop::PlantFactory& make_plant,
                                               const loop::SignalLayout& layout, const loop::EnsembleOptions& options) {
-  const std::size_t message = 2 + loop::StepStatistics::flat_size(options.steps, layout.size());
+  // Every message has room for a whole batch's rows; the last batch's may be shorter.
+  const std::size_t run_columns = loop::RunWindow::columns(loop, layout).size();
+  const std::size_t message =
+      2 + loop::StepStatistics::flat_size(options.steps, layout.size(), run_columns, options.runs_per_batch);
   const std::unique_ptr<loop::Plant> plant = make_plant();
   if (rank_ != 0) return run_assigned(loop, *plant, layout, options, message);
 
-  Dispatcher dispatcher(*this, options, layout, message);
+  Dispatcher dispatcher(*this, options, layout, run_columns, message);
   std::thread communication([&] { dispatcher.serve(); });
   loop::StepStatistics stats;  // made by run_batch
   while (const std::optional<std::size_t> b = dispatcher.next_own()) {

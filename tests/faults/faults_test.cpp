@@ -492,13 +492,14 @@ TEST(BadInput, CheckpointWithCountsOutOfRangeIsRefused) {
       {"\"workers\": 0", "workers"}, {"\"workers\": -1", "workers"}, {"\"runs\": 0", "runs"},
       {"\"runs\": 18446744073709551615", "runs"}, {"\"steps\": 1.5", "steps"}, {"\"batches_merged\": 9", "batches_merged"},
       {"\"policy\": null", "policy"}, {"\"scenario_text\": null", "scenario_text"}, {"\"sumo_options\": 3", "sumo_options"},
-      {"\"trace\": \"yes\"", "trace"}, {"\"inputs\": null", "inputs"}, {"\"gui\": 1", "gui"}};
+      {"\"trace\": \"yes\"", "trace"}, {"\"inputs\": null", "inputs"}, {"\"gui\": 1", "gui"},
+      {"\"window_from\": 3", "window_from"}};
   for (const auto& [field, key] : cases) {
     const fs::path dir = fresh("badcheckpoint");
     fs::create_directories(dir);
     nlohmann::json j = {{"scenario_path", test_support::source_path("scenarios/paper.yaml").string()},
                         {"scenario_text", scenario}, {"policy", "controlled"}, {"runs", 2}, {"steps", 3}, {"seed", 1},
-                        {"threads", 1}, {"workers", 1}, {"sumo_outputs", false}, {"trace", false},
+                        {"threads", 1}, {"workers", 1}, {"window_from", 1}, {"sumo_outputs", false}, {"trace", false},
                         {"sumo_options", nlohmann::json::array()}, {"batches_merged", 0},
                         {"inputs", nlohmann::json::object()}, {"gui", false}, {"connect", ""},
                         {"keep_checkpoint", false}, {"resume_command", ""}};

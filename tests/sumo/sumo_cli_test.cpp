@@ -50,7 +50,7 @@ std::map<std::string, std::map<std::string, double>> read_comparison(const fs::p
   std::ifstream in(file);
   std::string line;
   std::getline(in, line);
-  EXPECT_EQ(line, "policy,metric,mean,std");
+  EXPECT_EQ(line.rfind("policy,metric,mean,std,n,ci_low,ci_high,vs_none_mean", 0), 0U) << line;
   std::map<std::string, std::map<std::string, double>> table;
   while (std::getline(in, line)) {
     std::stringstream fields(line);
