@@ -314,54 +314,19 @@ std::vector<PolicyOutcome> carry_on(const scenario::Scenario& s, const fs::path&
     }
   }
   if (d.select_best) {
-    const std::string metric = known_metric(observations(s, outcomes.front()), "--metric", d.metric);
-    stats::KimNelson kn(outcomes.size(), d.first_runs, d.confidence, d.delta, !d.larger_is_better);
-    std::vector<double> values(outcomes.size(), 0.0);
-    std::vector<Observations> obs = observed();
-    bool truncated = false;
-    for (std::size_t r = 0; !kn.done(); ++r) {
-      if (r == d.max_runs) {
-        truncated = true;
-        break;
+    SelectionRequest request{d.confidence, known_metric(observations(s, outcomes.front()), "--metric", d.metric),
+                             !d.larger_is_better, d.delta, d.first_runs, d.max_runs};
+    std::vector<std::vector<double>> values(outcomes.size());
+    Selection sel = select_best(request, outcomes.size(), [&](std::size_t p, std::size_t runs) -> const std::vector<double>& {
+      if (outcomes[p].stats.runs() < runs || values[p].empty()) {
+        extend(p, std::min(d.max_runs, whole_batches(runs, per_batch)));
+        values[p] = *observations(s, outcomes[p]).find(request.metric);
       }
-      bool extended = false;
-      for (std::size_t p = 0; p < outcomes.size(); ++p)
-        if (kn.in_contention(p) && outcomes[p].stats.runs() <= r) {
-          extend(p, std::min(d.max_runs, whole_batches(std::max(r + 1, d.first_runs), per_batch)));
-          extended = true;
-        }
-      if (extended) obs = observed();
-      for (std::size_t p = 0; p < outcomes.size(); ++p)
-        values[p] = kn.in_contention(p) ? (*obs[p].find(metric))[r] : 0.0;
-      kn.add(values);
-    }
-    Selection sel;
-    sel.metric = metric;
-    sel.smallest = !d.larger_is_better;
-    sel.delta = d.delta;
-    sel.first_runs = d.first_runs;
+      return values[p];
+    });
+    sel.selected = outcomes[sel.selected_index].name;
     sel.steps = outcomes.front().stats.steps();
-    for (std::size_t p = 0; p < outcomes.size(); ++p) {
-      sel.eliminated_at.push_back(kn.eliminated_at(p));
-      sel.runs_used.push_back(kn.eliminated_at(p).value_or(kn.observations()));
-      sel.runs_made += outcomes[p].stats.runs();
-    }
-    std::size_t best = 0;
-    if (kn.done()) {
-      best = kn.selected();
-    } else {  // --max-runs cut it short: the best mean among those left, without the guarantee
-      std::optional<double> best_mean;
-      for (std::size_t p = 0; p < outcomes.size(); ++p) {
-        if (!kn.in_contention(p)) continue;
-        const auto x = std::span(*obs[p].find(metric)).first(kn.observations());
-        const double m = stats::mean_std(x).mean * (d.larger_is_better ? -1.0 : 1.0);
-        if (!best_mean || m < *best_mean) best = p, best_mean = m;
-      }
-    }
-    sel.selected = outcomes[best].name;
-    sel.truncated = truncated;
-    sel.runs_spent = kn.total_observations();
-    sel.fixed_design_runs = stats::fixed_design_runs(kn);
+    for (const auto& o : outcomes) sel.runs_made += o.stats.runs();
     settings.selection = sel;
   }
   return outcomes;
@@ -463,6 +428,10 @@ int command_compare(const RunArgs& args, const CompareArgs& c) {
                                             *args.from_step));
   const StudyDesign design = study_design(args, c, s, settings);
   settings.window_from = design.from_step;
+  // Metrics named are checked before anything runs (their names do not depend on the runs).
+  const Observations names = observations(s, PolicyOutcome{"none", s.signal_layout(s.plant_metrics()), {}});
+  for (const auto& m : design.metrics) known_metric(names, "--metrics", m);
+  if (design.select_best) known_metric(names, "--metric", design.metric);
   const fs::path out(args.out);
   if (writes_outputs()) claim_output_directory(out, args.overwrite, args.scenario);
   settings.keep_checkpoint = true;

@@ -307,6 +307,43 @@ Observations observations(const scenario::Scenario& s, const PolicyOutcome& o) {
   return obs;
 }
 
+Selection select_best(const SelectionRequest& request, std::size_t policies, const Observe& observe) {
+  stats::KimNelson kn(policies, request.first_runs, request.confidence, request.delta, request.smallest);
+  std::vector<double> values(policies, 0.0);
+  Selection sel;
+  for (std::size_t r = 0; !kn.done(); ++r) {
+    if (r == request.max_runs) {
+      sel.truncated = true;
+      break;
+    }
+    for (std::size_t p = 0; p < policies; ++p)
+      values[p] = kn.in_contention(p) ? observe(p, std::max(r + 1, request.first_runs))[r] : 0.0;
+    kn.add(values);
+  }
+  sel.metric = request.metric;
+  sel.smallest = request.smallest;
+  sel.delta = request.delta;
+  sel.first_runs = request.first_runs;
+  for (std::size_t p = 0; p < policies; ++p) {
+    sel.eliminated_at.push_back(kn.eliminated_at(p));
+    sel.runs_used.push_back(kn.eliminated_at(p).value_or(kn.observations()));
+  }
+  if (kn.done()) {
+    sel.selected_index = kn.selected();
+  } else {  // --max-runs cut it short: the best mean among those left, without the guarantee
+    std::optional<double> best;
+    for (std::size_t p = 0; p < policies; ++p) {
+      if (!kn.in_contention(p)) continue;
+      const double m = stats::mean_std(std::span(observe(p, kn.observations())).first(kn.observations())).mean;
+      const double score = request.smallest ? m : -m;
+      if (!best || score < *best) sel.selected_index = p, best = score;
+    }
+  }
+  sel.runs_spent = kn.total_observations();
+  sel.fixed_design_runs = stats::fixed_design_runs(kn);
+  return sel;
+}
+
 PrecisionCheck check_precision(const std::vector<Observations>& policies, const std::vector<std::string>& metrics,
                                const Precision& precision, double confidence) {
   PrecisionCheck check;

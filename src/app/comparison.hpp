@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -39,6 +40,7 @@ struct Precision {
 
 // What `compare --select-best` found (Kim & Nelson's procedure), for the tables.
 struct Selection {
+  std::size_t selected_index = 0;
   std::string metric;
   bool smallest = true;
   double delta = 0.0;
@@ -52,6 +54,21 @@ struct Selection {
   std::size_t steps = 0;                                  // per run (days on a day-to-day SUMO plant)
   bool truncated = false;  // --max-runs came first: the best mean among those left, without the guarantee
 };
+
+// Kim and Nelson's procedure KN on common random numbers, over policies whose runs `observe(p, n)`
+// hands over: at least the first n values of policy p's metric, in run order (the caller runs more
+// when it has fewer, in whole batches; values past n are ignored). Stops at max_runs without the
+// guarantee (truncated: the best mean among those left). Fills all of Selection but the names, steps
+// and runs made.
+struct SelectionRequest {
+  double confidence = 0.95;
+  std::string metric;
+  bool smallest = true;
+  double delta = 0.0;
+  std::size_t first_runs = 10, max_runs = 200;
+};
+using Observe = std::function<const std::vector<double>&(std::size_t policy, std::size_t runs)>;
+Selection select_best(const SelectionRequest& request, std::size_t policies, const Observe& observe);
 
 // What `compare --precision` did: the named intervals and whether they got that narrow.
 struct PrecisionGoal {

@@ -118,8 +118,37 @@ set(compare_out "${ERGOPARK_CLI_OUT}/compare_events")
 ergopark_cli_test(compare_policies_events
                   "-DARGS=compare|${PROJECT_SOURCE_DIR}/tests/data/fare_rise.yaml|--out|${compare_out}|--runs|64|--steps|500|--from-step|350|--quiet"
                   -DEXPECT_EXIT=0 "-DREMOVE_FIRST=${compare_out}"
-                  "-DEXPECT_FILES=${compare_out}/none/stats.csv|${compare_out}/controlled/stats.csv|${compare_out}/fixed/stats.csv|${compare_out}/band/stats.csv|${compare_out}/comparison.csv"
-                  "-DFILE_REGEX=${compare_out}/comparison.md=Steps 350..499 of 64 runs.*events at steps 300.*\\| controlled \\|.*\\| band \\|.*\\| fixed \\|.*\\| none \\|")
+                  "-DEXPECT_FILES=${compare_out}/none/stats.csv|${compare_out}/controlled/stats.csv|${compare_out}/fixed/stats.csv|${compare_out}/band/stats.csv|${compare_out}/comparison.csv|${compare_out}/comparison.json|${compare_out}/runs.csv"
+                  "-DFILE_REGEX=${compare_out}/comparison.md=Steps 350..499 of 64 runs.*events at steps 300.*\\| controlled \\| [0-9.]+ \\[[0-9.]+, [0-9.]+\\] \\| top \\|.*\\| band \\|.*\\| fixed \\|.*\\| none \\|.*lead over every other policy is more than noise.*## Runs needed")
+set_tests_properties(cli.compare_policies_events PROPERTIES FIXTURES_SETUP compare_events)
+# Every interval of that comparison, recomputed independently (SciPy) from its runs.csv.
+add_test(NAME cli.compare_intervals_recomputed
+         COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/tools/recompute_intervals.py" "${compare_out}")
+set_tests_properties(cli.compare_intervals_recomputed PROPERTIES LABELS cli FIXTURES_REQUIRED compare_events
+                     PASS_REGULAR_EXPRESSION "[0-9]+ values checked, 0 disagree")
+# One run gives no interval, and the table says so instead of "+- 0".
+ergopark_cli_test(compare_one_run
+                  "-DARGS=compare|${PROJECT_SOURCE_DIR}/tests/data/fare_rise.yaml|--out|${ERGOPARK_CLI_OUT}/compare_one|--runs|1|--steps|40|--quiet"
+                  -DEXPECT_EXIT=0 "-DREMOVE_FIRST=${ERGOPARK_CLI_OUT}/compare_one"
+                  "-DFILE_REGEX=${ERGOPARK_CLI_OUT}/compare_one/comparison.md=One run: no interval can be given.*One run gives no spread to plan from")
+# Kim and Nelson's selection: the tuned feedback, with its guarantee, in fewer runs than the fixed design.
+ergopark_cli_test(compare_select_best
+                  "-DARGS=compare|${PROJECT_SOURCE_DIR}/tests/data/fare_rise.yaml|--out|${ERGOPARK_CLI_OUT}/compare_select|--steps|500|--from-step|350|--select-best|--delta|0.2|--quiet"
+                  -DEXPECT_EXIT=0 "-DREMOVE_FIRST=${ERGOPARK_CLI_OUT}/compare_select"
+                  "-DFILE_REGEX=${ERGOPARK_CLI_OUT}/compare_select/comparison.json=\"selected\": \"controlled\""
+                  "-DSTDERR_REGEX=comparison of 4 policies")
+ergopark_cli_test(compare_select_needs_delta
+                  "-DARGS=compare|${PROJECT_SOURCE_DIR}/tests/data/fare_rise.yaml|--out|${ERGOPARK_CLI_OUT}/compare_nodelta|--select-best|--quiet"
+                  -DEXPECT_EXIT=2 -DSTDERR_LINES=1 "-DSTDERR_REGEX=--delta: --select-best needs the indifference zone"
+                  "-DEXPECT_ABSENT=${ERGOPARK_CLI_OUT}/compare_nodelta")
+ergopark_cli_test(compare_bad_precision
+                  "-DARGS=compare|${PROJECT_SOURCE_DIR}/tests/data/fare_rise.yaml|--out|${ERGOPARK_CLI_OUT}/compare_badp|--precision|five|--quiet"
+                  -DEXPECT_EXIT=2 -DSTDERR_LINES=1 "-DSTDERR_REGEX=--precision: expected a relative half-width such as 5%"
+                  "-DEXPECT_ABSENT=${ERGOPARK_CLI_OUT}/compare_badp")
+ergopark_cli_test(compare_unknown_metric
+                  "-DARGS=compare|${PROJECT_SOURCE_DIR}/tests/data/fare_rise.yaml|--out|${ERGOPARK_CLI_OUT}/compare_badm|--precision|5%|--metrics|speed|--steps|20|--quiet"
+                  -DEXPECT_EXIT=2 -DSTDERR_LINES=1 "-DSTDERR_REGEX=--metrics: no metric 'speed'. expected one of"
+                  "-DREMOVE_FIRST=${ERGOPARK_CLI_OUT}/compare_badm" "-DEXPECT_ABSENT=${ERGOPARK_CLI_OUT}/compare_badm")
 ergopark_cli_test(compare_unknown_policy
                   "-DARGS=compare|${PROJECT_SOURCE_DIR}/tests/data/fare_rise.yaml|--out|${ERGOPARK_CLI_OUT}/compare_bad|--policies|fixed,magic|--quiet"
                   -DEXPECT_EXIT=2 -DSTDERR_LINES=1 "-DSTDERR_REGEX=--policy: expected one of the scenario's policies \\(controlled, none, fixed, band\\), found 'magic'"
@@ -324,3 +353,43 @@ ergopark_cli_test(check_rerouter_leaves "-DARGS=check|${ERGOPARK_BAD}/leaky_netw
 # Homes that cannot reach every parking area by car: each named at once (a run would stop at the first).
 ergopark_cli_test(check_unreachable_homes "-DARGS=check|${ERGOPARK_BAD}/unreachable_network.yaml" -DEXPECT_EXIT=2 -DSTDERR_LINES=1
                   "-DSTDERR_REGEX=origins: no route from origin edge 'c' to parking area 'pa_city'.*no route from origin edge 'd' to parking area")
+
+# gate: an ensemble against itself is equivalent (same seed and runs: paired, every difference 0); against
+# an ensemble of another scenario (one suburb: other signals) it cannot compare, and a malformed runs.csv
+# is refused naming its line (exit 2, one line each).
+set(gate_out "${ERGOPARK_CLI_OUT}/gate")
+file(WRITE "${gate_out}/one_suburb.yaml" [=[
+name: one-suburb
+plant: {type: abstract}
+city: city
+suburbs:
+  - name: suburb1
+    reference: 25
+    controller: {type: lag, alpha: 0, beta: 0.98, kappa: 0.003, feedforward: 5.1}
+    filter: {type: delay, steps: 1, initial: reference}
+classes:
+  - {name: electric, count: 20, bias: 35, incentive_weight: 10, utility: {suburb1: -62.28, city: -53.12}}
+  - {name: combustion, count: 80, bias: 35, incentive_weight: 10, utility: {suburb1: -51.5, city: -35}}
+ensemble: {runs: 8, steps: 30, seed: 1}
+]=])
+file(WRITE "${gate_out}/malformed/runs.csv" "policy,run,signal,value\ncontrolled,0,occupancy.suburb1,25\ncontrolled,x,occupancy.suburb1,26\n")
+ergopark_cli_test(gate_base "-DARGS=ensemble|${ERGOPARK_PAPER}|--out|${gate_out}/paper|--runs|8|--steps|30|--threads|2|--quiet"
+                  -DEXPECT_EXIT=0 "-DREMOVE_FIRST=${gate_out}/paper" "-DEXPECT_FILES=${gate_out}/paper/runs.csv")
+set_tests_properties(cli.gate_base PROPERTIES FIXTURES_SETUP gate_base)
+ergopark_cli_test(gate_other_base "-DARGS=ensemble|${gate_out}/one_suburb.yaml|--out|${gate_out}/one_suburb|--quiet"
+                  -DEXPECT_EXIT=0 "-DREMOVE_FIRST=${gate_out}/one_suburb" "-DEXPECT_FILES=${gate_out}/one_suburb/runs.csv")
+set_tests_properties(cli.gate_other_base PROPERTIES FIXTURES_SETUP gate_other_base)
+ergopark_cli_test(gate_itself "-DARGS=gate|${gate_out}/paper|${gate_out}/paper|--json|${gate_out}/itself.json"
+                  -DEXPECT_EXIT=0 "-DREMOVE_FIRST=${gate_out}/itself.json" -DSTDERR_LINES=0
+                  "-DSTDOUT_REGEX=paired run by run@@controlled/rms_error.suburb2 .* equivalent \\(identical\\)@@verdict: equivalent: all 9 metrics within their tolerances \\(TOST, Holm-corrected, 95% confidence\\).$"
+                  "-DFILE_REGEX=${gate_out}/itself.json=\"verdict\": \"equivalent\",.*\"exit_code\": 0")
+set_tests_properties(cli.gate_itself PROPERTIES FIXTURES_REQUIRED gate_base)
+ergopark_cli_test(gate_other_scenario "-DARGS=gate|${gate_out}/paper|${gate_out}/one_suburb" -DEXPECT_EXIT=2 -DSTDERR_LINES=1
+                  "-DSTDERR_REGEX=^error: gate: BASE .*paper and NEW .*one_suburb cannot be compared: policy controlled has other signals \\(another scenario\\?\\): in BASE only incentive.suburb2")
+set_tests_properties(cli.gate_other_scenario PROPERTIES FIXTURES_REQUIRED "gate_base;gate_other_base")
+ergopark_cli_test(gate_malformed "-DARGS=gate|${gate_out}/paper|${gate_out}/malformed" -DEXPECT_EXIT=2 -DSTDERR_LINES=1
+                  "-DSTDERR_REGEX=^error: .*malformed/runs.csv:3:12: expected a run index \\(a whole number\\), found 'x'")
+set_tests_properties(cli.gate_malformed PROPERTIES FIXTURES_REQUIRED gate_base)
+ergopark_cli_test(gate_bad_tolerance "-DARGS=gate|${gate_out}/paper|${gate_out}/paper|--tolerance|5" -DEXPECT_EXIT=2
+                  -DSTDERR_LINES=1 "-DSTDERR_REGEX=^error: command line: --tolerance: expected P% \\(relative\\) or NAME=ABS")
+set_tests_properties(cli.gate_bad_tolerance PROPERTIES FIXTURES_REQUIRED gate_base)

@@ -245,6 +245,40 @@ TEST(Interrupt, CompareResumesToTheSameComparison) {
   EXPECT_FALSE(fs::exists(cut / "compare.json"));
 }
 
+// compare --precision runs in rounds of whole batches, run r keeping its seed: its result is the fixed
+// compare of the size it ended at, byte for byte; interrupted in a later round, its resumption decides
+// as the uninterrupted study did. 16 runs first, then (0.001 % is out of reach) straight to --max-runs.
+TEST(Interrupt, PrecisionRoundsGiveTheFixedCompareOfTheirSizeAndResume) {
+  const std::string paper = test_support::source_path("scenarios/paper.yaml").string();
+  const std::vector<std::string> args{"compare", paper, "--precision", "0.001%", "--runs", "16", "--max-runs", "12000",
+                                      "--steps", "1000", "--seed", "8", "-q", "--out"};
+  const fs::path whole = fresh("precision_whole"), cut = fresh("precision_cut"), fixed = fresh("precision_fixed");
+  std::vector<std::string> a = args, b = args;
+  a.push_back(whole.string());
+  b.push_back(cut.string());
+  ASSERT_EQ(run(a), 0);
+  const nlohmann::json report = nlohmann::json::parse(read(whole / "comparison.json"));
+  EXPECT_FALSE(report.at("precision").at("met").get<bool>());
+  EXPECT_NE(read(whole / "comparison.md").find("NOT every named interval is that narrow after 12000 runs"), std::string::npos);
+  ASSERT_EQ(run({"compare", paper, "--runs", "12000", "--steps", "1000", "--seed", "8", "-q", "--out", fixed.string()}), 0);
+  EXPECT_EQ(read(whole / "runs.csv"), read(fixed / "runs.csv"));
+  EXPECT_EQ(read(whole / "controlled/stats.csv"), read(fixed / "controlled/stats.csv"));
+  EXPECT_EQ(read(whole / "comparison.csv"), read(fixed / "comparison.csv"));
+
+  const Process p = start(b, "precision_cut");
+  // Stopped in the second round, once it has begun (it says so).
+  const auto second_round = [&] { return read(p.stderr_file).find("none: 11984 runs more") != std::string::npos; };
+  for (int i = 0; i < 6000 && !second_round(); ++i) std::this_thread::sleep_for(10ms);
+  ASSERT_TRUE(second_round()) << read(p.stderr_file);
+  kill(p.pid, SIGINT);
+  ASSERT_EQ(wait_exit(p), 130) << read(p.stderr_file);
+  ASSERT_EQ(run({"compare", "--resume", cut.string(), "-q"}, "precision_resume"), 0)
+      << read(fs::temp_directory_path() / "ergopark_faults_precision_resume.stderr");
+  EXPECT_EQ(read(cut / "comparison.json"), read(whole / "comparison.json"));
+  EXPECT_EQ(read(cut / "runs.csv"), read(whole / "runs.csv"));
+  EXPECT_FALSE(fs::exists(cut / "compare.json"));
+}
+
 TEST(Interrupt, AbstractEnsembleResumesToTheSameStatistics) {
   interrupt_and_resume({"ensemble", test_support::source_path("scenarios/paper.yaml").string(), "--runs", "3000",
                         "--steps", "1000", "--seed", "4", "-q"},

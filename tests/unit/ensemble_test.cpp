@@ -85,6 +85,42 @@ TEST(Ensemble, EachRunReplaysAlone) {
     }
 }
 
+// Each run's row is its own window means, computed here from a replay of the run alone: every signal's
+// mean over steps [window_from, steps) and each suburb's mean (y - r)^2; and the rows are the same bits on
+// any number of threads and on worker processes (runs.csv's promise).
+TEST(Ensemble, RunRowsAreEachRunsWindowMeansWhateverRunsThem) {
+  const std::size_t runs = 37, steps = 24, from = 10;
+  EnsembleOptions o = ergopark::test_support::ensemble_options(runs, steps, 9, 1);
+  o.window_from = from;
+  const auto layout = paper().signal_layout();
+  const auto loop = paper().feedback_loop();
+  const StepStatistics one = run_ensemble(loop, abstract_plants(), layout, o);
+  ASSERT_EQ(one.runs(), runs);
+  ASSERT_EQ(one.first_run(), 0U);
+  const std::size_t m = paper().suburbs.size();
+  ASSERT_EQ(one.run_columns(), layout.size() + m);  // the paper's City has no reference
+  for (std::size_t run : {0U, 16U, 36U}) {
+    AbstractPlant plant(paper().classes);
+    ergopark::random::Rng rng = ergopark::random::make_rng(9, run);
+    std::vector<double> sums(layout.size() + m, 0.0);
+    loop.simulate(run, steps, plant, rng, layout, [&](std::size_t k, std::span<const double> row) {
+      if (k < from) return;
+      for (std::size_t s = 0; s < layout.size(); ++s) sums[s] += row[s];
+      for (std::size_t j = 0; j < m; ++j) {
+        const double e = row[2 * m + j] - loop.references_at(k)[j];
+        sums[layout.size() + j] += e * e;
+      }
+    });
+    for (std::size_t c = 0; c < sums.size(); ++c)
+      EXPECT_NEAR(one.run_means(run)[c], sums[c] / static_cast<double>(steps - from),
+                  1e-12 * std::max(1.0, std::abs(sums[c]))) << "run " << run << " column " << c;
+  }
+  o.threads = 3;
+  EXPECT_EQ(run_ensemble(loop, abstract_plants(), layout, o).raw().run_means, one.raw().run_means);
+  o.workers = 2;
+  EXPECT_EQ(run_ensemble(loop, abstract_plants(), layout, o).raw().run_means, one.raw().run_means);
+}
+
 // Progress counts finished steps (of runs x steps): once per finished run by default, after every step with
 // progress_every_step. Calls may come from several threads at once, so only the set of values is checked.
 std::vector<std::size_t> progress_values(bool every_step) {

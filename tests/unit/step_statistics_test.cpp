@@ -178,3 +178,45 @@ TEST(StepStatistics, FlatRoundTripIsBitExact) {
 }
 
 }  // namespace
+
+namespace {
+
+// The rows of runs [first, end): run r's row is {r, 10 r}.
+StepStatistics rows_of(std::size_t first, std::size_t end) {
+  StepStatistics stats(kSteps, kSignals);
+  for (std::size_t run = first; run < end; ++run)
+    stats.add_run(run, std::vector<double>{static_cast<double>(run), 10.0 * static_cast<double>(run)});
+  return stats;
+}
+
+TEST(StepStatistics, RunRowsMergeInRunOrderAndTravelInTheFlatArray) {
+  StepStatistics total = rows_of(0, 3);
+  total.merge(rows_of(3, 5));
+  ASSERT_EQ(total.runs(), 5U);
+  EXPECT_EQ(total.first_run(), 0U);
+  EXPECT_EQ(total.run_columns(), 2U);
+  for (std::size_t r = 0; r < 5; ++r) EXPECT_EQ(total.run_means(r)[1], 10.0 * static_cast<double>(r));
+  // A merge into an empty table takes the other's rows and where they start.
+  StepStatistics empty(kSteps, kSignals);
+  empty.merge(rows_of(7, 9));
+  EXPECT_EQ(empty.first_run(), 7U);
+  EXPECT_EQ(empty.runs(), 2U);
+  // Rows that do not follow on are refused, and leave the table as it was.
+  EXPECT_THROW(total.merge(rows_of(6, 7)), std::invalid_argument);
+  EXPECT_THROW(total.add_run(9, std::vector<double>{1.0, 2.0}), std::invalid_argument);
+  EXPECT_THROW(total.add_run(5, std::vector<double>{1.0}), std::invalid_argument);
+  EXPECT_EQ(total.runs(), 5U);
+  // Bit-exact through the flat array, whose size says how many rows it holds.
+  const std::vector<double> flat = serialise(total);
+  EXPECT_EQ(flat.size(), StepStatistics::flat_size(kSteps, kSignals, 2, 5));
+  const StepStatistics copy = deserialise(kSteps, kSignals, flat);
+  EXPECT_EQ(copy.raw().run_means, total.raw().run_means);
+  EXPECT_EQ(copy.first_run(), 0U);
+  std::vector<double> cut(flat.begin(), flat.end() - 1);
+  EXPECT_THROW(deserialise(kSteps, kSignals, cut), std::invalid_argument);
+  // clear() drops the rows too: a reused batch table starts empty.
+  total.clear();
+  EXPECT_EQ(total.runs(), 0U);
+}
+
+}  // namespace
