@@ -45,7 +45,8 @@ foreach(source IN ITEMS
         unit/learning_test.cpp
         unit/charger_queue_test.cpp
         unit/step_totals_test.cpp
-        unit/output_analysis_test.cpp)
+        unit/output_analysis_test.cpp
+        unit/gate_test.cpp)
   ergopark_add_gtest(${source} unit)
 endforeach()
 

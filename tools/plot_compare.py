@@ -7,7 +7,8 @@ chart of what the incentives bought.
 Reads DIR/<policy>/stats.csv (a policy is any subdirectory holding one), DIR/<policy>/summary.json
 (optional: references, plant) and DIR/comparison.csv. Writes to PLOTDIR (default DIR/plots):
 compare_occupancy, compare_incentives, compare_congestion (the CBD metrics present) and
-compare_summary (metric means relative to the first policy, normally `none`). Exit status 2 on
+compare_summary (metric means relative to the first policy, normally `none`, with their confidence
+intervals as whiskers). Exit status 2 on
 missing or malformed input.
 """
 import argparse
@@ -98,23 +99,25 @@ def plot_signals(stats, col, signals, titles, out, title, xlabel, runs, ylabel, 
 
 def read_comparison(path):
     """comparison.csv -> (policies in display order, outcomes to chart in file order,
-    {(policy, metric): (mean, std)}, the window's first step); read before any figure so bad input writes nothing. The
-    outcomes are the metric.* rows, or the occupancies where the plant has no metrics (abstract)."""
-    t = read_table(path, ["policy", "metric", "mean", "std"])
-    mean, std = floats(path, t, "mean"), floats(path, t, "std")
+    {(policy, metric): (mean, half-width of its confidence interval)}, the window's first step, the
+    confidence); read before any figure so bad input writes nothing. The outcomes are the metric.* rows,
+    or the occupancies where the plant has no metrics (abstract). One run gives no interval (NaN)."""
+    t = read_table(path, ["policy", "metric", "mean", "ci_low", "ci_high", "confidence"])
+    mean, high = floats(path, t, "mean"), floats(path, t, "ci_high")
     rows = list(dict.fromkeys(t["metric"]))
     metrics = [m for m in rows if m.startswith("metric.")] or [m for m in rows if m.startswith("occupancy.")]
     if not metrics:
         raise InputError(f"{path}: no metric.* or occupancy.* rows to summarise")
-    value = {(p, m): (mu, sd) for p, m, mu, sd in zip(t["policy"], t["metric"], mean, std)}
+    value = {(p, m): (mu, hi - mu) for p, m, mu, hi in zip(t["policy"], t["metric"], mean, high)}
     window = next((int(mu) for m, mu in zip(t["metric"], mean) if m == "window.from_step"), None)
-    return ordered(dict.fromkeys(t["policy"])), metrics, value, window
+    confidence = next((float(c) for c in t["confidence"] if c.strip()), 0.95)
+    return ordered(dict.fromkeys(t["policy"])), metrics, value, window, confidence
 
 
 def plot_summary(comparison, col, window, out):
     """Grouped horizontal bars, one group per metric, each policy's mean over the summary steps
     divided by the baseline's so different units share one axis; raw means annotated."""
-    policies, metrics, value, _ = comparison
+    policies, metrics, value, _, confidence = comparison
     base = policies[0]
     groups, zero = [], []
     for m in metrics:
@@ -132,11 +135,11 @@ def plot_summary(comparison, col, window, out):
     fig, ax = plt.subplots(figsize=(9, 0.2 * n * len(groups) + 1.2))
     for g, (label, raw, scale) in enumerate(groups):
         for i, p in enumerate(policies):
-            mu, sd = raw[i]
+            mu, half = raw[i]
             if np.isnan(mu):
                 continue
             y = g + (i - (n - 1) / 2) * h
-            ratio, err = mu / scale, np.nan_to_num(sd) / abs(scale)
+            ratio, err = mu / scale, np.nan_to_num(half) / abs(scale)
             ax.barh(y, ratio, height=h, xerr=err, color=col[p], alpha=0.85, label=None if p in labelled else p,
                     error_kw={"elinewidth": 0.8, "ecolor": "gray", "capsize": 2})
             labelled.add(p)
@@ -145,7 +148,8 @@ def plot_summary(comparison, col, window, out):
     ax.set_yticks(range(len(groups)), [g[0] for g in groups], fontsize=8)
     ax.set_ylim(len(groups) - 0.5, -0.5)  # first metric on top, as in comparison.md
     ax.set_xlim(0, ax.get_xlim()[1] * 1.08)  # room for the right-most annotation
-    ax.set_xlabel(f"mean relative to {base} (= 1); bars annotated with the raw mean, whiskers ±1 std across runs")
+    ax.set_xlabel(f"mean relative to {base} (= 1), annotated with the raw mean; whiskers: "
+                  f"{100 * confidence:g} % confidence interval")
     ax.set_title(f"What the incentives bought: outcomes per policy{window}")
     ax.grid(axis="x", alpha=0.3)
     ax.legend(loc="lower right", fontsize="small")

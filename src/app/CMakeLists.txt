@@ -1,5 +1,6 @@
 add_library(ergopark_app OBJECT arguments.cpp inputs.cpp output.cpp progress.cpp experiment.cpp process.cpp results.cpp checkpoint.cpp
-            commands.cpp loop_analysis.cpp tune.cpp comparison.cpp diagnose.cpp diagnose_statistics.cpp network.cpp)
+            commands.cpp loop_analysis.cpp tune.cpp comparison.cpp diagnose.cpp diagnose_statistics.cpp network.cpp
+            gate.cpp)
 target_include_directories(ergopark_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(ergopark_app PRIVATE ERGOPARK_VERSION="${PROJECT_VERSION}")
 # `ergopark network` runs tools/make_network.py from this source tree with the interpreter that has sumolib.

@@ -5,6 +5,7 @@
 #include "app/comparison.hpp"
 #include "app/diagnose.hpp"
 #include "app/experiment.hpp"
+#include "app/gate.hpp"
 #include "app/process.hpp"
 #include "app/loop_analysis.hpp"
 #include "app/network.hpp"
@@ -521,7 +522,10 @@ int run_cli(int argc, char** argv) {
              "  ergopark ensemble scenarios/paper.yaml --out out/quick --runs 100 --steps 200 --seed 7\n"
              "  ergopark run scenarios/small.yaml --out out/small --days 10\n"
              "  ergopark compare scenarios/small.yaml --out out/compare\n"
-             "Exit codes: 0 success, 1 failure while running, 2 bad input (scenario or arguments).");
+             "  ergopark compare scenarios/small.yaml --out out/compare --select-best --delta 2\n"
+             "  ergopark gate out/baseline out/compare\n"
+             "Exit codes: 0 success, 1 failure while running, 2 bad input (scenario or arguments); gate: 0\n"
+             "equivalent, 1 changed, 3 inconclusive, 2 results that cannot be compared.");
 
   std::string check_path;
   bool check_json = false;
@@ -655,6 +659,8 @@ int run_cli(int argc, char** argv) {
 
   DiagnoseArgs diagnose_args;
   const CLI::App* diagnose = add_diagnose_command(app, diagnose_args);
+  GateArgs gate_args;
+  const CLI::App* gate = add_gate_command(app, gate_args);
   const CLI::App* network = add_network_command(app);
 
   try {
@@ -680,6 +686,7 @@ int run_cli(int argc, char** argv) {
     return command_compare(cmp, cmp_stats);
   }
   if (*diagnose) return command_diagnose(diagnose_args);
+  if (*gate) return command_gate(gate_args);
   if (*network) return command_network(network->remaining());
   return command_probabilities(prob);
 }

@@ -508,6 +508,24 @@ std::string comparison_markdown(const scenario::Scenario& s, const std::vector<P
                           "interval of the difference includes zero); more runs, or `compare --select-best`, settle it.\n\n",
                      fmt::join(tied, ", "), outcomes[t.top()].name, conf);
   }
+  if (runs >= 2 && outcomes.size() > 2) {
+    // The headline outcomes against the top-ranked policy, paired: is its lead on them more than noise?
+    fmt::format_to(out, "Against **{}** (the top-ranked), paired run by run [{} interval], * where the interval "
+                        "excludes zero:\n\n| metric |", outcomes[t.top()].name, conf);
+    for (std::size_t p : t.ranked)
+      if (p != t.top()) fmt::format_to(out, " {} |", outcomes[p].name);
+    fmt::format_to(out, "\n|---|");
+    for (std::size_t i = 1; i < outcomes.size(); ++i) fmt::format_to(out, "---:|");
+    fmt::format_to(out, "\n");
+    for (const std::string& name : settings.headline.empty() ? headline_metrics(s, t) : settings.headline) {
+      if (!t.has(name)) continue;
+      fmt::format_to(out, "| {} |", name);
+      for (std::size_t p : t.ranked)
+        if (p != t.top()) fmt::format_to(out, " {} |", difference(t.at(p, name).vs_top));
+      fmt::format_to(out, "\n");
+    }
+    fmt::format_to(out, "\n");
+  }
   if (settings.selection) selection_section(md, outcomes, *settings.selection, settings.confidence,
                                             s.sumo && s.sumo->time_scale == sumo::TimeScale::day_to_day);
   runs_needed_section(md, s, outcomes, t, settings);

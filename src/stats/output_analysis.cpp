@@ -258,7 +258,11 @@ double tost_p_value(const Interval& difference, double tolerance) {
 double beyond_tolerance_p_value(const Interval& difference, double tolerance) {
   const double d = std::abs(difference.mean), se = difference.se;
   if (!difference.has_interval || !(se > 0.0)) return d > tolerance ? 0.0 : 1.0;
-  return t_upper_tail((d - tolerance) / se, difference.df);
+  // The worst case of H0 is a true difference of +-tolerance: there an estimate as far out arises on
+  // its side, or (with a small tolerance against se) on the other; the one tail alone would reject a
+  // true 0 with probability 2 alpha as the tolerance goes to 0.
+  return std::min(1.0, t_upper_tail((d - tolerance) / se, difference.df) +
+                           t_upper_tail((d + tolerance) / se, difference.df));
 }
 
 std::vector<bool> holm_reject(std::span<const double> p_values, double alpha) {

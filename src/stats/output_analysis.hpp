@@ -106,8 +106,9 @@ std::size_t fixed_design_runs(const KimNelson& kn);
 // one-sided p-values; equivalent at level alpha when p <= alpha, which is the (1 - 2 alpha) interval
 // lying inside (-tolerance, tolerance).
 double tost_p_value(const Interval& difference, double tolerance);
-// The one-sided test that the difference is beyond the tolerance (H0: |d| <= tolerance), on the side
-// the estimate lies: its p-value.
+// The test that the difference is beyond the tolerance (H0: |d| <= tolerance): its p-value at H0's
+// worst case, a true difference of +-tolerance (both tails, so that a tolerance near 0 still gives a
+// test of level alpha: the two-sided test of d = 0).
 double beyond_tolerance_p_value(const Interval& difference, double tolerance);
 // Holm (1979): which hypotheses of these p-values are rejected with family-wise error alpha (step-down;
 // equal p-values keep their order). std::invalid_argument for a p-value outside [0, 1] or NaN.

@@ -364,15 +364,19 @@ TEST(Tost, MatchesClosedForms) {
   EXPECT_NEAR(stats::tost_p_value(i, 2.0), 0.5 - 1.5 / (2.0 * std::sqrt(4.25)), 1e-12);
   i.mean = -0.5;
   EXPECT_NEAR(stats::tost_p_value(i, 2.0), 0.5 - 1.5 / (2.0 * std::sqrt(4.25)), 1e-12);
-  // Beyond the tolerance, on the side the estimate lies: |-3| - 1 = 2 standard errors, df 1 (Cauchy).
+  // Beyond the tolerance: |-3| - 1 = 2 standard errors on the estimate's side, plus |-3| + 1 = 4 on the
+  // other (H0's worst case, a true difference of +-tolerance), df 1 (Cauchy: P(T > t) = 1/2 - atan(t)/pi).
   Interval far;
   far.n = 2;
   far.mean = -3.0;
   far.se = 1.0;
   far.df = 1.0;
   far.has_interval = true;
-  EXPECT_NEAR(stats::beyond_tolerance_p_value(far, 1.0), 0.5 - std::atan(2.0) / std::numbers::pi, 1e-12);
+  EXPECT_NEAR(stats::beyond_tolerance_p_value(far, 1.0),
+              1.0 - (std::atan(2.0) + std::atan(4.0)) / std::numbers::pi, 1e-12);
   EXPECT_GT(stats::beyond_tolerance_p_value(far, 4.0), 0.5);
+  // A tolerance of 0: the two-sided test of a zero difference.
+  EXPECT_NEAR(stats::beyond_tolerance_p_value(far, 0.0), 1.0 - 2.0 * std::atan(3.0) / std::numbers::pi, 1e-12);
 }
 
 TEST(Tost, WithoutSpreadTheEstimateDecides) {
