@@ -55,6 +55,18 @@ CLI::Validator positive_check(double max) {
       "");
 }
 
+CLI::Validator confidence_check() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double value = std::strtod(text.c_str(), &end);
+        if (text.empty() || end != text.c_str() + text.size() || !(value >= 0.5 && value < 1.0))
+          return fmt::format("expected a confidence of at least 0.5 and below 1, found '{}'", text);
+        return "";
+      },
+      "");
+}
+
 CLI::Validator host_port_check() {
   return CLI::Validator(
       [](std::string& text) -> std::string {

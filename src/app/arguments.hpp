@@ -42,6 +42,9 @@ CLI::Validator count_check(CountRange range);
 // The same for a real number: finite and in (0, max].
 CLI::Validator positive_check(double max);
 
+// A confidence level (intervals, tests, a selection's guarantee): in [0.5, 1).
+CLI::Validator confidence_check();
+
 // --connect's HOST:PORT: a host, then a port from 1 to 65535.
 CLI::Validator host_port_check();
 

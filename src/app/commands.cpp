@@ -616,7 +616,7 @@ int run_cli(int argc, char** argv) {
   compare->add_option("--confidence", cmp_stats.confidence, "Confidence of every interval, and of --select-best's "
                                                             "guarantee")
       ->capture_default_str()
-      ->check(CLI::Range(0.5, 0.9999));
+      ->check(confidence_check());
   compare->add_option("--precision", cmp_stats.precision,
                       "Run in rounds until every named interval (each policy's mean, and its difference against none) "
                       "has this half-width: 5% (of the mean; against none, of none's mean) or 0.5 (in the metric's "

@@ -220,7 +220,9 @@ void selection_section(fmt::memory_buffer& md, const std::vector<PolicyOutcome>&
   for (std::size_t p = 0; p < outcomes.size(); ++p) {
     const auto& e = sel.eliminated_at[p];
     fmt::format_to(out, "| {} | {} | {} | {} |\n", outcomes[p].name, outcomes[p].stats.runs(), sel.runs_used[p],
-                   e ? fmt::format("{}", *e) : outcomes[p].name == sel.selected ? std::string("selected") : std::string("-"));
+                   e                                ? fmt::format("{}", *e)
+                   : outcomes[p].name == sel.selected ? std::string("selected")
+                                                      : fmt::format("not dropped (the procedure ended after run {})", sel.runs_used[p]));
   }
   const auto spent = [&](std::size_t runs) { return fmt::format("{} runs ({} {})", runs, runs * sel.steps, unit); };
   fmt::format_to(out,

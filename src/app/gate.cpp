@@ -1,5 +1,6 @@
 #include "app/gate.hpp"
 
+#include "app/arguments.hpp"
 #include "io/atomic_write.hpp"
 #include "scenario/input_error.hpp"
 
@@ -623,20 +624,6 @@ std::string gate_report_json(const GateReport& report) {
   return j.dump(2) + "\n";
 }
 
-namespace {
-
-CLI::Validator confidence_check() {
-  return CLI::Validator(
-      [](std::string& text) -> std::string {
-        double value = 0.0;
-        if (!parse_number(std::string_view(text), value) || !(value >= 0.5 && value < 1.0))
-          return fmt::format("expected a confidence of at least 0.5 and below 1, found '{}'", text);
-        return "";
-      },
-      "");
-}
-
-}  // namespace
 
 CLI::App* add_gate_command(CLI::App& app, GateArgs& args) {
   CLI::App* sub = app.add_subcommand(
