@@ -46,7 +46,8 @@ foreach(source IN ITEMS
         unit/charger_queue_test.cpp
         unit/step_totals_test.cpp
         unit/output_analysis_test.cpp
-        unit/gate_test.cpp)
+        unit/gate_test.cpp
+        unit/comparison_validation_test.cpp)
   ergopark_add_gtest(${source} unit)
 endforeach()
 
