@@ -23,5 +23,8 @@ ergopark=build/release/src/app/ergopark
 "$ergopark" check scenarios/paper-tuned.yaml > "$out/paper-tuned/check.txt"
 "$ergopark" run scenarios/paper-tuned.yaml --out "$out/paper-tuned/run" --steps 100
 /usr/bin/python3 tools/plot_tuning.py "$out/paper" "$out/paper-tuned"
-echo "demo: $out/small/comparison.md and $out/small/plots/ (SUMO); $out/paper/plots/ (the paper's figures);"
+# Every interval in the comparison, recomputed from its per-run file (runs.csv) independently.
+/usr/bin/python3 tools/recompute_intervals.py "$out/small"
+echo "demo: $out/small/comparison.md (intervals, what is more than noise, runs needed) and $out/small/plots/ (SUMO);"
+echo "      $out/paper/plots/ (the paper's figures);"
 echo "      $out/paper-tuned/plots/tuning.png (the paper's gains against tuned ones; check.txt says why)"
