@@ -1,5 +1,5 @@
 # Runs `ergopark ensemble SCENARIO ARGS` in one process and under `MPIEXEC -n RANKS`, and fails unless both
-# succeed and write the same stats.csv, byte for byte. ARGS is '|'-separated.
+# succeed and write the same stats.csv and runs.csv, byte for byte. ARGS is '|'-separated.
 cmake_minimum_required(VERSION 3.25)
 string(REPLACE "|" ";" args "${ARGS}")
 file(REMOVE_RECURSE "${OUT}")
@@ -18,8 +18,10 @@ file(READ "${OUT}/ranks/summary.json" summary)
 if(NOT summary MATCHES "\"complete\": true")
   message(FATAL_ERROR "the ${RANKS}-rank summary.json does not say complete")
 endif()
-execute_process(COMMAND "${CMAKE_COMMAND}" -E compare_files "${OUT}/one/stats.csv" "${OUT}/ranks/stats.csv"
-                RESULT_VARIABLE differ)
-if(NOT differ EQUAL 0)
-  message(FATAL_ERROR "stats.csv differs between one process and ${RANKS} MPI ranks")
-endif()
+foreach(file IN ITEMS stats.csv runs.csv)
+  execute_process(COMMAND "${CMAKE_COMMAND}" -E compare_files "${OUT}/one/${file}" "${OUT}/ranks/${file}"
+                  RESULT_VARIABLE differ)
+  if(NOT differ EQUAL 0)
+    message(FATAL_ERROR "${file} differs between one process and ${RANKS} MPI ranks")
+  endif()
+endforeach()
