@@ -266,7 +266,9 @@ struct StudyDesign {
   }
 };
 
-std::size_t whole_batches(std::size_t runs, std::size_t per_batch) { return (runs + per_batch - 1) / per_batch * per_batch; }
+std::size_t whole_batches(std::size_t runs, std::size_t per_batch) {
+  return (runs + per_batch - 1) / per_batch * per_batch;
+}
 
 // A metric named on the command line, as the comparison knows it (exit 2 naming the option otherwise).
 std::string known_metric(const Observations& o, const std::string& option, const std::string& name) {
@@ -318,13 +320,14 @@ std::vector<PolicyOutcome> carry_on(const scenario::Scenario& s, const fs::path&
     SelectionRequest request{d.confidence, known_metric(observations(s, outcomes.front()), "--metric", d.metric),
                              !d.larger_is_better, d.delta, d.first_runs, d.max_runs};
     std::vector<std::vector<double>> values(outcomes.size());
-    Selection sel = select_best(request, outcomes.size(), [&](std::size_t p, std::size_t runs) -> const std::vector<double>& {
+    const auto observe = [&](std::size_t p, std::size_t runs) -> const std::vector<double>& {
       if (outcomes[p].stats.runs() < runs || values[p].empty()) {
         extend(p, std::min(d.max_runs, whole_batches(runs, per_batch)));
         values[p] = *observations(s, outcomes[p]).find(request.metric);
       }
       return values[p];
-    });
+    };
+    Selection sel = select_best(request, outcomes.size(), observe);
     sel.selected = outcomes[sel.selected_index].name;
     sel.steps = outcomes.front().stats.steps();
     for (const auto& o : outcomes) sel.runs_made += o.stats.runs();
@@ -369,7 +372,8 @@ int finish_comparison(const fs::path& out, bool quiet) {
 }
 
 // The design a compare's options ask for (exit 2 for options that contradict).
-StudyDesign study_design(const RunArgs& args, const CompareArgs& c, const scenario::Scenario& s, RunSettings& settings) {
+StudyDesign study_design(const RunArgs& args, const CompareArgs& c, const scenario::Scenario& s,
+                         RunSettings& settings) {
   StudyDesign d;
   d.from_step = args.from_step.value_or(settings.steps / 2);
   d.confidence = c.confidence;
@@ -378,7 +382,8 @@ StudyDesign study_design(const RunArgs& args, const CompareArgs& c, const scenar
   if (on_mpi() && (c.precision || c.select_best))
     bad_argument(c.precision ? "--precision" : "--select-best",
                  "the sequential designs run on threads or worker processes, not MPI ranks (run a fixed --runs there)");
-  if (c.precision && c.select_best) bad_argument("--precision", "expected either --precision or --select-best, not both");
+  if (c.precision && c.select_best)
+    bad_argument("--precision", "expected either --precision or --select-best, not both");
   if (c.max_runs && !c.precision && !c.select_best)
     bad_argument("--max-runs", "expected --precision or --select-best (a fixed compare runs --runs)");
   d.max_runs = c.max_runs.value_or(kDefaultMaxRuns);
@@ -387,18 +392,24 @@ StudyDesign study_design(const RunArgs& args, const CompareArgs& c, const scenar
     // Rounds come in whole batches, so that run r's batch is the same whatever the rounds.
     settings.runs = whole_batches(args.runs.value_or(kDefaultFirstRuns), per_batch);
     if (settings.runs < 2) settings.runs = whole_batches(2, per_batch);
-    if (settings.runs > d.max_runs) bad_argument("--max-runs", fmt::format("expected at least the first round's {} runs", settings.runs));
+    if (settings.runs > d.max_runs)
+      bad_argument("--max-runs", fmt::format("expected at least the first round's {} runs", settings.runs));
   }
   if (c.select_best) {
-    if (args.runs) bad_argument("--runs", "expected no --runs with --select-best (the procedure decides; --first-runs is its first stage)");
-    if (!c.delta) bad_argument("--delta", "--select-best needs the indifference zone: the smallest difference worth detecting, in the metric's unit");
+    if (args.runs)
+      bad_argument("--runs", "expected no --runs with --select-best (the procedure decides; --first-runs is its "
+                             "first stage)");
+    if (!c.delta)
+      bad_argument("--delta", "--select-best needs the indifference zone: the smallest difference worth detecting, "
+                              "in the metric's unit");
     d.select_best = true;
     d.metric = c.metric;
     d.larger_is_better = c.larger_is_better;
     d.delta = *c.delta;
     d.first_runs = c.first_runs;
     settings.runs = std::min(d.max_runs, whole_batches(c.first_runs, per_batch));
-    if (c.first_runs > d.max_runs) bad_argument("--max-runs", fmt::format("expected at least --first-runs ({})", c.first_runs));
+    if (c.first_runs > d.max_runs)
+      bad_argument("--max-runs", fmt::format("expected at least --first-runs ({})", c.first_runs));
   } else if (c.delta || c.metric != kRankingMetric || c.larger_is_better || c.first_runs_given) {
     bad_argument("--delta", "--delta, --metric, --larger-is-better and --first-runs go with --select-best");
   }
@@ -422,7 +433,8 @@ int command_compare(const RunArgs& args, const CompareArgs& c) {
     s.feedback_loop(name);  // throws InputError for a policy the scenario does not have
     if (std::find(policies.begin(), policies.end(), name) == policies.end()) policies.push_back(name);
   }
-  if (c.select_best && policies.size() < 2) bad_argument("--select-best", "expected at least two policies to choose from");
+  if (c.select_best && policies.size() < 2)
+    bad_argument("--select-best", "expected at least two policies to choose from");
   RunSettings settings = settings_for(s, args, s.ensemble.runs);
   if (args.from_step && *args.from_step >= settings.steps)
     bad_argument("--from-step", fmt::format("expected a step before the last ({}), found {}", settings.steps - 1,

@@ -22,8 +22,14 @@ bool starts_with(const std::string& s, const std::string& prefix) { return s.rfi
 // stats.csv; comparison.md leaves it out rather than show 0 as a measurement.
 bool plant_measures(const scenario::Scenario& s, const std::string& metric) {
   if (!s.sumo) return true;
-  static const char* const kPersons[] = {"door_to_door_city_min", "door_to_door_suburbs_min", "walk_min", "wait_min",
-                                         "bus_ride_min", "bus_load_max", "bus_load_mean", "denied_boardings",
+  static const char* const kPersons[] = {"door_to_door_city_min",
+                                         "door_to_door_suburbs_min",
+                                         "walk_min",
+                                         "wait_min",
+                                         "bus_ride_min",
+                                         "bus_load_max",
+                                         "bus_load_mean",
+                                         "denied_boardings",
                                          "persons_not_arrived"};
   if (std::any_of(std::begin(kPersons), std::end(kPersons), [&metric](const char* m) { return metric == m; }))
     return s.sumo->persons;
@@ -42,8 +48,8 @@ struct Cell {
 };
 
 struct Table {
-  std::vector<Observations> policies;  // in the outcomes' order (none first)
-  std::vector<std::size_t> ranked;     // outcome indices, best first by the ranking metric's mean
+  std::vector<Observations> policies;    // in the outcomes' order (none first)
+  std::vector<std::size_t> ranked;       // outcome indices, best first by the ranking metric's mean
   std::vector<std::vector<Cell>> cells;  // [outcome][metric]
   const std::vector<std::string>& metrics() const { return policies.front().metrics; }
   std::size_t metric(const std::string& name) const {
@@ -62,7 +68,8 @@ Table tabulate(const scenario::Scenario& s, const std::vector<PolicyOutcome>& ou
   t.ranked.resize(outcomes.size());
   std::iota(t.ranked.begin(), t.ranked.end(), 0);
   const auto mean_of = [&](std::size_t p) { return stats::mean_std(t.policies[p].runs[key]).mean; };
-  std::stable_sort(t.ranked.begin(), t.ranked.end(), [&](std::size_t a, std::size_t b) { return mean_of(a) < mean_of(b); });
+  std::stable_sort(t.ranked.begin(), t.ranked.end(),
+                   [&](std::size_t a, std::size_t b) { return mean_of(a) < mean_of(b); });
   for (std::size_t p = 0; p < outcomes.size(); ++p) {
     std::vector<Cell> row;
     for (std::size_t m = 0; m < t.metrics().size(); ++m) {
@@ -116,16 +123,11 @@ std::optional<std::string> resolve(const Observations& o, const std::string& nam
 void trade_off(fmt::memory_buffer& md, const scenario::Scenario& s, const std::vector<PolicyOutcome>& outcomes,
                const Table& t) {
   static constexpr std::pair<const char*, const char*> kColumns[] = {
-      {"person_hours", "person-hours door to door"},
-      {"door_to_door_city_min", "to the City by car, min"},
-      {"door_to_door_suburbs_min", "park-and-ride, min"},
-      {"cbd_vehicle_km", "CBD vehicle-km"},
-      {"cbd_mean_speed_kmh", "CBD speed, km/h"},
-      {"cbd_halting", "CBD halting"},
-      {"denied_boardings", "denied boardings"},
-      {"energy_charged_kwh", "charged, kWh"},
-      {"charger_occupancy", "share of chargers in use"},
-      {"ev_queue", "EVs waiting for a charger"}};
+      {"person_hours", "person-hours door to door"},      {"door_to_door_city_min", "to the City by car, min"},
+      {"door_to_door_suburbs_min", "park-and-ride, min"}, {"cbd_vehicle_km", "CBD vehicle-km"},
+      {"cbd_mean_speed_kmh", "CBD speed, km/h"},          {"cbd_halting", "CBD halting"},
+      {"denied_boardings", "denied boardings"},           {"energy_charged_kwh", "charged, kWh"},
+      {"charger_occupancy", "share of chargers in use"},  {"ev_queue", "EVs waiting for a charger"}};
   if (!s.sumo) return;
   std::vector<std::pair<std::string, const char*>> columns;  // metric, title
   for (const auto& [metric, title] : kColumns) {
@@ -144,8 +146,9 @@ void trade_off(fmt::memory_buffer& md, const scenario::Scenario& s, const std::v
     for (const auto& [metric, title] : columns) fmt::format_to(out, " {} |", with_interval(t.at(p, metric).own));
     fmt::format_to(out, "\n");
   }
-  fmt::format_to(out, "\nThe trade-off, per step: person-hours door to door (in the car, then on foot, waiting and on "
-                      "the bus; without persons a trip ends at the car park) against the CBD's congestion.{}\n\n",
+  fmt::format_to(out,
+                 "\nThe trade-off, per step: person-hours door to door (in the car, then on foot, waiting and on "
+                 "the bus; without persons a trip ends at the car park) against the CBD's congestion.{}\n\n",
                  s.sumo->persons ? " Door to door by where the commuters chose to park." : "");
 }
 
@@ -173,7 +176,8 @@ void runs_needed_section(fmt::memory_buffer& md, const scenario::Scenario& s,
   fmt::format_to(out,
                  "Runs for a {} interval of half-width {} ({}), from the spread of the runs made (approximate: the "
                  "spread is itself estimated); \"tell apart\": runs for the difference against none to exclude zero "
-                 "if it stays as measured; -: not to be had (a relative half-width of a mean of 0).\n\n| metric | policy | runs | mean: runs for ±{} | vs none: runs for ±{} | "
+                 "if it stays as measured; -: not to be had (a relative half-width of a mean of 0).\n\n| metric | "
+                 "policy | runs | mean: runs for ±{} | vs none: runs for ±{} | "
                  "vs none: runs to tell apart |\n|---|---|---:|---:|---:|---:|\n",
                  percent(confidence), precision.text(),
                  precision.relative ? "of the mean; against none, of none's mean" : "in the metric's unit",
@@ -186,19 +190,26 @@ void runs_needed_section(fmt::memory_buffer& md, const scenario::Scenario& s,
       const double none_mean = t.at(0, name).own.mean;
       const bool is_none = p == 0;
       fmt::format_to(out, "| {} | {} | {} | {} | {} | {} |\n", name, outcomes[p].name, c.own.n,
-                     c.own.std == 0.0 ? std::string("2") : count(stats::runs_needed(c.own.std, precision.half_width(c.own.mean), confidence)),
-                     is_none ? std::string("") : c.vs_none.std == 0.0 ? std::string("2")
-                                               : count(stats::runs_needed(c.vs_none.std, precision.half_width(none_mean), confidence)),
-                     is_none || c.vs_none.std == 0.0 ? std::string("")
-                                                     : count(stats::runs_needed(c.vs_none.std, std::abs(c.vs_none.mean), confidence)));
+                     c.own.std == 0.0
+                         ? std::string("2")
+                         : count(stats::runs_needed(c.own.std, precision.half_width(c.own.mean), confidence)),
+                     is_none ? std::string("")
+                     : c.vs_none.std == 0.0
+                         ? std::string("2")
+                         : count(stats::runs_needed(c.vs_none.std, precision.half_width(none_mean), confidence)),
+                     is_none || c.vs_none.std == 0.0
+                         ? std::string("")
+                         : count(stats::runs_needed(c.vs_none.std, std::abs(c.vs_none.mean), confidence)));
     }
   }
   fmt::format_to(out, "\n");
   if (settings.goal) {
     const PrecisionGoal& g = *settings.goal;
-    fmt::format_to(out, "`--precision {}` on {}: {} after {} runs{}.\n\n", g.precision.text(), fmt::join(g.metrics, ", "),
+    fmt::format_to(out, "`--precision {}` on {}: {} after {} runs{}.\n\n", g.precision.text(),
+                   fmt::join(g.metrics, ", "),
                    g.met ? "every named interval is that narrow" : "NOT every named interval is that narrow",
-                   t.policies.front().runs.front().size(), g.met ? "" : fmt::format(" (the most allowed, --max-runs {})", g.max_runs));
+                   t.policies.front().runs.front().size(),
+                   g.met ? "" : fmt::format(" (the most allowed, --max-runs {})", g.max_runs));
   }
 }
 
@@ -208,31 +219,37 @@ void selection_section(fmt::memory_buffer& md, const std::vector<PolicyOutcome>&
   const char* unit = days ? "SUMO days" : "steps";
   fmt::format_to(out, "## Best policy (Kim & Nelson's fully sequential procedure)\n\n");
   if (sel.truncated)
-    fmt::format_to(out, "**{}** has the best mean by {} among the policies left when --max-runs stopped the procedure: "
-                        "**no guarantee** (it needs more runs; raise --max-runs or --delta).\n\n",
+    fmt::format_to(out,
+                   "**{}** has the best mean by {} among the policies left when --max-runs stopped the procedure: "
+                   "**no guarantee** (it needs more runs; raise --max-runs or --delta).\n\n",
                    sel.selected, sel.metric);
   else
-    fmt::format_to(out, "**{}** is the best by {} ({} is better), or within {:.4g} of the best, with probability at "
-                        "least {} (indifference zone delta = {:.4g}; common random numbers; {} first runs each).\n\n",
+    fmt::format_to(out,
+                   "**{}** is the best by {} ({} is better), or within {:.4g} of the best, with probability at "
+                   "least {} (indifference zone delta = {:.4g}; common random numbers; {} first runs each).\n\n",
                    sel.selected, sel.metric, sel.smallest ? "smaller" : "larger", sel.delta, percent(confidence),
                    sel.delta, sel.first_runs);
   fmt::format_to(out, "| policy | runs made | runs the procedure took | dropped after run |\n|---|---:|---:|---:|\n");
   for (std::size_t p = 0; p < outcomes.size(); ++p) {
     const auto& e = sel.eliminated_at[p];
     fmt::format_to(out, "| {} | {} | {} | {} |\n", outcomes[p].name, outcomes[p].stats.runs(), sel.runs_used[p],
-                   e                                ? fmt::format("{}", *e)
-                   : outcomes[p].name == sel.selected ? std::string("selected")
-                                                      : fmt::format("not dropped (the procedure ended after run {})", sel.runs_used[p]));
+                   e ? fmt::format("{}", *e)
+                   : outcomes[p].name == sel.selected
+                       ? std::string("selected")
+                       : fmt::format("not dropped (the procedure ended after run {})", sel.runs_used[p]));
   }
   const auto spent = [&](std::size_t runs) { return fmt::format("{} runs ({} {})", runs, runs * sel.steps, unit); };
   fmt::format_to(out,
                  "\nThe procedure took {}{} against {} for the fixed design with the same guarantee (every policy run "
                  "to the procedure's truncation point, from the first runs' spread): {:.0f} % saved.\n\n",
                  spent(sel.runs_spent),
-                 sel.runs_made == sel.runs_spent ? std::string("")
-                                                 : fmt::format(" (made {}: runs come in whole batches here)", spent(sel.runs_made)),
+                 sel.runs_made == sel.runs_spent
+                     ? std::string("")
+                     : fmt::format(" (made {}: runs come in whole batches here)", spent(sel.runs_made)),
                  spent(sel.fixed_design_runs),
-                 sel.fixed_design_runs == 0 ? 0.0 : 100.0 * (1.0 - static_cast<double>(sel.runs_made) / static_cast<double>(sel.fixed_design_runs)));
+                 sel.fixed_design_runs == 0
+                     ? 0.0
+                     : 100.0 * (1.0 - static_cast<double>(sel.runs_made) / static_cast<double>(sel.fixed_design_runs)));
 }
 
 nlohmann::json interval_json(const stats::Interval& i) {
@@ -246,7 +263,9 @@ nlohmann::json interval_json(const stats::Interval& i) {
 }  // namespace
 
 double Precision::half_width(double mean) const { return relative ? value * std::abs(mean) : value; }
-std::string Precision::text() const { return relative ? fmt::format("{:g} %", 100.0 * value) : fmt::format("{:g}", value); }
+std::string Precision::text() const {
+  return relative ? fmt::format("{:g} %", 100.0 * value) : fmt::format("{:g}", value);
+}
 
 const std::vector<double>* Observations::find(const std::string& metric) const {
   const auto it = std::find(metrics.begin(), metrics.end(), metric);
@@ -379,8 +398,9 @@ std::string comparison_csv(const scenario::Scenario& s, const std::vector<Policy
   const Table t = tabulate(s, outcomes, settings.confidence);
   fmt::memory_buffer csv;
   const auto out = std::back_inserter(csv);
-  fmt::format_to(out, "policy,metric,mean,std,n,ci_low,ci_high,vs_none_mean,vs_none_low,vs_none_high,vs_top_mean,"
-                      "vs_top_low,vs_top_high,confidence\n");
+  fmt::format_to(out,
+                 "policy,metric,mean,std,n,ci_low,ci_high,vs_none_mean,vs_none_low,vs_none_high,vs_top_mean,"
+                 "vs_top_low,vs_top_high,confidence\n");
   const auto bounds = [](const stats::Interval& i) {
     return i.has_interval ? fmt::format("{},{}", i.low, i.high) : std::string(",");
   };
@@ -430,14 +450,22 @@ nlohmann::json comparison_json(const scenario::Scenario& s, const std::vector<Po
     for (std::size_t p = 0; p < outcomes.size(); ++p)
       dropped[outcomes[p].name] = sel.eliminated_at[p] ? nlohmann::json(*sel.eliminated_at[p]) : nlohmann::json();
     j["selected"] = sel.selected;
-    j["selection"] = {{"metric", sel.metric},          {"smallest_is_best", sel.smallest}, {"guaranteed", !sel.truncated},
-                      {"delta", sel.delta},            {"first_runs", sel.first_runs},
-                      {"dropped_at_run", dropped},     {"runs_spent", sel.runs_spent}, {"runs_made", sel.runs_made},
-                      {"fixed_design_runs", sel.fixed_design_runs}, {"steps_per_run", sel.steps}};
+    j["selection"] = {{"metric", sel.metric},
+                      {"smallest_is_best", sel.smallest},
+                      {"guaranteed", !sel.truncated},
+                      {"delta", sel.delta},
+                      {"first_runs", sel.first_runs},
+                      {"dropped_at_run", dropped},
+                      {"runs_spent", sel.runs_spent},
+                      {"runs_made", sel.runs_made},
+                      {"fixed_design_runs", sel.fixed_design_runs},
+                      {"steps_per_run", sel.steps}};
   }
   if (settings.goal)
-    j["precision"] = {{"value", settings.goal->precision.value}, {"relative", settings.goal->precision.relative},
-                      {"metrics", settings.goal->metrics},       {"max_runs", settings.goal->max_runs},
+    j["precision"] = {{"value", settings.goal->precision.value},
+                      {"relative", settings.goal->precision.relative},
+                      {"metrics", settings.goal->metrics},
+                      {"max_runs", settings.goal->max_runs},
                       {"met", settings.goal->met}};
   return j;
 }
@@ -455,19 +483,25 @@ std::string comparison_markdown(const scenario::Scenario& s, const std::vector<P
   if (!s.events.empty()) fmt::format_to(out, "; events at steps {}", fmt::join(s.events.steps, ", "));
   fmt::format_to(out, ". ");
   if (runs < 2)
-    fmt::format_to(out, "**One run: no interval can be given**, and no difference below can be told from noise; run "
-                        "`--runs 5` or more (see Runs needed).\n\n");
+    fmt::format_to(out,
+                   "**One run: no interval can be given**, and no difference below can be told from noise; run "
+                   "`--runs 5` or more (see Runs needed).\n\n");
   else
-    fmt::format_to(out, "Every value is the mean over runs of each run's window mean, with its {} confidence interval "
-                        "[low, high] (Student's t on the {} runs); differences are paired run by run (run r of every "
-                        "policy shares its seed), and * marks a difference whose interval excludes zero: more than "
-                        "noise.\n\n", conf, runs);
+    fmt::format_to(out,
+                   "Every value is the mean over runs of each run's window mean, with its {} confidence interval "
+                   "[low, high] (Student's t on the {} runs); differences are paired run by run (run r of every "
+                   "policy shares its seed), and * marks a difference whose interval excludes zero: more than "
+                   "noise.\n\n",
+                   conf, runs);
   const bool city_regulated = s.city_control.reference.has_value();
   const bool priced = outcomes.front().layout.priced_city();
   trade_off(md, s, outcomes, t);
-  fmt::format_to(out, "Ranked by the RMS error of {}.\n\n",
-                 city_regulated ? fmt::format("the {0}'s occupancy to its reference (the target of the policies that regulate the {0})", s.city)
-                                : std::string("the suburbs' occupancy to their references (their mean)"));
+  fmt::format_to(
+      out, "Ranked by the RMS error of {}.\n\n",
+      city_regulated
+          ? fmt::format("the {0}'s occupancy to its reference (the target of the policies that regulate the {0})",
+                        s.city)
+          : std::string("the suburbs' occupancy to their references (their mean)"));
 
   fmt::format_to(out, "| policy | RMS error | vs top |");
   std::size_t columns = s.suburbs.size() + 6;
@@ -494,10 +528,11 @@ std::string comparison_markdown(const scenario::Scenario& s, const std::vector<P
     const auto cost = cost_per_car(t, p, priced);
     fmt::format_to(out, " {} |\n", cost ? number(*cost) : std::string("-"));
   }
-  fmt::format_to(out, "\nRMS error: per run, the root of the mean over the window's steps of (y - r)^2, vehicles; vs "
-                      "top: the paired difference from the top-ranked policy; to the {0}: commuters who chose it, parked "
-                      "there or not; {1} per car kept out: ({2}) / (commuters to the {0} under none - those now), a "
-                      "ratio of mean differences (no interval){3}.\n\n",
+  fmt::format_to(out,
+                 "\nRMS error: per run, the root of the mean over the window's steps of (y - r)^2, vehicles; vs "
+                 "top: the paired difference from the top-ranked policy; to the {0}: commuters who chose it, parked "
+                 "there or not; {1} per car kept out: ({2}) / (commuters to the {0} under none - those now), a "
+                 "ratio of mean differences (no interval){3}.\n\n",
                  s.city, priced ? "net cost" : "paid",
                  priced ? "incentive paid - fee charged, less the same under none" : "paid - paid under none",
                  priced ? "; negative: the policy earns more than it pays" : "");
@@ -506,14 +541,17 @@ std::string comparison_markdown(const scenario::Scenario& s, const std::vector<P
       fmt::format_to(out, "**{}** ranks first, and its lead over every other policy is more than noise ({}).\n\n",
                      outcomes[t.top()].name, conf);
     else
-      fmt::format_to(out, "**Statistical tie**: {} cannot be told apart from {} on the ranking metric at {} (the paired "
-                          "interval of the difference includes zero); more runs, or `compare --select-best`, settle it.\n\n",
+      fmt::format_to(out,
+                     "**Statistical tie**: {} cannot be told apart from {} on the ranking metric at {} (the paired "
+                     "interval of the difference includes zero); more runs, or `compare --select-best`, settle it.\n\n",
                      fmt::join(tied, ", "), outcomes[t.top()].name, conf);
   }
   if (runs >= 2 && outcomes.size() > 2) {
     // The headline outcomes against the top-ranked policy, paired: is its lead on them more than noise?
-    fmt::format_to(out, "Against **{}** (the top-ranked), paired run by run [{} interval], * where the interval "
-                        "excludes zero:\n\n| metric |", outcomes[t.top()].name, conf);
+    fmt::format_to(out,
+                   "Against **{}** (the top-ranked), paired run by run [{} interval], * where the interval "
+                   "excludes zero:\n\n| metric |",
+                   outcomes[t.top()].name, conf);
     for (std::size_t p : t.ranked)
       if (p != t.top()) fmt::format_to(out, " {} |", outcomes[p].name);
     fmt::format_to(out, "\n|---|");
@@ -528,19 +566,22 @@ std::string comparison_markdown(const scenario::Scenario& s, const std::vector<P
     }
     fmt::format_to(out, "\n");
   }
-  if (settings.selection) selection_section(md, outcomes, *settings.selection, settings.confidence,
-                                            s.sumo && s.sumo->time_scale == sumo::TimeScale::day_to_day);
+  if (settings.selection)
+    selection_section(md, outcomes, *settings.selection, settings.confidence,
+                      s.sumo && s.sumo->time_scale == sumo::TimeScale::day_to_day);
   runs_needed_section(md, s, outcomes, t, settings);
 
   std::vector<std::string> unmeasured;
   for (const std::string& name : t.metrics())
     if (starts_with(name, "metric.") && !plant_measures(s, name.substr(7))) unmeasured.push_back(name.substr(7));
-  fmt::format_to(out, "## Every signal\n\nMean over runs of each run's window mean{}; change against none, paired run by "
-                      "run{}.{}\n\n| signal |",
+  fmt::format_to(out,
+                 "## Every signal\n\nMean over runs of each run's window mean{}; change against none, paired run by "
+                 "run{}.{}\n\n| signal |",
                  runs >= 2 ? fmt::format(" [{} interval]", conf) : std::string(""),
                  runs >= 2 ? fmt::format(" [{} interval], * where it excludes zero", conf) : std::string(""),
-                 unmeasured.empty() ? "" : fmt::format(" Not measured by this plant, so left out (0 in stats.csv): {}.",
-                                                       fmt::join(unmeasured, ", ")));
+                 unmeasured.empty() ? ""
+                                    : fmt::format(" Not measured by this plant, so left out (0 in stats.csv): {}.",
+                                                  fmt::join(unmeasured, ", ")));
   for (const auto& o : outcomes) fmt::format_to(out, " {} |", o.name);
   for (std::size_t i = 1; i < outcomes.size(); ++i) fmt::format_to(out, " change ({}) |", outcomes[i].name);
   fmt::format_to(out, "\n|---|");
