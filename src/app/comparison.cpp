@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <optional>
 #include <utility>
@@ -109,13 +110,6 @@ std::vector<std::string> headline_metrics(const scenario::Scenario& s, const Tab
     for (const char* m : {"metric.cbd_vehicle_km", "metric.person_hours", "metric.cbd_halting"})
       if (t.has(m)) names.emplace_back(m);
   return names;
-}
-
-// A metric as the user may name it: as in runs.csv, or a plant metric without its "metric.".
-std::optional<std::string> resolve(const Observations& o, const std::string& name) {
-  if (o.find(name)) return name;
-  if (o.find("metric." + name)) return "metric." + name;
-  return std::nullopt;
 }
 
 // What the incentive costs the commuters (door to door) beside what it buys the City (its congestion):
@@ -260,6 +254,8 @@ nlohmann::json interval_json(const stats::Interval& i) {
   return j;
 }
 
+constexpr double kUnbounded = std::numeric_limits<double>::infinity();  // no interval yet
+
 }  // namespace
 
 double Precision::half_width(double mean) const { return relative ? value * std::abs(mean) : value; }
@@ -384,10 +380,10 @@ PrecisionCheck check_precision(const std::vector<Observations>& policies, const 
     for (std::size_t p = 0; p < policies.size(); ++p) {
       const std::vector<double>& x = *policies[p].find(name);
       const stats::Interval own = stats::mean_interval(x, confidence);
-      need(own.std, precision.half_width(own.mean), own.has_interval ? own.half_width() : INFINITY);
+      need(own.std, precision.half_width(own.mean), own.has_interval ? own.half_width() : kUnbounded);
       if (p == 0) continue;
       const stats::Interval d = stats::paired_interval(x, base, confidence);
-      need(d.std, precision.half_width(base_mean), d.has_interval ? d.half_width() : INFINITY);
+      need(d.std, precision.half_width(base_mean), d.has_interval ? d.half_width() : kUnbounded);
     }
   }
   return check;
