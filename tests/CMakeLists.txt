@@ -52,6 +52,16 @@ foreach(source IN ITEMS
 endforeach()
 
 ergopark_add_gtest(regression/paper_regression_test.cpp regression nlohmann_json::nlohmann_json)
+# The paper's loop against tools/paper_numpy.py, an independent NumPy model, in distribution: each run's
+# window means (Welch's t, log sd ratio) and every step's ensemble mean and std of each occupancy, at
+# Bonferroni thresholds for a family-wise error of 1e-3. --self-test: the paper passes, and four wrong
+# loops the regression test lets through (2-step delay, alpha flipped, suburb2's beta 0.9, 2-step moving
+# average) fail. 4000 runs x 1000 steps: about 10 s on 2 loaded cores; the timeout leaves room for a busier machine.
+add_test(NAME regression.paper_cross_check_numpy
+         COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/tools/cross_check_paper.py" --self-test
+                 --ergopark $<TARGET_FILE:ergopark> --scenario "${PROJECT_SOURCE_DIR}/scenarios/paper.yaml"
+                 --out "${CMAKE_CURRENT_BINARY_DIR}/cross_check")
+set_tests_properties(regression.paper_cross_check_numpy PROPERTIES LABELS regression TIMEOUT 300)
 
 add_subdirectory(cli)
 add_subdirectory(sumo)

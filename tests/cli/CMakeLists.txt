@@ -103,6 +103,25 @@ ergopark_cli_test(diagnose_gentle_good
                   -DEXPECT_EXIT=0 "-DREMOVE_FIRST=${diagnose_out}/gentle"
                   "-DSTDOUT_REGEX=verdict: converges \\(initial conditions forgotten by step [0-9]+\\); stationary spread 1\\.[0-2]x the binomial floor \\(suburb[12]\\): good; mean occupancies within the floor"
                   "-DFILE_REGEX=${diagnose_out}/gentle/diagnose.json=\"design\": \"good\"")
+# The other verdicts, each from a scenario made to give it (tests/data/diagnose_*.yaml say why): gains
+# 2.7x the tuned ones over-correct (2.2x the floor for seeds 1-6: amplified, between 1.5x and 3x); a loop
+# too slow to leave its zero start within 400 steps fools the distances of (b) (a mixing step is found)
+# but not the averages of (a); an unstable controller's incentive overflows in the long run.
+ergopark_cli_test(diagnose_amplified
+                  "-DARGS=diagnose|${PROJECT_SOURCE_DIR}/tests/data/diagnose_amplified.yaml|--out|${diagnose_out}/amplified|${diagnose_args}"
+                  -DEXPECT_EXIT=0 "-DREMOVE_FIRST=${diagnose_out}/amplified"
+                  "-DSTDOUT_REGEX=verdict: converges \\(initial conditions forgotten by step [0-9]+\\); stationary spread (1\\.[6-9]|2\\.[0-9])x the binomial floor \\(suburb[12]\\): amplified; mean occupancies within the floor"
+                  "-DFILE_REGEX=${diagnose_out}/amplified/diagnose.json=\"converges\": true,.*\"design\": \"amplified\",[^\"]*\"worst_ratio\": (1\\.[6-9]|2\\.[0-9])")
+ergopark_cli_test(diagnose_slow_does_not_converge
+                  "-DARGS=diagnose|${PROJECT_SOURCE_DIR}/tests/data/diagnose_slow.yaml|--out|${diagnose_out}/slow|${diagnose_args}"
+                  -DEXPECT_EXIT=0 "-DREMOVE_FIRST=${diagnose_out}/slow"
+                  "-DSTDOUT_REGEX=verdict: does NOT converge within 400 steps \\(late ensemble averages differ from the long run's: [a-z0-9.]+ by [0-9.]+ SE; try more --steps\\)"
+                  "-DFILE_REGEX=${diagnose_out}/slow/diagnose.json=\"converges\": false,.*\"mixing_step\": [0-9]+,.*\"averages_agree\": false,")
+ergopark_cli_test(diagnose_unstable_diverges
+                  "-DARGS=diagnose|${PROJECT_SOURCE_DIR}/tests/data/diagnose_unstable.yaml|--out|${diagnose_out}/unstable|${diagnose_args}"
+                  -DEXPECT_EXIT=0 "-DREMOVE_FIRST=${diagnose_out}/unstable"
+                  "-DSTDOUT_REGEX=verdict: diverges: incentive\\.suburb1 is no longer finite from step [0-9]+ of the long run \\(an unstable controller or filter\\); no stationary distribution"
+                  "-DFILE_REGEX=${diagnose_out}/unstable/diagnose.json=\"converges\": false,[^{]*\"diverged\": {[^}]*\"signal\": \"incentive\\.suburb1\",[^}]*\"step\": [0-9]+[^}]*},.*\"design\": \"unstable\"")
 ergopark_cli_test(diagnose_sumo_refused
                   "-DARGS=diagnose|${PROJECT_SOURCE_DIR}/scenarios/small.yaml|--out|${diagnose_out}/sumo|--quiet"
                   -DEXPECT_EXIT=2 -DSTDERR_LINES=1 "-DSTDERR_REGEX=plant.type: diagnose needs an abstract plant"
@@ -153,9 +172,14 @@ ergopark_cli_test(compare_unknown_policy
                   "-DARGS=compare|${PROJECT_SOURCE_DIR}/tests/data/fare_rise.yaml|--out|${ERGOPARK_CLI_OUT}/compare_bad|--policies|fixed,magic|--quiet"
                   -DEXPECT_EXIT=2 -DSTDERR_LINES=1 "-DSTDERR_REGEX=--policy: expected one of the scenario's policies \\(controlled, none, fixed, band\\), found 'magic'"
                   "-DEXPECT_ABSENT=${ERGOPARK_CLI_OUT}/compare_bad")
+# --policy band runs the band rule (band 0.1, step 0.05 from pi* = 5.1026): after step 0 each run's
+# suburb-1 incentive has moved by exactly one step, down or up (the 8 runs do both: a spread, min pi* - 0.05,
+# max pi* + 0.05, where the fixed incentive has none), and at step 19 every run is still within 0.1 of pi*
+# (the band pulls back: a rule moving the wrong way drifts 0.05 a step).
 ergopark_cli_test(ensemble_policy
                   "-DARGS=ensemble|${PROJECT_SOURCE_DIR}/tests/data/fare_rise.yaml|--out|${ERGOPARK_CLI_OUT}/ensemble_band|--policy|band|--runs|8|--steps|20|--quiet"
-                  -DEXPECT_EXIT=0 "-DREMOVE_FIRST=${ERGOPARK_CLI_OUT}/ensemble_band" "-DFILE_REGEX=${ERGOPARK_CLI_OUT}/ensemble_band/summary.json=\"policy\": \"band\"")
+                  -DEXPECT_EXIT=0 "-DREMOVE_FIRST=${ERGOPARK_CLI_OUT}/ensemble_band"
+                  "-DFILE_REGEX=${ERGOPARK_CLI_OUT}/ensemble_band/stats.csv=[^0-9]1,incentive\\.suburb1,[0-9.]+,0\\.0[0-9]+,5\\.05259[0-9]*,5\\.15259[0-9]*[^0-9.].*[^0-9]19,incentive\\.suburb1,5\\.[01][0-9]*,[0-9.e-]+,5\\.[01][0-9]*,5\\.[01][0-9]*[^0-9.]")
 
 # Counts and seeds are range-checked before anything is created: a negative number (which CLI11 would
 # read into an unsigned as 2^64-1), an overflowing one, a fraction, a count beyond what a machine holds.

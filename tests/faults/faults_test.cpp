@@ -1,6 +1,7 @@
 // Faults and interruptions, through the real `ergopark` binary (labels "cli" and "sumo"): SIGINT stops
 // a run early, keeps what finished and a checkpoint; --resume ends with the same stats.csv
 // as an uninterrupted run; SUMO failures give one line and exit code 1; outputs are never half-written.
+#include "loop/ensemble.hpp"
 #include "support/test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -21,6 +22,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <sstream>
 #include <thread>
 
@@ -47,13 +49,14 @@ std::string read(const fs::path& file) {
 
 struct Process {
   pid_t pid = -1;
-  fs::path stderr_file;
+  fs::path stderr_file, stdout_file;
 };
 
 // Starts ergopark with args (under `launcher`, e.g. mpiexec and its options, if given), its stderr to a
-// file; with own_group in a process group of its own (its id the pid), as a shell starts a job.
+// file (and its stdout, with keep_stdout; else to /dev/null); with own_group in a process group of its
+// own (its id the pid), as a shell starts a job.
 Process start(const std::vector<std::string>& args, const std::string& name, const std::vector<std::string>& launcher = {},
-              bool own_group = false) {
+              bool own_group = false, bool keep_stdout = false) {
   Process p;
   posix_spawnattr_t attributes;
   posix_spawnattr_init(&attributes);
@@ -62,10 +65,12 @@ Process start(const std::vector<std::string>& args, const std::string& name, con
     posix_spawnattr_setpgroup(&attributes, 0);
   }
   p.stderr_file = fs::temp_directory_path() / ("ergopark_faults_" + name + ".stderr");
+  p.stdout_file = keep_stdout ? fs::temp_directory_path() / ("ergopark_faults_" + name + ".stdout") : fs::path("/dev/null");
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, p.stderr_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, p.stdout_file.c_str(),
+                                   keep_stdout ? O_WRONLY | O_CREAT | O_TRUNC : O_WRONLY, 0644);
   std::vector<std::string> argv_text = launcher;
   argv_text.push_back(ERGOPARK_BINARY);
   argv_text.insert(argv_text.end(), args.begin(), args.end());
@@ -84,6 +89,44 @@ int wait_exit(const Process& p) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
+// Whether pid, a child of this process not waited for yet, still runs (one that ended is a zombie).
+bool running(pid_t pid) {
+  const std::string stat = read(fs::path("/proc") / std::to_string(pid) / "stat");
+  const std::size_t state = stat.rfind(')');
+  return state != std::string::npos && stat.compare(state, 3, ") Z") != 0;
+}
+
+// Hang guards, not speed tests: how long a wait may take before the test gives up on it. Far above
+// what anything here needs on a slow, busy machine.
+constexpr auto kHangGuard = std::chrono::minutes(3);
+
+// Waits for p's exit as wait_exit does, but ends it (SIGKILL) and fails, rather than hang, if it is
+// still running after `limit`.
+int wait_exit_within(const Process& p, std::chrono::seconds limit = kHangGuard) {
+  const auto deadline = std::chrono::steady_clock::now() + limit;
+  while (running(p.pid) && std::chrono::steady_clock::now() < deadline) std::this_thread::sleep_for(10ms);
+  if (running(p.pid)) {
+    ADD_FAILURE() << "still running after " << limit.count() << " s (hung?), killed: " << read(p.stderr_file);
+    kill(p.pid, SIGKILL);
+  }
+  return wait_exit(p);
+}
+
+// Polls `ready` until it holds; fails, saying which, if p ends first or (a hang guard) `limit` passes.
+::testing::AssertionResult wait_until(const Process& p, const std::function<bool()>& ready, const std::string& what,
+                                      std::chrono::seconds limit = kHangGuard) {
+  const auto deadline = std::chrono::steady_clock::now() + limit;
+  for (;;) {
+    if (ready()) return ::testing::AssertionSuccess();
+    if (!running(p.pid))
+      return ready() ? ::testing::AssertionSuccess()
+                     : ::testing::AssertionFailure() << "the process ended before " << what << ": " << read(p.stderr_file);
+    if (std::chrono::steady_clock::now() > deadline)
+      return ::testing::AssertionFailure() << "no " << what << " after " << limit.count() << " s: " << read(p.stderr_file);
+    std::this_thread::sleep_for(10ms);
+  }
+}
+
 int run(const std::vector<std::string>& args, const std::string& name = "run", const std::vector<std::string>& launcher = {}) {
   return wait_exit(start(args, name, launcher));
 }
@@ -94,26 +137,59 @@ bool has_temporaries(const fs::path& dir) {
   return false;
 }
 
-// Interrupts `args` after `delay`, checks the stop left a checkpoint (and no temporaries), resumes, and
-// compares with an uninterrupted run of the same arguments in one process. The interrupted run and
-// the resumption run under `launcher`, if given.
-void interrupt_and_resume(const std::vector<std::string>& args, std::chrono::milliseconds delay, const std::string& name,
-                          const std::vector<std::string>& launcher = {}) {
+// batches_merged of DIR/checkpoint.json; 0 while there is none (or it is being removed by a run that
+// finished).
+std::size_t checkpointed_batches(const fs::path& dir) {
+  const nlohmann::json j = nlohmann::json::parse(read(dir / "checkpoint.json"), nullptr, false);
+  return j.is_object() && j.contains("batches_merged") ? j.at("batches_merged").get<std::size_t>() : 0;
+}
+
+// The batches of an abstract ensemble of `runs` (a SUMO batch is one run).
+std::size_t abstract_batches(std::size_t runs) { return (runs + loop::kRunsPerBatch - 1) / loop::kRunsPerBatch; }
+
+// At most three quarters of an abstract ensemble's `batches`: a checkpoint holding no more than that
+// leaves a quarter to run, at least a third of what ran before it (an abstract run writes its first
+// checkpoint a second in), far longer than a signal takes to arrive.
+std::size_t abstract_stop_point(std::size_t batches) { return 3 * batches / 4; }
+
+// Waits until the checkpoint in dir holds a finished batch: the state in which to stop a run that is to
+// keep what finished. It also checks that at most `at_most` batches are in it, chosen by the caller so
+// that a stop sent then finds work left; a first checkpoint holding more says the run is too short for
+// this machine (make it longer), not that the code is wrong.
+::testing::AssertionResult wait_for_checkpoint(const Process& p, const fs::path& dir,
+                                               std::size_t at_most = std::numeric_limits<std::size_t>::max()) {
+  std::size_t seen = 0;
+  const auto found = wait_until(p, [&] { return (seen = checkpointed_batches(dir)) > 0; },
+                                "checkpoint with a finished batch in " + dir.string());
+  if (!found) return found;
+  if (seen > at_most)
+    return ::testing::AssertionFailure() << "the first checkpoint seen in " << dir << " holds " << seen << " batches, more than "
+                                         << at_most << ": too little left to interrupt; the run is too short for this machine";
+  return ::testing::AssertionSuccess();
+}
+
+// Interrupts `args` (an ensemble of `batches`) once its checkpoint holds a finished batch and at most
+// `at_most`, checks the stop left that checkpoint (and no temporaries), resumes, and compares with an
+// uninterrupted run of the same arguments in one process. The interrupted run also gets `cut_only` (one
+// thread, say, so that how long it runs does not depend on the number of cores; results do not depend
+// on it); it and the resumption run under `launcher`, if given.
+void interrupt_and_resume(const std::vector<std::string>& args, std::size_t batches, std::size_t at_most, const std::string& name,
+                          const std::vector<std::string>& cut_only = {}, const std::vector<std::string>& launcher = {}) {
   const fs::path whole = fresh(name + "_whole"), cut = fresh(name + "_cut");
   std::vector<std::string> a = args;
   a.insert(a.end(), {"--out", whole.string()});
   ASSERT_EQ(run(a), 0);
 
   std::vector<std::string> b = args;
+  b.insert(b.end(), cut_only.begin(), cut_only.end());
   b.insert(b.end(), {"--out", cut.string()});
   const Process p = start(b, name, launcher);
-  // The output directory appears once the run has begun (signal handlers installed, scenario valid).
-  for (int i = 0; i < 1000 && !fs::exists(cut); ++i) std::this_thread::sleep_for(10ms);
-  std::this_thread::sleep_for(delay);
+  const ::testing::AssertionResult ready = wait_for_checkpoint(p, cut, at_most);
   const auto signalled = std::chrono::steady_clock::now();
   kill(p.pid, SIGINT);
-  const int code = wait_exit(p);
+  const int code = wait_exit_within(p);
   const auto stop_time = std::chrono::steady_clock::now() - signalled;
+  ASSERT_TRUE(ready);
   // mpirun itself ends with 1 after it was signalled, whatever its ranks' exit codes (130 here).
   if (launcher.empty()) ASSERT_EQ(code, 130) << read(p.stderr_file);
   else ASSERT_NE(code, 0) << read(p.stderr_file);
@@ -121,6 +197,8 @@ void interrupt_and_resume(const std::vector<std::string>& args, std::chrono::mil
   // shows in the checkpoint.
   ::testing::Test::RecordProperty("stop_ms", static_cast<int>(std::chrono::duration_cast<std::chrono::milliseconds>(stop_time).count()));
   ASSERT_TRUE(fs::exists(cut / "checkpoint.json"));
+  EXPECT_GT(checkpointed_batches(cut), 0U);
+  EXPECT_LT(checkpointed_batches(cut), batches) << "the stop came after the last batch";
   EXPECT_FALSE(has_temporaries(cut));
   EXPECT_NE(read(p.stderr_file).find("--resume"), std::string::npos);
 
@@ -129,33 +207,27 @@ void interrupt_and_resume(const std::vector<std::string>& args, std::chrono::mil
   EXPECT_EQ(read(cut / "stats.csv"), read(whole / "stats.csv"));
 }
 
-// batches_merged of DIR/checkpoint.json, 0 while there is none.
-std::size_t checkpointed_batches(const fs::path& dir) {
-  if (!fs::exists(dir / "checkpoint.json")) return 0;
-  return nlohmann::json::parse(read(dir / "checkpoint.json")).at("batches_merged").get<std::size_t>();
-}
-
-// Waits (up to a minute) until the checkpoint in dir holds a finished batch.
-void wait_for_checkpoint(const fs::path& dir) {
-  for (int i = 0; i < 6000 && checkpointed_batches(dir) == 0; ++i) std::this_thread::sleep_for(10ms);
-  ASSERT_GT(checkpointed_batches(dir), 0U) << "no checkpoint was written while running";
-}
-
 // The checkpoint is written as batches merge: a SIGKILL, which nothing can catch, loses only the runs in
 // progress, and the resumption ends where an uninterrupted run does. Abstract checkpoints are written once
-// a second, the first a second in: 10000 runs take longer than that.
+// a second, the first a second in; the killed run has one thread, whose 20000 runs take several
+// seconds (4 here) on any number of cores.
 TEST(Interrupt, SigkillKeepsTheCheckpointOfWhatFinished) {
   const std::vector<std::string> args{"ensemble", test_support::source_path("scenarios/paper.yaml").string(), "--runs",
-                                      "10000", "--steps", "1000", "--seed", "5", "-q", "--out"};
+                                      "20000", "--steps", "1000", "--seed", "5", "-q", "--out"};
   const fs::path whole = fresh("sigkill_whole"), cut = fresh("sigkill_cut");
   std::vector<std::string> a = args, b = args;
   a.push_back(whole.string());
+  b.insert(b.end() - 1, {"--threads", "1"});
   b.push_back(cut.string());
   ASSERT_EQ(run(a), 0);
   const Process p = start(b, "sigkill");
-  wait_for_checkpoint(cut);
+  const ::testing::AssertionResult ready = wait_for_checkpoint(p, cut, abstract_stop_point(abstract_batches(20000)));
   kill(p.pid, SIGKILL);
   wait_exit(p);
+  ASSERT_TRUE(ready);
+  const std::size_t kept = checkpointed_batches(cut);
+  ASSERT_GT(kept, 0U) << "the killed run left no checkpoint of what finished";
+  EXPECT_LT(kept, abstract_batches(20000));
   ASSERT_EQ(run({"ensemble", "--resume", cut.string(), "-q"}, "sigkill_resume"), 0)
       << read(fs::temp_directory_path() / "ergopark_faults_sigkill_resume.stderr");
   EXPECT_EQ(read(cut / "stats.csv"), read(whole / "stats.csv"));
@@ -168,12 +240,13 @@ TEST(Interrupt, RepeatedSignalsToTheProcessGroupKeepWhatFinished) {
   const Process p = start({"ensemble", test_support::source_path("scenarios/paper.yaml").string(), "--runs", "100000000",
                            "--steps", "100", "-q", "--out", cut.string()},
                           "repeated", {}, true);
-  wait_for_checkpoint(cut);
+  const ::testing::AssertionResult ready = wait_for_checkpoint(p, cut);
   for (int i = 0; i < 20; ++i) {
     kill(-p.pid, i % 2 == 0 ? SIGINT : SIGTERM);
     std::this_thread::sleep_for(1ms);
   }
-  ASSERT_EQ(wait_exit(p), 130) << read(p.stderr_file);
+  ASSERT_EQ(wait_exit_within(p), 130) << read(p.stderr_file);
+  ASSERT_TRUE(ready);
   EXPECT_GT(checkpointed_batches(cut), 0U);
   EXPECT_NE(read(cut / "summary.json").find("\"complete\": false"), std::string::npos);
   EXPECT_FALSE(has_temporaries(cut));
@@ -183,9 +256,10 @@ TEST(Interrupt, RepeatedSignalsToTheProcessGroupKeepWhatFinished) {
 void interrupt_after_a_batch(std::vector<std::string> args, const fs::path& dir, const std::string& name) {
   args.insert(args.end(), {"--out", dir.string()});
   const Process p = start(args, name);
-  wait_for_checkpoint(dir);
+  const ::testing::AssertionResult ready = wait_for_checkpoint(p, dir);
   kill(p.pid, SIGINT);
-  ASSERT_EQ(wait_exit(p), 130) << read(p.stderr_file);
+  ASSERT_EQ(wait_exit_within(p), 130) << read(p.stderr_file);
+  ASSERT_TRUE(ready);
 }
 
 // A resume checks the fingerprints of what the interrupted run read (here the scenario file, by its
@@ -221,20 +295,25 @@ TEST(Interrupt, ResumeRefusesOtherSettings) {
 }
 
 // An interrupted compare names `compare --resume DIR`, which finishes every policy and writes the same
-// comparison as an uninterrupted compare, leaving no checkpoint behind (10000 runs a policy: longer than
-// the second before an abstract run's first checkpoint).
+// comparison as an uninterrupted compare, leaving no checkpoint behind. It is stopped in its first
+// policy, once that has checkpointed some batches with a quarter still to run (20000 runs a policy on
+// one thread take seconds, 4 here: several times the second before an abstract run's first checkpoint).
 TEST(Interrupt, CompareResumesToTheSameComparison) {
   const std::vector<std::string> args{"compare", test_support::source_path("scenarios/paper.yaml").string(), "--runs",
-                                      "10000", "--steps", "1000", "--seed", "6", "-q", "--out"};
+                                      "20000", "--steps", "1000", "--seed", "6", "-q", "--out"};
   const fs::path whole = fresh("compare_whole"), cut = fresh("compare_cut");
   std::vector<std::string> a = args, b = args;
   a.push_back(whole.string());
+  b.insert(b.end() - 1, {"--threads", "1"});
   b.push_back(cut.string());
   ASSERT_EQ(run(a), 0);
   const Process p = start(b, "compare_cut");
-  wait_for_checkpoint(cut / "none");
+  const ::testing::AssertionResult ready = wait_for_checkpoint(p, cut / "none", abstract_stop_point(abstract_batches(20000)));
   kill(p.pid, SIGINT);
-  ASSERT_EQ(wait_exit(p), 130) << read(p.stderr_file);
+  ASSERT_EQ(wait_exit_within(p), 130) << read(p.stderr_file);
+  ASSERT_TRUE(ready);
+  EXPECT_GT(checkpointed_batches(cut / "none"), 0U);
+  EXPECT_LT(checkpointed_batches(cut / "none"), abstract_batches(20000)) << "the stop came after the policy's last batch";
   EXPECT_NE(read(p.stderr_file).find("ergopark compare --resume " + cut.string()), std::string::npos) << read(p.stderr_file);
   ASSERT_EQ(run({"compare", "--resume", cut.string(), "-q"}, "compare_resume"), 0)
       << read(fs::temp_directory_path() / "ergopark_faults_compare_resume.stderr");
@@ -255,6 +334,7 @@ TEST(Interrupt, PrecisionRoundsGiveTheFixedCompareOfTheirSizeAndResume) {
   const fs::path whole = fresh("precision_whole"), cut = fresh("precision_cut"), fixed = fresh("precision_fixed");
   std::vector<std::string> a = args, b = args;
   a.push_back(whole.string());
+  b.insert(b.end() - 1, {"--threads", "1"});  // a round's length then does not depend on the number of cores
   b.push_back(cut.string());
   ASSERT_EQ(run(a), 0);
   const nlohmann::json report = nlohmann::json::parse(read(whole / "comparison.json"));
@@ -266,12 +346,13 @@ TEST(Interrupt, PrecisionRoundsGiveTheFixedCompareOfTheirSizeAndResume) {
   EXPECT_EQ(read(whole / "comparison.csv"), read(fixed / "comparison.csv"));
 
   const Process p = start(b, "precision_cut");
-  // Stopped in the second round, once it has begun (it says so).
-  const auto second_round = [&] { return read(p.stderr_file).find("none: 11984 runs more") != std::string::npos; };
-  for (int i = 0; i < 6000 && !second_round(); ++i) std::this_thread::sleep_for(10ms);
-  ASSERT_TRUE(second_round()) << read(p.stderr_file);
+  // Stopped in the second round, once it has begun (it says so): 2 x 11984 runs on one thread are left,
+  // seconds of work.
+  const ::testing::AssertionResult second_round = wait_until(
+      p, [&] { return read(p.stderr_file).find("none: 11984 runs more") != std::string::npos; }, "second round");
   kill(p.pid, SIGINT);
-  ASSERT_EQ(wait_exit(p), 130) << read(p.stderr_file);
+  ASSERT_EQ(wait_exit_within(p), 130) << read(p.stderr_file);
+  ASSERT_TRUE(second_round);
   ASSERT_EQ(run({"compare", "--resume", cut.string(), "-q"}, "precision_resume"), 0)
       << read(fs::temp_directory_path() / "ergopark_faults_precision_resume.stderr");
   EXPECT_EQ(read(cut / "comparison.json"), read(whole / "comparison.json"));
@@ -279,26 +360,32 @@ TEST(Interrupt, PrecisionRoundsGiveTheFixedCompareOfTheirSizeAndResume) {
   EXPECT_FALSE(fs::exists(cut / "compare.json"));
 }
 
+// Stopped on one thread (20000 runs take seconds, 4 here, whatever the number of cores) once it has
+// checkpointed (a second in) with a quarter of its batches left.
 TEST(Interrupt, AbstractEnsembleResumesToTheSameStatistics) {
-  interrupt_and_resume({"ensemble", test_support::source_path("scenarios/paper.yaml").string(), "--runs", "3000",
+  interrupt_and_resume({"ensemble", test_support::source_path("scenarios/paper.yaml").string(), "--runs", "20000",
                         "--steps", "1000", "--seed", "4", "-q"},
-                       200ms, "abstract");
+                       abstract_batches(20000), abstract_stop_point(abstract_batches(20000)), "abstract", {"--threads", "1"});
 }
 
 #ifdef ERGOPARK_MPIEXEC
 // mpiexec passes the stop on to its ranks; rank 0 writes what finished and the checkpoint, every rank
-// ends by itself, and the resumption over 2 ranks starts from wherever that left the batches.
+// ends by itself, and the resumption over 2 ranks starts from wherever that left the batches. A rank
+// runs one thread: 40000 runs over 2 take seconds (4 here) on any machine, several times the second
+// before rank 0's first checkpoint.
 TEST(Interrupt, AbstractEnsembleOverMpiRanksResumesToTheSameStatistics) {
-  interrupt_and_resume({"ensemble", test_support::source_path("scenarios/paper.yaml").string(), "--runs", "20000",
+  interrupt_and_resume({"ensemble", test_support::source_path("scenarios/paper.yaml").string(), "--runs", "40000",
                         "--steps", "1000", "--seed", "4", "-q"},
-                       500ms, "mpi", {ERGOPARK_MPIEXEC, "--allow-run-as-root", "--oversubscribe", "-n", "2"});
+                       abstract_batches(40000), abstract_stop_point(abstract_batches(40000)), "mpi", {}, {ERGOPARK_MPIEXEC, "--allow-run-as-root", "--oversubscribe", "-n", "2"});
 }
 #endif
 
+// A SUMO batch is one run: stopped once 1 or 2 of the 4 runs are in the checkpoint. The worker whose run
+// completed the merge has just begun another, so a run of 3 days at least is left.
 TEST(InterruptSumo, SumoEnsembleResumesToTheSameStatistics) {
   interrupt_and_resume({"ensemble", test_support::source_path("scenarios/small.yaml").string(), "--runs", "4", "--days",
                         "3", "--workers", "2", "--seed", "4", "-q"},
-                       5s, "sumo");
+                       4, 2, "sumo");
 }
 
 // The pids of pid's children.
@@ -317,17 +404,21 @@ std::vector<pid_t> children_of(pid_t pid) {
 }
 
 // Ctrl-C on a terminal signals the whole process group, workers included: the parent stops them and
-// exits 130 with a checkpoint (not "worker process 0 died").
+// exits 130 with a checkpoint of the runs that finished (not "worker process 0 died"). Signalled once
+// 1 to 4 of the 6 runs are in the checkpoint: both workers are then in runs of their own (the one whose
+// run completed the merge has just begun another).
 TEST(InterruptSumo, CtrlCToTheProcessGroupStopsWithACheckpoint) {
   const fs::path cut = fresh("sumo_group");
   const Process p = start({"ensemble", test_support::source_path("scenarios/small.yaml").string(), "--runs", "6", "--days",
                            "3", "--workers", "2", "-q", "--out", cut.string()},
                           "sumo_group", {}, true);
-  for (int i = 0; i < 1000 && !fs::exists(cut); ++i) std::this_thread::sleep_for(10ms);
-  std::this_thread::sleep_for(3s);
+  const ::testing::AssertionResult ready = wait_for_checkpoint(p, cut, 4);
   kill(-p.pid, SIGINT);
-  ASSERT_EQ(wait_exit(p), 130) << read(p.stderr_file);
+  ASSERT_EQ(wait_exit_within(p), 130) << read(p.stderr_file);
+  ASSERT_TRUE(ready);
   EXPECT_TRUE(fs::exists(cut / "checkpoint.json"));
+  EXPECT_GT(checkpointed_batches(cut), 0U) << "the finished runs are kept";
+  EXPECT_LT(checkpointed_batches(cut), 6U);
   EXPECT_EQ(read(p.stderr_file).find("died"), std::string::npos) << read(p.stderr_file);
 }
 
@@ -588,16 +679,17 @@ TEST(Io, FullDiskNamesTheWriteThatFailedFirst) {
   rlimit previous{};
   getrlimit(RLIMIT_FSIZE, &previous);
   const rlimit small{200 * 1024, previous.rlim_max};
-  // The first checkpoint (with the statistics of 1000 steps, written a second in: 10000 runs take
-  // longer) exceeds the limit; so would stats.csv.
+  // The first checkpoint (with the statistics of 1000 steps, written a second in) exceeds the limit; so
+  // would stats.csv. The run is too long to end before that, however fast the machine: the failed
+  // checkpoint is what ends it (else the hang guard does).
   setrlimit(RLIMIT_FSIZE, &small);
   const auto old_handler = signal(SIGXFSZ, SIG_IGN);  // inherited: a write past the limit fails with EFBIG
-  const Process p = start({"ensemble", test_support::source_path("scenarios/paper.yaml").string(), "--runs", "10000",
+  const Process p = start({"ensemble", test_support::source_path("scenarios/paper.yaml").string(), "--runs", "100000000",
                            "--steps", "1000", "--threads", "1", "-q", "--out", dir.string()},
                           "full_disk");
   signal(SIGXFSZ, old_handler);
   setrlimit(RLIMIT_FSIZE, &previous);
-  EXPECT_EQ(wait_exit(p), 1);
+  EXPECT_EQ(wait_exit_within(p), 1);
   const std::string err = read(p.stderr_file);
   const auto error_line = err.find("error: ");
   ASSERT_NE(error_line, std::string::npos) << err;
@@ -692,23 +784,24 @@ TEST(SumoFailure, ConnectToAClosedPortFailsPromptly) {
   getsockname(s, reinterpret_cast<sockaddr*>(&address), &length);
   close(s);
   const std::string where = "127.0.0.1:" + std::to_string(ntohs(address.sin_port));
-  const auto begun = std::chrono::steady_clock::now();
   const Process p = start({"run", test_support::source_path("scenarios/small.yaml").string(), "--out", dir.string(),
                            "--connect", where, "-q"}, "closed_port");
-  EXPECT_EQ(wait_exit(p), 1);
-  // Not a timing test: 30 s is half of what libtraci alone waited.
-  EXPECT_LT(std::chrono::steady_clock::now() - begun, 30s);
+  // Promptly is a count of tries, not a time: the message says how many it made (libtraci alone made
+  // 60, then said "Broken pipe"). The wait is only guarded against a hang.
+  EXPECT_EQ(wait_exit_within(p), 1);
   const std::string err = read(p.stderr_file);
-  EXPECT_NE(err.find("cannot connect to " + where), std::string::npos) << err;
+  EXPECT_NE(err.find("cannot connect to " + where + " (5 tries, a second apart)"), std::string::npos) << err;
   EXPECT_EQ(err.find("Broken pipe"), std::string::npos) << err;
 
-  // A Ctrl-C while it tries is a stop (130), not a failure.
+  // A Ctrl-C while it tries is a stop (130), not a failure. It tries once libtraci says it retries (on
+  // the standard output).
   const Process stopped = start({"run", test_support::source_path("scenarios/small.yaml").string(), "--out",
-                                 (dir / "stopped").string(), "--connect", where, "-q"}, "closed_port_stopped");
-  for (int i = 0; i < 1000 && !fs::exists(dir / "stopped"); ++i) std::this_thread::sleep_for(10ms);
-  std::this_thread::sleep_for(1s);  // the worker is trying by now
+                                 (dir / "stopped").string(), "--connect", where, "-q"}, "closed_port_stopped", {}, false, true);
+  const ::testing::AssertionResult trying = wait_until(
+      stopped, [&] { return read(stopped.stdout_file).find("Retrying") != std::string::npos; }, "retry of the connection");
   kill(stopped.pid, SIGINT);
-  EXPECT_EQ(wait_exit(stopped), 130) << read(stopped.stderr_file);
+  EXPECT_EQ(wait_exit_within(stopped), 130) << read(stopped.stderr_file);
+  EXPECT_TRUE(trying);
 }
 
 // SUMO's own outputs of a day get their names only once the day is over: an interrupted run leaves
@@ -721,10 +814,13 @@ TEST(InterruptSumo, CutDayLeavesNoTruncatedOutputsAndPlantedLinksAreNotFollowed)
   const Process p = start({"run", test_support::source_path("scenarios/small.yaml").string(), "--days", "3", "--seed", "3",
                            "--out", out.string()}, "cut_day");
   const fs::path day0 = out / "sumo/run0/day0", day1 = out / "sumo/run0/day1";
-  for (int i = 0; i < 12000 && !fs::exists(day1 / "sumo_options.txt"); ++i) std::this_thread::sleep_for(10ms);
-  std::this_thread::sleep_for(300ms);
+  // Stopped in day 1 (of 3): once day 0 is logged and SUMO writes day 1's outputs.
+  const ::testing::AssertionResult in_day1 = wait_until(p, [&] {
+    return fs::exists(day1 / "tripinfo.xml.part") && read(p.stderr_file).find("progress: 1/3 days") != std::string::npos;
+  }, "day 1 under way");
   kill(p.pid, SIGINT);
-  ASSERT_EQ(wait_exit(p), 130) << read(p.stderr_file);
+  ASSERT_EQ(wait_exit_within(p), 130) << read(p.stderr_file);
+  ASSERT_TRUE(in_day1);
   EXPECT_EQ(read(p.stderr_file).find("--resume"), std::string::npos) << read(p.stderr_file);
   EXPECT_NE(read(p.stderr_file).find("progress: 1/3 days"), std::string::npos) << read(p.stderr_file);
   const std::string tripinfo = read(day0 / "tripinfo.xml");

@@ -2,7 +2,9 @@
 //
 // The run is deterministic (fixed seed; results independent of the thread count), so the stored summary
 // means and standard deviations are compared with a tight tolerance: any change in these numbers must be a
-// deliberate change of the model, the sampler or the random streams.
+// deliberate change of the model, the sampler or the random streams. It is a change detector: the file is
+// written by this binary, so it says that results moved, not that they are right; the independent check
+// is regression.paper_cross_check_numpy (tools/cross_check_paper.py against tools/paper_numpy.py).
 //
 // To regenerate tests/regression/paper_expected.json after such a deliberate change, run
 //   ERGOPARK_UPDATE_EXPECTED=1 ctest --preset dev -L regression

@@ -498,9 +498,14 @@ TEST(SumoLearning, FewChargersTodayMeanFewerElectricCarsInTheSuburbsTomorrow) {
   EXPECT_EQ(to_suburbs(learned.choices[1], {1}), to_suburbs(fixed.choices[1], {1}));  // it does not learn
 }
 
-// The closed loop over days: suburban occupancy near the references on average. Tolerance: 25 % of
-// the reference, since a single run of 14 days has few days past the transient and the per-day spread
-// of the lag loop is of that order.
+// The closed loop over days: suburban occupancy near the references on average (days 7-13 of one run).
+// Measured (ergopark ensemble scenarios/small.yaml --runs 1 --days 14 --seed S --policy P, the same
+// run): the tuned feedback within 3 % of both references for seeds 1-5 and 11 (suburb1 73.3-77.3 of 75,
+// suburb2 103.7-106.3 of 105; seed 11: 76.1 and 104.0), the 7-day mean varying by about 2 % across
+// seeds; small.yaml's fixed incentive {5, 6} 31-35 (-53 to -58 %) and 116-118 (+11 to +13 %) for seeds
+// 1-3 and 11; none 0 and 0. Tolerance 8 %, four times that spread and below the fixed incentive's miss
+// on either suburb. (A constant at the model's pi*, which is the controllers' feedforward, passes too:
+// 78.4 and 103.1 for seed 11; the feedback only corrects what the model gets wrong, little here.)
 TEST(SumoClosedLoop, MeanSuburbanOccupancyNearReferences) {
   const scenario::Scenario s = small();
   const loop::SignalLayout layout = s.signal_layout(s.plant_metrics());
@@ -515,7 +520,7 @@ TEST(SumoClosedLoop, MeanSuburbanOccupancyNearReferences) {
     double mean = 0.0;
     for (std::size_t k = 7; k < options.steps; ++k) mean += stats.mean(k, 2 * s.suburbs.size() + j);
     mean /= static_cast<double>(options.steps - 7);
-    EXPECT_NEAR(mean, s.suburbs[j].control.reference, 0.25 * s.suburbs[j].control.reference) << s.suburbs[j].name;
+    EXPECT_NEAR(mean, s.suburbs[j].control.reference, 0.08 * s.suburbs[j].control.reference) << s.suburbs[j].name;
   }
 }
 

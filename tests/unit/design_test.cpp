@@ -29,8 +29,20 @@ TEST(OperatingPoint, MeetsEveryReferenceTogether) {
   EXPECT_TRUE(op.unreachable.empty());
   EXPECT_NEAR(op.response.expected(0), 25.0, 1e-6);
   EXPECT_NEAR(op.response.expected(1), 35.0, 1e-6);
-  // The floor is the binomial std at the operating point.
-  EXPECT_NEAR(op.binomial_floor()[0], std::sqrt(op.response.covariance(0, 0)), 1e-12);
+  // The floor is the binomial std at the operating point: drivers choose independently, so
+  // Var[y_1] = sum over classes of n_c p_c (1 - p_c), p_c a class's logit probability of suburb 1 at pi*,
+  // here from the paper's utilities by hand.
+  double variance = 0.0;
+  for (const choice::DriverClass& c : test_support::paper_classes()) {
+    const double u1 = c.incentive_weight[0] * op.incentive[0] + c.attribute_utility[0];
+    const double u2 = c.incentive_weight[1] * op.incentive[1] + c.attribute_utility[1];
+    const double city = c.city_bias + c.attribute_utility[2];
+    const double p1 = std::exp(u1) / (std::exp(u1) + std::exp(u2) + std::exp(city));
+    variance += static_cast<double>(c.count) * p1 * (1.0 - p1);
+  }
+  EXPECT_NEAR(op.binomial_floor()[0], std::sqrt(variance), 1e-9);
+  // Two classes of different tastes spread less than 100 alike drivers with the same mean, 25 of 100.
+  EXPECT_LT(op.binomial_floor()[0], std::sqrt(100.0 * 0.25 * 0.75));
 }
 
 TEST(OperatingPoint, NamesReferencesTheLimitsCannotReach) {

@@ -14,7 +14,8 @@ using ergopark::choice::log_sum_exp;
 using ergopark::choice::logit_probabilities;
 
 // The paper's Fig. 3 driver: gamma_10 = gamma_20 = 10, sum gamma_1k X_1k = -62.28, sum gamma_2k X_2k = -66,
-// bias = 35 and sum gamma_Ck X_Ck = -53.12, so U = (10 pi_1 - 62.28, 10 pi_2 - 66, 35 - 53.12).
+// bias = 35 and sum gamma_Ck X_Ck = -53.12, so U = (10 pi_1 - 62.28, 10 pi_2 - 66, 35 - 53.12). That the
+// model computes these utilities is population_test's (DriverUtilitiesFollowTheModel).
 std::array<double, 3> fig3_utilities(double pi1, double pi2) {
   return {10.0 * pi1 - 62.28, 10.0 * pi2 - 66.0, 35.0 - 53.12};
 }
@@ -39,13 +40,6 @@ std::array<double, 3> logit(const std::array<double, 3>& u) {
 // about the small ones.
 void expect_relative(double got, double expected, double tolerance) {
   EXPECT_LE(std::abs(got - expected), tolerance * std::abs(expected)) << "got " << got << ", expected " << expected;
-}
-
-TEST(Logit, Fig3UtilitiesAtZeroIncentive) {
-  const auto u = fig3_utilities(0.0, 0.0);
-  EXPECT_DOUBLE_EQ(u[0], -62.28);
-  EXPECT_DOUBLE_EQ(u[1], -66.0);
-  EXPECT_NEAR(u[2], -18.12, 1e-12);
 }
 
 TEST(Logit, Fig3ProbabilitiesMatchTheFormula) {

@@ -255,8 +255,8 @@ TEST(StateSpace, StaticGain) {
   EXPECT_TRUE(gain.is_stable());
   EXPECT_FALSE(gain.is_strictly_proper());
   EXPECT_EQ(gain.dcgain(), 2.5);
-  // The span form with empty views into distinct buffers (see the disabled test below for why not
-  // empty vectors).
+  // The span form with empty views into distinct buffers; StaticGainSteppedWithEmptyStateVectors below
+  // steps it with empty std::vectors, whose data() are both null.
   std::array<double, 1> x{}, x_next{};
   EXPECT_EQ(gain.output(std::span<const double>(x.data(), 0), -2.0), -5.0);
   EXPECT_NO_THROW(gain.next_state(std::span<const double>(x.data(), 0), -2.0, std::span<double>(x_next.data(), 0)));

@@ -97,7 +97,9 @@ TEST(Tuner, PaperScenarioMeetsItsTargets) {
   const Design d = tuned(paper);
   EXPECT_TRUE(d.analysis.stable);
   EXPECT_LE(d.analysis.spread_ratio(), 1.2);
-  for (const auto& s : d.suburbs) EXPECT_LT(s.beta, 1.0);  // Theorem 1's precondition kept
+  // Theorem 1's precondition kept, on the controllers built: every pole strictly inside the unit circle.
+  ASSERT_EQ(d.controls.size(), 2U);
+  for (const auto& control : d.controls) EXPECT_TRUE(control.controller.system().is_stable());
   expect_targets(paper, d, measure(paper, d, 400, 300, 11), 400, 20, "paper");
 }
 
