@@ -214,7 +214,7 @@ void write_comparison(const fs::path& out, const scenario::Scenario& s, const st
                       const ComparisonSettings& settings) {
   std::vector<RunRows> rows;
   for (const auto& o : outcomes) rows.push_back({o.name, &o.stats});
-  io::write_atomically(out / "runs.csv", runs_csv(run_columns(s, outcomes.front().layout), rows));
+  write_runs_csv(out / "runs.csv", run_columns(s, outcomes.front().layout), rows);
   io::write_atomically(out / "comparison.csv", comparison_csv(s, outcomes, settings));
   io::write_atomically(out / "comparison.json", comparison_json(s, outcomes, settings).dump(2) + "\n");
   io::write_atomically(out / "comparison.md", comparison_markdown(s, outcomes, settings));

@@ -5,7 +5,7 @@
 // paired run by run when both results share their seed and run indices (common random numbers: run r
 // drew the same random numbers in both), Welch's otherwise, and tests it against the metric's tolerance:
 //   - equivalent: TOST (the difference lies within +-tolerance), Holm-corrected over the metrics tested;
-//   - changed: the difference lies beyond the tolerance (one-sided, at the observed side), Holm-corrected
+//   - changed: the difference lies beyond the tolerance (stats::beyond_tolerance_p_value), Holm-corrected
 //     likewise, so a gate of two results that differ only by their seeds raises a false alarm with
 //     probability at most 1 - confidence, whatever the number of metrics;
 //   - undecided: neither; the runs needed to decide are estimated with stats::runs_needed.

@@ -43,20 +43,39 @@ void write_stats_csv(const std::filesystem::path& path, const loop::SignalLayout
   file.commit();
 }
 
-std::string runs_csv(const std::vector<std::string>& columns, std::span<const RunRows> policies) {
-  fmt::memory_buffer csv;
-  fmt::format_to(std::back_inserter(csv), FMT_COMPILE("policy,run,signal,value\n"));
+void format_runs_csv(const std::vector<std::string>& columns, std::span<const RunRows> policies,
+                     const std::function<void(std::string_view)>& sink) {
+  constexpr std::size_t piece = 64 * 1024;
+  fmt::basic_memory_buffer<char, piece + 1024> buffer;
+  fmt::format_to(std::back_inserter(buffer), FMT_COMPILE("policy,run,signal,value\n"));
   for (const RunRows& p : policies) {
     if (p.stats->runs() > 0 && p.stats->run_columns() != columns.size())
       throw std::logic_error("runs.csv: the runs' rows do not have the window's columns");
     for (std::size_t i = 0; i < p.stats->runs(); ++i) {
       const std::span<const double> row = p.stats->run_means(i);
       for (std::size_t c = 0; c < columns.size(); ++c)
-        fmt::format_to(std::back_inserter(csv), FMT_COMPILE("{},{},{},{}\n"), p.policy, p.stats->first_run() + i,
+        fmt::format_to(std::back_inserter(buffer), FMT_COMPILE("{},{},{},{}\n"), p.policy, p.stats->first_run() + i,
                        columns[c], row[c]);
+      if (buffer.size() >= piece) {
+        sink({buffer.data(), buffer.size()});
+        buffer.clear();
+      }
     }
   }
-  return fmt::to_string(csv);
+  if (buffer.size() > 0) sink({buffer.data(), buffer.size()});
+}
+
+std::string runs_csv(const std::vector<std::string>& columns, std::span<const RunRows> policies) {
+  std::string out;
+  format_runs_csv(columns, policies, [&out](std::string_view piece) { out += piece; });
+  return out;
+}
+
+void write_runs_csv(const std::filesystem::path& path, const std::vector<std::string>& columns,
+                    std::span<const RunRows> policies) {
+  io::AtomicFile file(path);
+  format_runs_csv(columns, policies, [&file](std::string_view piece) { file.write(piece); });
+  file.commit();
 }
 
 std::vector<SignalSummary> summarise(const loop::SignalLayout& layout, const loop::StepStatistics& stats,

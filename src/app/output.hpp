@@ -28,7 +28,12 @@ struct RunRows {
   std::string policy;
   const loop::StepStatistics* stats;
 };
+// In pieces of about 64 KiB (as stats.csv), as one string, or written to `path` through io::AtomicFile.
+void format_runs_csv(const std::vector<std::string>& columns, std::span<const RunRows> policies,
+                     const std::function<void(std::string_view)>& sink);
 std::string runs_csv(const std::vector<std::string>& columns, std::span<const RunRows> policies);
+void write_runs_csv(const std::filesystem::path& path, const std::vector<std::string>& columns,
+                    std::span<const RunRows> policies);
 
 // Per signal: mean over runs and steps K/2..K-1 (or from_step..K-1) of the per-step means, and the
 // per-step standard deviation across runs averaged over the same steps.

@@ -43,7 +43,8 @@ void write_results(const scenario::Scenario& s, const std::string& scenario_path
                    const RunSettings& settings, const fs::path& out, const loop::SignalLayout& layout,
                    const loop::EnsembleResult& result, double wall_s) {
   write_stats_csv(out / "stats.csv", layout, result.stats);
-  io::write_atomically(out / "runs.csv", runs_csv(run_columns(s, layout), {{RunRows{policy, &result.stats}}}));
+  const RunRows rows{policy, &result.stats};
+  write_runs_csv(out / "runs.csv", run_columns(s, layout), {&rows, 1});
   // Each location's reference as [[step, value], ...], one pair per change (events, profiles).
   nlohmann::json references = nlohmann::json::object();
   const loop::FeedbackLoop loop = s.feedback_loop();

@@ -73,6 +73,36 @@ TEST(Output, StatsCsvComesInPiecesOfWholeLines) {
   std::filesystem::remove_all(dir);
 }
 
+// runs.csv: one line per policy, run and column, every value exact (shortest round trip), in pieces of
+// whole lines as stats.csv; the file is the string.
+TEST(Output, RunsCsvIsExactAndComesInPiecesOfWholeLines) {
+  StepStatistics a(1, 1), b(1, 1);
+  for (std::size_t r = 0; r < 3000; ++r) a.add_run(r, std::vector<double>{0.1 * static_cast<double>(r), 1.0 / 3.0});
+  b.add_run(0, std::vector<double>{-2.5, 1e-300});
+  const std::vector<std::string> columns{"occupancy.s", "square_error.s"};
+  const std::vector<ergopark::app::RunRows> rows{{"none", &a}, {"fixed", &b}};
+  std::vector<std::string> pieces;
+  ergopark::app::format_runs_csv(columns, rows, [&pieces](std::string_view piece) { pieces.emplace_back(piece); });
+  ASSERT_GT(pieces.size(), 1U);
+  std::string joined;
+  for (const auto& piece : pieces) {
+    EXPECT_EQ(piece.back(), '\n');
+    joined += piece;
+  }
+  const std::string csv = ergopark::app::runs_csv(columns, rows);
+  EXPECT_EQ(joined, csv);
+  EXPECT_EQ(csv.rfind("policy,run,signal,value\nnone,0,occupancy.s,0\nnone,0,square_error.s,0.3333333333333333\n", 0), 0U);
+  EXPECT_NE(csv.find("\nfixed,0,occupancy.s,-2.5\nfixed,0,square_error.s,1e-300\n"), std::string::npos);
+  EXPECT_EQ(static_cast<std::size_t>(std::count(csv.begin(), csv.end(), '\n')), 1U + 2U * 3001U);
+  const auto dir = std::filesystem::temp_directory_path() / ("ergopark_output_runs_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  ergopark::app::write_runs_csv(dir / "runs.csv", columns, rows);
+  std::ifstream in(dir / "runs.csv");
+  EXPECT_EQ(std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()), csv);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Output, SummaryAveragesTheSecondHalfOfTheSteps) {
   const SignalLayout layout = one_suburb();
   StepStatistics stats(5, layout.size());  // steps 2, 3, 4 are summarised
