@@ -61,6 +61,9 @@ import time
 import numpy as np
 import yaml
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from runs_csv import InputError, read_runs  # noqa: E402
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 # The interpreter running this script (it imports NumPy and PyYAML too) runs the model.
 NUMPY_MODEL = [sys.executable, os.path.join(ROOT, "tools", "paper_numpy.py")]
@@ -80,8 +83,6 @@ DEFAULT_RUNS = 4000
 DEFAULT_STEPS = 1000
 
 
-class InputError(Exception):
-    pass
 
 
 def threshold(tests, alpha):
@@ -89,29 +90,15 @@ def threshold(tests, alpha):
     return statistics.NormalDist().inv_cdf(1.0 - alpha / (2.0 * tests))
 
 
-def read_runs(path, runs):
+def controlled_runs(path, runs):
     """runs.csv -> {signal: array by run} of policy controlled; checks runs 0..runs-1 are all there."""
-    if not os.path.isfile(path):
-        raise InputError(f"{path}: file not found (expected a runs.csv)")
-    values = {}
-    with open(path, newline="") as f:
-        rows = csv.reader(f)
-        header = next(rows, None)
-        if header != ["policy", "run", "signal", "value"]:
-            raise InputError(f"{path}:1: expected the header policy,run,signal,value, found {header}")
-        for n, row in enumerate(rows, start=2):
-            try:
-                policy, run, signal, value = row
-                if policy == "controlled":
-                    values.setdefault(signal, {})[int(run)] = float(value)
-            except ValueError:
-                raise InputError(f"{path}:{n}: expected policy,run,signal,value with a whole run and a number") from None
-    out = {}
-    for signal, by_run in values.items():
-        if sorted(by_run) != list(range(runs)):
-            raise InputError(f"{path}: {signal}: expected runs 0..{runs - 1} of policy controlled, found {len(by_run)}")
-        out[signal] = np.array([by_run[r] for r in range(runs)])
-    return out
+    signals = read_runs(path).get("controlled", {})
+    for signal, x in signals.items():
+        if len(x) != runs:
+            raise InputError(f"{path}: {signal}: expected runs 0..{runs - 1} of policy controlled, found {len(x)}")
+    if not signals:
+        raise InputError(f"{path}: no rows of policy controlled")
+    return {signal: np.array(x) for signal, x in signals.items()}
 
 
 def read_stats(path, steps):
@@ -189,7 +176,7 @@ class Comparison:
     """Every z of one ergopark result against one NumPy result of as many runs and steps, and the verdict."""
 
     def __init__(self, ergopark_dir, numpy_dir, runs, steps):
-        e_runs, p_runs = (read_runs(os.path.join(d, "runs.csv"), runs) for d in (ergopark_dir, numpy_dir))
+        e_runs, p_runs = (controlled_runs(os.path.join(d, "runs.csv"), runs) for d in (ergopark_dir, numpy_dir))
         e_stats, p_stats = (read_stats(os.path.join(d, "stats.csv"), steps) for d in (ergopark_dir, numpy_dir))
         occupancy = [s for s in p_runs if s.startswith("occupancy.")]
         window_signals = occupancy + [s for s in p_runs if s.startswith("incentive.")]

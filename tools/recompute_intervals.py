@@ -16,42 +16,20 @@ import json
 import math
 import re
 import sys
-from collections import defaultdict
 from pathlib import Path
 
 from scipy import stats
 
-
-class InputError(Exception):
-    pass
+from runs_csv import InputError, read_runs
 
 
-def read_runs(path):
-    """runs.csv -> {policy: {signal: [value by run]}}, runs in order from 0."""
-    if not path.is_file():
-        raise InputError(f"{path}: file not found (expected ergopark's runs.csv)")
-    values = defaultdict(lambda: defaultdict(dict))
-    with path.open(newline="") as f:
-        rows = csv.reader(f)
-        header = next(rows, None)
-        if header != ["policy", "run", "signal", "value"]:
-            raise InputError(f"{path}:1: expected the header policy,run,signal,value, found {header}")
-        for n, row in enumerate(rows, start=2):
-            try:
-                policy, run, signal, value = row
-                values[policy][signal][int(run)] = float(value)
-            except ValueError:
-                raise InputError(f"{path}:{n}: expected policy,run,signal,value with a whole run and a number") from None
-    out = {}
-    for policy, signals in values.items():
-        out[policy] = {}
-        for signal, by_run in signals.items():
-            if sorted(by_run) != list(range(len(by_run))):
-                raise InputError(f"{path}: {policy} {signal}: runs are not 0..n-1")
-            out[policy][signal] = [by_run[r] for r in range(len(by_run))]
-        for signal in list(out[policy]):
+def read_runs_with_rms(path):
+    """runs.csv, each square_error.<location> joined by rms_error.<location>, the root of it per run."""
+    out = read_runs(path)
+    for signals in out.values():
+        for signal in list(signals):
             if signal.startswith("square_error."):
-                out[policy]["rms_error." + signal.split(".", 1)[1]] = [math.sqrt(v) for v in out[policy][signal]]
+                signals["rms_error." + signal.split(".", 1)[1]] = [math.sqrt(v) for v in signals[signal]]
     return out
 
 
@@ -85,7 +63,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("dir", type=Path, help="compare output directory (runs.csv, comparison.json, comparison.csv, comparison.md)")
     args = ap.parse_args()
-    runs = read_runs(args.dir / "runs.csv")
+    runs = read_runs_with_rms(args.dir / "runs.csv")
     try:
         report = json.loads((args.dir / "comparison.json").read_text())
         confidence, top = report["confidence"], report["ranking"][0]

@@ -17,7 +17,8 @@ from pathlib import Path
 
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from recompute_intervals import InputError, interval, read_runs  # noqa: E402
+from recompute_intervals import interval, read_runs_with_rms  # noqa: E402
+from runs_csv import InputError  # noqa: E402
 
 SIGNALS = ["rms_error", "occupancy.city", "metric.cbd_vehicle_km", "metric.person_hours", "metric.cbd_halting"]
 
@@ -34,7 +35,7 @@ def main():
     ap.add_argument("--group", type=int, default=3, help="runs per compare (default 3)")
     ap.add_argument("--confidence", type=float, default=0.95)
     args = ap.parse_args()
-    runs = read_runs(args.dir / "runs.csv")
+    runs = read_runs_with_rms(args.dir / "runs.csv")
     for p in runs.values():
         p["rms_error"] = ranking(p)
     n = min(len(v) for p in runs.values() for v in p.values())
