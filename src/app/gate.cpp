@@ -388,7 +388,8 @@ GateReport gate(const RunTable& base, const RunTable& next, const GateSettings& 
         problems.push_back(fmt::format("policy {} has {} run in {}: an interval needs at least 2", p->name,
                                        p->runs.size(), *which));
   }
-  for (const auto& [key, tolerance] : settings.tolerances) {
+  for (const auto& entry : settings.tolerances) {
+    const std::string& key = entry.first;  // not a structured binding: clang 14 cannot capture those
     const bool matches = std::any_of(planned.begin(), planned.end(), [&](const Planned& p) {
       return key == p.metric || key == p.base->name + "/" + p.metric;
     });
