@@ -10,21 +10,25 @@ plant: {type: abstract}
 city: city
 # --- designed by ergopark tune ---
 # Controllers designed by `ergopark tune` from the drivers' logit model,
-# for a stationary error spread of at most 1.2x the binomial floor.
-# Each is pi[k] = pi* + 0.98 (pi[k-1] - pi*) + kappa e[k]: feedforward pi* (the incentive at
-# which the plant meets the reference) plus feedback with the same loop gain g = kappa J_jj = 0.513.
-#   suburb1: pi* = 5.103, J = 172.5 vehicles per unit, kappa = 0.002974; predicted error std 4.92 (floor 4.15, 1.19x)
-#   suburb2: pi* = 6.003, J = 123.5 vehicles per unit, kappa = 0.004154; predicted error std 4.17 (floor 3.51, 1.19x)
-# Linearised closed loop: stable, predicted spread 1.19 times the floor, settling ~9 steps.
+# for a stationary error spread of at most 1.2x the binomial floor and at most 2 % of a model error left in any direction.
+# Each is pi[k] = pi* + 0.992737 (pi[k-1] - pi*) + kappa e[k]: feedforward pi* (the incentive at
+# which the plant meets the reference) plus feedback with the same loop gain g = kappa J_jj = 0.533.
+#   suburb1: pi* = 5.103, J = 172.5 vehicles per unit, kappa = 0.003089; predicted error std 4.97 (floor 4.15, 1.20x)
+#   suburb2: pi* = 6.003, J = 123.5 vehicles per unit, kappa = 0.004313; predicted error std 4.21 (floor 3.51, 1.20x)
+# Linearised closed loop: stable, predicted spread 1.20 times the floor, settling ~9 steps.
+# Model error (occupancy minus reference at rest, linearised; a model wrong by 1 util): the loop leaves at most 2 % of any model error
+#   the City liked 1 more by every class: feedforward alone -11.5 / -6.98; this loop -0.21 / -0.15
+#   suburb1 liked 1 less by every class: feedforward alone -13.6 / 3.76; this loop -0.18 / 0.0006
+#   suburb2 liked 1 less by every class: feedforward alone 3.55 / -8.97; this loop 0.0016 / -0.12
 # --- end of design ---
 suburbs:
   - name: suburb1
     reference: 25
-    controller: {type: lag, alpha: 0, beta: 0.98, kappa: 0.00297445, feedforward: 5.10259}
+    controller: {type: lag, alpha: 0, beta: 0.992737, kappa: 0.00308857, feedforward: 5.10259}
     filter: {type: delay, steps: 1, initial: reference}
   - name: suburb2
     reference: 35
-    controller: {type: lag, alpha: 0, beta: 0.98, kappa: 0.00415407, feedforward: 6.00259}
+    controller: {type: lag, alpha: 0, beta: 0.992737, kappa: 0.00431345, feedforward: 6.00259}
     filter: {type: delay, steps: 1, initial: reference}
 classes:
   # utility: the paper's sums sum_k gamma_lk X_lk (travel time, parking fee, charging fee, bus fare,

@@ -553,8 +553,9 @@ int run_cli(int argc, char** argv) {
   std::size_t settle = 0;
   CLI::App* tune = app.add_subcommand(
       "tune", "Design every suburb's controller from the linearised closed loop: feedforward pi* plus a lag "
-              "controller whose gain gives the fastest settling within the stated spread; write the scenario "
-              "again with only the controllers changed and the design in a comment");
+              "controller whose gain gives the fastest settling within the stated spread and whose pole leaves at "
+              "most the stated part of a model error in any direction; write the scenario again with only the "
+              "controllers changed and the design in a comment");
   tune->add_option("scenario", tune_args.scenario, "Scenario file (YAML)")->required();
   tune->add_option("--out", tune_args.out, "The tuned scenario file to write")->required();
   tune->add_option("--spread", tune_args.goals.spread,
@@ -565,6 +566,15 @@ int run_cli(int argc, char** argv) {
                                        "as the spread allows")
       ->check(count_check(kSteps));
   tune->add_option("--type", tune_args.type, "lag (keeps Theorem 1's precondition) or pi (an integrator, pole at 1)")
+      ->capture_default_str();
+  tune->add_option("--steady-error", tune_args.steady_error_percent,
+                   "lag: the largest part of a constant model error, in percent, the loop may leave at rest in any "
+                   "direction (drivers leaving every suburb for the City as well as one suburb at a time); its "
+                   "pole beta is chosen for it on the coupled loop")
+      ->capture_default_str();
+  tune->add_option("--model-error", tune_args.model_error_utility,
+                   "The model error (utils in a location's utility, every class) whose effect the design comment "
+                   "states, with feedforward alone and with the tuned loop")
       ->capture_default_str();
   tune->add_option("--identify", tune_args.identify_days,
                    "SUMO scenarios: measure the plant's sensitivity with this many probing days around pi* and "

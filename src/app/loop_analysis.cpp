@@ -1,11 +1,13 @@
 #include "app/loop_analysis.hpp"
 
+#include "choice/response.hpp"
 #include "design/mean_field.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
 #include <algorithm>
+#include <cmath>
 #include <complex>
 
 namespace ergopark::app {
@@ -23,17 +25,58 @@ std::string format_poles(const Eigen::VectorXcd& poles, int digits) {
   return out.empty() ? "none (static gain)" : fmt::format("{}", fmt::join(out, ", "));
 }
 
-LoopReport analyse_loop(const scenario::Scenario& s) {
+std::vector<ModelErrorEffect> model_error_effects(const scenario::Scenario& s, std::span<const double> incentive,
+                                                  const design::LoopAnalysis& loop, double utility) {
+  const std::size_t m = s.suburbs.size();
+  const Eigen::VectorXd model = choice::response(s.population(), incentive).expected.head(static_cast<Eigen::Index>(m));
+  const auto effect = [&](std::string what, std::size_t location, double by) {
+    std::vector<choice::DriverClass> wrong = s.classes;
+    for (auto& c : wrong) c.attribute_utility[location] += by;
+    const Eigen::VectorXd d =
+        choice::response(s.population(wrong), incentive).expected.head(static_cast<Eigen::Index>(m)) - model;
+    ModelErrorEffect e{std::move(what), std::vector<double>(d.begin(), d.end()), {}};
+    if (loop.stable) {
+      const Eigen::VectorXd left = -loop.steady_error * d;  // e = S d, and y - r = -e at rest
+      e.closed_loop.assign(left.begin(), left.end());
+    }
+    return e;
+  };
+  std::vector<ModelErrorEffect> out;
+  out.push_back(effect(fmt::format("the City liked {:g} more by every class", utility), m, utility));
+  for (std::size_t j = 0; j < m; ++j)
+    out.push_back(effect(fmt::format("{} liked {:g} less by every class", s.suburbs[j].name, utility), j, -utility));
+  return out;
+}
+
+std::vector<std::string> format_model_errors(const design::LoopAnalysis& loop, const std::vector<ModelErrorEffect>& effects,
+                                             double utility) {
+  std::vector<std::string> out;
+  out.push_back(loop.stable ? fmt::format("Model error (occupancy minus reference at rest, linearised; a model wrong by {:g} "
+                                          "util): the loop leaves at most {:.3g} % of any model error",
+                                          utility, 100.0 * loop.steady_error_bound())
+                            : fmt::format("Model error (occupancy minus reference; a model wrong by {:g} util): the loop "
+                                          "is unstable, it does not settle",
+                                          utility));
+  for (const auto& e : effects)
+    out.push_back(fmt::format("  {}: feedforward alone {:.3g}; {}", e.what, fmt::join(e.open_loop, " / "),
+                              e.closed_loop.empty() ? std::string("no steady state")
+                                                    : fmt::format("this loop {:.2g}", fmt::join(e.closed_loop, " / "))));
+  return out;
+}
+
+LoopReport analyse_loop(const scenario::Scenario& s, double model_error_utility) {
   const choice::Population population = s.population();
   std::vector<loop::SuburbControl> controls;
-  bool theorem = true;
+  LoopReport r{design::operating_point(population, s.references(), s.incentive_limits()), {}, {}, true, {}, model_error_utility, {}};
   for (const auto& sub : s.suburbs) {
     controls.push_back(sub.control);
-    theorem = theorem && sub.control.controller.system().is_stable() && sub.control.filter.is_stable();
+    const control::StateSpace& c = sub.control.controller.system();
+    r.theorem_precondition = r.theorem_precondition && c.is_stable() && sub.control.filter.is_stable();
+    if (std::abs(c.spectral_radius() - 1.0) < 1e-12 && sub.control.filter.is_stable()) r.integrators.push_back(sub.name);
   }
-  LoopReport r{design::operating_point(population, s.references(), s.incentive_limits()), {}, {}, theorem};
   r.loop = design::analyse(controls, r.point.jacobian(), r.point.covariance());
   if (!r.loop.stable) r.swing = design::mean_field_swing(s.feedback_loop(), population);
+  r.model_errors = model_error_effects(s, r.point.incentive, r.loop, model_error_utility);
   return r;
 }
 
@@ -75,10 +118,15 @@ std::string format_report(const scenario::Scenario& s, const LoopReport& r) {
   out += fmt::format("Theorem 1 precondition (every controller and filter stable): {}\n",
                      r.theorem_precondition ? "holds: the loop converges in distribution to a unique invariant measure"
                                             : "does NOT hold: convergence to a unique invariant measure is not guaranteed");
+  if (!r.integrators.empty())
+    out += fmt::format("  ({}: an integrator, pole at 1: no steady error from a model error, traded knowingly for "
+                       "Theorem 1's guarantee; the linearised loop below says whether it settles)\n",
+                       fmt::join(r.integrators, ", "));
   out += fmt::format("Linearised closed loop: {}\n", loop_verdict(r.loop, r.swing));
   if (!r.loop.stable)
     out += "  (Theorem 1's invariant measure is then a herding one; `ergopark tune` designs gains that hold the "
            "references)\n";
+  for (const auto& line : format_model_errors(r.loop, r.model_errors, r.model_error_utility)) out += line + "\n";
   out += "Policies (ensemble/run --policy NAME; compare runs them all):\n";
   for (const auto& p : s.policies)
     out += fmt::format("  {}: {}; {}\n", p.name, p.policy->describe(),
@@ -121,7 +169,12 @@ nlohmann::json report_json(const scenario::Scenario& s, const LoopReport& r) {
   if (r.loop.stable) {
     loop["spread_ratio"] = r.loop.spread_ratio();
     loop["settling_steps"] = *r.loop.settling_steps;
+    loop["steady_error_bound"] = r.loop.steady_error_bound();
   }
+  nlohmann::json model_errors = nlohmann::json::array();
+  for (const auto& e : r.model_errors)
+    model_errors.push_back({{"what", e.what}, {"utility", r.model_error_utility}, {"feedforward_alone", e.open_loop},
+                            {"closed_loop", e.closed_loop}});
   nlohmann::json policies = nlohmann::json::array();
   for (const auto& p : s.policies)
     policies.push_back({{"name", p.name}, {"describe", p.policy->describe()}, {"lti", p.policy->linear_time_invariant()}});
@@ -129,6 +182,8 @@ nlohmann::json report_json(const scenario::Scenario& s, const LoopReport& r) {
           {"policies", policies},
           {"event_steps", s.events.steps},
           {"theorem1_precondition", r.theorem_precondition},
+          {"integrators", r.integrators},
+          {"model_errors", model_errors},
           {"linearised_loop", loop},
           {"suburbs", suburbs}};
 }

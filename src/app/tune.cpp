@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cmath>
 #include <filesystem>
 
 namespace ergopark::app {
@@ -117,16 +118,19 @@ std::string controller_yaml(const design::SuburbDesign& d, design::ControllerFor
 }
 
 std::string design_comment(const scenario::Scenario& s, const LoopReport& logit, const PlantModel& model,
-                           const design::Design& d, const design::TuneGoals& goals) {
+                           const design::Design& d, const design::TuneGoals& goals, double model_error_utility) {
   std::string c;
   c += fmt::format("# Controllers designed by `ergopark tune` from {},\n"
-                   "# for a stationary error spread of at most {:.3g}x the binomial floor{}.\n"
+                   "# for a stationary error spread of at most {:.3g}x the binomial floor{}{}.\n"
                    "# Each is {}: feedforward pi* (the incentive at\n"
                    "# which the plant meets the reference) plus feedback with the same loop gain g = kappa J_jj = {:.3g}.\n",
                    model.source, goals.spread,
-                   goals.settle_steps ? fmt::format(" and settling within {} steps", *goals.settle_steps) : "",
+                   goals.settle_steps ? fmt::format(", settling within {} steps", *goals.settle_steps) : "",
                    d.form == design::ControllerForm::lag
-                       ? fmt::format("pi[k] = pi* + {:.3g} (pi[k-1] - pi*) + kappa e[k]", design::kTunedBeta)
+                       ? fmt::format(" and at most {:.3g} % of a model error left in any direction", 100.0 * goals.steady_error)
+                       : "",
+                   d.form == design::ControllerForm::lag
+                       ? fmt::format("pi[k] = pi* + {:.6g} (pi[k-1] - pi*) + kappa e[k]", d.suburbs.front().beta)
                        : "pi[k] = pi* + (pi[k-1] - pi*) + ki e[k]",
                    d.loop_gain);
   for (std::size_t j = 0; j < s.suburbs.size(); ++j) {
@@ -139,6 +143,8 @@ std::string design_comment(const scenario::Scenario& s, const LoopReport& logit,
                      d.analysis.error_std[j], d.analysis.floor[j], d.analysis.error_std[j] / d.analysis.floor[j]);
   }
   c += fmt::format("# Linearised closed loop: {}.\n", loop_verdict(d.analysis, {}));
+  for (const auto& line : format_model_errors(d.analysis, model_error_effects(s, model.operating_incentive, d.analysis, model_error_utility), model_error_utility))
+    c += fmt::format("# {}\n", line);
   for (const auto& note : d.notes) c += fmt::format("# Note: {}.\n", note);
   return c;
 }
@@ -156,8 +162,15 @@ int command_tune(const TuneArgs& args) {
   const scenario::Scenario s = scenario::load_scenario(args.scenario);
   if (args.identify_days && !s.sumo)
     bad_argument("--identify", "expected a SUMO scenario (an abstract scenario's plant is its logit model)");
+  if (!(args.steady_error_percent > 0.0 && args.steady_error_percent < 100.0))
+    bad_argument("--steady-error", fmt::format("expected a percentage above 0 and below 100 (the part of a model error "
+                                               "the loop may leave; 100 is no feedback), found {}",
+                                               args.steady_error_percent));
+  if (!(std::isfinite(args.model_error_utility) && args.model_error_utility != 0.0))
+    bad_argument("--model-error", fmt::format("expected a finite utility other than 0, found {}", args.model_error_utility));
   design::TuneGoals goals = args.goals;
   goals.form = args.type == "pi" ? design::ControllerForm::pi : design::ControllerForm::lag;
+  goals.steady_error = args.steady_error_percent / 100.0;
 
   const LoopReport before = analyse_loop(s);
   if (!before.point.unreachable.empty()) {
@@ -178,7 +191,7 @@ int command_tune(const TuneArgs& args) {
 
   std::vector<std::string> controllers;
   for (const auto& sd : d.suburbs) controllers.push_back(controller_yaml(sd, d.form));
-  const std::string comment = design_comment(s, before, model, d, goals);
+  const std::string comment = design_comment(s, before, model, d, goals, args.model_error_utility);
   // Only the controllers change, and each filter starts at the reference so that the loop starts at
   // rest at its operating point (see design/tuner.hpp).
   std::string text = scenario::with_suburb_values(s.source, s.path.string(), "controller",

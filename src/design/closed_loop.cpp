@@ -1,6 +1,8 @@
 #include "design/closed_loop.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <Eigen/SVD>
 
 #include <algorithm>
 #include <cassert>
@@ -32,20 +34,32 @@ double LoopAnalysis::spread_ratio() const {
   return worst;
 }
 
+double LoopAnalysis::steady_error_bound() const {
+  if (!stable) return std::numeric_limits<double>::infinity();
+  if (steady_error.size() == 0) return 0.0;
+  return Eigen::JacobiSVD<Eigen::MatrixXd>(steady_error).singularValues()(0);
+}
+
 std::size_t settling_steps(double spectral_radius) {
   if (spectral_radius <= 1e-12) return 1;
   if (spectral_radius >= 1.0) return std::numeric_limits<std::size_t>::max();
   return static_cast<std::size_t>(std::ceil(std::log(0.02) / std::log(spectral_radius)));
 }
 
-LoopAnalysis analyse(std::span<const loop::SuburbControl> suburbs, const Eigen::MatrixXd& jacobian,
-                     const Eigen::MatrixXd& covariance) {
+namespace {
+
+// The stacked system in deviations from the operating point (r_j = E[y_j*], pi* absorbed by the
+// controller's offset), driven by the drivers' noise w:
+//   e = -Cf xf,  pi = Cc xc + Dc e,  y = J pi + w
+//   xc' = Ac xc + Bc e,  xf' = Af xf + Bf y
+// State: every controller's state, then every filter's.
+struct Stacked {
+  Eigen::MatrixXd A, Bw, Ce, Cy;  // x' = A x + Bw w; e = Ce x; y = Cy x + w
+};
+
+Stacked stack(std::span<const loop::SuburbControl> suburbs, const Eigen::MatrixXd& jacobian) {
   const auto m = static_cast<Eigen::Index>(suburbs.size());
-  assert(jacobian.rows() == m && jacobian.cols() == m && covariance.rows() == m && covariance.cols() == m);
-  // State: every controller's state, then every filter's. In deviations from the operating point
-  // (r_j = E[y_j*], pi* absorbed by the controller's offset):
-  //   e = -Cf xf,  pi = Cc xc + Dc e,  y = J pi + w
-  //   xc' = Ac xc + Bc e,  xf' = Af xf + Bf y
+  assert(jacobian.rows() == m && jacobian.cols() == m);
   Eigen::Index nc = 0, nf = 0;
   for (const auto& s : suburbs) {
     nc += static_cast<Eigen::Index>(s.controller.nstates());
@@ -70,15 +84,41 @@ LoopAnalysis analyse(std::span<const loop::SuburbControl> suburbs, const Eigen::
     jf += n2;
   }
   const Eigen::Index n = nc + nf;
-  Eigen::MatrixXd A(n, n);
-  A.topLeftCorner(nc, nc) = Ac;
-  A.topRightCorner(nc, nf) = -Bc * Cf;
-  A.bottomLeftCorner(nf, nc) = Bf * jacobian * Cc;
-  A.bottomRightCorner(nf, nf) = Af - Bf * jacobian * Dc * Cf;
-  Eigen::MatrixXd Bw = Eigen::MatrixXd::Zero(n, m);
-  Bw.bottomRows(nf) = Bf;
-  Eigen::MatrixXd Ce = Eigen::MatrixXd::Zero(m, n);
-  Ce.rightCols(nf) = -Cf;
+  Stacked out;
+  out.A.resize(n, n);
+  out.A.topLeftCorner(nc, nc) = Ac;
+  out.A.topRightCorner(nc, nf) = -Bc * Cf;
+  out.A.bottomLeftCorner(nf, nc) = Bf * jacobian * Cc;
+  out.A.bottomRightCorner(nf, nf) = Af - Bf * jacobian * Dc * Cf;
+  out.Bw = Eigen::MatrixXd::Zero(n, m);
+  out.Bw.bottomRows(nf) = Bf;
+  out.Ce = Eigen::MatrixXd::Zero(m, n);
+  out.Ce.rightCols(nf) = -Cf;
+  // y = J pi + w, with pi a function of the state only.
+  out.Cy.resize(m, n);
+  out.Cy.leftCols(nc) = jacobian * Cc;
+  out.Cy.rightCols(nf) = -jacobian * Dc * Cf;
+  return out;
+}
+
+// A constant d enters where w does; at rest x = A x + Bw d, so e = Ce (I - A)^-1 Bw d.
+Eigen::MatrixXd steady_error(const Stacked& s) {
+  return s.Ce * (Eigen::MatrixXd::Identity(s.A.rows(), s.A.cols()) - s.A).partialPivLu().solve(s.Bw);
+}
+
+}  // namespace
+
+Eigen::MatrixXd steady_error(std::span<const loop::SuburbControl> suburbs, const Eigen::MatrixXd& jacobian) {
+  return steady_error(stack(suburbs, jacobian));
+}
+
+LoopAnalysis analyse(std::span<const loop::SuburbControl> suburbs, const Eigen::MatrixXd& jacobian,
+                     const Eigen::MatrixXd& covariance) {
+  const auto m = static_cast<Eigen::Index>(suburbs.size());
+  assert(covariance.rows() == m && covariance.cols() == m);
+  const Stacked sys = stack(suburbs, jacobian);
+  const Eigen::MatrixXd& A = sys.A;
+  const Eigen::Index n = A.rows();
 
   LoopAnalysis result;
   if (n > 0) {
@@ -93,13 +133,10 @@ LoopAnalysis analyse(std::span<const loop::SuburbControl> suburbs, const Eigen::
     return result;
   }
   result.settling_steps = settling_steps(result.spectral_radius);
-  const Eigen::MatrixXd P = stationary_covariance(A, Bw * covariance * Bw.transpose());
-  const Eigen::MatrixXd E = Ce * P * Ce.transpose();
-  // y = J pi + w, with pi a function of the state only: its covariance adds Sigma.
-  Eigen::MatrixXd Cy(m, n);
-  Cy.leftCols(nc) = jacobian * Cc;
-  Cy.rightCols(nf) = -jacobian * Dc * Cf;
-  const Eigen::MatrixXd Y = Cy * P * Cy.transpose() + covariance;
+  result.steady_error = steady_error(sys);  // I - A is invertible: every pole is inside the unit circle
+  const Eigen::MatrixXd P = stationary_covariance(A, sys.Bw * covariance * sys.Bw.transpose());
+  const Eigen::MatrixXd E = sys.Ce * P * sys.Ce.transpose();
+  const Eigen::MatrixXd Y = sys.Cy * P * sys.Cy.transpose() + covariance;  // w adds Sigma
   for (Eigen::Index j = 0; j < m; ++j) {
     result.error_std.push_back(std::sqrt(std::max(0.0, E(j, j))));
     result.occupancy_std.push_back(std::sqrt(std::max(0.0, Y(j, j))));

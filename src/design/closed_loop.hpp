@@ -29,6 +29,15 @@ struct LoopAnalysis {
   std::vector<double> occupancy_std;  // and of y_j itself: the day-to-day spread a planner sees
   std::vector<double> floor;        // binomial floor sqrt(Sigma_jj)
   std::optional<std::size_t> settling_steps;  // steps for the slowest mode to fall to 2 %
+  // What a constant model error leaves: if the drivers' mean occupancies are off the model's by d
+  // (y = E[y*] + J (pi - pi*) + d + w), the errors settle at e = steady_error d (M x M; empty when
+  // unstable). An integrator in every suburb's controller makes it 0; a leaky one (beta < 1) leaves a
+  // part that depends on the direction of d, since the loop gain differs between directions: raising
+  // every incentive together mostly moves drivers between suburbs, not out of the City.
+  Eigen::MatrixXd steady_error;
+  // The largest part of a model error the loop leaves, over every direction of d: the largest singular
+  // value of steady_error (0 for integrators, 1 with no feedback; infinite when unstable).
+  double steady_error_bound() const;
   // The largest error_std / floor over the suburbs (infinite when unstable).
   double spread_ratio() const;
 };
@@ -36,6 +45,9 @@ struct LoopAnalysis {
 // Limits are ignored (the linearisation holds inside them). J and Sigma are the suburbs' M x M blocks.
 LoopAnalysis analyse(std::span<const loop::SuburbControl> suburbs, const Eigen::MatrixXd& jacobian,
                      const Eigen::MatrixXd& covariance);
+
+// The steady_error matrix of LoopAnalysis alone (meaningful only for a stable loop), cheaper than analyse.
+Eigen::MatrixXd steady_error(std::span<const loop::SuburbControl> suburbs, const Eigen::MatrixXd& jacobian);
 
 // Steps for a mode of radius rho to fall to 2 % of its start: the usual settling criterion.
 std::size_t settling_steps(double spectral_radius);

@@ -11,8 +11,16 @@
 // (beta = 1, outside Theorem 1). Every suburb gets the same loop gain g = kappa_j J_jj, and g is chosen
 // on the coupled model (all suburbs, their own filters): the fastest settling whose predicted error
 // spread stays within `spread` times the binomial floor, or, with a settling goal, the smallest spread
-// that settles in time. Behind a one-step delay the poles are {0, beta - g}, and the spread is about
-// sqrt(2 / (2 - g)) times the floor: g = 0.6 settles in 4 steps at 1.2x.
+// that settles in time. Behind a one-step delay the poles are {0, beta - g} for one suburb, and the
+// spread is about sqrt(2 / (2 - g)) times the floor: g = 0.6 settles in 4 steps at 1.2x.
+//
+// The leak 1 - beta decides what a model error leaves. For one suburb it is (1 - beta) / (1 - beta + g)
+// of the error, but the suburbs are coupled: an error that moves every suburb the same way (drivers
+// liking the City more than the model says) sees the loop gain of all incentives raised together, which
+// mostly moves drivers between suburbs; on the 3-suburb scenario that direction's gain is ~1/7
+// of g, and beta = 0.98 left 13-16 % of such an error. So beta is chosen on the coupled loop: the
+// largest leak whose steady error (closed_loop.hpp) is at most `steady_error` of a model error in any
+// direction.
 #include "design/closed_loop.hpp"
 #include "loop/feedback_loop.hpp"
 
@@ -27,19 +35,18 @@ namespace ergopark::design {
 
 enum class ControllerForm { lag, pi };
 
-// The lag controller's pole: a leak of 2 % per step keeps Theorem 1's precondition and leaves a
-// steady error of about (1 - beta) / (1 - beta + g), 3 % at g = 0.6, of whatever the model gets wrong.
-inline constexpr double kTunedBeta = 0.98;
-
 struct TuneGoals {
   double spread = 1.2;                      // predicted stationary error std / binomial floor, at most
   std::optional<std::size_t> settle_steps;  // settling (2 %) of the linearised loop, at most
   ControllerForm form = ControllerForm::lag;
+  // lag: the largest part of a constant model error, in any direction, the loop may leave in steady state
+  // (the integrator leaves none).
+  double steady_error = 0.02;
 };
 
 struct SuburbDesign {
   double kappa = 0.0;        // lag: kappa; pi: ki (kp = 0)
-  double beta = kTunedBeta;  // lag only
+  double beta = 1.0;         // lag: its pole; pi: 1
   double feedforward = 0.0;  // pi*
 };
 
@@ -54,7 +61,7 @@ struct Design {
 
 // `current` gives the references, filters and limits to keep; J and Sigma are the suburbs' blocks at
 // the operating point `feedforward` (pi*). Throws std::invalid_argument for a spread goal below 1 (no
-// controller beats the floor) or mismatched sizes.
+// controller beats the floor), a steady-error goal outside (0, 1) or mismatched sizes.
 Design tune(std::span<const loop::SuburbControl> current, const Eigen::MatrixXd& jacobian,
             const Eigen::MatrixXd& covariance, std::span<const double> feedforward, const TuneGoals& goals);
 

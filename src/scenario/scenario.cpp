@@ -719,9 +719,11 @@ std::vector<double> Scenario::references() const {
   return r;
 }
 
-choice::Population Scenario::population() const {
+choice::Population Scenario::population() const { return population(classes); }
+
+choice::Population Scenario::population(std::span<const choice::DriverClass> other) const {
   random::Rng taste = random::make_rng(ensemble.seed, 0);
-  return choice::Population(classes, taste);
+  return choice::Population(other, taste);
 }
 
 std::vector<std::optional<control::Limits>> Scenario::incentive_limits() const {

@@ -72,6 +72,8 @@ struct Scenario {
   // The drivers as one population (mixed-logit tastes drawn as run 0 of the seed draws them), and each
   // suburb's incentive limits: what the logit model (pi*, the linearisation) is computed from.
   choice::Population population() const;
+  // The same for other classes (the scenario's, changed: a model error), tastes drawn alike.
+  choice::Population population(std::span<const choice::DriverClass> other) const;
   std::vector<std::optional<control::Limits>> incentive_limits() const;
   std::vector<std::string> suburb_names() const;
   std::vector<std::string> class_names() const;

@@ -22,7 +22,7 @@ ergopark_cli_test(check_paper "-DARGS=check|${ERGOPARK_PAPER}" -DEXPECT_EXIT=0
                   "-DSTDOUT_REGEX=is valid: 100 drivers in 2 classes, 2 suburbs@@Theorem 1 precondition.*: holds@@loop gain 25.9@@Linearised closed loop: UNSTABLE.*swings of about"
                   "-DSTDERR_REGEX=linearised closed loop is unstable")
 ergopark_cli_test(check_paper_tuned "-DARGS=check|${PROJECT_SOURCE_DIR}/scenarios/paper-tuned.yaml" -DEXPECT_EXIT=0
-                  "-DSTDOUT_REGEX=Theorem 1 precondition.*: holds@@Linearised closed loop: stable, predicted spread 1.1[0-9] times the floor")
+                  "-DSTDOUT_REGEX=Theorem 1 precondition.*: holds@@Linearised closed loop: stable, predicted spread 1.[12][0-9] times the floor@@leaves at most 2 % of any model error@@the City liked 1 more by every class: feedforward alone -11.5 / -6.98; this loop -0.21 / -0.15")
 ergopark_cli_test(check_json "-DARGS=check|${ERGOPARK_PAPER}|--json" -DEXPECT_EXIT=0
                   "-DSTDOUT_REGEX=\"theorem1_precondition\": true@@\"stable\": false@@\"operating_incentive\": 5.10")
 
@@ -30,16 +30,26 @@ ergopark_cli_test(check_json "-DARGS=check|${ERGOPARK_PAPER}|--json" -DEXPECT_EX
 # checks as stable. Bad goals fail before anything is written.
 set(tuned "${ERGOPARK_CLI_OUT}/tune/paper-tuned.yaml")
 ergopark_cli_test(tune "-DARGS=tune|${ERGOPARK_PAPER}|--out|${tuned}" -DEXPECT_EXIT=0 "-DREMOVE_FIRST=${tuned}"
-                  "-DSTDOUT_REGEX=loop gain g = kappa J_jj = 0.51@@stable, predicted spread 1.19"
+                  "-DSTDOUT_REGEX=loop gain g = kappa J_jj = 0.53@@stable, predicted spread 1.20@@at most 2 % of a model error left in any direction"
                   "-DFIRST_LINE=${tuned}=# The paper's Section IV (park-and-charge/-ride), exactly: N = 100 drivers (20 electric, 80 combustion),"
-                  "-DFILE_REGEX=${tuned}=controller: {type: lag, alpha: 0, beta: 0.98, kappa: 0.0029[0-9]+, feedforward: 5.10[0-9]+}")
+                  "-DFILE_REGEX=${tuned}=controller: {type: lag, alpha: 0, beta: 0.9927[0-9]+, kappa: 0.0030[0-9]+, feedforward: 5.10[0-9]+}")
+# A stricter steady-error goal moves beta nearer 1 and says what a model error of 1.5 utils leaves.
+ergopark_cli_test(tune_steady_error "-DARGS=tune|${ERGOPARK_PAPER}|--out|${ERGOPARK_CLI_OUT}/tune/strict.yaml|--steady-error|0.5|--model-error|1.5"
+                  -DEXPECT_EXIT=0 "-DSTDOUT_REGEX=at most 0.5 % of a model error@@pi\\* \\+ 0.998[0-9]+ \\(pi@@the City liked 1.5 more by every class: feedforward alone")
 ergopark_cli_test(tune_pi "-DARGS=tune|${ERGOPARK_PAPER}|--out|${ERGOPARK_CLI_OUT}/tune/pi.yaml|--type|pi|--settle|5|--spread|1.4"
                   -DEXPECT_EXIT=0 "-DSTDOUT_REGEX=settling within 5 steps" "-DSTDERR_REGEX=pole at 1"
                   "-DFILE_REGEX=${ERGOPARK_CLI_OUT}/tune/pi.yaml=controller: {type: pi, kp: 0, ki: ")
+# check says that an integrator trades Theorem 1's guarantee for no steady error.
+ergopark_cli_test(check_integrator "-DARGS=check|${ERGOPARK_CLI_OUT}/tune/pi.yaml" -DEXPECT_EXIT=0
+                  "-DSTDOUT_REGEX=does NOT hold@@suburb1, suburb2: an integrator, pole at 1: no steady error@@leaves at most 0 % of any model error")
+set_tests_properties(cli.tune_pi PROPERTIES FIXTURES_SETUP tuned_pi)
+set_tests_properties(cli.check_integrator PROPERTIES FIXTURES_REQUIRED tuned_pi)
 set(tune_bad "${ERGOPARK_CLI_OUT}/tune_bad/t.yaml")
 ergopark_cli_test(tune_bad_spread "-DARGS=tune|${ERGOPARK_PAPER}|--out|${tune_bad}|--spread|0.9" -DEXPECT_EXIT=2
                   -DSTDERR_LINES=1 "-DSTDERR_REGEX=--spread: expected a spread above 1" "-DREMOVE_FIRST=${tune_bad}"
                   "-DEXPECT_ABSENT=${tune_bad}")
+ergopark_cli_test(tune_bad_steady_error "-DARGS=tune|${ERGOPARK_PAPER}|--out|${tune_bad}|--steady-error|100" -DEXPECT_EXIT=2
+                  -DSTDERR_LINES=1 "-DSTDERR_REGEX=--steady-error: expected a percentage above 0 and below 100" "-DEXPECT_ABSENT=${tune_bad}")
 ergopark_cli_test(tune_identify_abstract "-DARGS=tune|${ERGOPARK_PAPER}|--out|${tune_bad}|--identify|8" -DEXPECT_EXIT=2
                   -DSTDERR_LINES=1 "-DSTDERR_REGEX=--identify: expected a SUMO scenario" "-DEXPECT_ABSENT=${tune_bad}")
 
