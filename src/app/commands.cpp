@@ -574,7 +574,7 @@ int run_cli(int argc, char** argv) {
       ->capture_default_str();
   tune->add_option("--model-error", tune_args.model_error_utility,
                    "The model error (utils in a location's utility, every class) whose effect the design comment "
-                   "states, with feedforward alone and with the tuned loop")
+                   "states, at a constant pi* and with the tuned loop")
       ->capture_default_str();
   tune->add_option("--identify", tune_args.identify_days,
                    "SUMO scenarios: measure the plant's sensitivity with this many probing days around pi* and "

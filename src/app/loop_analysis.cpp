@@ -58,7 +58,7 @@ std::vector<std::string> format_model_errors(const design::LoopAnalysis& loop, c
                                           "is unstable, it does not settle",
                                           utility));
   for (const auto& e : effects)
-    out.push_back(fmt::format("  {}: feedforward alone {:.3g}; {}", e.what, fmt::join(e.open_loop, " / "),
+    out.push_back(fmt::format("  {}: at a constant pi* {:.3g}; {}", e.what, fmt::join(e.open_loop, " / "),
                               e.closed_loop.empty() ? std::string("no steady state")
                                                     : fmt::format("this loop {:.2g}", fmt::join(e.closed_loop, " / "))));
   return out;

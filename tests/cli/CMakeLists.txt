@@ -22,7 +22,7 @@ ergopark_cli_test(check_paper "-DARGS=check|${ERGOPARK_PAPER}" -DEXPECT_EXIT=0
                   "-DSTDOUT_REGEX=is valid: 100 drivers in 2 classes, 2 suburbs@@Theorem 1 precondition.*: holds@@loop gain 25.9@@Linearised closed loop: UNSTABLE.*swings of about"
                   "-DSTDERR_REGEX=linearised closed loop is unstable")
 ergopark_cli_test(check_paper_tuned "-DARGS=check|${PROJECT_SOURCE_DIR}/scenarios/paper-tuned.yaml" -DEXPECT_EXIT=0
-                  "-DSTDOUT_REGEX=Theorem 1 precondition.*: holds@@Linearised closed loop: stable, predicted spread 1.[12][0-9] times the floor@@leaves at most 2 % of any model error@@the City liked 1 more by every class: feedforward alone -11.5 / -6.98; this loop -0.21 / -0.15")
+                  "-DSTDOUT_REGEX=Theorem 1 precondition.*: holds@@Linearised closed loop: stable, predicted spread 1.[12][0-9] times the floor@@leaves at most 2 % of any model error@@the City liked 1 more by every class: at a constant pi\\* -11.5 / -6.98; this loop -0.21 / -0.15")
 ergopark_cli_test(check_json "-DARGS=check|${ERGOPARK_PAPER}|--json" -DEXPECT_EXIT=0
                   "-DSTDOUT_REGEX=\"theorem1_precondition\": true@@\"stable\": false@@\"operating_incentive\": 5.10")
 
@@ -35,7 +35,7 @@ ergopark_cli_test(tune "-DARGS=tune|${ERGOPARK_PAPER}|--out|${tuned}" -DEXPECT_E
                   "-DFILE_REGEX=${tuned}=controller: {type: lag, alpha: 0, beta: 0.9927[0-9]+, kappa: 0.0030[0-9]+, feedforward: 5.10[0-9]+}")
 # A stricter steady-error goal moves beta nearer 1 and says what a model error of 1.5 utils leaves.
 ergopark_cli_test(tune_steady_error "-DARGS=tune|${ERGOPARK_PAPER}|--out|${ERGOPARK_CLI_OUT}/tune/strict.yaml|--steady-error|0.5|--model-error|1.5"
-                  -DEXPECT_EXIT=0 "-DSTDOUT_REGEX=at most 0.5 % of a model error@@pi\\* \\+ 0.998[0-9]+ \\(pi@@the City liked 1.5 more by every class: feedforward alone")
+                  -DEXPECT_EXIT=0 "-DSTDOUT_REGEX=at most 0.5 % of a model error@@pi\\* \\+ 0.998[0-9]+ \\(pi@@the City liked 1.5 more by every class: at a constant pi")
 ergopark_cli_test(tune_pi "-DARGS=tune|${ERGOPARK_PAPER}|--out|${ERGOPARK_CLI_OUT}/tune/pi.yaml|--type|pi|--settle|5|--spread|1.4"
                   -DEXPECT_EXIT=0 "-DSTDOUT_REGEX=settling within 5 steps" "-DSTDERR_REGEX=pole at 1"
                   "-DFILE_REGEX=${ERGOPARK_CLI_OUT}/tune/pi.yaml=controller: {type: pi, kp: 0, ki: ")
