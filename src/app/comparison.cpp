@@ -434,6 +434,7 @@ nlohmann::json comparison_json(const scenario::Scenario& s, const std::vector<Po
     if (p != t.top() && d.has_interval && !d.excludes_zero()) ties.push_back(outcomes[p].name);
   }
   nlohmann::json j = {{"scenario", s.name},
+                      {"money_unit", s.money_unit()},
                       {"confidence", settings.confidence},
                       {"from_step", settings.from_step},
                       {"ranking_metric", kRankingMetric},
@@ -503,10 +504,10 @@ std::string comparison_markdown(const scenario::Scenario& s, const std::vector<P
   std::size_t columns = s.suburbs.size() + 6;
   if (city_regulated) fmt::format_to(out, " RMS error {} |", s.city), ++columns;
   for (const auto& sub : s.suburbs) fmt::format_to(out, " RMS error {} |", sub.name);
-  fmt::format_to(out, " to the {0} | {0} parked | incentive paid{1} |", s.city,
+  fmt::format_to(out, " to the {0} | {0} parked | incentive paid, {1}{2} |", s.city, s.money_unit(),
                  t.has("metric.incentive_paid") ? "" : " (from the means)");
-  if (priced) fmt::format_to(out, " fee charged (from the means) |"), ++columns;
-  fmt::format_to(out, " {} per car kept out of the {} |\n|---|", priced ? "net cost" : "paid", s.city);
+  if (priced) fmt::format_to(out, " fee charged, {} (from the means) |", s.money_unit()), ++columns;
+  fmt::format_to(out, " {} per car kept out of the {}, {} |\n|---|", priced ? "net cost" : "paid", s.city, s.money_unit());
   for (std::size_t i = 0; i < columns; ++i) fmt::format_to(out, "---:|");
   fmt::format_to(out, "\n");
   std::vector<std::string> tied;

@@ -100,14 +100,14 @@ std::string format_report(const scenario::Scenario& s, const LoopReport& r) {
     const auto& sub = s.suburbs[j];
     const double gain = sub.control.controller.system().feedthrough() * J(jj, jj);
     const bool unreachable = std::find(r.point.unreachable.begin(), r.point.unreachable.end(), j) != r.point.unreachable.end();
-    out += fmt::format("  {}: pi* = {:.4g}{}; sensitivity dE[y]/dpi = {:.4g} vehicles per unit (row of J: {}); "
+    out += fmt::format("  {}: pi* = {:.4g} {}{}; sensitivity dE[y]/dpi = {:.4g} vehicles per {} (row of J: {}); "
                        "loop gain {:.3g}\n",
-                       sub.name, r.point.incentive[j],
+                       sub.name, r.point.incentive[j], s.money_unit(),
                        unreachable ? fmt::format(" (reference {} UNREACHABLE within the limits: E[y] = {:.4g})",
                                                  sub.control.reference, r.point.response.expected(jj))
                                    : "",
-                       J(jj, jj), fmt::format("{:.3g}", fmt::join(std::vector<double>(J.row(jj).begin(), J.row(jj).end()), ", ")),
-                       gain);
+                       J(jj, jj), s.currency.empty() ? "unit" : s.currency,
+                       fmt::format("{:.3g}", fmt::join(std::vector<double>(J.row(jj).begin(), J.row(jj).end()), ", ")), gain);
     out += fmt::format("    binomial floor {:.3g} vehicles; predicted error std {}\n", floor[j],
                        r.loop.stable ? fmt::format("{:.3g} ({:.2f}x the floor), occupancy std {:.3g}", r.loop.error_std[j],
                                                    r.loop.error_std[j] / floor[j], r.loop.occupancy_std[j])
@@ -179,6 +179,7 @@ nlohmann::json report_json(const scenario::Scenario& s, const LoopReport& r) {
   for (const auto& p : s.policies)
     policies.push_back({{"name", p.name}, {"describe", p.policy->describe()}, {"lti", p.policy->linear_time_invariant()}});
   return {{"scenario", s.name},
+          {"money_unit", s.money_unit()},
           {"policies", policies},
           {"event_steps", s.events.steps},
           {"theorem1_precondition", r.theorem_precondition},

@@ -136,9 +136,10 @@ std::string design_comment(const scenario::Scenario& s, const LoopReport& logit,
   for (std::size_t j = 0; j < s.suburbs.size(); ++j) {
     const auto jj = static_cast<Eigen::Index>(j);
     const double model_j = logit.point.jacobian()(jj, jj);
-    c += fmt::format("#   {}: pi* = {:.4g}, J = {:.4g} vehicles per unit{}, kappa = {:.4g}; predicted error std {:.3g} "
+    c += fmt::format("#   {}: pi* = {:.4g} {}, J = {:.4g} vehicles per {}{}, kappa = {:.4g}; predicted error std {:.3g} "
                      "(floor {:.3g}, {:.2f}x)\n",
-                     s.suburbs[j].name, d.suburbs[j].feedforward, model.jacobian(jj, jj),
+                     s.suburbs[j].name, d.suburbs[j].feedforward, s.money_unit(), model.jacobian(jj, jj),
+                     s.currency.empty() ? "unit" : s.currency,
                      model.probes.empty() ? "" : fmt::format(" (logit: {:.4g})", model_j), d.suburbs[j].kappa,
                      d.analysis.error_std[j], d.analysis.floor[j], d.analysis.error_std[j] / d.analysis.floor[j]);
   }

@@ -13,6 +13,7 @@
 #include <fmt/ranges.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -792,6 +793,14 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
   if (!top.ok()) d.throw_if_any();
   s.name = name_of(top).value_or("");
   s.description = top.text("description", false).value_or("");
+  if (auto currency = top.text("currency", false)) {
+    if (currency->empty() || currency->size() > 12 ||
+        std::any_of(currency->begin(), currency->end(), [](unsigned char c) { return std::isspace(c) || std::iscntrl(c); }))
+      top.report("currency", fmt::format("expected a money unit such as EUR or CHF (1-12 characters, no spaces), found '{}'",
+                                         *currency));
+    else
+      s.currency = *currency;
+  }
   parse_city(top, s);
 
   s.suburbs = parse_list<Suburb>(top, "suburbs", [&](const YAML::Node& n, const std::string& path) {

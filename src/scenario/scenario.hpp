@@ -57,6 +57,9 @@ struct Scenario {
   std::string source;  // the file's text, recorded with results
   std::string name;
   std::string description;
+  // The money unit (`currency: CHF`): incentive weights are then utils per unit of it (an estimated cost
+  // coefficient), so incentives, fees and payments are in it. Empty: in the model's own incentive units.
+  std::string currency;
   std::string city;
   loop::CityMeasurement city_control;  // the City's reference (if set) and filter, for policies that regulate it
   std::optional<double> city_share;    // the reference as a share of the drivers (kept when their number changes)
@@ -71,6 +74,8 @@ struct Scenario {
   std::vector<double> references() const;  // at step 0
   // The drivers as one population (mixed-logit tastes drawn as run 0 of the seed draws them), and each
   // suburb's incentive limits: what the logit model (pi*, the linearisation) is computed from.
+  // "CHF", or "incentive units" with no currency: how amounts of money are labelled.
+  std::string money_unit() const { return currency.empty() ? "incentive units" : currency; }
   choice::Population population() const;
   // The same for other classes (the scenario's, changed: a model error), tastes drawn alike.
   choice::Population population(std::span<const choice::DriverClass> other) const;

@@ -23,6 +23,19 @@ ergopark_cli_test(check_paper "-DARGS=check|${ERGOPARK_PAPER}" -DEXPECT_EXIT=0
                   "-DSTDERR_REGEX=linearised closed loop is unstable")
 ergopark_cli_test(check_paper_tuned "-DARGS=check|${PROJECT_SOURCE_DIR}/scenarios/paper-tuned.yaml" -DEXPECT_EXIT=0
                   "-DSTDOUT_REGEX=Theorem 1 precondition.*: holds@@Linearised closed loop: stable, predicted spread 1.[12][0-9] times the floor@@leaves at most 2 % of any model error@@the City liked 1 more by every class: at a constant pi\\* -11.5 / -6.98; this loop -0.21 / -0.15")
+ergopark_cli_test(check_three_suburbs "-DARGS=check|${PROJECT_SOURCE_DIR}/scenarios/three-suburbs.yaml" -DEXPECT_EXIT=0
+                  "-DSTDOUT_REGEX=Theorem 1 precondition.*: holds@@Linearised closed loop: stable@@leaves at most 2 % of any model error")
+# A money unit (currency): amounts are stated in it, in check and in the comparison; a bad one is refused.
+ergopark_cli_test(check_currency "-DARGS=check|${PROJECT_SOURCE_DIR}/tests/data/priced_in_chf.yaml" -DEXPECT_EXIT=0
+                  "-DSTDOUT_REGEX=north: pi\\* = 1.019 CHF; sensitivity dE\\[y\\]/dpi = 106.7 vehicles per CHF")
+set(chf_out "${ERGOPARK_CLI_OUT}/compare_chf")
+ergopark_cli_test(compare_currency "-DARGS=compare|${PROJECT_SOURCE_DIR}/tests/data/priced_in_chf.yaml|--out|${chf_out}|--quiet"
+                  -DEXPECT_EXIT=0 "-DREMOVE_FIRST=${chf_out}"
+                  "-DFILE_REGEX=${chf_out}/comparison.md=incentive paid, CHF.*paid per car kept out of the city, CHF")
+ergopark_cli_test(check_json_currency "-DARGS=check|${PROJECT_SOURCE_DIR}/tests/data/priced_in_chf.yaml|--json" -DEXPECT_EXIT=0
+                  "-DSTDOUT_REGEX=\"money_unit\": \"CHF\"")
+ergopark_cli_test(check_bad_currency "-DARGS=check|${ERGOPARK_BAD}/bad_currency.yaml" -DEXPECT_EXIT=2 -DSTDERR_LINES=1
+                  "-DSTDERR_REGEX=bad_currency.yaml:5:11: currency: expected a money unit such as EUR or CHF")
 ergopark_cli_test(check_json "-DARGS=check|${ERGOPARK_PAPER}|--json" -DEXPECT_EXIT=0
                   "-DSTDOUT_REGEX=\"theorem1_precondition\": true@@\"stable\": false@@\"operating_incentive\": 5.10")
 
