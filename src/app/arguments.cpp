@@ -28,6 +28,10 @@ void bad_argument(const std::string& option, const std::string& message) {
 
 std::size_t default_threads() { return std::max(1U, std::thread::hardware_concurrency()); }
 
+std::string counted(std::size_t n, std::string_view one, std::string_view many) {
+  return fmt::format("{} {}", n, n == 1 ? one : many);
+}
+
 CLI::Validator count_check(CountRange range) {
   return CLI::Validator(
       [range](std::string& text) -> std::string {

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace ergopark::app {
@@ -32,6 +33,7 @@ struct CountRange {
 // process or thread count beyond these only thrashes.
 inline constexpr CountRange kRuns{1, 1'000'000'000, "runs"};
 inline constexpr CountRange kSteps{1, 100'000, "steps"};
+inline constexpr CountRange kDays{kSteps.min, kSteps.max, "days"};
 inline constexpr CountRange kThreads{1, 1024, "threads"};
 inline constexpr CountRange kWorkers{1, 1024, "workers"};
 inline constexpr CountRange kPoints{2, 1001, "points"};
@@ -39,6 +41,9 @@ inline constexpr CountRange kSeed{0, UINT64_MAX, "seeds"};
 
 // A CLI11 check on the option's text, before CLI11 converts it: decimal digits only, within range.
 CLI::Validator count_check(CountRange range);
+
+// "1 suburb", "3 suburbs": a count with its noun in the right number.
+std::string counted(std::size_t n, std::string_view one, std::string_view many);
 // The same for a real number: finite and in (0, max].
 CLI::Validator positive_check(double max);
 

@@ -107,8 +107,9 @@ int command_check(const std::string& path, bool json) {
     fmt::print("{}\n", report_json(s, report).dump(2));
     return 0;
   }
-  fmt::print("{}: scenario '{}' is valid: {} drivers in {} classes, {} suburbs and the city '{}'\n", path, s.name,
-             s.num_drivers(), s.classes.size(), s.suburbs.size(), s.city);
+  fmt::print("{}: scenario '{}' is valid: {} in {}, {} and the city '{}'\n", path, s.name,
+             counted(s.num_drivers(), "driver", "drivers"), counted(s.classes.size(), "class", "classes"),
+             counted(s.suburbs.size(), "suburb", "suburbs"), s.city);
   for (const auto& sub : s.suburbs) {
     const auto& c = sub.control.controller.system();
     const auto& f = sub.control.filter;
@@ -578,7 +579,8 @@ int run_cli(int argc, char** argv) {
       ->capture_default_str();
   tune->add_option("--identify", tune_args.identify_days,
                    "SUMO scenarios: measure the plant's sensitivity with this many probing days around pi* and "
-                   "design from that (capacity limits and overflows make it differ from the logit's)")
+                   "design from that (capacity limits and overflows make it differ from the logit's); at least "
+                   "suburbs + 2, and suburbs + 4 leaves the fit the 3 spare days it needs to be trusted")
       ->check(count_check(kSteps));
   tune->add_option("--seed", tune_args.seed, "Seed of the probing run (default: the scenario's)")->check(count_check(kSeed));
 
@@ -588,10 +590,14 @@ int run_cli(int argc, char** argv) {
     sub->add_option("--out", a.out, "Output directory (created; refused if not empty, unless --overwrite)");
     sub->add_flag("--overwrite", a.overwrite, "Replace a non-empty --out wholly (its old files are removed first)");
     if (many_runs) sub->add_option("--runs", a.runs, "Number of runs R (default: the scenario's ensemble.runs)")->check(count_check(kRuns));
-    sub->add_option("--steps,--days", a.steps,
-                    "Steps per run K; with a day-to-day SUMO scenario a step is a day (default: ensemble.steps; "
-                    "within-day: the periods of one day)")
-        ->check(count_check(kSteps));
+    // Two options, not one with two names, so that an error names the one the user typed.
+    CLI::Option* steps = sub->add_option("--steps", a.steps,
+                                         "Steps per run K (default: ensemble.steps; within-day SUMO: the periods of one "
+                                         "day)")
+                             ->check(count_check(kSteps));
+    sub->add_option("--days", a.steps, "The same as --steps, for day-to-day SUMO scenarios (a step is a day)")
+        ->check(count_check(kDays))
+        ->excludes(steps);
     sub->add_option("--seed", a.seed, "Seed; run r draws from a generator derived from (seed, r)")->check(count_check(kSeed));
     if (many_runs) sub->add_option("--threads", a.threads, "Threads for abstract scenarios (default: all cores); "
                                                            "results do not depend on it")

@@ -91,8 +91,9 @@ Outcome run_from(const scenario::Scenario& s, const std::string& scenario_path, 
     };
 
   const bool days = s.sumo && s.sumo->time_scale == sumo::TimeScale::day_to_day;
-  spdlog::info("{}: {} runs x {} {}, {} drivers, seed {}, {}", s.name, settings.runs, settings.steps,
-               days ? "days" : "steps", s.num_drivers(), settings.seed,
+  spdlog::info("{}: {} x {}, {}, seed {}, {}", s.name, counted(settings.runs, "run", "runs"),
+               days ? counted(settings.steps, "day", "days") : counted(settings.steps, "step", "steps"),
+               counted(s.num_drivers(), "driver", "drivers"), settings.seed,
                on_mpi()  ? "over MPI ranks"
                : s.sumo ? fmt::format("{} SUMO worker processes", std::min(settings.workers, settings.runs))
                         : fmt::format("{} threads", settings.threads));

@@ -45,10 +45,6 @@ PlantModel logit_model(const LoopReport& r) {
 // moves the operating point to where the plant, not the model, meets the references.
 PlantModel identify(const scenario::Scenario& s, const LoopReport& r, std::size_t days, std::uint64_t seed) {
   const std::size_t m = s.suburbs.size();
-  if (days < m + 2)
-    bad_argument("--identify", fmt::format("expected at least {} probing days for {} suburbs (a slope each, an "
-                                           "intercept and one day to spare), found {}",
-                                           m + 2, m, days));
   const Eigen::MatrixXd model_j = r.point.jacobian();
   const std::vector<double> floor = r.point.binomial_floor();
   std::vector<double> amplitude(m);
@@ -180,9 +176,19 @@ int command_tune(const TuneArgs& args) {
     spdlog::warn("references no incentive within the limits reaches: {}; their feedforward stays at the limit",
                  fmt::join(names, ", "));
   }
-  if (args.identify_days)
-    spdlog::info("identifying the plant in SUMO: day 0 (random initial choices), then {} probing days",
-                 *args.identify_days);
+  if (args.identify_days) {
+    // The fit has a slope per suburb and an intercept; what is left over is all that tells its noise.
+    const std::size_t m = s.suburbs.size(), days = *args.identify_days;
+    if (days < m + 2)
+      bad_argument("--identify", fmt::format("expected at least {} probing days for {} (a slope each, an "
+                                             "intercept and one day to spare), found {}",
+                                             m + 2, counted(m, "suburb", "suburbs"), days));
+    if (days < m + 4)
+      spdlog::warn("--identify {}: the fit of {} keeps only {} spare; {} days or more give it the 3 a "
+                   "least-squares fit needs to be trusted",
+                   days, counted(m, "suburb", "suburbs"), counted(days - m - 1, "day", "days"), m + 4);
+    spdlog::info("identifying the plant in SUMO: day 0 (random initial choices), then {} probing days", days);
+  }
   const PlantModel model =
       args.identify_days ? identify(s, before, *args.identify_days, args.seed.value_or(s.ensemble.seed)) : logit_model(before);
   for (const auto& line : model.probes) spdlog::info("{}", line);

@@ -204,6 +204,21 @@ ergopark_cli_test(ensemble_policy
                   -DEXPECT_EXIT=0 "-DREMOVE_FIRST=${ERGOPARK_CLI_OUT}/ensemble_band"
                   "-DFILE_REGEX=${ERGOPARK_CLI_OUT}/ensemble_band/stats.csv=[^0-9]1,incentive\\.suburb1,[0-9.]+,0\\.0[0-9]+,5\\.05259[0-9]*,5\\.15259[0-9]*[^0-9.].*[^0-9]19,incentive\\.suburb1,5\\.[01][0-9]*,[0-9.e-]+,5\\.[01][0-9]*,5\\.[01][0-9]*[^0-9.]")
 
+# Wording: an error names the option typed (--days, not --steps), counts take their noun's number, and
+# tune refuses too few probing days before it says it is identifying anything.
+ergopark_cli_test(run_days_zero "-DARGS=run|${PROJECT_SOURCE_DIR}/scenarios/small.yaml|--out|${ERGOPARK_CLI_OUT}/days_zero|--days|0"
+                  -DEXPECT_EXIT=2 -DSTDERR_LINES=1 "-DSTDERR_REGEX=--days: expected 1 to 100000 days, found 0"
+                  "-DEXPECT_ABSENT=${ERGOPARK_CLI_OUT}/days_zero")
+ergopark_cli_test(check_one_suburb "-DARGS=check|${PROJECT_SOURCE_DIR}/tests/data/diagnose_unstable.yaml" -DEXPECT_EXIT=0
+                  "-DSTDOUT_REGEX=100 drivers in 2 classes, 1 suburb and the city")
+ergopark_cli_test(tune_identify_too_few "-DARGS=tune|${PROJECT_SOURCE_DIR}/scenarios/small.yaml|--out|${tune_bad}|--identify|2"
+                  -DEXPECT_EXIT=2 -DSTDERR_LINES=1 "-DSTDERR_REGEX=--identify: expected at least 4 probing days for 2 suburbs"
+                  "-DEXPECT_ABSENT=${tune_bad}")
+# Four probing days for two suburbs fit, with one spare day: tune warns that the fit can hardly be trusted.
+ergopark_cli_test(tune_identify_few "-DARGS=tune|${PROJECT_SOURCE_DIR}/scenarios/small.yaml|--out|${ERGOPARK_CLI_OUT}/tune_few/small.yaml|--identify|4"
+                  -DEXPECT_EXIT=0 "-DSTDERR_REGEX=--identify 4: the fit of 2 suburbs keeps only 1 day spare; 6 days or more")
+set_tests_properties(cli.tune_identify_few PROPERTIES LABELS "cli;sumo")
+
 # Counts and seeds are range-checked before anything is created: a negative number (which CLI11 would
 # read into an unsigned as 2^64-1), an overflowing one, a fraction, a count beyond what a machine holds.
 set(count_out "${ERGOPARK_CLI_OUT}/bad_count")
