@@ -228,7 +228,7 @@ foreach(bad IN ITEMS "--runs|-1" "--runs|18446744073709551616" "--steps|-1" "--s
   string(MAKE_C_IDENTIFIER "${bad}" id)
   ergopark_cli_test(ensemble_bad_count${id}
                     "-DARGS=ensemble|${ERGOPARK_PAPER}|--out|${count_out}|--runs|2|--steps|3|--quiet|${bad}"
-                    -DEXPECT_EXIT=2 -DSTDERR_LINES=1 "-DSTDERR_REGEX=^error: command line: --(runs|steps|seed|threads|workers): expected"
+                    -DEXPECT_EXIT=2 -DSTDERR_LINES=1 "-DSTDERR_REGEX=^error: command line: --(runs|steps|days|seed|threads|workers): expected"
                     "-DREMOVE_FIRST=${count_out}" "-DEXPECT_ABSENT=${count_out}")
 endforeach()
 foreach(bad IN ITEMS "--runs|-1" "--seed|-1" "--steps|0")
