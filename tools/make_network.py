@@ -228,11 +228,36 @@ def strip_generated_header(path):
     write(path, re.sub(r"<!-- generated on .*?-->\n\n", "", text, count=1, flags=re.S))
 
 
+def tool_failure(what, command, returncode, output):
+    """The message for a SUMO tool that failed: the first of its own error lines (the one that says why),
+    a few more error and warning lines without repeats, its last line, the command and where the whole
+    log is kept (SUMO's "Quitting (on error)." alone says nothing)."""
+    lines = [line.strip() for line in output.splitlines() if line.strip()]
+    telling, seen = [], set()
+    for line in lines:
+        if re.match(r"(Error|Warning)\b", line) and line not in seen:
+            seen.add(line)
+            telling.append(line)
+    shown = [line for line in telling if line.startswith("Error")][:1] or telling[:1] or lines[-1:] or ["(no message)"]
+    more = [line for line in telling if line not in shown][:4]
+    if lines and lines[-1] not in shown + more:
+        more.append(lines[-1])
+    fd, log = tempfile.mkstemp(prefix=f"ergopark-{what}-", suffix=".log")
+    with os.fdopen(fd, "w") as f:
+        f.write(" ".join(command) + "\n" + output)
+    message = [f"error: {what} failed (exit {returncode}): {shown[0]}"]
+    message += [f"  {line}" for line in more]
+    if len(telling) > len(shown) + len(more):
+        message.append(f"  ... and {len(telling) - len(shown) - len(more)} more error and warning lines")
+    message.append(f"  command: {' '.join(command)}")
+    message.append(f"  full log: {log}")
+    return "\n".join(message)
+
+
 def run_tool(command, what, cwd=None):
-    result = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=cwd)
+    result = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, cwd=cwd)
     if result.returncode != 0:
-        tail = (result.stderr.strip().splitlines() or ["(no message)"])[-1]
-        sys.exit(f"error: {what} failed (exit {result.returncode}): {tail}")
+        sys.exit(tool_failure(what, command, result.returncode, result.stdout))
     return result
 
 

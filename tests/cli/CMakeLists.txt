@@ -355,6 +355,12 @@ ergopark_cli_test(network_from_osm_without_buses "-DARGS=network|--osm|${built}/
 # A build that fails late (the net already copied into its folder) with --overwrite leaves the old folder as it was, and no
 # staging folder beside it: the new one replaces it only once it is complete.
 set(kept "${built}/kept")
+# A SUMO tool that fails says why in SUMO's own words (not only "Quitting (on error)."), the command and
+# where its whole log is; nothing is left in --out.
+ergopark_cli_test(network_tool_failure "-DARGS=network|--osm|${ERGOPARK_BAD}/broken.osm.xml|--city|1|--out|${built}/broken"
+                  -DEXPECT_EXIT=1 "-DEXPECT_ABSENT=${built}/broken"
+                  "-DSTDERR_REGEX=^error: netconvert failed \\(exit 1\\): Error: unterminated end tag 'osm'\n  Quitting \\(on error\\)\\.\n  command: netconvert --osm-files [^ ]*broken.osm.xml .*\n  full log: [^ ]*ergopark-netconvert-[^ ]*\\.log")
+set_tests_properties(cli.network_tool_failure PROPERTIES LABELS "cli;sumo")
 ergopark_cli_test(network_to_keep "-DARGS=network|${small_source}|--city|pa_cbd_0|--suburb|s1=pa_s1|--homes|2|--out|${kept}|--overwrite"
                   -DEXPECT_EXIT=0 "-DFILE_REGEX=${kept}/layout.json=\"origins\"")
 set_tests_properties(cli.network_to_keep PROPERTIES FIXTURES_SETUP kept_network)
