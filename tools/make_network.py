@@ -507,6 +507,23 @@ def edges_in_polygon(net, polygon, option):
     return ",".join(sorted(inside))
 
 
+def source_option(args):
+    """The option that brought the net in, for messages about it."""
+    return "--osm" if args.osm else "--sumocfg" if args.sumocfg else "--net"
+
+
+def unreachable_areas(removed, homes_tried, shown=5):
+    """The areas of unreachable (home, area) pairs, those most homes miss first: 'pa_3 (from 38 of 40 homes
+    tried), ... and 4 more areas'. A lot no home reaches is usually on a cut-off or one-way-trapped edge."""
+    missed = {}
+    for home, area in removed:
+        missed.setdefault(area, set()).add(home)
+    worst = sorted(missed, key=lambda a: (-len(missed[a]), a))
+    named = ", ".join(f"{a} (from {len(missed[a])} of {homes_tried} homes tried)" for a in worst[:shown])
+    more = f" and {len(worst) - shown} more areas" if len(worst) > shown else ""
+    return f"unreachable areas {named}{more}; choose other areas (--city, --suburb) or mend the net around them"
+
+
 def choose_homes(net, net_file, area_edges, centre, args, notes, workdir):
     """Homes: given, or fringe edges spread over directions; each must reach every area (sumolib, then duarouter)."""
     before = predecessors(net)
@@ -542,9 +559,9 @@ def choose_homes(net, net_file, area_edges, centre, args, notes, workdir):
         removed += bad
         homes += [h for h in batch if h not in {b[0] for b in bad}][:count - len(homes)]
     if not homes:
-        raise InputError(f"{args.home_option}: no home edge reaches every parking area ({len(removed)} pairs unreachable)"
-                         if args.home_edges else
-                         f"--net: no car edge reaches every chosen parking area ({len(removed)} pairs unreachable)")
+        option = args.home_option if args.home_edges else source_option(args)
+        raise InputError(f"{option}: no {'home' if args.home_edges else 'car'} edge reaches every chosen parking area "
+                         f"({len(removed)} pairs unreachable): {unreachable_areas(removed, len(candidates))}")
     if len(homes) < count:
         notes.append(f"only {len(homes)} of the {count} homes asked for reach every area")
     return homes, removed

@@ -361,6 +361,11 @@ ergopark_cli_test(network_tool_failure "-DARGS=network|--osm|${ERGOPARK_BAD}/bro
                   -DEXPECT_EXIT=1 "-DEXPECT_ABSENT=${built}/broken"
                   "-DSTDERR_REGEX=^error: netconvert failed \\(exit 1\\): Error: unterminated end tag 'osm'\n  Quitting \\(on error\\)\\.\n  command: netconvert --osm-files [^ ]*broken.osm.xml .*\n  full log: [^ ]*ergopark-netconvert-[^ ]*\\.log")
 set_tests_properties(cli.network_tool_failure PROPERTIES LABELS "cli;sumo")
+# Areas no home reaches are named, those most homes miss first, with the option that brought the net in.
+ergopark_cli_test(network_unreachable_area "-DARGS=network|--net|${ERGOPARK_BAD}/cut_lot/cut.net.xml|--additional|${ERGOPARK_BAD}/cut_lot/parking.add.xml|--city|pa_city|--suburb|s=pa_cut|--out|${built}/cut"
+                  -DEXPECT_EXIT=2 -DSTDERR_LINES=1 "-DEXPECT_ABSENT=${built}/cut"
+                  "-DSTDERR_REGEX=^error: --net: no car edge reaches every chosen parking area \\(3 pairs unreachable\\): unreachable areas pa_cut \\(from 2 of 3 homes tried\\), pa_city \\(from 1 of 3 homes tried\\)")
+set_tests_properties(cli.network_unreachable_area PROPERTIES LABELS "cli;sumo")
 ergopark_cli_test(network_to_keep "-DARGS=network|${small_source}|--city|pa_cbd_0|--suburb|s1=pa_s1|--homes|2|--out|${kept}|--overwrite"
                   -DEXPECT_EXIT=0 "-DFILE_REGEX=${kept}/layout.json=\"origins\"")
 set_tests_properties(cli.network_to_keep PROPERTIES FIXTURES_SETUP kept_network)
