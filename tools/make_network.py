@@ -262,8 +262,8 @@ def run_tool(command, what, cwd=None):
 
 
 def convert_osm(osm, out, name):
-    """netconvert with SUMO's OSM typemaps; parkingAreas from amenity=parking; the bus lines (a Transit, or why
-    there are none)."""
+    """netconvert with SUMO's OSM typemaps; parkingAreas from amenity=parking, the IDs of ways dropped for want
+    of a shape; the bus lines (a Transit, or why there are none)."""
     if not os.path.isfile(osm):
         raise InputError(f"--osm: cannot read '{osm}' (no such file)")
     if osm.endswith(".gz"):  # netconvert 1.15 reads no nodes from a gzipped OSM file
@@ -278,9 +278,9 @@ def convert_osm(osm, out, name):
              ["--output-file", net, "--ptstop-output", stops, "--ptline-output", lines], "netconvert")
     strip_generated_header(net)
     parking = os.path.join(out, "osm_parking.add.xml")
-    areas, estimated = osm_parking_areas(osm, net, out)
+    areas, estimated, shapeless = osm_parking_areas(osm, net, out)
     write(parking, xml_doc("additional", areas))
-    return net, [parking], estimated, osm_bus_lines(net, stops, lines, out)
+    return net, [parking], estimated, shapeless, osm_bus_lines(net, stops, lines, out)
 
 
 class Transit:
@@ -319,8 +319,12 @@ def osm_parking_areas(osm, net_file, workdir):
     typemap = os.path.join(workdir, "parking.typ.xml")
     write(typemap, xml_doc("polygonTypes", ['<polygonType id="amenity.parking" name="parking"/>']))
     polys = os.path.join(workdir, "osm_parking.poly.xml")
-    run_tool(["polyconvert", "--osm-files", osm, "--net-file", net_file, "--type-file", typemap, "--all-attributes",
-              "--output-file", polys, "--no-warnings"], "polyconvert")
+    # An extract as downloaded cuts the ways that cross its bounding box: they lose their nodes, and
+    # polyconvert would quit on the first ("Polygon '...' has no shape"). They are dropped and counted.
+    converted = run_tool(["polyconvert", "--osm-files", osm, "--net-file", net_file, "--type-file", typemap,
+                          "--all-attributes", "--output-file", polys, "--no-warnings", "--ignore-errors", "true"],
+                         "polyconvert")
+    shapeless = sorted(set(re.findall(r"Polygon '([^']+)' has no shape", converted.stdout)))
     net = sumolib.net.readNet(net_file)
     lanes = LaneIndex(net)
     lines, estimated = [], {}
@@ -347,7 +351,7 @@ def osm_parking_areas(osm, net_file, workdir):
         name = f' name={quoteattr(tags["name"])}' if tags.get("name") else ""
         lines.append(f'<parkingArea id="{el.get("id")}" lane="{lane.getID()}" startPos="{margin:.2f}" '
                      f'endPos="{length - margin:.2f}" roadsideCapacity="{spaces}"{name}/>')
-    return lines, estimated
+    return lines, estimated, shapeless
 
 
 def polygon_area(shape):
@@ -697,7 +701,11 @@ def assemble(args, locations, fallback, name, folder, workdir):
     notes, transit = [], None
     if args.osm:
         source = f"the OSM extract `{os.path.basename(args.osm)}`"
-        net_in, additional, estimated, transit = convert_osm(args.osm, workdir, name)
+        net_in, additional, estimated, shapeless, transit = convert_osm(args.osm, workdir, name)
+        if shapeless:
+            shown = ", ".join(shapeless[:5]) + (f" and {len(shapeless) - 5} more" if len(shapeless) > 5 else "")
+            notes.append(f"{len(shapeless)} OSM ways without a shape (cut by the extract's bounding box: their "
+                         f"nodes are outside it) were dropped: {shown}")
         notes += [f"capacity of `{a}` (no capacity tag): {how}" for a, how in sorted(estimated.items())
                   if any(a in areas for areas in locations.values())]
     elif args.sumocfg:

@@ -352,6 +352,15 @@ set(town_no_buses "${built}/town_no_buses")
 ergopark_cli_test(network_from_osm_without_buses "-DARGS=network|--osm|${built}/town_without_buses.osm.xml|--city|201,301|--suburb|west=202|--suburb|east=203|--homes|6|--out|${town_no_buses}|--overwrite"
                   -DEXPECT_EXIT=0 "-DEXPECT_ABSENT=${town_no_buses}/bu*"
                   "-DFILE_REGEX=${town_no_buses}/report.md=Public transport: netconvert found 0 busStops and 0 bus ptLines in the extract, no bus line with two stops: no buses")
+# An extract as a download cuts it: a parking way and a landuse way whose nodes lie outside the bounding box.
+# They are dropped and counted in the report, not fatal (polyconvert alone quits on the first).
+file(READ "${PROJECT_SOURCE_DIR}/tests/data/osm/town.osm.xml" town_osm)
+string(REPLACE "  <way id=\"201\"" "  <way id=\"299\"><nd ref=\"999001\"/><nd ref=\"999002\"/><tag k=\"amenity\" v=\"parking\"/></way>\n  <way id=\"298\"><nd ref=\"999003\"/><tag k=\"landuse\" v=\"residential\"/></way>\n  <way id=\"201\"" town_osm "${town_osm}")
+file(WRITE "${built}/town_cut.osm.xml" "${town_osm}")
+ergopark_cli_test(network_from_cut_extract "-DARGS=network|--osm|${built}/town_cut.osm.xml|--city|201,301|--suburb|west=202|--suburb|east=203|--homes|6|--out|${built}/town_cut|--overwrite"
+                  -DEXPECT_EXIT=0
+                  "-DFILE_REGEX=${built}/town_cut/report.md=2 OSM ways without a shape \\(cut by the extract's bounding box: their nodes are outside it\\) were dropped: 298, 299")
+set_tests_properties(cli.network_from_cut_extract PROPERTIES LABELS "cli;sumo")
 # A build that fails late (the net already copied into its folder) with --overwrite leaves the old folder as it was, and no
 # staging folder beside it: the new one replaces it only once it is complete.
 set(kept "${built}/kept")
