@@ -38,6 +38,8 @@ COMMUTER_CLASS = "passenger"
 SECTORS = 8               # homes are spread over this many compass sectors around the City
 SPACE_M2 = 25.0           # an OSM parking lot without a capacity tag: one space per this much of its area
 NODE_SPACES = 10          # an amenity=parking node without a capacity tag (no area to go by)
+CBD_WALK_M = 300.0        # the default CBD: car edges this close to a City area (a walk from a lot)
+CBD_MOST = 0.5            # a CBD over this share of the net's car-edge length is warned about
 CHARGING_EFFICIENCY = 0.95  # the bundled networks' chargingStations
 # SUMO's own OSM import (tools/osmBuild.py, osmWebWizard.py) for cars and buses, keeping only the edges they may
 # use: ergopark's persons walk on the road lanes (the typemaps let pedestrians use every street but motorways
@@ -511,6 +513,11 @@ def edges_in_polygon(net, polygon, option):
     return ",".join(sorted(inside))
 
 
+def counted(n, noun):
+    """'1 pair', '3 pairs'."""
+    return f"{n} {noun}{'' if n == 1 else 's'}"
+
+
 def source_option(args):
     """The option that brought the net in, for messages about it."""
     return "--osm" if args.osm else "--sumocfg" if args.sumocfg else "--net"
@@ -523,13 +530,15 @@ def unreachable_areas(removed, homes_tried, shown=5):
     for home, area in removed:
         missed.setdefault(area, set()).add(home)
     worst = sorted(missed, key=lambda a: (-len(missed[a]), a))
-    named = ", ".join(f"{a} (from {len(missed[a])} of {homes_tried} homes tried)" for a in worst[:shown])
+    named = ", ".join(f"{a} (from {len(missed[a])} of {counted(homes_tried, 'home')} tried)" for a in worst[:shown])
     more = f" and {len(worst) - shown} more areas" if len(worst) > shown else ""
     return f"unreachable areas {named}{more}; choose other areas (--city, --suburb) or mend the net around them"
 
 
-def choose_homes(net, net_file, area_edges, centre, args, notes, workdir):
-    """Homes: given, or fringe edges spread over directions; each must reach every area (sumolib, then duarouter)."""
+def choose_homes(net, net_file, area_edges, centre, avoid, args, notes, workdir):
+    """Homes: given, or fringe edges spread over directions, never one of `avoid` (a lot's edge, the CBD: a
+    commuter does not set out from the car park or the centre she drives to); each must reach every area
+    (sumolib, then duarouter)."""
     before = predecessors(net)
     reach = {a: reaching(net.getEdge(e), before) for a, e in area_edges.items()}
     removed = []
@@ -541,10 +550,16 @@ def choose_homes(net, net_file, area_edges, centre, args, notes, workdir):
         candidates = [net.getEdge(h) for h in wanted]
     else:
         fringe, every = home_candidates(net, args.home_min_length)
+        outside = [e for e in every if e.getID() not in avoid]
+        if outside:
+            fringe, every = [e for e in fringe if e.getID() not in avoid], outside
+        else:
+            notes.append("every car edge is in the CBD or holds a lot: homes were drawn from them all")
         if len(fringe) < args.homes:
             notes.append(f"the net has {len(fringe)} edges where cars begin (no way in but turning round) of at least "
-                         f"{args.home_min_length:g} m, fewer than --homes {args.homes}: homes were drawn from all "
-                         f"{len(every)} car edges, farthest from the City first")
+                         f"{args.home_min_length:g} m outside the CBD and the lots' edges, fewer than --homes "
+                         f"{args.homes}: homes were drawn from all {len(every)} such car edges, farthest from the City "
+                         "first")
             fringe = every
         candidates = spread_over_directions(fringe, centre)
     reachable = []
@@ -565,7 +580,7 @@ def choose_homes(net, net_file, area_edges, centre, args, notes, workdir):
     if not homes:
         option = args.home_option if args.home_edges else source_option(args)
         raise InputError(f"{option}: no {'home' if args.home_edges else 'car'} edge reaches every chosen parking area "
-                         f"({len(removed)} pairs unreachable): {unreachable_areas(removed, len(candidates))}")
+                         f"({counted(len(removed), 'pair')} unreachable): {unreachable_areas(removed, len(candidates))}")
     if len(homes) < count:
         notes.append(f"only {len(homes)} of the {count} homes asked for reach every area")
     return homes, removed
@@ -621,6 +636,17 @@ def bus_stops_by_location(net, transit, locations, parking, walk_m):
             nearest = min(lines_at, key=lambda stop: (distance[loc, stop], stop))
             md.append(f"| {loc} | none (nearest `{nearest}` at {distance[loc, nearest]:.0f} m) | | | |")
     return bus_lines, stops_of, md
+
+
+def cbd_share(net, cbd):
+    """The CBD's share of the net's car-edge length."""
+    cbd = set(cbd)
+    total = inside = 0.0
+    for e in net.getEdges():
+        if e.allows(COMMUTER_CLASS) and e.getFunction() == "":
+            total += e.getLength()
+            inside += e.getLength() if e.getID() in cbd else 0.0
+    return inside / total if total else 0.0
 
 
 def cbd_edges(net, city_points, radius_m):
@@ -758,10 +784,6 @@ def assemble(args, locations, fallback, name, folder, workdir):
             setattr(args, edges, edges_in_polygon(net, polygon, option))
             notes.append(f"{option}: the {args.__dict__[edges].count(',') + 1} car edges wholly inside its "
                          f"{len(polygon)} points")
-    homes, removed = choose_homes(net, net_file, area_edges, centre, args, notes, workdir)
-    if not args.home_edges:
-        notes.append(f"homes: {len(homes)} edges spread over {SECTORS} directions, farthest from the City first "
-                     "(give --home-edges to choose)")
     if args.cbd_edges:
         cbd = split_ids(args.cbd_edges, args.cbd_option)
         for e in cbd:
@@ -771,6 +793,18 @@ def assemble(args, locations, fallback, name, folder, workdir):
         cbd = cbd_edges(net, city_points, args.cbd_radius)
         notes.append(f"CBD edges: car edges within {args.cbd_radius:g} m of a City area (give --cbd-edges or "
                      "--cbd-radius to choose)")
+    share = cbd_share(net, cbd)
+    notes.append(f"the CBD is {100 * share:.0f} % of the net's car-edge length")
+    if share > CBD_MOST:
+        warning = (f"the CBD covers {100 * share:.0f} % of the net's car-edge length: congestion 'in the CBD' is then "
+                   "most of the net's; give a smaller --cbd-radius, --cbd-edges or --cbd-polygon")
+        notes.append(warning)
+        print(f"warning: {warning}", file=sys.stderr)
+    homes, removed = choose_homes(net, net_file, area_edges, centre, set(area_edges.values()) | set(cbd), args,
+                                  notes, workdir)
+    if not args.home_edges:
+        notes.append(f"homes: {len(homes)} edges spread over {SECTORS} directions, farthest from the City first, "
+                     "none in the CBD or on a lot's edge (give --home-edges to choose)")
     if not fallback and len(locations) > 2:
         notes.append("suburb searchers try only their own suburb's areas (--suburb-fallback none)")
     # the chosen areas and the charging stations on their lanes; the scenario's own rerouters are left out
@@ -853,8 +887,8 @@ def main(argv):
     p.add_argument("--homes", type=int, default=24, help="how many home edges to choose (default 24)")
     p.add_argument("--home-edges", help="the home edges, comma-separated, instead of choosing them")
     p.add_argument("--home-min-length", type=float, default=50.0, help="shortest home edge in m (default 50)")
-    p.add_argument("--cbd-radius", type=float, default=500.0, help="CBD: car edges within this many m of a City "
-                                                                   "area (default 500)")
+    p.add_argument("--cbd-radius", type=float, default=CBD_WALK_M, help="CBD: car edges within this many m of a City "
+                   f"area (default {CBD_WALK_M:g}: a walk from a lot)")
     p.add_argument("--cbd-edges", help="the CBD edges, comma-separated, instead of a radius")
     p.add_argument("--stop-walk-m", type=float, default=500.0, help="OSM: a location's bus stops are those a line "
                    "serves within this many m of its areas (default 500)")

@@ -316,6 +316,10 @@ foreach(case IN ITEMS sumo osm)
                     "-DEXPECT_FILES=${folder}/${BUILT_NETWORK}.net.xml|${folder}/parking.add.xml|${folder}/rerouters.add.xml|${folder}/vtypes.add.xml|${folder}/layout.json|${folder}/report.md${pt_files}"
                     "-DFILE_REGEX=${folder}/layout.json=${layout_regex}")
   set_tests_properties(cli.network_from_${case} PROPERTIES FIXTURES_SETUP built_${case})
+  # Homes are never where commuters drive to: a CBD edge or a lot's edge.
+  add_test(NAME cli.network_homes_outside_${case}
+           COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/homes_outside.py" "${folder}")
+  set_tests_properties(cli.network_homes_outside_${case} PROPERTIES FIXTURES_REQUIRED built_${case} LABELS "cli;sumo")
   ergopark_cli_test(check_built_${case} "-DARGS=check|${built}/${BUILT_NETWORK}.yaml" -DEXPECT_EXIT=0
                     "-DSTDOUT_REGEX=is valid: 150 drivers in 2 classes, 2 suburbs")
   set_tests_properties(cli.check_built_${case} PROPERTIES FIXTURES_REQUIRED built_${case})
@@ -371,9 +375,9 @@ ergopark_cli_test(network_tool_failure "-DARGS=network|--osm|${ERGOPARK_BAD}/bro
                   "-DSTDERR_REGEX=^error: netconvert failed \\(exit 1\\): Error: unterminated end tag 'osm'\n  Quitting \\(on error\\)\\.\n  command: netconvert --osm-files [^ ]*broken.osm.xml .*\n  full log: [^ ]*ergopark-netconvert-[^ ]*\\.log")
 set_tests_properties(cli.network_tool_failure PROPERTIES LABELS "cli;sumo")
 # Areas no home reaches are named, those most homes miss first, with the option that brought the net in.
-ergopark_cli_test(network_unreachable_area "-DARGS=network|--net|${ERGOPARK_BAD}/cut_lot/cut.net.xml|--additional|${ERGOPARK_BAD}/cut_lot/parking.add.xml|--city|pa_city|--suburb|s=pa_cut|--out|${built}/cut"
+ergopark_cli_test(network_unreachable_area "-DARGS=network|--net|${ERGOPARK_BAD}/cut_lot/cut.net.xml|--additional|${ERGOPARK_BAD}/cut_lot/parking.add.xml|--city|pa_city|--suburb|s=pa_cut|--cbd-radius|10|--out|${built}/cut"
                   -DEXPECT_EXIT=2 -DSTDERR_LINES=1 "-DEXPECT_ABSENT=${built}/cut"
-                  "-DSTDERR_REGEX=^error: --net: no car edge reaches every chosen parking area \\(3 pairs unreachable\\): unreachable areas pa_cut \\(from 2 of 3 homes tried\\), pa_city \\(from 1 of 3 homes tried\\)")
+                  "-DSTDERR_REGEX=^error: --net: no car edge reaches every chosen parking area \\(1 pair unreachable\\): unreachable areas pa_cut \\(from 1 of 1 home tried\\); choose other areas")
 set_tests_properties(cli.network_unreachable_area PROPERTIES LABELS "cli;sumo")
 ergopark_cli_test(network_to_keep "-DARGS=network|${small_source}|--city|pa_cbd_0|--suburb|s1=pa_s1|--homes|2|--out|${kept}|--overwrite"
                   -DEXPECT_EXIT=0 "-DFILE_REGEX=${kept}/layout.json=\"origins\"")
