@@ -356,6 +356,7 @@ void SumoPlant::observe(double dt, StepTotals& totals) {
       continue;  // parked, gave up, or searching off the road
     commuters_[it->second].en_route = false;  // left the network without parking (e.g. teleported past its stop)
     ++totals.failed;
+    count_trip(commuters_[it->second], now, totals);
   }
   // Per en-route commuter and step, at most one libsumo call: its road until it first reaches its
   // chosen area (search time starts there; meso: until it parks, since ergopark sees it arrive), and its
@@ -404,9 +405,18 @@ void SumoPlant::observe(double dt, StepTotals& totals) {
   charging_.observe(dt, left, totals);
 }
 
+// Every commuter who set off has a trip, parked or not: one who gave up, left the net or was still on the
+// road (or at home, never inserted) at the end of the day counts until then, a lower bound of the trip it
+// would have had. Leaving those out would make the mean fall exactly when searching gets worst.
+void SumoPlant::count_trip(const Commuter& c, double now, StepTotals& totals) {
+  totals.trip_s += now - c.depart_s;
+  ++totals.trips;
+}
+
 void SumoPlant::give_up(Commuter& c, double now, StepTotals& totals) {
   totals.search_s += now - c.reached_target_s;
   ++totals.failed;
+  count_trip(c, now, totals);
   // Meso keeps the car in SUMO's traffic, uncounted: removing a driving car there can trip an assertion
   // in MESegment::send (SUMO 1.15; Debian's build keeps assertions), as removing a stopped one does in
   // MESegment::Queue::remove.
@@ -421,8 +431,7 @@ void SumoPlant::give_up(Commuter& c, double now, StepTotals& totals) {
 void SumoPlant::count_parked(Commuter& c, const std::string& area, double now, StepTotals& totals) {
   c.parked = true;
   c.en_route = false;
-  totals.trip_s += now - c.depart_s;
-  ++totals.trips;
+  count_trip(c, now, totals);
   if (!settings_.persons) {  // with persons, the trip ends at the destination (onward_trips.hpp)
     totals.trip_s_by_choice[c.chosen_location] += now - c.depart_s;
     totals.trips_by_choice[c.chosen_location] += 1.0;
@@ -546,6 +555,7 @@ void SumoPlant::finish_step(std::span<const double> offer, StepTotals& totals, c
         }
         if (c.reached_target_s >= 0.0) totals.search_s += now - c.reached_target_s;
         ++totals.failed;
+        count_trip(c, now, totals);
       } else if (i >= next_departure_) {
         ++totals.failed;
       }

@@ -159,6 +159,20 @@ TEST_F(SmallPlantWithSearchLimit, DriversWhoSearchTooLongLeaveAndCountAsFailed) 
   EXPECT_GT(metric(day, "search_time_h"), 0.0);
 }
 
+// mean_trip_min averages every commuter who set off, those who gave up too (until they gave up): its
+// total is then the commuters' time on the road (vehicle_hours) plus their waits to be inserted, to within
+// a SUMO step per commuter. Averaged over the parked alone it would miss the ~100 who searched in vain.
+TEST_F(SmallPlantWithSearchLimit, MeanTripCountsTheCommutersWhoFailedToPark) {
+  plant.start_run(0, rng);
+  const Day day = run_day(1, {0.0, 0.0});
+  ASSERT_GT(metric(day, "failed_parkings"), 50.0);
+  const double n = static_cast<double>(s.num_drivers());
+  const double trip_h = metric(day, "mean_trip_min") * n / 60.0;
+  const double on_road_h = metric(day, "vehicle_hours"), waited_h = metric(day, "depart_delay_min") * n / 60.0;
+  EXPECT_GE(trip_h, on_road_h - n * 1.0 / 3600.0);
+  EXPECT_LE(trip_h, on_road_h + waited_h + n * 1.0 / 3600.0);
+}
+
 // One park-and-ride trip through the door to SUMO, against a hand computation from networks/small's
 // lane lengths and buses.rou.xml's timetable. Walkers without interaction and at exactly SUMO's default
 // 1.39 m/s (no speed deviation), so that a walk takes its length over that speed.
