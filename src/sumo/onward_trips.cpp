@@ -37,9 +37,7 @@ void OnwardTrips::observe(double now, double dt, const std::vector<std::string>&
     const auto it = persons_.find(p);
     if (it == persons_.end()) continue;
     const std::size_t chosen = it->second.chosen;
-    const std::size_t group = chosen + 1 == totals.trips_by_choice.size() ? 0 : 1;
-    totals.door_to_door_s[group] += now - it->second.depart_s;
-    ++totals.arrivals[group];
+    count_door_to_door(now, it->second.depart_s, chosen, totals);
     totals.trip_s_by_choice[chosen] += now - it->second.depart_s;
     totals.trips_by_choice[chosen] += 1.0;
     persons_.erase(it);
@@ -76,6 +74,22 @@ void OnwardTrips::observe(double now, double dt, const std::vector<std::string>&
   totals.walk_s += dt * std::max(0, static_cast<int>(persons_.size()) - waiting - riding);
 }
 
-void OnwardTrips::finish_day(StepTotals& totals) { totals.persons_not_arrived = persons_.size(); }
+void OnwardTrips::count_door_to_door(double now, double depart_s, std::size_t chosen, StepTotals& totals) {
+  const std::size_t group = chosen + 1 == totals.trips_by_choice.size() ? 0 : 1;
+  totals.door_to_door_s[group] += now - depart_s;
+  ++totals.door_to_door_trips[group];
+}
+
+void OnwardTrips::unfinished(double now, double depart_s, std::size_t chosen, StepTotals& totals) {
+  if (!persons_on_) return;
+  count_door_to_door(now, depart_s, chosen, totals);
+  totals.unfinished_s_by_choice[chosen] += now - depart_s;
+  totals.unfinished_by_choice[chosen] += 1.0;
+}
+
+void OnwardTrips::finish_day(double now, StepTotals& totals) {
+  totals.persons_not_arrived = persons_.size();
+  for (const auto& [person, p] : persons_) unfinished(now, p.depart_s, p.chosen, totals);
+}
 
 }  // namespace ergopark::sumo

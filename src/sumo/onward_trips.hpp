@@ -14,6 +14,8 @@
 //   walk_s += dt x (persons travelling - waiting - riding);
 //   per arrival: door_to_door_s[group] += arrival - departure from home (group: chose the City or a suburb),
 //                and the same per location chosen into trip_s_by_choice, trips_by_choice;
+//   per trip unfinished (the car failed to park; the person still on the way at the day's end): the same
+//                until then into door_to_door_s, and per location into unfinished_s_by_choice;
 //   per departure of a full bus from a stop: denied_boardings += persons left waiting there;
 //   per bus in service: bus_s += dt, bus_person_s += dt x persons aboard, bus_load_max = max persons aboard,
 //                       and the same per line (bus_s_by_line, ...: bus_lines' order).
@@ -43,7 +45,10 @@ class OnwardTrips {
               StepTotals& totals);
   // After each SUMO step: `left` are the vehicles that left the network in it.
   void observe(double now, double dt, const std::vector<std::string>& left, StepTotals& totals);
-  void finish_day(StepTotals& totals);  // counts the persons still travelling
+  // A commuter's trip that ends at `now` without reaching its destination (its car failed to park):
+  // counted door to door until then, so the means do not leave out the worst trips.
+  void unfinished(double now, double depart_s, std::size_t chosen, StepTotals& totals);
+  void finish_day(double now, StepTotals& totals);  // counts the persons still travelling, and their trips until now
   bool travelling() const { return !persons_.empty(); }  // persons who have not reached their destination
 
   // The day's persons as they set off, for the day's plain-SUMO demand (a replay routes them alike).
@@ -56,6 +61,8 @@ class OnwardTrips {
   const std::vector<SetOff>& set_off() const { return set_off_; }
 
  private:
+  void count_door_to_door(double now, double depart_s, std::size_t chosen, StepTotals& totals);
+
   struct Person {
     double depart_s = 0.0;
     std::size_t chosen = 0;

@@ -35,8 +35,8 @@ constexpr std::array<StepMetric, 26> kMetrics{{
     {"depart_delay_min", [](const StepTotals& t) { return per(t.depart_delay_s, t.insertions) / 60.0; }},
     // Door to door: in the car (vehicle_hours) and, with persons, on foot and by bus after it parked.
     {"person_hours", [](const StepTotals& t) { return (t.vehicle_s + t.walk_s + t.wait_s + t.ride_s) / 3600.0; }},
-    {"door_to_door_city_min", [](const StepTotals& t) { return per(t.door_to_door_s[0], t.arrivals[0]) / 60.0; }},
-    {"door_to_door_suburbs_min", [](const StepTotals& t) { return per(t.door_to_door_s[1], t.arrivals[1]) / 60.0; }},
+    {"door_to_door_city_min", [](const StepTotals& t) { return per(t.door_to_door_s[0], t.door_to_door_trips[0]) / 60.0; }},
+    {"door_to_door_suburbs_min", [](const StepTotals& t) { return per(t.door_to_door_s[1], t.door_to_door_trips[1]) / 60.0; }},
     {"walk_min", [](const StepTotals& t) { return per(t.walk_s, t.persons_set_off) / 60.0; }},
     {"wait_min", [](const StepTotals& t) { return per(t.wait_s, t.persons_set_off) / 60.0; }},
     {"bus_ride_min", [](const StepTotals& t) { return per(t.ride_s, t.persons_set_off) / 60.0; }},
@@ -62,9 +62,11 @@ std::vector<std::pair<std::string, double>> step_metrics(const StepTotals& t, co
     metrics.emplace_back("ev_queue", t.ev_queue_s / t.duration_s);
   }
   if (!shape.persons) return metrics;
-  for (std::size_t l = 0; l < shape.locations.size(); ++l)
+  for (std::size_t l = 0; l < shape.locations.size(); ++l) {
+    const double trips = t.trips_by_choice[l] + t.unfinished_by_choice[l];
     metrics.emplace_back("mean_door_to_door_min." + shape.locations[l],
-                         t.trips_by_choice[l] > 0.0 ? t.trip_s_by_choice[l] / t.trips_by_choice[l] / 60.0 : 0.0);
+                         trips > 0.0 ? (t.trip_s_by_choice[l] + t.unfinished_s_by_choice[l]) / trips / 60.0 : 0.0);
+  }
   for (std::size_t b = 0; b < shape.bus_lines.size(); ++b) {
     metrics.emplace_back("bus_load_max." + shape.bus_lines[b], t.bus_load_max_by_line[b]);
     metrics.emplace_back("bus_load_mean." + shape.bus_lines[b],

@@ -17,7 +17,8 @@ namespace ergopark::sumo {
 struct StepTotals {
   StepTotals(std::size_t classes, std::size_t locations, std::size_t bus_lines)
       : choices(classes * locations, 0.0), paid_for(locations, 0.0), trip_s_by_choice(locations, 0.0),
-        trips_by_choice(locations, 0.0), charged_wh_by_choice(locations, 0.0), electric_by_choice(locations, 0.0),
+        trips_by_choice(locations, 0.0), unfinished_s_by_choice(locations, 0.0), unfinished_by_choice(locations, 0.0),
+        charged_wh_by_choice(locations, 0.0), electric_by_choice(locations, 0.0),
         bus_s_by_line(bus_lines, 0.0), bus_person_s_by_line(bus_lines, 0.0), bus_load_max_by_line(bus_lines, 0.0) {}
   std::vector<double> choices;   // classes x locations, intended at departure
   std::vector<double> paid_for;  // commuters who parked in each location
@@ -35,8 +36,12 @@ struct StepTotals {
   std::size_t trips = 0, overflows = 0, failed = 0, teleports = 0, insertions = 0;
   // Persons (onward_trips.hpp): on foot from their car park to their destination.
   double walk_s = 0.0, wait_s = 0.0, ride_s = 0.0;  // person-seconds walking, waiting at bus stops, on buses
-  double door_to_door_s[2] = {0.0, 0.0};            // of the persons arrived, who chose the City / a suburb
-  std::size_t arrivals[2] = {0, 0};
+  // Door to door, of every commuter whose trip ended in the step, who chose the City / a suburb: arrived,
+  // or (unfinished) failed to park or still on the way when the day ended, counted until then.
+  double door_to_door_s[2] = {0.0, 0.0};
+  std::size_t door_to_door_trips[2] = {0, 0};
+  // The unfinished ones per location chosen (mean_door_to_door_min.<location> counts them with the arrivals).
+  std::vector<double> unfinished_s_by_choice, unfinished_by_choice;
   std::size_t persons_set_off = 0, denied_boardings = 0, persons_not_arrived = 0;
   double bus_s = 0.0, bus_person_s = 0.0, bus_load_max = 0.0;  // buses in service, persons aboard
   std::vector<double> bus_s_by_line, bus_person_s_by_line, bus_load_max_by_line;  // the same per line

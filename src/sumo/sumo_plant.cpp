@@ -355,8 +355,7 @@ void SumoPlant::observe(double dt, StepTotals& totals) {
     if (it == vehicle_index_.end() || !commuters_[it->second].en_route || commuters_[it->second].off_road)
       continue;  // parked, gave up, or searching off the road
     commuters_[it->second].en_route = false;  // left the network without parking (e.g. teleported past its stop)
-    ++totals.failed;
-    count_trip(commuters_[it->second], now, totals);
+    count_failed(commuters_[it->second], now, totals);
   }
   // Per en-route commuter and step, at most one libsumo call: its road until it first reaches its
   // chosen area (search time starts there; meso: until it parks, since ergopark sees it arrive), and its
@@ -413,10 +412,15 @@ void SumoPlant::count_trip(const Commuter& c, double now, StepTotals& totals) {
   ++totals.trips;
 }
 
-void SumoPlant::give_up(Commuter& c, double now, StepTotals& totals) {
-  totals.search_s += now - c.reached_target_s;
+void SumoPlant::count_failed(const Commuter& c, double now, StepTotals& totals) {
   ++totals.failed;
   count_trip(c, now, totals);
+  onward_.unfinished(now, c.depart_s, c.chosen_location, totals);
+}
+
+void SumoPlant::give_up(Commuter& c, double now, StepTotals& totals) {
+  totals.search_s += now - c.reached_target_s;
+  count_failed(c, now, totals);
   // Meso keeps the car in SUMO's traffic, uncounted: removing a driving car there can trip an assertion
   // in MESegment::send (SUMO 1.15; Debian's build keeps assertions), as removing a stopped one does in
   // MESegment::Queue::remove.
@@ -554,8 +558,7 @@ void SumoPlant::finish_step(std::span<const double> offer, StepTotals& totals, c
           ++totals.insertions;
         }
         if (c.reached_target_s >= 0.0) totals.search_s += now - c.reached_target_s;
-        ++totals.failed;
-        count_trip(c, now, totals);
+        count_failed(c, now, totals);
       } else if (i >= next_departure_) {
         ++totals.failed;
       }
@@ -567,7 +570,7 @@ void SumoPlant::finish_step(std::span<const double> offer, StepTotals& totals, c
   }
   charging_.finish_step(totals);
   if (day_over) {
-    onward_.finish_day(totals);
+    onward_.finish_day(now, totals);
     std::vector<double> trip_min = totals.trip_s_by_choice;
     for (double& t : trip_min) t /= 60.0;
     learning_->end_day(choice::Measure::travel_time_min, trip_min, totals.trips_by_choice);

@@ -86,7 +86,8 @@ class SumoPlant final : public loop::Plant {
   void observe(double dt, StepTotals& totals);
   void give_up(Commuter& c, double now, StepTotals& totals);  // settings_.search_limit_s reached
   void count_parked(Commuter& c, const std::string& area, double now, StepTotals& totals);
-  void count_trip(const Commuter& c, double now, StepTotals& totals);  // a trip ends: parked, given up, off the net or the day over
+  void count_trip(const Commuter& c, double now, StepTotals& totals);
+  void count_failed(const Commuter& c, double now, StepTotals& totals);  // it will not park today  // a trip ends: parked, given up, off the net or the day over
   // Meso: ergopark's parking search for a commuter now on `road` (see the definition).
   void search_step(Commuter& c, const std::string& road, double now, StepTotals& totals);
   // Meso: the earliest the commuter, on `road` now, could enter its approach edge.

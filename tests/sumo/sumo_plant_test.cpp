@@ -242,6 +242,33 @@ class SmallPlantWithPersons : public SmallPlant {
   SmallPlantWithPersons() : SmallPlant(with_persons) {}
 };
 
+// With the CBD over full and a search limit, ~100 commuters never park: their trips count door to door
+// until they gave up, so the door-to-door totals still add up to person_hours (the identity above), which
+// they would miss by those commuters' hours if the means left them out.
+class SmallPlantWithPersonsAndSearchLimit : public SmallPlant {
+ protected:
+  SmallPlantWithPersonsAndSearchLimit()
+      : SmallPlant([](sumo::SumoSettings& settings) {
+          with_persons(settings);
+          settings.search_limit_s = 300.0;
+        }) {}
+};
+
+TEST_F(SmallPlantWithPersonsAndSearchLimit, DoorToDoorCountsTheCommutersWhoFailedToPark) {
+  plant.start_run(0, rng);
+  const Day day = run_day(1, {0.0, 0.0});
+  ASSERT_GT(metric(day, "failed_parkings"), 50.0);
+  const double city = day.choices[layout.num_locations() - 1] + day.choices[2 * layout.num_locations() - 1];
+  const double drivers = static_cast<double>(s.num_drivers());
+  const double door_to_door_s =
+      60.0 * (metric(day, "door_to_door_city_min") * city + metric(day, "door_to_door_suburbs_min") * (drivers - city));
+  // Tolerance: 2 s per commuter (whole steps), plus the waits to be inserted, which door to door counts
+  // and person_hours (time on the road and on foot) does not.
+  const double waited_s = metric(day, "depart_delay_min") * 60.0 * drivers;
+  EXPECT_GE(door_to_door_s, metric(day, "person_hours") * 3600.0 - 2.0 * drivers);
+  EXPECT_LE(door_to_door_s, metric(day, "person_hours") * 3600.0 + waited_s + 2.0 * drivers);
+}
+
 TEST_F(SmallPlantWithPersons, EveryCommuterWhoParkedArrivesAndTheTimesAddUp) {
   plant.start_run(0, rng);
   // Uncongested: small.yaml's feedforward incentives, at which every location has room (111 to the City
