@@ -33,7 +33,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PCG REQUIRED)
 find_package(Boost 1.74 REQUIRED)  # header-only: Boost.Random's exact binomial draws
-find_package(SUMO REQUIRED)
+find_package(SUMO 1.15 REQUIRED)  # Debian bookworm's; newer ones: README, "SUMO versions"
 if(ERGOPARK_MPI)
   find_package(MPI REQUIRED COMPONENTS CXX)
 endif()

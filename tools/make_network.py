@@ -41,6 +41,12 @@ NODE_SPACES = 10          # an amenity=parking node without a capacity tag (no a
 CBD_WALK_M = 300.0        # the default CBD: car edges this close to a City area (a walk from a lot)
 CBD_MOST = 0.5            # a CBD over this share of the net's car-edge length is warned about
 CHARGING_EFFICIENCY = 0.95  # the bundled networks' chargingStations
+# The vehicle classes SUMO 1.15 knows (utils/common/SUMOVehicleClass.cpp); newer ones (container, cable_car,
+# subway, aircraft, wheelchair, scooter, drone) make it refuse a net.
+SUMO_1_15_CLASSES = {
+    "ignoring", "private", "emergency", "authority", "army", "vip", "pedestrian", "passenger", "hov", "taxi", "bus",
+    "coach", "delivery", "truck", "trailer", "motorcycle", "moped", "bicycle", "evehicle", "tram", "rail_urban",
+    "rail", "rail_electric", "rail_fast", "ship", "custom1", "custom2", "all"}
 # SUMO's own OSM import (tools/osmBuild.py, osmWebWizard.py) for cars and buses, keeping only the edges they may
 # use: ergopark's persons walk on the road lanes (the typemaps let pedestrians use every street but motorways
 # and trunk roads), so no sidewalks, footways or crossings; on Bad Hersfeld those made each step 2.5x slower
@@ -213,14 +219,59 @@ def capacity(element):
     return int(element.get("roadsideCapacity", "0")) + len(element.findall("space"))
 
 
+def sumo_version():
+    """The installed SUMO's version as a tuple, e.g. (1, 15, 0), from `sumo --version`."""
+    result = subprocess.run(["sumo", "--version"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    found = re.search(r"Version (\d+(?:\.\d+)*)", result.stdout)
+    return tuple(int(v) for v in found.group(1).split(".")) if found else ()
+
+
+def version_text(version):
+    return ".".join(map(str, version))
+
+
+def fit_vehicle_classes(text, known):
+    """The net's text with the vehicle classes an older SUMO does not know taken out of every allow and
+    disallow list (a lane that allowed only those then allows nothing), and {class: lists it was in}."""
+    removed = {}
+
+    def fit(match):
+        attribute, classes = match.group(1), match.group(2).split()
+        kept = [c for c in classes if c in known]
+        for c in classes:
+            if c not in known:
+                removed[c] = removed.get(c, 0) + 1
+        if len(kept) == len(classes):
+            return match.group(0)
+        if not kept:  # allowed only classes it does not know: nothing; disallowed only those: nothing disallowed
+            return 'disallow="all"' if attribute == "allow" else ""
+        return f'{attribute}="{" ".join(kept)}"'
+    return re.sub(r'\b(allow|disallow)="([^"]*)"', fit, text), removed
+
+
 def copy_net(source, target):
-    """The net, decompressed (ergopark scans it as text), into the folder."""
+    """The net, decompressed (ergopark scans it as text), into the folder; a net written by a newer SUMO
+    fitted to the installed one (the vehicle classes it does not know removed), with a note saying what
+    changed, or None. The user's file is left as it is."""
     opener = gzip.open if source.endswith(".gz") else open
     try:
-        with opener(source, "rb") as src, open(target, "wb") as dst:
-            shutil.copyfileobj(src, dst)
-    except OSError as e:
-        raise InputError(f"--net: cannot read '{source}' ({e.strerror or e})")
+        with opener(source, "rb") as src:
+            text = src.read().decode("utf-8")
+    except (OSError, UnicodeDecodeError) as e:
+        raise InputError(f"--net: cannot read '{source}' ({getattr(e, 'strerror', None) or e})")
+    found = re.search(r'<net\b[^>]*\bversion="(\d+(?:\.\d+)*)"', text[:4096])
+    written_by = tuple(int(v) for v in found.group(1).split(".")) if found else ()
+    installed = sumo_version()
+    note = None
+    if written_by and installed and written_by[:2] > installed[:2]:
+        text, removed = fit_vehicle_classes(text, SUMO_1_15_CLASSES)
+        what = (f"vehicle classes SUMO {version_text(installed)} does not know removed from the lanes' permissions: "
+                + ", ".join(f"{c} ({n} lists)" for c, n in sorted(removed.items()))) if removed else "nothing to change"
+        note = (f"the net was written by SUMO {version_text(written_by)}, newer than this SUMO "
+                f"({version_text(installed)}): {what}; `{os.path.basename(source)}` itself is unchanged")
+    with open(target, "w", encoding="utf-8") as dst:
+        dst.write(text)
+    return note
 
 
 def strip_generated_header(path):
@@ -760,7 +811,9 @@ def assemble(args, locations, fallback, name, folder, workdir):
         notes.append(f"every chosen area has {next(iter(caps.values()))} spaces: that looks like a generator's "
                      "default, not a count; check the capacities in the source")
     net_file = os.path.join(folder, f"{name}.net.xml")
-    copy_net(net_in, net_file)
+    if note := copy_net(net_in, net_file):
+        notes.append(note)
+        print(f"note: {note}", file=sys.stderr)
     net = sumolib.net.readNet(net_file)
     area_edges = {}
     for a in chosen:

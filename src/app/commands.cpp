@@ -210,7 +210,9 @@ int command_ensemble(const RunArgs& args, bool single_run) {
 }
 
 // Writes DIR/comparison.csv and DIR/comparison.md, then drops what let an interrupted comparison
-// resume (compare.json and the policies' checkpoints).
+// resume (compare.json and the policies' checkpoints), but for a SUMO scenario's none, whose checkpoint
+// becomes what a later compare into DIR may keep (reusable_baseline); an abstract none runs again in
+// less time than reading it back would take.
 void write_comparison(const fs::path& out, const scenario::Scenario& s, const std::vector<PolicyOutcome>& outcomes,
                       const ComparisonSettings& settings) {
   std::vector<RunRows> rows;
@@ -219,7 +221,9 @@ void write_comparison(const fs::path& out, const scenario::Scenario& s, const st
   io::write_atomically(out / "comparison.csv", comparison_csv(s, outcomes, settings));
   io::write_atomically(out / "comparison.json", comparison_json(s, outcomes, settings).dump(2) + "\n");
   io::write_atomically(out / "comparison.md", comparison_markdown(s, outcomes, settings));
-  for (const auto& o : outcomes) fs::remove(out / o.name / "checkpoint.json");
+  for (const auto& o : outcomes)
+    if (o.name == "none" && s.sumo) fs::rename(out / o.name / "checkpoint.json", out / o.name / kBaselineFile);
+    else fs::remove(out / o.name / "checkpoint.json");
   fs::remove(out / "compare.json");
   spdlog::info("comparison of {} policies in {} (comparison.md, comparison.csv, comparison.json, runs.csv)",
                outcomes.size(), out.string());
@@ -447,9 +451,14 @@ int command_compare(const RunArgs& args, const CompareArgs& c) {
   for (const auto& m : design.metrics) known_metric(names, "--metrics", m);
   if (design.select_best) known_metric(names, "--metric", design.metric);
   const fs::path out(args.out);
-  if (writes_outputs()) claim_output_directory(out, args.overwrite, args.scenario);
   settings.keep_checkpoint = true;
   settings.resume_command = "ergopark compare --resume " + out.string();
+  // An earlier compare into the folder being overwritten may have run the very same baseline (a compare
+  // that changes only the policies): kept, not run again. Not over MPI, where rank 0 alone rewrites the
+  // folder while the others would read it.
+  const std::optional<KeptOutcome> kept =
+      args.overwrite && !on_mpi() ? reusable_baseline(out / "none", s, args.scenario, settings) : std::nullopt;
+  if (writes_outputs()) claim_output_directory(out, args.overwrite, args.scenario);
   if (writes_outputs()) {
     for (const auto& name : policies) plan_experiment(s, args.scenario, settings, out / name, name);
     io::write_atomically(out / "compare.json",
@@ -462,6 +471,14 @@ int command_compare(const RunArgs& args, const CompareArgs& c) {
   }
   std::vector<PolicyOutcome> outcomes;
   for (const auto& name : policies) {
+    if (name == "none" && kept) {
+      write_kept(*kept, s, args.scenario, settings, out / name, name);
+      spdlog::info("none: kept from the earlier compare in {} ({}; its scenario but for policies and "
+                   "controllers, its settings and its other inputs are unchanged), not run again",
+                   out.string(), counted(settings.runs, "run", "runs"));
+      outcomes.push_back({name, kept->outcome.layout, kept->outcome.stats});
+      continue;
+    }
     Outcome o = run_experiment(s, args.scenario, settings, out / name, name);
     outcomes.push_back({name, std::move(o.layout), std::move(o.stats)});
   }

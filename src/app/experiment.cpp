@@ -15,10 +15,12 @@
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
+#include <yaml-cpp/yaml.h>
 #include <spdlog/spdlog.h>
 
 #include <chrono>
 #include <fstream>
+#include <map>
 #include <memory>
 #include <stdexcept>
 
@@ -166,6 +168,76 @@ Outcome run_experiment(const scenario::Scenario& s, const std::string& scenario_
 
 
 
+
+namespace {
+
+// The scenario's text without what `none` does not read: its policies and the suburbs' controllers.
+std::string baseline_text(const std::string& text) {
+  YAML::Node root = YAML::Load(text);
+  root.remove("policies");
+  if (YAML::Node suburbs = root["suburbs"]; suburbs.IsSequence())
+    for (YAML::Node suburb : suburbs)
+      if (suburb.IsMap()) suburb.remove("controller");
+  YAML::Emitter e;
+  e << root;
+  return e.c_str();
+}
+
+// Every input's fingerprint but the scenario file's (its text is compared apart).
+std::map<std::string, std::string> other_inputs(const nlohmann::json& inputs, const std::string& scenario_path) {
+  auto files = inputs.get<std::map<std::string, std::string>>();
+  files.erase(fs::absolute(scenario_path).lexically_normal().string());
+  return files;
+}
+
+}  // namespace
+
+std::optional<KeptOutcome> reusable_baseline(const fs::path& dir, const scenario::Scenario& s,
+                                             const std::string& scenario_path, const RunSettings& settings) {
+  std::ifstream in(dir / kBaselineFile);
+  if (!in) return std::nullopt;
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  if (j.is_discarded()) return std::nullopt;
+  // Anything missing or of another type means a checkpoint that cannot vouch for itself: run again.
+  try {
+    loop::EnsembleOptions shape;
+    shape.runs = settings.runs;
+    shape.runs_per_batch = runs_per_batch(s);
+    const nlohmann::json limit = settings.max_day_wall_s ? nlohmann::json(*settings.max_day_wall_s) : nlohmann::json();
+    if (j.at("policy") != "none" || j.at("runs") != settings.runs || j.at("steps") != settings.steps ||
+        j.at("seed") != settings.seed || j.at("window_from") != settings.window_from ||
+        j.at("sumo_options") != settings.sumo_options || j.value("max_day_wall_s", nlohmann::json()) != limit ||
+        j.at("batches_merged") != shape.batches())
+      return std::nullopt;
+    if (baseline_text(j.at("scenario_text").get<std::string>()) != baseline_text(s.source)) return std::nullopt;
+    if (other_inputs(j.at("inputs"), j.at("scenario_path").get<std::string>()) !=
+        other_inputs(input_fingerprints(s, scenario_path), scenario_path))
+      return std::nullopt;
+    const loop::SignalLayout layout = layout_of(s);
+    loop::StepStatistics stats =
+        loop::deserialise(settings.steps, layout.size(), j.at("statistics").get<std::vector<double>>());
+    if (stats.runs() != settings.runs) return std::nullopt;
+    double wall_s = 0.0;
+    std::ifstream summary(dir / "summary.json");
+    const nlohmann::json sj = nlohmann::json::parse(summary, nullptr, false);
+    if (!sj.is_discarded() && sj.contains("wall_time_s") && sj["wall_time_s"].is_number()) wall_s = sj["wall_time_s"];
+    return KeptOutcome{Outcome{layout, std::move(stats)}, wall_s};
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+void write_kept(const KeptOutcome& kept, const scenario::Scenario& s, const std::string& scenario_path,
+                const RunSettings& settings, const fs::path& out, const std::string& policy) {
+  fs::create_directories(out);
+  loop::EnsembleOptions shape;
+  shape.runs = settings.runs;
+  shape.runs_per_batch = runs_per_batch(s);
+  loop::EnsembleResult result{kept.outcome.stats, shape.batches(), settings.runs, true, false, nullptr};
+  write_results(s, scenario_path, policy, settings, out, kept.outcome.layout, result, kept.wall_s);
+  write_checkpoint(scenario_path, s, policy, settings, input_fingerprints(s, scenario_path), shape.batches(),
+                   kept.outcome.stats, out);
+}
 
 Outcome resume_experiment(const fs::path& out, bool quiet, std::optional<std::size_t> runs) {
   const fs::path file = out / "checkpoint.json";

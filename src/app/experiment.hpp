@@ -51,6 +51,22 @@ void plan_experiment(const scenario::Scenario& s, const std::string& scenario_pa
 // (compare's rounds); its runs so far must fill whole batches (runs_per_batch).
 Outcome resume_experiment(const std::filesystem::path& out, bool quiet, std::optional<std::size_t> runs = std::nullopt);
 
+// A finished `none` from an earlier compare in DIR (its kBaselineFile) that running again now could not change: the same
+// scenario but for what `none` does not read (its policies, the suburbs' controllers), the same runs,
+// steps, seed, window and SUMO options, every other input file unchanged (the fingerprints a resume
+// checks). Its outcome and wall time, or nullopt (then it runs again).
+inline constexpr const char* kBaselineFile = "baseline.json";  // a finished compare's none (SUMO), in its folder
+struct KeptOutcome {
+  Outcome outcome;
+  double wall_s = 0.0;
+};
+std::optional<KeptOutcome> reusable_baseline(const std::filesystem::path& dir, const scenario::Scenario& s,
+                                             const std::string& scenario_path, const RunSettings& settings);
+
+// Writes a kept outcome into DIR as run_experiment would have (results, and the checkpoint compare keeps).
+void write_kept(const KeptOutcome& kept, const scenario::Scenario& s, const std::string& scenario_path,
+                const RunSettings& settings, const std::filesystem::path& out, const std::string& policy);
+
 // Runs in a batch for this scenario: one for SUMO (a stop loses at most the runs in progress), else
 // loop::kRunsPerBatch. Rounds of compare come in whole batches.
 std::size_t runs_per_batch(const scenario::Scenario& s);

@@ -36,6 +36,20 @@ ergopark_cli_test(check_json_currency "-DARGS=check|${PROJECT_SOURCE_DIR}/tests/
                   "-DSTDOUT_REGEX=\"money_unit\": \"CHF\"")
 ergopark_cli_test(check_bad_currency "-DARGS=check|${ERGOPARK_BAD}/bad_currency.yaml" -DEXPECT_EXIT=2 -DSTDERR_LINES=1
                   "-DSTDERR_REGEX=bad_currency.yaml:5:11: currency: expected a money unit such as EUR or CHF")
+# A compare --overwrite into the folder of an earlier one (SUMO: a day costs seconds) keeps its none when
+# nothing none reads changed (here only the policies compared), and says so; with another seed none runs again.
+set(reuse_out "${ERGOPARK_CLI_OUT}/compare_reuse")
+set(reuse_args "compare|${PROJECT_SOURCE_DIR}/scenarios/small.yaml|--out|${reuse_out}|--runs|1|--days|2|--quiet")
+ergopark_cli_test(compare_reuse_first "-DARGS=${reuse_args}" -DEXPECT_EXIT=0 "-DREMOVE_FIRST=${reuse_out}"
+                  "-DSTDERR_REGEX=results in [^ ]*/none \\(stats.csv" "-DEXPECT_FILES=${reuse_out}/none/baseline.json")
+ergopark_cli_test(compare_reuse_kept "-DARGS=${reuse_args}|--overwrite|--policies|controlled"
+                  -DEXPECT_EXIT=0 "-DSTDERR_REGEX=none: kept from the earlier compare in [^ ]*compare_reuse \\(1 run;"
+                  "-DFILE_REGEX=${reuse_out}/comparison.md=\\| controlled \\|")
+ergopark_cli_test(compare_reuse_other_seed "-DARGS=${reuse_args}|--overwrite|--seed|2"
+                  -DEXPECT_EXIT=0 "-DSTDERR_REGEX=results in [^ ]*/none \\(stats.csv")
+set_tests_properties(cli.compare_reuse_first PROPERTIES FIXTURES_SETUP reuse_first LABELS "cli;sumo")
+set_tests_properties(cli.compare_reuse_kept PROPERTIES FIXTURES_REQUIRED reuse_first FIXTURES_SETUP reuse_kept LABELS "cli;sumo")
+set_tests_properties(cli.compare_reuse_other_seed PROPERTIES FIXTURES_REQUIRED "reuse_first;reuse_kept" LABELS "cli;sumo")
 ergopark_cli_test(check_json "-DARGS=check|${ERGOPARK_PAPER}|--json" -DEXPECT_EXIT=0
                   "-DSTDOUT_REGEX=\"theorem1_precondition\": true@@\"stable\": false@@\"operating_incentive\": 5.10")
 
@@ -374,6 +388,16 @@ ergopark_cli_test(network_tool_failure "-DARGS=network|--osm|${ERGOPARK_BAD}/bro
                   -DEXPECT_EXIT=1 "-DEXPECT_ABSENT=${built}/broken"
                   "-DSTDERR_REGEX=^error: netconvert failed \\(exit 1\\): Error: unterminated end tag 'osm'\n  Quitting \\(on error\\)\\.\n  command: netconvert --osm-files [^ ]*broken.osm.xml .*\n  full log: [^ ]*ergopark-netconvert-[^ ]*\\.log")
 set_tests_properties(cli.network_tool_failure PROPERTIES LABELS "cli;sumo")
+# A net written by a newer SUMO (1.20, with vehicle classes 1.15 refuses): the folder gets a copy fitted to
+# this SUMO, the report says what was removed, and the user's file is left as it was.
+file(READ "${small_net}/small.net.xml" newer_net)
+string(REGEX REPLACE "<net version=\"[0-9.]+\"" "<net version=\"1.20\"" newer_net "${newer_net}")
+string(REGEX REPLACE "(<lane id=\"[^\"]*\" index=\"0\") speed" "\\1 disallow=\"container cable_car\" speed" newer_net "${newer_net}")
+file(WRITE "${built}/newer/small.net.xml" "${newer_net}")
+ergopark_cli_test(network_from_newer_sumo "-DARGS=network|--net|${built}/newer/small.net.xml|--additional|${small_net}/parking.add.xml|--city|pa_cbd_0,pa_cbd_1|--suburb|s1=pa_s1|--homes|4|--out|${built}/newer_built|--overwrite"
+                  -DEXPECT_EXIT=0 "-DSTDERR_REGEX=note: the net was written by SUMO 1.20, newer than this SUMO \\(1.15[.0-9]*\\): vehicle classes SUMO 1.15[.0-9]* does not know removed from the lanes' permissions: cable_car \\([0-9]+ lists\\), container \\([0-9]+ lists\\); `small.net.xml` itself is unchanged"
+                  "-DFILE_REGEX=${built}/newer_built/report.md=the net was written by SUMO 1.20")
+set_tests_properties(cli.network_from_newer_sumo PROPERTIES LABELS "cli;sumo")
 # Areas no home reaches are named, those most homes miss first, with the option that brought the net in.
 ergopark_cli_test(network_unreachable_area "-DARGS=network|--net|${ERGOPARK_BAD}/cut_lot/cut.net.xml|--additional|${ERGOPARK_BAD}/cut_lot/parking.add.xml|--city|pa_city|--suburb|s=pa_cut|--cbd-radius|10|--out|${built}/cut"
                   -DEXPECT_EXIT=2 -DSTDERR_LINES=1 "-DEXPECT_ABSENT=${built}/cut"
