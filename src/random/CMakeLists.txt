@@ -1,3 +1,3 @@
-add_library(ergopark_random INTERFACE)
-target_include_directories(ergopark_random INTERFACE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(ergopark_random INTERFACE PCG::pcg)
+add_library(ergopark_random OBJECT random.cpp)
+target_include_directories(ergopark_random PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(ergopark_random PUBLIC PCG::pcg PRIVATE ergopark_options)

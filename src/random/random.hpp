@@ -156,17 +156,10 @@ constexpr std::uint64_t mix64(std::uint64_t z) {
 }
 
 // The generator of run `run` of an experiment seeded with `seed`; `stream` separates independent
-// uses within one run (e.g. driver tastes vs. choices) so adding one never shifts the other.
-inline Rng make_rng(std::uint64_t seed, std::uint64_t run, std::uint64_t stream = 0) {
-  std::array<Rng::State, 4> states{};
-  std::uint64_t z = mix64(seed) ^ mix64(run + 0x632be59bd9b4e019ULL) ^ mix64(~stream);
-  for (auto& state : states) {
-    const std::uint64_t hi = z = mix64(z);
-    const std::uint64_t lo = z = mix64(z);
-    state = (static_cast<pcg_extras::pcg128_t>(hi) << 64) | lo;
-  }
-  return Rng(states);
-}
+// uses within one run (e.g. driver tastes vs. choices) so adding one never shifts the other. Each of
+// seed, run and stream is mixed apart before they are combined (random.cpp), so neighbouring arguments
+// give unrelated generators. Out of line: it runs once per run, and a change to it rebuilds one file.
+Rng make_rng(std::uint64_t seed, std::uint64_t run, std::uint64_t stream = 0);
 
 // Uniform on [0, 1) with 53 random bits.
 inline double uniform01(Rng& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }

@@ -1,6 +1,6 @@
 // The generator's words are exactly four pcg64_fast streams used round-robin, however they are drawn
 // (one at a time, in fills of any size, across the 256-word blocks), and the AVX-512 block generator
-// agrees with the scalar one.
+// agrees with the scalar one. make_rng gives each (seed, run, stream) its own generator.
 #include "random/random.hpp"
 
 #include <gtest/gtest.h>
@@ -8,10 +8,12 @@
 
 #include <array>
 #include <cstdint>
+#include <set>
 #include <vector>
 
 namespace {
 
+using ergopark::random::make_rng;
 using ergopark::random::Rng;
 
 std::array<Rng::State, 4> some_states() {
@@ -60,6 +62,27 @@ TEST(Rng, BlockGeneratorAgreesWithScalarChains) {
     scalar.generate_scalar(b.data());
     ASSERT_EQ(a, b) << "block " << block;
   }
+}
+
+// Common random numbers and independent runs both rest on this: a generator depends on all of (seed,
+// run, stream) and on nothing else. Neighbouring arguments (where a careless derivation, e.g. seed + run,
+// collides) give different generators, and within one the four streams differ: over 16 seeds x 16
+// runs x 4 streams, the first 8 words (two of each stream) are all distinct, and a second make_rng with
+// the same arguments replays them.
+TEST(MakeRng, EverySeedRunAndStreamHasItsOwnGenerator) {
+  std::set<std::uint64_t> words;
+  std::size_t drawn = 0;
+  for (std::uint64_t seed = 0; seed < 16; ++seed)
+    for (std::uint64_t run = 0; run < 16; ++run)
+      for (std::uint64_t stream = 0; stream < 4; ++stream) {
+        Rng rng = make_rng(seed, run, stream), again = make_rng(seed, run, stream);
+        for (int i = 0; i < 8; ++i, ++drawn) {
+          const std::uint64_t word = rng();
+          ASSERT_EQ(again(), word) << "seed " << seed << ", run " << run << ", stream " << stream;
+          words.insert(word);
+        }
+      }
+  EXPECT_EQ(words.size(), drawn);  // 8192 random 64-bit words collide with probability ~2e-12
 }
 
 }  // namespace
