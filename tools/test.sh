@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Sets up, builds and runs every test: the release build (unit, cli, regression and sumo tests), then
+# Sets up, builds and runs every test: the release build (unit, cli, regression and sumo tests) and its
+# mutants (tools/mutants.sh: each change to a key line of the loop must fail a named test), then
 # the unit tests again under AddressSanitizer + UndefinedBehaviorSanitizer, then 60 s of fuzzing the
 # scenario loader (libFuzzer), then the debug build with warnings as errors (built, not run: it is there
 # so that no warning in our code goes unseen).
@@ -11,6 +12,7 @@ jobs=$(nproc)
 cmake --preset release
 cmake --build --preset release -j "$jobs"
 ctest --preset release -j "$jobs"
+tools/mutants.sh --build build/release
 cmake --preset asan
 cmake --build --preset asan -j "$jobs"
 ctest --preset asan -j "$jobs"
