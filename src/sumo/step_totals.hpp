@@ -25,6 +25,9 @@ struct StepTotals {
   // Per location chosen, the trips ended and their seconds: door to door with persons, else by car from
   // home to wherever the car parked (what measured attributes learn, choice/learning.hpp).
   std::vector<double> trip_s_by_choice, trips_by_choice;
+  // Per location chosen, the door-to-door trips that ended unfinished (door_to_door_s below) and their
+  // seconds; mean_door_to_door_min.<location> counts them with the arrivals.
+  std::vector<double> unfinished_s_by_choice, unfinished_by_choice;
   // Per location chosen, the energy the electric cars that parked took and their number (charge_kwh).
   std::vector<double> charged_wh_by_choice, electric_by_choice;
   double start_s = 0.0, duration_s = 0.0;  // the step's simulated span (at least one SUMO step)
@@ -40,8 +43,6 @@ struct StepTotals {
   // or (unfinished) failed to park or still on the way when the day ended, counted until then.
   double door_to_door_s[2] = {0.0, 0.0};
   std::size_t door_to_door_trips[2] = {0, 0};
-  // The unfinished ones per location chosen (mean_door_to_door_min.<location> counts them with the arrivals).
-  std::vector<double> unfinished_s_by_choice, unfinished_by_choice;
   std::size_t persons_set_off = 0, denied_boardings = 0, persons_not_arrived = 0;
   double bus_s = 0.0, bus_person_s = 0.0, bus_load_max = 0.0;  // buses in service, persons aboard
   std::vector<double> bus_s_by_line, bus_person_s_by_line, bus_load_max_by_line;  // the same per line

@@ -324,7 +324,7 @@ TEST(Tuner, MeetsTheTargetsOnScenariosItHasNeverSeen) {
 // but name) each case misses its targets, and so does the earlier design (beta 0.98) on the common mode.
 TEST(Tuner, CrippledFeedbackFailsTheTargets) {
   std::vector<Case> cases{paper_with_city_error(), three_suburbs()};
-  for (std::uint64_t i : {0, 3}) cases.push_back(generated(i));
+  for (std::uint64_t i : {std::uint64_t{0}, std::uint64_t{3}}) cases.push_back(generated(i));
   for (const Case& c : cases)
     for (double factor : {0.0, 0.01, 0.3}) {
       Tuned t = tuned(c);
