@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake ninja-build pkg-config
-  libeigen3-dev libspdlog-dev libfmt-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libpcg-cpp-dev libboost-dev
+  libeigen3-dev libspdlog-dev libfmt-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libpcg-cpp-dev libboost-dev libmuparser-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   sumo sumo-tools
   libopenmpi-dev openmpi-bin

@@ -4,6 +4,7 @@
 #include "app/arguments.hpp"
 #include "app/comparison.hpp"
 #include "app/diagnose.hpp"
+#include "app/estimate.hpp"
 #include "app/experiment.hpp"
 #include "app/gate.hpp"
 #include "app/process.hpp"
@@ -707,6 +708,8 @@ int run_cli(int argc, char** argv) {
   GateArgs gate_args;
   const CLI::App* gate = add_gate_command(app, gate_args);
   const CLI::App* network = add_network_command(app);
+  EstimateArgs estimate_args;
+  const CLI::App* estimate = add_estimate_command(app, estimate_args);
 
   try {
     app.parse(argc, argv);
@@ -733,6 +736,7 @@ int run_cli(int argc, char** argv) {
   if (*diagnose) return command_diagnose(diagnose_args);
   if (*gate) return command_gate(gate_args);
   if (*network) return command_network(network->remaining());
+  if (*estimate) return command_estimate(estimate_args);
   return command_probabilities(prob);
 }
 
