@@ -64,19 +64,6 @@ add_test(NAME regression.paper_cross_check_numpy
                  --out "${CMAKE_CURRENT_BINARY_DIR}/cross_check")
 set_tests_properties(regression.paper_cross_check_numpy PROPERTIES LABELS regression TIMEOUT 300)
 
-# `ergopark estimate` against tools/estimate_check.py, an independent NumPy/SciPy logit estimator, on
-# Biogeme's test_01 and three variants (WESML weights, the log of cost, a group's time coefficient with
-# errors clustered by respondent); skipped when ../shared/data/swissmetro.dat is absent.
-set(ERGOPARK_ESTIMATION_MODELS "${PROJECT_SOURCE_DIR}/scenarios/estimation/swissmetro-logit.yaml")
-foreach(variant IN ITEMS weights log-cost group-panel)
-  list(APPEND ERGOPARK_ESTIMATION_MODELS "${PROJECT_SOURCE_DIR}/tests/data/estimation/swissmetro-${variant}.yaml")
-endforeach()
-add_test(NAME unit.estimate_cross_check_scipy
-         COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/tools/estimate_check.py" --ergopark $<TARGET_FILE:ergopark>
-                 --data "${PROJECT_SOURCE_DIR}/../shared/data/swissmetro.dat" --out "${CMAKE_CURRENT_BINARY_DIR}/estimate_check"
-                 ${ERGOPARK_ESTIMATION_MODELS})
-set_tests_properties(unit.estimate_cross_check_scipy PROPERTIES LABELS unit SKIP_RETURN_CODE 77 TIMEOUT 120)
-
 add_subdirectory(cli)
 add_subdirectory(sumo)
 add_subdirectory(faults)

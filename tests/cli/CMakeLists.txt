@@ -503,3 +503,22 @@ set_tests_properties(cli.gate_malformed PROPERTIES FIXTURES_REQUIRED gate_base)
 ergopark_cli_test(gate_bad_tolerance "-DARGS=gate|${gate_out}/paper|${gate_out}/paper|--tolerance|5" -DEXPECT_EXIT=2
                   -DSTDERR_LINES=1 "-DSTDERR_REGEX=^error: command line: --tolerance: expected P% \\(relative\\) or NAME=ABS")
 set_tests_properties(cli.gate_bad_tolerance PROPERTIES FIXTURES_REQUIRED gate_base)
+
+# `ergopark estimate` on bad data or a bad model: exit 2, one line naming file, line and column, and no
+# output directory created.
+set(estimation_bad "${ERGOPARK_BAD}/estimation")
+set(estimate_out "${ERGOPARK_CLI_OUT}/estimate_bad")
+function(ergopark_estimate_bad name data model regex)
+  ergopark_cli_test(estimate_${name} "-DARGS=estimate|${estimation_bad}/${data}|--model|${estimation_bad}/${model}|--out|${estimate_out}"
+                    -DEXPECT_EXIT=2 -DSTDERR_LINES=1 "-DSTDERR_REGEX=${regex}" "-DREMOVE_FIRST=${estimate_out}"
+                    "-DEXPECT_ABSENT=${estimate_out}")
+endfunction()
+ergopark_estimate_bad(not_available not_available.dat model.yaml
+                      "^error: .*not_available.dat:3:1: C = 2: the chosen alternative b is not available \\(AV2 is 0\\)")
+ergopark_estimate_bad(non_numeric non_numeric.dat model.yaml "^error: .*non_numeric.dat:3:5: column X2: expected a number, found 'abc'")
+ergopark_estimate_bad(missing_column missing_column.dat model.yaml
+                      "^error: .*model.yaml:8:[0-9]+: alternatives\\[1\\]\\.utility\\.B: 'X2' is not a column of .*missing_column.dat")
+ergopark_estimate_bad(unknown_parameter good.dat unknown_parameter.yaml
+                      "^error: .*unknown_parameter.yaml:8:[0-9]+: alternatives\\[1\\]\\.utility\\.BETA: 'BETA' is not a parameter")
+ergopark_estimate_bad(not_identified good.dat not_identified.yaml
+                      "^error: .*not_identified.yaml:6:3: parameters\\.UNUSED: UNUSED is not identified")
