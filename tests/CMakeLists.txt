@@ -3,6 +3,7 @@
 #   regression  the paper's ensemble, reduced, against tests/regression/paper_expected.json
 #   cli         the built `ergopark` binary, run through tests/cli/run_cli.cmake
 #   mpi         `mpiexec -n 2 ergopark ensemble` against one process (when ERGOPARK_MPI is on)
+#   estimation  `ergopark estimate`'s mixed logit on Swissmetro (tens of seconds)
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -52,6 +53,7 @@ foreach(source IN ITEMS
   ergopark_add_gtest(${source} unit)
 endforeach()
 
+ergopark_add_gtest(unit/estimate_mixture_test.cpp estimation)
 ergopark_add_gtest(regression/paper_regression_test.cpp regression nlohmann_json::nlohmann_json)
 # The paper's loop against tools/paper_numpy.py, an independent NumPy model, in distribution: each run's
 # window means (Welch's t, log sd ratio) and every step's ensemble mean and std of each occupancy, at
