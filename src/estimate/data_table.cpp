@@ -6,9 +6,7 @@
 
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <set>
-#include <sstream>
 #include <string_view>
 
 namespace ergopark::estimate {
@@ -121,11 +119,7 @@ DataTable parse_table(const std::string& text, const std::string& file) {
 }
 
 DataTable read_table(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError({Problem{path, 0, 0, "", "cannot read the data file"}});
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_table(text.str(), path);
+  return parse_table(scenario::read_input_file(path, "cannot read the data file"), path);
 }
 
 }  // namespace ergopark::estimate

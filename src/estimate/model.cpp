@@ -8,9 +8,7 @@
 #include <muParser.h>
 
 #include <cmath>
-#include <fstream>
 #include <map>
-#include <sstream>
 
 namespace ergopark::estimate {
 namespace {
@@ -204,11 +202,7 @@ ModelSpec parse_model(const std::string& text, const std::string& file) {
 }
 
 ModelSpec read_model(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError({Problem{path, 0, 0, "", "cannot read the model file"}});
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_model(text.str(), path);
+  return parse_model(scenario::read_input_file(path, "cannot read the model file"), path);
 }
 
 namespace {

@@ -2,6 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <fstream>
+#include <sstream>
+
 namespace ergopark::scenario {
 namespace {
 
@@ -22,5 +25,13 @@ std::string Problem::to_string() const {
 }
 
 InputError::InputError(std::vector<Problem> problems) : std::runtime_error(join(problems)), problems_(std::move(problems)) {}
+
+std::string read_input_file(const std::string& path, const std::string& unreadable) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError({Problem{path, 0, 0, "", unreadable}});
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
 
 }  // namespace ergopark::scenario

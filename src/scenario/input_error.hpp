@@ -25,4 +25,7 @@ class InputError : public std::runtime_error {
   std::vector<Problem> problems_;
 };
 
+// The whole of an input file, bytes as they are; InputError "path: <unreadable>" if it cannot be read.
+std::string read_input_file(const std::string& path, const std::string& unreadable);
+
 }  // namespace ergopark::scenario

@@ -15,11 +15,9 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <map>
 #include <set>
-#include <sstream>
 
 namespace ergopark::scenario {
 namespace {
@@ -910,11 +908,8 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
 }
 
 Scenario load_scenario(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError({Problem{path.string(), 0, 0, "", "cannot read the scenario file (does it exist?)"}});
-  std::ostringstream text;
-  text << in.rdbuf();
-  Scenario s = parse_scenario(text.str(), path.string());
+  Scenario s =
+      parse_scenario(read_input_file(path.string(), "cannot read the scenario file (does it exist?)"), path.string());
   s.path = path;
   return s;
 }
