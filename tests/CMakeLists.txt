@@ -3,7 +3,7 @@
 #   regression  the paper's ensemble, reduced, against tests/regression/paper_expected.json
 #   cli         the built `ergopark` binary, run through tests/cli/run_cli.cmake
 #   mpi         `mpiexec -n 2 ergopark ensemble` against one process (when ERGOPARK_MPI is on)
-#   estimation  `ergopark estimate`'s mixed logit on Swissmetro (tens of seconds)
+#   estimation  `ergopark estimate`: the mixed logit on Swissmetro, self-consistency over many surveys (tens of seconds)
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -49,11 +49,13 @@ foreach(source IN ITEMS
         unit/output_analysis_test.cpp
         unit/gate_test.cpp
         unit/comparison_validation_test.cpp
-        unit/estimate_test.cpp)
+        unit/estimate_test.cpp
+        unit/estimate_transfer_test.cpp)
   ergopark_add_gtest(${source} unit)
 endforeach()
 
 ergopark_add_gtest(unit/estimate_mixture_test.cpp estimation)
+ergopark_add_gtest(unit/estimate_population_test.cpp estimation)
 ergopark_add_gtest(regression/paper_regression_test.cpp regression nlohmann_json::nlohmann_json)
 # The paper's loop against tools/paper_numpy.py, an independent NumPy model, in distribution: each run's
 # window means (Welch's t, log sd ratio) and every step's ensemble mean and std of each occupancy, at

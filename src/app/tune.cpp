@@ -208,15 +208,9 @@ int command_tune(const TuneArgs& args) {
     started["initial"] = "reference";
     return scenario::flow_yaml(started);
   });
-  text = scenario::with_design_comment(text, s.path.string(), comment);
+  text = scenario::with_comment_block(text, s.path.string(), scenario::kDesignBlock, comment);
   const fs::path out(args.out);
-  if (s.sumo) {
-    // The network is named relative to the scenario file: say where it is from where the tuned file goes.
-    const fs::path network = fs::weakly_canonical(fs::absolute(s.sumo->network.directory));
-    const fs::path out_dir = fs::weakly_canonical(fs::absolute(out).parent_path());
-    if (fs::weakly_canonical(fs::absolute(s.path).parent_path()) != out_dir)
-      text = scenario::with_scalar(text, s.path.string(), {"plant", "network"}, fs::relative(network, out_dir).string());
-  }
+  text = scenario::with_network_from(text, s, out);
   scenario::parse_scenario(text, out.string());  // the file written must load: a failure here is ours, not the user's
   if (out.has_parent_path()) fs::create_directories(out.parent_path());
   io::write_atomically(out, text);

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 #include <muParser.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -257,6 +258,13 @@ int column_of(const DataTable& table, const ModelSpec& model, const std::string&
                             std::move(message)}});
 }
 
+double finite_regressor(const DataTable& table, std::size_t row, const ModelSpec& model, const Term& term, double v) {
+  if (!std::isfinite(v))
+    throw InputError({Problem{table.file, table.lines[row], 1, "",
+                              fmt::format("{} ({}:{}) is {} on this row", term.expression, model.file, term.place.line, v)}});
+  return v;
+}
+
 }  // namespace
 
 Design make_design(const ModelSpec& model, const DataTable& table, const std::string& segment) {
@@ -321,12 +329,8 @@ Design make_design(const ModelSpec& model, const DataTable& table, const std::st
                                   model.alternatives[j].name, model.alternatives[j].available, model.file, av)}});
       d.available[n * J + j] = av != 0.0;
       for (std::size_t t = 0; t < regressors[j].size(); ++t) {
-        const double v = regressors[j][t][r];
         const Term& term = model.alternatives[j].utility[t];
-        if (!std::isfinite(v))
-          throw InputError({Problem{table.file, table.lines[r], 1, "",
-                                    fmt::format("{} ({}:{}) is {} on this row", term.expression, model.file,
-                                                term.place.line, v)}});
+        const double v = finite_regressor(table, r, model, term, regressors[j][t][r]);
         d.x(static_cast<Eigen::Index>(n * J + j), static_cast<Eigen::Index>(term.parameter)) += v;
       }
     }
@@ -358,6 +362,29 @@ Design make_design(const ModelSpec& model, const DataTable& table, const std::st
     d.weight *= static_cast<double>(N) / total;  // WESML: weights rescaled to sum to the sample size
   }
   return d;
+}
+
+Eigen::MatrixXd regressors_at(const ModelSpec& model, const DataTable& table, const Design& design,
+                              const std::vector<std::pair<std::string, double>>& at) {
+  DataTable set = table;
+  for (const auto& [name, value] : at) {
+    const int c = set.find(name);
+    if (c < 0) throw InputError({Problem{"command line", 0, 0, "--at", fmt::format("'{}' is not a column of {}", name, table.file)}});
+    std::fill(set.columns[static_cast<std::size_t>(c)].begin(), set.columns[static_cast<std::size_t>(c)].end(), value);
+  }
+  Evaluator eval(set, model);
+  const std::size_t N = design.observations(), J = design.alternatives;
+  Eigen::MatrixXd x = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(N * J), static_cast<Eigen::Index>(design.parameters));
+  for (std::size_t j = 0; j < J; ++j)
+    for (const Term& term : model.alternatives[j].utility) {
+      const std::vector<double> v = eval.evaluate(term.expression, term.place);
+      for (std::size_t n = 0; n < N; ++n) {
+        const auto r = static_cast<std::size_t>(design.rows[n]);
+        x(static_cast<Eigen::Index>(n * J + j), static_cast<Eigen::Index>(term.parameter)) +=
+            finite_regressor(set, r, model, term, v[r]);
+      }
+    }
+  return x;
 }
 
 }  // namespace ergopark::estimate

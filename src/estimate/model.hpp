@@ -26,6 +26,7 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace ergopark::estimate {
@@ -126,5 +127,11 @@ struct Design {
 // id that is no alternative's, a chosen alternative not available, a non-finite regressor).
 // segment: a column of the table whose value is kept per observation (empty: none).
 Design make_design(const ModelSpec& model, const DataTable& table, const std::string& segment = "");
+
+// The design's regressors (rows as Design::x) with the columns of `at` set to their values on every
+// row first: what the utilities would be there. InputError naming the option `--at` for a column the
+// table lacks, and the data file's line for a regressor that is not finite at those values.
+Eigen::MatrixXd regressors_at(const ModelSpec& model, const DataTable& table, const Design& design,
+                              const std::vector<std::pair<std::string, double>>& at);
 
 }  // namespace ergopark::estimate

@@ -1,6 +1,7 @@
 #include "scenario/rewrite.hpp"
 
 #include "scenario/input_error.hpp"
+#include "scenario/scenario.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -57,11 +58,11 @@ std::size_t block_end(const std::string& text, std::size_t from, std::size_t key
   return end;
 }
 
-// The text without an earlier design block (kTunedBegin .. kTunedEnd lines).
-std::string without_design_block(std::string text) {
-  const std::size_t begin = text.find(kTunedBegin);
+// The text without an earlier such block (its begin .. end lines).
+std::string without_block(std::string text, const CommentBlock& block) {
+  const std::size_t begin = text.find(block.begin);
   if (begin == std::string::npos) return text;
-  const std::size_t end_marker = text.find(kTunedEnd, begin);
+  const std::size_t end_marker = text.find(block.end, begin);
   if (end_marker == std::string::npos) return text;
   std::size_t end = text.find('\n', end_marker);
   end = end == std::string::npos ? text.size() : end + 1;
@@ -101,17 +102,18 @@ std::string with_scalar(const std::string& original, const std::string& file, co
   return text;
 }
 
-YAML::Mark suburbs_key(const YAML::Node& root, const std::string& file) {
+// The top-level key `key` (whose value is a list when `list`).
+YAML::Mark top_level_key(const YAML::Node& root, const std::string& file, const std::string& key, bool list) {
   for (auto it = root.begin(); root.IsMap() && it != root.end(); ++it)
-    if (it->first.IsScalar() && it->first.Scalar() == "suburbs" && it->second.IsSequence()) return it->first.Mark();
-  fail(file, YAML::Mark{}, "suburbs", "expected a list of suburbs");
+    if (it->first.IsScalar() && it->first.Scalar() == key && (!list || it->second.IsSequence())) return it->first.Mark();
+  fail(file, YAML::Mark{}, key, list ? "expected a list of " + key : "expected a top-level " + key);
 }
 
 std::string with_suburb_values(const std::string& original, const std::string& file, const std::string& key,
                                const std::function<std::string(std::size_t, const YAML::Node&)>& edit) {
   std::string text = original;
   const YAML::Node root = load(text, file);
-  suburbs_key(root, file);
+  top_level_key(root, file, "suburbs", true);
   const YAML::Node suburbs = root["suburbs"];
   std::vector<Span> spans;
   for (std::size_t i = 0; i < suburbs.size(); ++i) {
@@ -143,12 +145,62 @@ std::string flow_yaml(const YAML::Node& node) {
   return out.c_str();
 }
 
-std::string with_design_comment(const std::string& original, const std::string& file, const std::string& comment) {
-  std::string text = without_design_block(original);
-  const YAML::Mark mark = suburbs_key(load(text, file), file);
+std::string with_comment_block(const std::string& original, const std::string& file, const CommentBlock& block,
+                               const std::string& comment) {
+  std::string text = without_block(original, block);
+  const YAML::Mark mark = top_level_key(load(text, file), file, block.before, false);
   const std::size_t at = line_start(text, static_cast<std::size_t>(mark.pos));
-  text.insert(at, std::string(kTunedBegin) + "\n" + comment + (comment.empty() || comment.back() == '\n' ? "" : "\n") +
-                      kTunedEnd + "\n");
+  text.insert(at, std::string(block.begin) + "\n" + comment + (comment.empty() || comment.back() == '\n' ? "" : "\n") +
+                      block.end + "\n");
+  return text;
+}
+
+std::string with_network_from(const std::string& text, const Scenario& s, const std::filesystem::path& out) {
+  namespace fs = std::filesystem;
+  if (!s.sumo) return text;
+  const fs::path network = fs::weakly_canonical(fs::absolute(s.sumo->network.directory));
+  const fs::path out_dir = fs::weakly_canonical(fs::absolute(out).parent_path());
+  if (fs::weakly_canonical(fs::absolute(s.path).parent_path()) == out_dir) return text;
+  return with_scalar(text, s.path.string(), {"plant", "network"}, fs::relative(network, out_dir).string());
+}
+
+std::string with_top_level_scalar(const std::string& original, const std::string& file, const std::string& key,
+                                  const std::string& value, const std::string& before) {
+  const YAML::Node root = load(original, file);
+  if (root.IsMap() && root[key]) return with_scalar(original, file, {key}, value);
+  const YAML::Mark mark = top_level_key(root, file, before, false);
+  std::string text = original;
+  text.insert(line_start(text, static_cast<std::size_t>(mark.pos)), key + ": \"" + value + "\"\n");  // as with_scalar writes it
+  return text;
+}
+
+std::string with_list_items(const std::string& original, const std::string& file, const std::string& list,
+                            const std::function<std::optional<std::string>(std::size_t, const YAML::Node&)>& edit) {
+  std::string text = original;
+  const YAML::Node root = load(text, file);
+  top_level_key(root, file, list, true);
+  const YAML::Node items = root[list];
+  std::vector<Span> spans;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    const YAML::Node item = items[i];
+    const std::optional<std::string> lines = edit(i, item);
+    if (!lines) continue;
+    const auto begin = static_cast<std::size_t>(item.Mark().pos);
+    const auto column = static_cast<std::size_t>(item.Mark().column);
+    const bool flow = begin < text.size() && text[begin] == '{';
+    const std::size_t end = flow ? flow_end(text, begin) : column == 0 ? std::string::npos : block_end(text, begin, column - 1);
+    if (end == std::string::npos) fail(file, item.Mark(), list, "expected an item of " + list + " in block or flow style");
+    std::string indented;
+    for (std::size_t from = 0; from < lines->size();) {
+      std::size_t nl = lines->find('\n', from);
+      if (nl == std::string::npos) nl = lines->size();
+      if (nl > from) indented += (indented.empty() ? "" : "\n" + std::string(column, ' ')) + lines->substr(from, nl - from);
+      from = nl + 1;
+    }
+    spans.push_back(Span{begin, end, indented});
+  }
+  std::sort(spans.begin(), spans.end(), [](const Span& a, const Span& b) { return a.begin > b.begin; });
+  for (const Span& s : spans) text.replace(s.begin, s.end - s.begin, s.replacement);
   return text;
 }
 

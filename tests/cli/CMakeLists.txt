@@ -522,3 +522,35 @@ ergopark_estimate_bad(unknown_parameter good.dat unknown_parameter.yaml
                       "^error: .*unknown_parameter.yaml:8:[0-9]+: alternatives\\[1\\]\\.utility\\.BETA: 'BETA' is not a parameter")
 ergopark_estimate_bad(not_identified good.dat not_identified.yaml
                       "^error: .*not_identified.yaml:6:3: parameters\\.UNUSED: UNUSED is not identified")
+
+# Into a scenario (--scenario --map --cost): options that cannot work are refused before anything is
+# estimated; the worked example (Swissmetro into the paper's scenario) writes a scenario `check` passes,
+# its money in francs.
+set(paper "${PROJECT_SOURCE_DIR}/scenarios/paper.yaml")
+set(estimation_good "estimate|${estimation_bad}/good.dat|--model|${estimation_bad}/model.yaml|--out|${estimate_out}")
+ergopark_cli_test(estimate_map_without_scenario "-DARGS=${estimation_good}|--map|a=city" -DEXPECT_EXIT=2 -DSTDERR_LINES=1
+                  "-DSTDERR_REGEX=^error: command line: --map: needs --scenario" "-DREMOVE_FIRST=${estimate_out}"
+                  "-DEXPECT_ABSENT=${estimate_out}")
+ergopark_cli_test(estimate_map_unknown_alternative
+                  "-DARGS=${estimation_good}|--scenario|${paper}|--map|x=suburb1|--map|b=suburb2|--map|a=city|--cost|-B"
+                  -DEXPECT_EXIT=2 -DSTDERR_LINES=1 "-DREMOVE_FIRST=${estimate_out}" "-DEXPECT_ABSENT=${estimate_out}"
+                  "-DSTDERR_REGEX=^error: command line: --map: 'x' is not an alternative of .*model.yaml \\(expected one of a, b\\)")
+ergopark_cli_test(estimate_map_missing_location
+                  "-DARGS=${estimation_good}|--scenario|${paper}|--map|b=suburb2|--map|a=city|--cost|-B"
+                  -DEXPECT_EXIT=2 -DSTDERR_LINES=1 "-DREMOVE_FIRST=${estimate_out}" "-DEXPECT_ABSENT=${estimate_out}"
+                  "-DSTDERR_REGEX=^error: command line: --map: no alternative is mapped to suburb1")
+set(swissmetro "${PROJECT_SOURCE_DIR}/../shared/data/swissmetro.dat")
+if(EXISTS "${swissmetro}")
+  set(into_out "${ERGOPARK_CLI_OUT}/estimate_into_paper")
+  ergopark_cli_test(estimate_into_scenario
+                    "-DARGS=estimate|${swissmetro}|--model|${PROJECT_SOURCE_DIR}/scenarios/estimation/swissmetro-logit.yaml|--out|${into_out}|--scenario|${paper}|--map|train=suburb1|--map|swissmetro=suburb2|--map|car=city|--cost|B_COST / 100|--currency|CHF|--at|GA=0"
+                    -DEXPECT_EXIT=0 "-DREMOVE_FIRST=${into_out}"
+                    "-DSTDERR_REGEX=scenario with the estimated drivers written to .*estimate_into_paper/scenario.yaml"
+                    "-DFILE_REGEX=${into_out}/scenario.yaml=currency: \"CHF\"\n# --- estimated by ergopark estimate ---.*incentive_weight: 0.0108379\n    attributes:\n      suburb1: {ASC_TRAIN: 1, B_TIME: 1.66077, B_COST: 4.90885}")
+  set_tests_properties(cli.estimate_into_scenario PROPERTIES FIXTURES_SETUP estimate_into)
+  ergopark_cli_test(estimate_into_scenario_checks "-DARGS=check|${into_out}/scenario.yaml" -DEXPECT_EXIT=0
+                    "-DSTDOUT_REGEX=suburb1: pi\\* = [0-9.]+ CHF")
+  set_tests_properties(cli.estimate_into_scenario_checks PROPERTIES FIXTURES_REQUIRED estimate_into)
+else()
+  message(STATUS "${swissmetro} is absent: the estimate-into-a-scenario CLI test is left out (tools/get_swissmetro.sh fetches it)")
+endif()

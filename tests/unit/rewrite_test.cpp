@@ -55,11 +55,11 @@ TEST(Rewrite, EditsAFilterThroughItsNode) {
 }
 
 TEST(Rewrite, DesignCommentGoesBeforeSuburbsAndReplacesAnEarlierOne) {
-  const std::string once = with_design_comment(kText, "t.yaml", "# design 1\n");
-  EXPECT_NE(once.find(std::string("city: city\n") + kTunedBegin + "\n# design 1\n" + kTunedEnd + "\nsuburbs:"),
+  const std::string once = with_comment_block(kText, "t.yaml", kDesignBlock, "# design 1\n");
+  EXPECT_NE(once.find(std::string("city: city\n") + kDesignBlock.begin + "\n# design 1\n" + kDesignBlock.end + "\nsuburbs:"),
             std::string::npos)
       << once;
-  const std::string twice = with_design_comment(once, "t.yaml", "# design 2");
+  const std::string twice = with_comment_block(once, "t.yaml", kDesignBlock, "# design 2");
   EXPECT_EQ(twice.find("design 1"), std::string::npos);
   EXPECT_EQ(twice.size(), once.size());
 }
@@ -71,9 +71,29 @@ TEST(Rewrite, ScalarsAreQuotedAndMissingKeysLeaveTheTextAlone) {
   EXPECT_EQ(with_scalar(text, "t.yaml", {"plant", "nowhere"}, "x"), text);
 }
 
+// Whole list items (`estimate --scenario` rewrites classes): block or flow, written at the item's
+// indentation; the items not replaced, comments between items and the rest stay.
+TEST(Rewrite, ReplacesListItemsInBlockOrFlowStyle) {
+  const std::string text = "suburbs:\n  - name: a    # block style\n    reference: 25\n    # about b\n"
+                           "  - {name: b, reference: 35}  # flow\n  - {name: c}\ncity: x\n";
+  const auto edit = [](std::size_t i, const YAML::Node& item) -> std::optional<std::string> {
+    if (i == 2) return std::nullopt;
+    return "name: " + item["name"].as<std::string>() + "\nreference: 1\n";
+  };
+  EXPECT_EQ(with_list_items(text, "t.yaml", "suburbs", edit),
+            "suburbs:\n  - name: a\n    reference: 1\n    # about b\n  - name: b\n    reference: 1  # flow\n"
+            "  - {name: c}\ncity: x\n");
+  EXPECT_THROW(with_list_items("name: x\n", "t.yaml", "classes", edit), InputError);
+}
+
+TEST(Rewrite, ATopLevelScalarIsReplacedOrAdded) {
+  EXPECT_EQ(with_top_level_scalar("a: 1\nb: 2\n", "t.yaml", "c", "x", "b"), "a: 1\nc: \"x\"\nb: 2\n");
+  EXPECT_EQ(with_top_level_scalar("c: y  # unit\nb: 2\n", "t.yaml", "c", "x", "b"), "c: \"x\"  # unit\nb: 2\n");
+}
+
 TEST(Rewrite, ASuburbWithoutTheKeyIsAnInputError) {
   EXPECT_THROW(with_suburb_values("suburbs:\n  - {name: a}\n", "t.yaml", "controller", replaced), InputError);
-  EXPECT_THROW(with_design_comment("name: x\n", "t.yaml", "# c"), InputError);
+  EXPECT_THROW(with_comment_block("name: x\n", "t.yaml", kDesignBlock, "# c"), InputError);
 }
 
 }  // namespace
