@@ -138,6 +138,10 @@ int command_check(const std::string& path, bool json) {
     if (const auto warning = sumo::insertion_warning(*s.sumo, s.num_drivers())) spdlog::warn("{}: {}", path, *warning);
   if (!report.loop.stable)
     spdlog::warn("{}: the linearised closed loop is unstable; it herds instead of holding the references", path);
+  for (const auto& c : report.all_or_nothing)
+    spdlog::warn("{}: class {} is all-or-nothing at pi* (99 % or more in one place, or 1 % or less in the City): "
+                 "incentives move all of it or none; check its utilities (or estimate them: ergopark estimate)",
+                 path, c);
   return 0;
 }
 

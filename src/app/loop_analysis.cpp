@@ -1,5 +1,7 @@
 #include "app/loop_analysis.hpp"
 
+#include "choice/logit.hpp"
+
 #include "choice/response.hpp"
 #include "design/mean_field.hpp"
 
@@ -64,10 +66,32 @@ std::vector<std::string> format_model_errors(const design::LoopAnalysis& loop, c
   return out;
 }
 
+namespace {
+
+// E[share of class c at location l] at `offer`, over the population's groups.
+std::vector<std::vector<double>> class_shares(const choice::Population& population, std::span<const double> offer) {
+  const std::size_t L = population.num_locations();
+  std::vector<std::vector<double>> shares(population.num_classes(), std::vector<double>(L, 0.0));
+  std::vector<double> counts(population.num_classes(), 0.0), p(L);
+  for (std::size_t g = 0; g < population.num_groups(); ++g) {
+    population.group_utilities(g, offer, p);
+    choice::logit_probabilities(p, p);
+    const std::size_t c = population.group_class(g);
+    const auto n = static_cast<double>(population.group_size(g));
+    for (std::size_t l = 0; l < L; ++l) shares[c][l] += n * p[l];
+    counts[c] += n;
+  }
+  for (std::size_t c = 0; c < shares.size(); ++c)
+    for (double& x : shares[c]) x /= counts[c];
+  return shares;
+}
+
+}  // namespace
+
 LoopReport analyse_loop(const scenario::Scenario& s, double model_error_utility) {
   const choice::Population population = s.population();
   std::vector<loop::SuburbControl> controls;
-  LoopReport r{design::operating_point(population, s.references(), s.incentive_limits()), {}, {}, true, {}, model_error_utility, {}};
+  LoopReport r{design::operating_point(population, s.references(), s.incentive_limits()), {}, {}, true, {}, model_error_utility, {}, {}, {}};
   for (const auto& sub : s.suburbs) {
     controls.push_back(sub.control);
     const control::StateSpace& c = sub.control.controller.system();
@@ -77,6 +101,12 @@ LoopReport analyse_loop(const scenario::Scenario& s, double model_error_utility)
   r.loop = design::analyse(controls, r.point.jacobian(), r.point.covariance());
   if (!r.loop.stable) r.swing = design::mean_field_swing(s.feedback_loop(), population);
   r.model_errors = model_error_effects(s, r.point.incentive, r.loop, model_error_utility);
+  r.class_shares = class_shares(population, r.point.incentive);
+  for (std::size_t c = 0; c < r.class_shares.size(); ++c) {
+    const std::vector<double>& x = r.class_shares[c];
+    if (*std::max_element(x.begin(), x.end()) >= kAllOrNothing || x.back() <= 1.0 - kAllOrNothing)
+      r.all_or_nothing.push_back(population.class_names()[c]);
+  }
   return r;
 }
 
@@ -115,6 +145,16 @@ std::string format_report(const scenario::Scenario& s, const LoopReport& r) {
                                                    r.swing[j]));
   }
   out += fmt::format("  closed-loop poles: {}\n", format_poles(r.loop.poles, 4));
+  std::vector<std::string> locations = s.suburb_names();
+  locations.push_back(s.city);
+  out += "Choices at pi*, by class (expected shares):\n";
+  for (std::size_t c = 0; c < r.class_shares.size(); ++c) {
+    std::vector<std::string> shares;
+    for (std::size_t l = 0; l < locations.size(); ++l)
+      shares.push_back(fmt::format("{} {:.1f} %", locations[l], 100.0 * r.class_shares[c][l]));
+    const bool extreme = std::find(r.all_or_nothing.begin(), r.all_or_nothing.end(), s.classes[c].name) != r.all_or_nothing.end();
+    out += fmt::format("  {}: {}{}\n", s.classes[c].name, fmt::join(shares, ", "), extreme ? " (all-or-nothing)" : "");
+  }
   out += fmt::format("Theorem 1 precondition (every controller and filter stable): {}\n",
                      r.theorem_precondition ? "holds: the loop converges in distribution to a unique invariant measure"
                                             : "does NOT hold: convergence to a unique invariant measure is not guaranteed");
@@ -178,8 +218,17 @@ nlohmann::json report_json(const scenario::Scenario& s, const LoopReport& r) {
   nlohmann::json policies = nlohmann::json::array();
   for (const auto& p : s.policies)
     policies.push_back({{"name", p.name}, {"describe", p.policy->describe()}, {"lti", p.policy->linear_time_invariant()}});
+  nlohmann::json shares = nlohmann::json::object();
+  for (std::size_t c = 0; c < r.class_shares.size(); ++c) {
+    nlohmann::json by_location = nlohmann::json::object();
+    for (std::size_t j = 0; j < s.suburbs.size(); ++j) by_location[s.suburbs[j].name] = r.class_shares[c][j];
+    by_location[s.city] = r.class_shares[c].back();
+    shares[s.classes[c].name] = by_location;
+  }
   return {{"scenario", s.name},
           {"money_unit", s.money_unit()},
+          {"class_shares_at_operating_point", shares},
+          {"all_or_nothing_classes", r.all_or_nothing},
           {"policies", policies},
           {"event_steps", s.events.steps},
           {"theorem1_precondition", r.theorem_precondition},

@@ -34,7 +34,13 @@ struct LoopReport {
   std::vector<std::string> integrators;  // suburbs whose controller has a pole at 1 (outside Theorem 1)
   double model_error_utility = 0.0;
   std::vector<ModelErrorEffect> model_errors;
+  // Each class's expected shares of its drivers at pi*, per location (suburbs, then the City), and the
+  // classes that are all-or-nothing there: at least kAllOrNothing of the class at one location, or at
+  // most 1 - kAllOrNothing of it in the City (incentives then move all of it or none).
+  std::vector<std::vector<double>> class_shares;
+  std::vector<std::string> all_or_nothing;
 };
+inline constexpr double kAllOrNothing = 0.99;
 
 // The model errors reported are of `model_error_utility` utils (tune --model-error; 1 by default).
 inline constexpr double kModelErrorUtility = 1.0;

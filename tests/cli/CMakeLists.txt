@@ -24,7 +24,8 @@ ergopark_cli_test(check_paper "-DARGS=check|${ERGOPARK_PAPER}" -DEXPECT_EXIT=0
 ergopark_cli_test(check_paper_tuned "-DARGS=check|${PROJECT_SOURCE_DIR}/scenarios/paper-tuned.yaml" -DEXPECT_EXIT=0
                   "-DSTDOUT_REGEX=Theorem 1 precondition.*: holds@@Linearised closed loop: stable, predicted spread 1.[12][0-9] times the floor@@leaves at most 2 % of any model error@@the City liked 1 more by every class: at a constant pi\\* -11.5 / -6.98; this loop -0.21 / -0.15")
 ergopark_cli_test(check_three_suburbs "-DARGS=check|${PROJECT_SOURCE_DIR}/scenarios/three-suburbs.yaml" -DEXPECT_EXIT=0
-                  "-DSTDOUT_REGEX=Theorem 1 precondition.*: holds@@Linearised closed loop: stable@@leaves at most 2 % of any model error")
+                  "-DSTDOUT_REGEX=electric: north 24.1 %, east 41.3 %, south 20.4 %, city 14.2 %\n@@Theorem 1 precondition.*: holds@@Linearised closed loop: stable@@leaves at most 2 % of any model error"
+                  -DSTDERR_LINES=0)
 # A money unit (currency): amounts are stated in it, in check and in the comparison; a bad one is refused.
 ergopark_cli_test(check_currency "-DARGS=check|${PROJECT_SOURCE_DIR}/tests/data/priced_in_chf.yaml" -DEXPECT_EXIT=0
                   "-DSTDOUT_REGEX=north: pi\\* = 1.019 CHF; sensitivity dE\\[y\\]/dpi = 106.7 vehicles per CHF")
@@ -435,7 +436,8 @@ ergopark_cli_test(check_saturated_homes "-DARGS=check|${PROJECT_SOURCE_DIR}/test
                   "-DSTDERR_REGEX=the homes cannot absorb the peak's departures: 36000 commuters/h at the peak over 24 home edges is 1500/h per home")
 # Persons: the bundled scenario is valid; a bus line the network does not run is named (exit 2).
 ergopark_cli_test(check_small_persons "-DARGS=check|${PROJECT_SOURCE_DIR}/scenarios/small-persons.yaml" -DEXPECT_EXIT=0
-                  "-DSTDOUT_REGEX=is valid: 300 drivers" -DSTDERR_LINES=0)
+                  "-DSTDOUT_REGEX=is valid: 300 drivers@@electric: suburb1 0.5 %, suburb2 99.5 %, city 0.0 % \\(all-or-nothing\\)"
+                  -DSTDERR_LINES=1 "-DSTDERR_REGEX=class electric is all-or-nothing at pi\\*")
 ergopark_cli_test(check_unknown_bus_line "-DARGS=check|${ERGOPARK_BAD}/unknown_bus_line.yaml" -DEXPECT_EXIT=2 -DSTDERR_LINES=1
                   "-DSTDERR_REGEX=^error: .*unknown_bus_line.yaml:9:10: plant\\.bus_lines\\.L99: expected a bus line of the network \\(layout.json bus_lines: L12, L21\\), found 'L99'")
 # Finite chargers (plant.chargers): only at a location with charging stations, at least one, and in
@@ -451,7 +453,8 @@ ergopark_cli_test(ensemble_meso_chargers "-DARGS=ensemble|${ERGOPARK_BAD}/meso_c
                   "-DEXPECT_ABSENT=${ERGOPARK_CLI_OUT}/meso_chargers"
                   "-DSTDERR_REGEX=^error: .*meso_chargers.yaml:7:[0-9]+: plant\\.chargers: chargers need model: micro")
 ergopark_cli_test(check_small_homes "-DARGS=check|${PROJECT_SOURCE_DIR}/scenarios/small.yaml" -DEXPECT_EXIT=0
-                  "-DSTDOUT_REGEX=is valid: 300 drivers" -DSTDERR_LINES=0)
+                  "-DSTDOUT_REGEX=is valid: 300 drivers@@electric: suburb1 0.5 %, suburb2 99.5 %, city 0.0 % \\(all-or-nothing\\)"
+                  -DSTDERR_LINES=1 "-DSTDERR_REGEX=class electric is all-or-nothing at pi\\*")
 # A network whose rerouters send searchers to areas of no location (small's, with suburb2 left out of
 # layout.json, whose files all sit outside the folder): every such rerouter at once, exit 2.
 ergopark_cli_test(check_rerouter_outside "-DARGS=check|${ERGOPARK_BAD}/partial_network.yaml" -DEXPECT_EXIT=2 -DSTDERR_LINES=1
