@@ -59,6 +59,8 @@ OSM_OPTIONS = ["--geometry.remove", "--roundabouts.guess", "--ramps.guess", "--j
                "--osm.stop-output.length", "20", "--no-warnings"]
 BUS_PERIOD_S = 600        # a bus line OSM gives no interval: one bus every 10 min each way (ptlines2flows' -p)
 BUSES_END_S = 86400       # bus flows run all day: any day_end_s a scenario sets
+SHUTTLE_DWELL_S = 20      # a generated shuttle's stop, as the bundled lines' and ptlines2flows' stops
+SHUTTLE_SLACK = 1.3       # its timetable: free-flow time times this (the intermodal router plans on it)
 
 
 class InputError(Exception):
@@ -689,6 +691,71 @@ def bus_stops_by_location(net, transit, locations, parking, walk_m):
     return bus_lines, stops_of, md
 
 
+def bus_stop_near(net, point, walk_m, stop_id, line):
+    """A 20 m busStop `stop_id` on the bus lane nearest `point` (within walk_m) that has room for one."""
+    candidates = []
+    for edge, distance in net.getNeighboringEdges(point[0], point[1], r=walk_m, includeJunctions=False):
+        for lane in edge.getLanes():
+            if lane.allows("bus") and lane.getLength() >= 25.0 and edge.getFunction() == "":
+                candidates.append((distance, edge.getID(), lane))
+                break
+    if not candidates:
+        return None
+    distance, _, lane = min(candidates, key=lambda c: (c[0], c[1]))
+    at = sumolib.geomhelper.polygonOffsetWithMinimumDistanceToPoint(point, lane.getShape())
+    start = max(0.0, min(at - 10.0, lane.getLength() - 22.0))
+    return ET.Element("busStop", {"id": stop_id, "lane": lane.getID(), "startPos": f"{start:.2f}",
+                                  "endPos": f"{start + 20.0:.2f}", "lines": line}), distance
+
+
+def shuttle_lines(net, locations, parking, walk_m, period_s):
+    """A generated bus line from each suburb's lot to the City, for a net whose source brings none.
+
+    Each suburb gets a busStop on the bus lane nearest its first area and the line `shuttle_<suburb>` to one
+    City stop (on the bus lane nearest the centre of the City's areas, within 2 km), every
+    period_s s all day by SUMO's fastest bus route, with a timetable (`until`) from the free-flow time times
+    SHUTTLE_SLACK, which SUMO's intermodal router plans the persons' rides on. Returns the busStops, the
+    flows, the stops per location, the lines, and what could not be served (suburb: why).
+    """
+    city_points = [area_point(net, parking[a][0]) for a in locations[CITY]]
+    centre = (sum(p[0] for p in city_points) / len(city_points), sum(p[1] for p in city_points) / len(city_points))
+    city_stop = bus_stop_near(net, centre, max(walk_m, 2000.0), "bs_shuttle_city", "")
+    if city_stop is None:
+        return None, {loc: "no bus lane within 2000 m of the City's areas" for loc in locations if loc != CITY}
+    stops, flows, stops_of, lines, missing = [city_stop[0]], [], {CITY: ["bs_shuttle_city"]}, [], {}
+    city_lane = net.getLane(city_stop[0].get("lane"))
+    for loc, areas in locations.items():
+        if loc == CITY:
+            continue
+        line = f"shuttle_{loc}"
+        found = bus_stop_near(net, area_point(net, parking[areas[0]][0]), walk_m, f"bs_shuttle_{loc}", line)
+        if found is None:
+            missing[loc] = f"no bus lane within --stop-walk-m {walk_m:g} m of `{areas[0]}`"
+            continue
+        stop, _ = found
+        lane = net.getLane(stop.get("lane"))
+        route, _ = net.getShortestPath(lane.getEdge(), city_lane.getEdge(), vClass="bus")
+        if not route:
+            missing[loc] = f"no bus route from `{lane.getEdge().getID()}` to the City's stop"
+            continue
+        to_stop = float(stop.get("endPos")) / lane.getSpeed()
+        ride = sum(e.getLength() / e.getSpeed() for e in route[1:-1]) + (lane.getLength() - float(stop.get("endPos"))) / lane.getSpeed() \
+            + float(city_stop[0].get("endPos")) / city_lane.getSpeed()
+        first = SHUTTLE_SLACK * to_stop + SHUTTLE_DWELL_S
+        second = first + SHUTTLE_SLACK * ride + SHUTTLE_DWELL_S
+        stops.append(stop)
+        flows.append(f'<flow id="bus_{line}" type="bus" line="{line}" begin="0" end="{BUSES_END_S}" period="{period_s:g}" '
+                     f'departLane="best" departSpeed="max">\n'
+                     f'        <route edges="{" ".join(e.getID() for e in route)}"/>\n'
+                     f'        <stop busStop="{stop.get("id")}" duration="{SHUTTLE_DWELL_S}" until="{first:.0f}"/>\n'
+                     f'        <stop busStop="bs_shuttle_city" duration="{SHUTTLE_DWELL_S}" until="{second:.0f}"/>\n'
+                     "    </flow>")
+        stops_of[loc] = [stop.get("id")]
+        lines.append(line)
+    city_stop[0].set("lines", " ".join(lines))
+    return (stops, flows, stops_of, lines), missing
+
+
 def cbd_share(net, cbd):
     """The CBD's share of the net's car-edge length."""
     cbd = set(cbd)
@@ -864,10 +931,17 @@ def assemble(args, locations, fallback, name, folder, workdir):
     # (a few nearest areas each, mostly outside ergopark's locations: slow, and they leave the location)
     lanes = {parking[a][0].get("lane") for a in chosen}
     stations = {c: el for c, (el, _) in charging.items() if el.get("lane") in lanes}
-    if args.osm and args.charging_kw > 0:
-        stations.update(suburb_charging_stations(locations, parking, args.charging_kw))
-        notes.append(f"charging: one {args.charging_kw:g} kW chargingStation over each suburb lot (OSM rarely tags "
-                     "them; SUMO 1.15 charges every EV parked on its range; give --charging-kw 0 for none)")
+    if args.charging_kw > 0:
+        charged = {el.get("lane") for el in stations.values()}
+        added = {c: el for c, el in suburb_charging_stations(locations, parking, args.charging_kw).items()
+                 if el.get("lane") not in charged}
+        stations.update(added)
+        if added:
+            notes.append(f"charging: one {args.charging_kw:g} kW chargingStation over each of {counted(len(added), 'suburb lot')} "
+                         f"without one in the source ({', '.join(sorted(added))}; SUMO 1.15 charges every EV parked on "
+                         "its range; give --charging-kw 0 for none)")
+    elif not stations:
+        notes.append("charging: none (--charging-kw 0): energy charged is not measured on this net")
     elements = [ET.tostring(parking[a][0], encoding="unicode").strip() for a in chosen]
     elements += [ET.tostring(el, encoding="unicode").strip() for el in stations.values()]
     write(os.path.join(folder, "parking.add.xml"), xml_doc("additional", elements))
@@ -875,7 +949,7 @@ def assemble(args, locations, fallback, name, folder, workdir):
     write(os.path.join(folder, "vtypes.add.xml"), vtypes_xml())
     files = {"net": f"{name}.net.xml", "vehicle_types": "vtypes.add.xml", "parking": "parking.add.xml",
              "additional": ["rerouters.add.xml"], "routes": []}
-    transit_md = []
+    transit_md, bus_lines, stops_of = [], [], {}
     if isinstance(transit, Transit):
         bus_lines, stops_of, transit_md = bus_stops_by_location(net, transit, locations, parking, args.stop_walk_m)
         for source_file, target in ((transit.stops, "bus_stops.add.xml"), (transit.flows, "buses.rou.xml")):
@@ -886,6 +960,27 @@ def assemble(args, locations, fallback, name, folder, workdir):
                      "(straight line) of its areas, each given to the nearest location")
         notes.append(f"buses: every {BUS_PERIOD_S} s on each line OSM tags no interval for "
                      "(plant.bus_lines sets a scenario's service)")
+    elif args.shuttle_period > 0:
+        built, missing = shuttle_lines(net, locations, parking, args.stop_walk_m, args.shuttle_period)
+        why = f"{transit}; " if transit else ""
+        if built:
+            shuttle_stops, flows, stops_of, bus_lines = built
+            write(os.path.join(folder, "bus_stops.add.xml"),
+                  xml_doc("additional", [ET.tostring(el, encoding="unicode").strip() for el in shuttle_stops]))
+            write(os.path.join(folder, "buses.rou.xml"), xml_doc("routes", flows))
+            files.update({"additional": ["bus_stops.add.xml", "rerouters.add.xml"], "routes": ["buses.rou.xml"]})
+            transit_md = [f"Public transport: {why}a shuttle generated from each suburb's lot to the City, every "
+                          f"{args.shuttle_period:g} s all day (--shuttle-period; 0 for none), timetabled at "
+                          f"{SHUTTLE_SLACK:g}x the free-flow time:", "", "| line | from | busStop | to |", "|---|---|---|---|"]
+            transit_md += [f"| `{line}` | {loc} | `{stops_of[loc][0]}` | `bs_shuttle_city` |"
+                           for loc, line in ((l[len('shuttle_'):], l) for l in bus_lines)]
+            notes.append(f"buses: {counted(len(bus_lines), 'generated shuttle line')} (no bus service in the source)")
+        for loc, reason in missing.items():
+            note = f"no shuttle for {loc}: {reason} (its persons walk)"
+            notes.append(note)
+            print(f"warning: {note}", file=sys.stderr)
+        if not built:
+            transit_md = [f"Public transport: {why}no shuttle could be generated."]
     elif transit:
         transit_md = [f"Public transport: {transit}."]
     station_of = {}
@@ -895,7 +990,7 @@ def assemble(args, locations, fallback, name, folder, workdir):
     ids = {"locations": locations, "capacities": caps}
     ids.update({"charging_stations": station_of} if station_of else {})
     ids.update({"origins": homes, "cbd_edges": cbd})
-    ids.update({"bus_stops": stops_of, "bus_lines": bus_lines} if isinstance(transit, Transit) else {})
+    ids.update({"bus_stops": stops_of, "bus_lines": bus_lines} if bus_lines else {})
     write(os.path.join(folder, "layout.json"), layout_json(files, ids))
     write(os.path.join(folder, f"{name}.sumocfg"), sumocfg_xml(files))
     write(os.path.join(folder, "report.md"),
@@ -945,8 +1040,11 @@ def main(argv):
     p.add_argument("--cbd-edges", help="the CBD edges, comma-separated, instead of a radius")
     p.add_argument("--stop-walk-m", type=float, default=500.0, help="OSM: a location's bus stops are those a line "
                    "serves within this many m of its areas (default 500)")
-    p.add_argument("--charging-kw", type=float, default=22.0, help="OSM: a chargingStation of this power (kW) over "
-                   "each suburb lot (default 22; 0: none)")
+    p.add_argument("--shuttle-period", type=float, default=600.0, help="a source without bus lines (any but an OSM "
+                   "extract with them): a generated shuttle from each suburb's lot to the City every this many s "
+                   "(default 600; 0: none)")
+    p.add_argument("--charging-kw", type=float, default=22.0, help="a chargingStation of this power (kW) over "
+                   "each suburb lot the source has none on (default 22; 0: none)")
     p.add_argument("--taz", help="a SUMO TAZ file (<taz id edges> or tazSource/tazSink) for --home-taz and --cbd-taz")
     p.add_argument("--home-taz", metavar="ID", help="the homes: every edge of this TAZ that reaches every area")
     p.add_argument("--cbd-taz", metavar="ID", help="the CBD edges: the edges of this TAZ")
@@ -988,6 +1086,8 @@ def main(argv):
                 setattr(args, named, option)
         if args.stop_walk_m <= 0:
             raise InputError(f"--stop-walk-m: expected a distance > 0 (m), found {args.stop_walk_m:g}")
+        if args.shuttle_period < 0:
+            raise InputError(f"--shuttle-period: expected a period >= 0 (s), found {args.shuttle_period:g}")
         if args.charging_kw < 0:
             raise InputError(f"--charging-kw: expected a power >= 0 (kW), found {args.charging_kw:g}")
         return build(args)

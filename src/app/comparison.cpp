@@ -17,24 +17,24 @@ namespace {
 
 bool starts_with(const std::string& s, const std::string& prefix) { return s.rfind(prefix, 0) == 0; }
 
-// Whether the plant measures a metric: door-to-door times, walks, waits and bus crowding need persons,
-// charging needs micro (read from the cars SUMO reports parking; meso reports none), the chargers'
-// occupancy and queue need finite chargers (plant.chargers). A metric it does not measure is 0 in
+// Whether the plant measures a metric: door-to-door times and walks need persons, waits, rides and bus
+// crowding persons and a bus service on the network, charging chargingStations on it and micro (read
+// from the cars SUMO reports parking; meso reports none), the chargers' occupancy and queue finite
+// chargers (plant.chargers). A metric it does not measure is 0 in
 // stats.csv; comparison.md leaves it out rather than show 0 as a measurement.
 bool plant_measures(const scenario::Scenario& s, const std::string& metric) {
   if (!s.sumo) return true;
-  static const char* const kPersons[] = {"door_to_door_city_min",
-                                         "door_to_door_suburbs_min",
-                                         "walk_min",
-                                         "wait_min",
-                                         "bus_ride_min",
-                                         "bus_load_max",
-                                         "bus_load_mean",
-                                         "denied_boardings",
-                                         "persons_not_arrived"};
-  if (std::any_of(std::begin(kPersons), std::end(kPersons), [&metric](const char* m) { return metric == m; }))
+  const auto among = [&metric](std::initializer_list<const char*> names) {
+    return std::any_of(names.begin(), names.end(), [&metric](const char* m) { return metric == m; });
+  };
+  // The buses' metrics need a bus service on the network; the persons' others only the persons.
+  if (among({"wait_min", "bus_ride_min", "bus_load_max", "bus_load_mean", "denied_boardings"}))
+    return s.sumo->persons && !s.sumo->network.bus_lines.empty();
+  if (among({"door_to_door_city_min", "door_to_door_suburbs_min", "walk_min", "persons_not_arrived"}))
     return s.sumo->persons;
-  if (metric == "energy_charged_kwh") return s.sumo->model == sumo::TrafficModel::micro;
+  // Energy is charged at chargingStations only: none on the network, nothing to measure.
+  if (metric == "energy_charged_kwh")
+    return s.sumo->model == sumo::TrafficModel::micro && !s.sumo->network.charging_stations.empty();
   if (metric == "charger_occupancy" || metric == "ev_queue") return !s.sumo->chargers.empty();
   return true;
 }

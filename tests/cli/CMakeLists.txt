@@ -305,10 +305,12 @@ foreach(case IN ITEMS sumo osm)
     set(source "${small_source}")
     set(locations "--city|pa_cbd_0,pa_cbd_1,pa_cbd_2,pa_cbd_3,pa_cbd_4,pa_cbd_5|--suburb|suburb1=pa_s1|--suburb|suburb2=pa_s2")
     set(summary "8 parking areas in 3 locations \\(city 150, suburb1 250, suburb2 250 spaces\\), 24 homes, [0-9]+ CBD edges, 0 unreachable")
-    set(layout_regex "\"routes\": \\[\\],")
-    set(PERSONS false)
-    set(pt_files "")
-    set(day_regex "metric.cbd_parked,[1-9]")
+    # The source has no buses: a shuttle is generated from each suburb's lot to the City, and its
+    # persons ride it (its chargingStations are the source's own, kept).
+    set(layout_regex "\"routes\": \\[[^]a-z]*\"buses.rou.xml\"[^]a-z]*\\],.*\"charging_stations\": {[^a-z0-9_\"]*\"suburb1\": [^a-z0-9_\"]*\"cs_s1\".*\"bus_stops\": {[^a-z]*\"city\": \\[[^]a-z]*\"bs_shuttle_city\"[^]a-z]*\\],[^a-z]*\"suburb1\": \\[[^]a-z]*\"bs_shuttle_suburb1\"[^]a-z]*\\],[^a-z]*\"suburb2\": \\[[^]a-z]*\"bs_shuttle_suburb2\"[^]a-z]*\\][^a-z]*},[^a-z]*\"bus_lines\": \\[[^]a-z]*\"shuttle_suburb1\",[^]a-z]*\"shuttle_suburb2\"[^]a-z]*\\]")
+    set(PERSONS true)
+    set(pt_files "|${built}/${BUILT_NETWORK}/bus_stops.add.xml|${built}/${BUILT_NETWORK}/buses.rou.xml")
+    set(day_regex "metric.bus_load_max,[1-9][0-9]*,.*metric.persons_not_arrived,0,.*metric.energy_charged_kwh,[1-9]")
   else()
     set(BUILT_NETWORK town_built)
     set(SUBURB1 west)
@@ -363,14 +365,39 @@ ergopark_cli_test(check_built_polygons "-DARGS=check|${built}/town_polygons.yaml
                   "-DSTDOUT_REGEX=is valid: 150 drivers in 2 classes, 2 suburbs")
 set_tests_properties(cli.check_built_polygons PROPERTIES FIXTURES_REQUIRED built_polygons)
 # An extract with stop positions but no route relation (the town without its bus line): netconvert makes no
-# busStops of them, the folder has no buses (routes: []), and the report says so.
+# busStops of them; without the shuttle (--shuttle-period 0) the folder has no buses (routes: []), and the
+# report says so.
 file(READ "${PROJECT_SOURCE_DIR}/tests/data/osm/town.osm.xml" town_osm)
 string(REGEX REPLACE "  <relation .*</relation>\n" "" town_osm "${town_osm}")
 file(WRITE "${built}/town_without_buses.osm.xml" "${town_osm}")
 set(town_no_buses "${built}/town_no_buses")
-ergopark_cli_test(network_from_osm_without_buses "-DARGS=network|--osm|${built}/town_without_buses.osm.xml|--city|201,301|--suburb|west=202|--suburb|east=203|--homes|6|--out|${town_no_buses}|--overwrite"
+ergopark_cli_test(network_from_osm_without_buses "-DARGS=network|--osm|${built}/town_without_buses.osm.xml|--city|201,301|--suburb|west=202|--suburb|east=203|--homes|6|--shuttle-period|0|--out|${town_no_buses}|--overwrite"
                   -DEXPECT_EXIT=0 "-DEXPECT_ABSENT=${town_no_buses}/bu*"
                   "-DFILE_REGEX=${town_no_buses}/report.md=Public transport: netconvert found 0 busStops and 0 bus ptLines in the extract, no bus line with two stops: no buses")
+# A SUMO net whose parking file has no chargingStations: one over each suburb lot (reported), so electric
+# cars charge; with --charging-kw 0 --shuttle-period 0 neither chargers nor buses, and a comparison there
+# names what this network cannot measure instead of showing 0 (energy charged, the buses' metrics).
+file(READ "${small_net}/parking.add.xml" small_parking)
+string(REGEX REPLACE "    <chargingStation [^\n]*\n" "" small_parking "${small_parking}")
+file(WRITE "${built}/no_chargers/parking.add.xml" "${small_parking}")
+set(no_chargers "--net|${small_net}/small.net.xml|--additional|${built}/no_chargers/parking.add.xml|--city|pa_cbd_0,pa_cbd_1|--suburb|suburb1=pa_s1|--suburb|suburb2=pa_s2|--homes|6")
+ergopark_cli_test(network_adds_chargers "-DARGS=network|${no_chargers}|--out|${built}/chargers_added|--overwrite"
+                  -DEXPECT_EXIT=0 "-DFILE_REGEX=${built}/chargers_added/layout.json=\"charging_stations\": {[^a-z0-9_\"]*\"suburb1\": [^a-z0-9_\"]*\"cs_pa_s1\"[^a-z0-9_\"]*\"suburb2\": [^a-z0-9_\"]*\"cs_pa_s2\""
+                  "-DFILE_REGEX=${built}/chargers_added/report.md=charging: one 22 kW chargingStation over each of 2 suburb lots without one in the source")
+set_tests_properties(cli.network_adds_chargers PROPERTIES LABELS "cli;sumo")
+set(BUILT_NETWORK bare)
+set(SUBURB1 suburb1)
+set(SUBURB2 suburb2)
+set(PERSONS true)
+configure_file("${PROJECT_SOURCE_DIR}/tests/data/built_network.yaml.in" "${built}/bare.yaml" @ONLY)
+ergopark_cli_test(network_bare "-DARGS=network|${no_chargers}|--charging-kw|0|--shuttle-period|0|--out|${built}/bare|--overwrite"
+                  -DEXPECT_EXIT=0 "-DEXPECT_ABSENT=${built}/bare/bu*"
+                  "-DFILE_REGEX=${built}/bare/report.md=charging: none \\(--charging-kw 0\\): energy charged is not measured on this net")
+set_tests_properties(cli.network_bare PROPERTIES LABELS "cli;sumo" FIXTURES_SETUP built_bare)
+ergopark_cli_test(compare_bare "-DARGS=compare|${built}/bare.yaml|--out|${built}/bare_compare|--runs|1|--days|1|--quiet|--overwrite"
+                  -DEXPECT_EXIT=0
+                  "-DFILE_REGEX=${built}/bare_compare/comparison.md=Not measured by this plant, so left out \\(0 in stats.csv\\): [^.]*wait_min, bus_ride_min, bus_load_max, bus_load_mean, denied_boardings, energy_charged_kwh")
+set_tests_properties(cli.compare_bare PROPERTIES LABELS "cli;sumo" FIXTURES_REQUIRED built_bare)
 # An extract as a download cuts it: a parking way and a landuse way whose nodes lie outside the bounding box.
 # They are dropped and counted in the report, not fatal (polyconvert alone quits on the first).
 file(READ "${PROJECT_SOURCE_DIR}/tests/data/osm/town.osm.xml" town_osm)
