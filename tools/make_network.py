@@ -61,6 +61,19 @@ BUS_PERIOD_S = 600        # a bus line OSM gives no interval: one bus every 10 m
 BUSES_END_S = 86400       # bus flows run all day: any day_end_s a scenario sets
 SHUTTLE_DWELL_S = 20      # a generated shuttle's stop, as the bundled lines' and ptlines2flows' stops
 SHUTTLE_SLACK = 1.3       # its timetable: free-flow time times this (the intermodal router plans on it)
+# --scenario-out: the starting scenario's stated assumptions (written into its comments, each a parameter).
+WALK_M_PER_S = 1.2        # walking speed; a walk is 1.3x the straight line
+WALK_DETOUR = 1.3
+STARTING_WEIGHTS = {      # utils per unit: a value of time of 12 per hour (0.05 / 0.25 per min), walking and
+    "car_min": -0.05,     # waiting weighed twice riding (the usual finding of mode-choice studies)
+    "walk_min": -0.10,
+    "wait_min": -0.10,
+    "bus_min": -0.05,
+    "money": -0.25,
+}
+STARTING_CITY_FEE = 4.0   # a day's parking in the City, in the scenario's currency; the suburbs' lots are free
+STARTING_FARE = 2.0       # a bus ride from a suburb (0 where its persons walk)
+STARTING_CHARGE = 0.75    # utils an electric car's driver sees in a charger (~3 units of money's worth)
 
 
 class InputError(Exception):
@@ -734,7 +747,7 @@ def shuttle_lines(net, locations, parking, walk_m, period_s):
             continue
         stop, _ = found
         lane = net.getLane(stop.get("lane"))
-        route, _ = net.getShortestPath(lane.getEdge(), city_lane.getEdge(), vClass="bus")
+        route, _ = net.getFastestPath(lane.getEdge(), city_lane.getEdge(), vClass="bus")
         if not route:
             missing[loc] = f"no bus route from `{lane.getEdge().getID()}` to the City's stop"
             continue
@@ -754,6 +767,125 @@ def shuttle_lines(net, locations, parking, walk_m, period_s):
         lines.append(line)
     city_stop[0].set("lines", " ".join(lines))
     return (stops, flows, stops_of, lines), missing
+
+
+def fastest_min(net, from_edge, to_edge, vclass):
+    path, cost = net.getFastestPath(net.getEdge(from_edge), net.getEdge(to_edge), vClass=vclass)
+    return cost / 60.0 if path else None
+
+
+def walk_min(a, b):
+    return WALK_DETOUR * math.dist(a, b) / WALK_M_PER_S / 60.0
+
+
+def trip_legs(net, locations, parking, area_edges, homes, stops, bus_period_s):
+    """Per location, the legs of a commuter's trip by the net: car_min, the mean free-flow drive from the homes
+    (up to 12 of them) to the location's first area; then City: walk_min from the lot to the City's centre;
+    a suburb with a bus stop: walk to it, wait_min (half the period), bus_min (the fastest bus route from its
+    stop to the City's stop nearest the centre, times SHUTTLE_SLACK) and the walk from there; a suburb without
+    one: the whole walk. `stops`: busStop elements by location (the City's first), or none."""
+    city_points = [area_point(net, parking[a][0]) for a in locations[CITY]]
+    centre = (sum(p[0] for p in city_points) / len(city_points), sum(p[1] for p in city_points) / len(city_points))
+    sample = homes[:: max(1, len(homes) // 12)][:12]
+    legs = {}
+    for loc, areas in locations.items():
+        times = [t for t in (fastest_min(net, h, area_edges[areas[0]], COMMUTER_CLASS) for h in sample) if t is not None]
+        car = sum(times) / len(times) if times else 0.0
+        lot = area_point(net, parking[areas[0]][0])
+        leg = {"car_min": car, "walk_min": walk_min(lot, centre), "wait_min": 0.0, "bus_min": 0.0, "fare": 0.0}
+        if loc != CITY and stops.get(loc) and stops.get(CITY):
+            mine, city = stops[loc][0], min(stops[CITY], key=lambda st: math.dist(area_point(net, st), centre))
+            ride = fastest_min(net, net.getLane(mine.get("lane")).getEdge().getID(),
+                               net.getLane(city.get("lane")).getEdge().getID(), "bus")
+            if ride is not None:
+                leg.update(walk_min=walk_min(lot, area_point(net, mine)) + walk_min(area_point(net, city), centre),
+                           wait_min=bus_period_s / 120.0, bus_min=SHUTTLE_SLACK * ride, fare=STARTING_FARE)
+        if loc == CITY:
+            leg["fare"] = STARTING_CITY_FEE
+        legs[loc] = leg
+    return legs
+
+
+def logit_shares(utilities):
+    top = max(utilities.values())
+    weights = {loc: math.exp(u - top) for loc, u in utilities.items()}
+    total = sum(weights.values())
+    return {loc: w / total for loc, w in weights.items()}
+
+
+def starting_scenario(name, network, locations, caps, legs, chargers, persons, currency):
+    """A scenario for the folder, whose utilities come from the net (trip_legs) and stated assumptions; its
+    controllers are placeholders that `ergopark network` has `ergopark tune` design right after."""
+    capacity = {loc: sum(caps[a] for a in areas) for loc, areas in locations.items()}
+    drivers = max(10, round(0.7 * sum(capacity.values())))
+    counts = {"electric": round(0.2 * drivers), "combustion": drivers - round(0.2 * drivers)}
+    attributes = {}
+    for cls in counts:
+        attributes[cls] = {}
+        for loc, leg in legs.items():
+            a = {k: round(v, 2) for k, v in leg.items()}
+            if cls == "electric":
+                a["charging"] = 1 if loc in chargers else 0
+            attributes[cls][loc] = a
+    weights = {**{k: v for k, v in STARTING_WEIGHTS.items() if k != "money"}, "fare": STARTING_WEIGHTS["money"],
+               "charging": STARTING_CHARGE}
+    expected = {loc: 0.0 for loc in locations}
+    for cls, n in counts.items():
+        utility = {loc: sum(weights[k] * x for k, x in a.items()) for loc, a in attributes[cls].items()}
+        for loc, share in logit_shares(utility).items():
+            expected[loc] += n * share
+    # The references: a fifth of the City's expected demand moved out (at least enough to bring it within 85 %
+    # of its spaces), spread over the suburbs by capacity, none above 90 % of its own.
+    suburbs = [loc for loc in locations if loc != CITY]
+    target_city = min(0.85 * capacity[CITY], 0.8 * expected[CITY])
+    moved = expected[CITY] - target_city
+    total_suburb = sum(capacity[loc] for loc in suburbs)
+    references = {loc: max(1, min(round(0.9 * capacity[loc]), round(expected[loc] + moved * capacity[loc] / total_suburb)))
+                  for loc in suburbs}
+    money = -STARTING_WEIGHTS["money"]
+    lines = [
+        f"# A starting scenario for the network `{os.path.basename(network)}`, written by `ergopark network --scenario-out`.",
+        "# The drivers' utilities come from the net: car_min is the free-flow drive from the homes to each location's",
+        "# first lot (the mean over up to 12 homes); walk_min the walk from the lot (or the City's bus stop) to the",
+        f"# City's centre at {WALK_M_PER_S:g} m/s over {WALK_DETOUR:g}x the straight line; a suburb with a bus stop adds",
+        "# wait_min (half the period), bus_min (the fastest bus route, x1.3) and its fare. What is assumed, each a",
+        "# number to replace with your city's (or estimate them: `ergopark estimate ... --scenario`):",
+        f"#   value of time 12 {currency} per hour: car_min and bus_min -0.05 utils per min, money -0.25 utils per {currency};",
+        "#   walking and waiting weighed twice (-0.10 per min);",
+        f"#   the City's parking fee {STARTING_CITY_FEE:g} {currency} a day, the suburbs' lots free, the bus fare "
+        f"{STARTING_FARE:g} {currency};",
+        f"#   an electric car's driver values a charger at {STARTING_CHARGE:g} utils (~{STARTING_CHARGE / money:g} {currency});",
+        f"#   {drivers} commuters (70 % of the {sum(capacity.values())} spaces), 20 % electric, as in the paper;",
+        "#   each suburb's reference: its expected occupancy at no incentive plus its share (by capacity) of a fifth",
+        "#   of the City's demand (at least enough for the City to be within 85 % of its spaces), at most 90 % of its spaces.",
+        "# At no incentive the logit expects " + ", ".join(f"{loc} {expected[loc]:.0f}" for loc in locations) + ".",
+        f"name: {name}",
+        f"description: a starting scenario on {os.path.basename(network)} (utilities from the net; assumptions in the comments)",
+        f"currency: {currency}",
+        "plant:",
+        "  type: sumo",
+        f"  network: {network}",
+        "  time_scale: day_to_day",
+        "  peak_duration_s: 3600",
+        "  profile: triangular",
+        "  day_end_s: 7200",
+        "  search_limit_s: 900",
+        f"  persons: {'true' if persons else 'false'}",
+        "  vehicle_types: {electric: commuter_electric, combustion: commuter_combustion}",
+        "city: city",
+        "suburbs:",
+    ]
+    for loc in suburbs:
+        lines.append(f"  - {{name: {loc}, reference: {references[loc]}, capacity: {capacity[loc]}, "
+                     "controller: {type: lag, alpha: 0, beta: 0.98, kappa: 0.001}, filter: {type: delay, steps: 1}}")
+    lines.append("classes:")
+    for cls, n in counts.items():
+        lines += [f"  - name: {cls}", f"    count: {n}", "    bias: 0", f"    incentive_weight: {money:g}", "    attributes:"]
+        lines += [f"      {loc}: {{{', '.join(f'{k}: {v:g}' for k, v in a.items())}}}" for loc, a in attributes[cls].items()]
+        used = {k for a in attributes[cls].values() for k in a}
+        lines.append("    weights: {" + ", ".join(f"{k}: {v:g}" for k, v in weights.items() if k in used) + "}")
+    lines.append("ensemble: {runs: 4, steps: 20, seed: 1}")
+    return "\n".join(lines) + "\n"
 
 
 def cbd_share(net, cbd):
@@ -825,7 +957,7 @@ def build(args):
     os.chmod(staging, 0o777 & ~umask)  # mkdtemp's 0700 would become the folder's
     workdir = tempfile.mkdtemp(prefix="ergopark-network-")
     try:
-        summary = assemble(args, locations, fallback, name, staging, workdir)
+        scenario, summary = assemble(args, locations, fallback, name, staging, workdir)
         if os.path.isdir(out):  # moved aside, not deleted, until the new folder is in place
             old = tempfile.mkdtemp(prefix=f".{name}.old-", dir=parent)
             os.rename(out, os.path.join(old, name))
@@ -837,6 +969,12 @@ def build(args):
         shutil.rmtree(workdir, ignore_errors=True)
         shutil.rmtree(staging, ignore_errors=True)  # gone already when the build succeeded
     print(f"{out}: {summary}; see {os.path.join(out, 'report.md')}")
+    if scenario:
+        os.makedirs(os.path.dirname(os.path.abspath(args.scenario_out)), exist_ok=True)
+        staged = f"{args.scenario_out}.writing"
+        write(staged, scenario)
+        os.replace(staged, args.scenario_out)
+        print(f"{args.scenario_out}: a starting scenario on it (utilities from the net, assumptions in its comments)")
     return 0
 
 
@@ -949,9 +1087,11 @@ def assemble(args, locations, fallback, name, folder, workdir):
     write(os.path.join(folder, "vtypes.add.xml"), vtypes_xml())
     files = {"net": f"{name}.net.xml", "vehicle_types": "vtypes.add.xml", "parking": "parking.add.xml",
              "additional": ["rerouters.add.xml"], "routes": []}
-    transit_md, bus_lines, stops_of = [], [], {}
+    transit_md, bus_lines, stops_of, stop_elements, bus_period = [], [], {}, {}, BUS_PERIOD_S
     if isinstance(transit, Transit):
         bus_lines, stops_of, transit_md = bus_stops_by_location(net, transit, locations, parking, args.stop_walk_m)
+        by_id = {el.get("id"): el for el in ET.parse(transit.stops).getroot().iter("busStop")}
+        stop_elements = {loc: [by_id[st] for st in ids] for loc, ids in stops_of.items()}
         for source_file, target in ((transit.stops, "bus_stops.add.xml"), (transit.flows, "buses.rou.xml")):
             shutil.copyfile(source_file, os.path.join(folder, target))
             strip_generated_header(os.path.join(folder, target))
@@ -965,6 +1105,8 @@ def assemble(args, locations, fallback, name, folder, workdir):
         why = f"{transit}; " if transit else ""
         if built:
             shuttle_stops, flows, stops_of, bus_lines = built
+            by_id = {el.get("id"): el for el in shuttle_stops}
+            stop_elements, bus_period = {loc: [by_id[st] for st in ids] for loc, ids in stops_of.items()}, args.shuttle_period
             write(os.path.join(folder, "bus_stops.add.xml"),
                   xml_doc("additional", [ET.tostring(el, encoding="unicode").strip() for el in shuttle_stops]))
             write(os.path.join(folder, "buses.rou.xml"), xml_doc("routes", flows))
@@ -995,7 +1137,12 @@ def assemble(args, locations, fallback, name, folder, workdir):
     write(os.path.join(folder, f"{name}.sumocfg"), sumocfg_xml(files))
     write(os.path.join(folder, "report.md"),
           report_md(name, source, locations, caps, area_edges, homes, removed, cbd, args, notes, centre, net, transit_md))
-    return (f"{len(chosen)} parking areas in {len(locations)} locations "
+    scenario = None
+    if args.scenario_out:
+        legs = trip_legs(net, locations, parking, area_edges, homes, stop_elements, bus_period)
+        network = os.path.relpath(os.path.abspath(args.out), os.path.dirname(os.path.abspath(args.scenario_out)))
+        scenario = starting_scenario(name, network, locations, caps, legs, set(station_of), bool(bus_lines), args.currency)
+    return scenario, (f"{len(chosen)} parking areas in {len(locations)} locations "
             f"({', '.join(f'{l} {sum(caps[a] for a in locations[l])}' for l in locations)} spaces), {len(homes)} homes, "
             f"{len(cbd)} CBD edges, {len(removed)} unreachable pairs removed")
 
@@ -1053,6 +1200,10 @@ def main(argv):
     p.add_argument("--cbd-polygon", nargs="+", metavar="X,Y", help="the CBD edges: every car edge wholly inside "
                    "this polygon (net coordinates, m)")
     p.add_argument("--out", help="the network folder to write (its name names the net)")
+    p.add_argument("--scenario-out", metavar="S.yaml", help="also write a starting scenario on the folder: utilities "
+                   "from the net (free-flow drives, walks, the bus legs) and stated assumptions (value of time, fees, "
+                   "fares), references and tuned controllers (ergopark tune runs on it)")
+    p.add_argument("--currency", default="EUR", help="the starting scenario's money unit (default EUR)")
     p.add_argument("--overwrite", action="store_true", help="replace a non-empty --out")
     def one_line(message):  # ergopark's convention: one line per problem, exit 2
         print(f"error: {message}", file=sys.stderr)

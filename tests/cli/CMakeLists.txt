@@ -398,6 +398,20 @@ ergopark_cli_test(compare_bare "-DARGS=compare|${built}/bare.yaml|--out|${built}
                   -DEXPECT_EXIT=0
                   "-DFILE_REGEX=${built}/bare_compare/comparison.md=Not measured by this plant, so left out \\(0 in stats.csv\\): [^.]*wait_min, bus_ride_min, bus_load_max, bus_load_mean, denied_boardings, energy_charged_kwh")
 set_tests_properties(cli.compare_bare PROPERTIES LABELS "cli;sumo" FIXTURES_REQUIRED built_bare)
+# A starting scenario with the folder (--scenario-out): utilities from the net, tuned controllers; check
+# passes with no warning (no class all-or-nothing), and a day runs on it with persons riding the shuttles.
+set(start "${built}/start.yaml")
+ergopark_cli_test(network_scenario_out "-DARGS=network|${small_source}|--city|pa_cbd_0,pa_cbd_1,pa_cbd_2,pa_cbd_3,pa_cbd_4,pa_cbd_5|--suburb|suburb1=pa_s1|--suburb|suburb2=pa_s2|--out|${built}/start|--overwrite|--scenario-out|${start}"
+                  -DEXPECT_EXIT=0 "-DREMOVE_FIRST=${start}"
+                  "-DSTDOUT_REGEX=start.yaml: a starting scenario on it@@Controllers designed by `ergopark tune`"
+                  "-DFILE_REGEX=${start}=# At no incentive the logit expects city [0-9]+, suburb1 [0-9]+, suburb2 [0-9]+.*currency: EUR.*network: start\n.*designed by ergopark tune.*city: {car_min: [0-9.]+, walk_min: [0-9.]+, wait_min: 0, bus_min: 0, fare: 4")
+set_tests_properties(cli.network_scenario_out PROPERTIES LABELS "cli;sumo" FIXTURES_SETUP built_start)
+ergopark_cli_test(check_scenario_out "-DARGS=check|${start}" -DEXPECT_EXIT=0 -DSTDERR_LINES=0
+                  "-DSTDOUT_REGEX=is valid: 455 drivers in 2 classes, 2 suburbs@@Linearised closed loop: stable")
+set_tests_properties(cli.check_scenario_out PROPERTIES FIXTURES_REQUIRED built_start)
+ergopark_cli_test(run_scenario_out "-DARGS=run|${start}|--out|${built}/start_run|--days|1|--quiet|--overwrite"
+                  -DEXPECT_EXIT=0 "-DFILE_REGEX=${built}/start_run/stats.csv=metric.bus_load_max,[1-9][0-9]*,.*metric.persons_not_arrived,0,")
+set_tests_properties(cli.run_scenario_out PROPERTIES LABELS "cli;sumo" FIXTURES_REQUIRED built_start)
 # An extract as a download cuts it: a parking way and a landuse way whose nodes lie outside the bounding box.
 # They are dropped and counted in the report, not fatal (polyconvert alone quits on the first).
 file(READ "${PROJECT_SOURCE_DIR}/tests/data/osm/town.osm.xml" town_osm)
