@@ -50,7 +50,8 @@ foreach(source IN ITEMS
         unit/gate_test.cpp
         unit/comparison_validation_test.cpp
         unit/estimate_test.cpp
-        unit/estimate_transfer_test.cpp)
+        unit/estimate_transfer_test.cpp
+        unit/sumo_failure_test.cpp)
   ergopark_add_gtest(${source} unit)
 endforeach()
 

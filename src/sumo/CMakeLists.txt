@@ -3,6 +3,7 @@
 # abstract runs never load libsumo's dependencies. The scenario loader and the CLI need only the
 # settings and the factory, which do not link SUMO.
 add_library(ergopark_sumo_settings OBJECT settings.cpp option_policy.cpp plant_factory.cpp step_totals.cpp parking_search.cpp bus_service.cpp xml_tags.cpp
+            failure.cpp
             charger_queue.cpp)
 target_include_directories(ergopark_sumo_settings PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(ergopark_sumo_settings PUBLIC ergopark_loop ergopark_choice

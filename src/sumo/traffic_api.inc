@@ -11,7 +11,8 @@ namespace {
 
 // SUMO reports the cause of a failure on its standard error, not in the exception ("Process Error").
 // While a Traffic exists, this process's stderr goes to a file of its own (SUMO's chatter stays off the
-// terminal), and a failure's message quotes SUMO's "Error:" lines from it. The file is created by
+// terminal), and a failure's message quotes SUMO's own lines from it (sumo/failure.hpp), the day's
+// options and messages kept in a log file of their own. The file is created by
 // mkstemp (O_EXCL: no planted name or symlink is followed) in a directory of mode 0700 from mkdtemp, and
 // both are unlinked at once: the open descriptor is the only way to the file, and a worker that crashes
 // or is killed leaves nothing behind. A crash (or an abort: an assertion, std::terminate) while
@@ -53,29 +54,25 @@ class StderrCapture {
   StderrCapture(const StderrCapture&) = delete;
   StderrCapture& operator=(const StderrCapture&) = delete;
 
-  // SUMO's error messages so far, on one line.
-  std::string errors() const {
+  // Everything printed from byte `from` on, and how much has been printed (where the next day starts).
+  std::string text(off_t from) const {
     std::cerr.flush();
     std::fflush(stderr);
     std::string all;
     char buffer[4096];
-    for (off_t at = 0;;) {
+    for (off_t at = from;;) {
       const ssize_t n = fd_ < 0 ? 0 : ::pread(fd_, buffer, sizeof buffer, at);
       if (n <= 0) break;
       all.append(buffer, static_cast<std::size_t>(n));
       at += n;
     }
-    std::istringstream in(all);
-    std::string line, text;
-    bool in_error = false;
-    while (std::getline(in, line)) {
-      if (line.rfind("Error:", 0) == 0) in_error = true;
-      else if (line.empty() || line[0] != ' ') in_error = false;
-      if (!in_error) continue;
-      if (!text.empty()) text += ' ';
-      text += line.substr(line.find_first_not_of(' '));
-    }
-    return text;
+    return all;
+  }
+  off_t size() const {
+    std::cerr.flush();
+    std::fflush(stderr);
+    struct stat file {};
+    return fd_ >= 0 && ::fstat(fd_, &file) == 0 ? file.st_size : 0;
   }
 
  private:
@@ -126,6 +123,8 @@ class ApiTraffic : public Traffic {
   ~ApiTraffic() override { end(); }
 
   void begin(const std::vector<std::string>& options) override {
+    printed_from_ = capture_.size();
+    options_ = options;
     guarded("start", [&] {
       if (running_) {
         SUMO_API::Simulation::load(options);
@@ -368,12 +367,28 @@ class ApiTraffic : public Traffic {
       // After a failure the simulation (or the connection to it) is in no state to be closed: a
       // libtraci close on a dead server blocks.
       running_ = false;
-      const std::string cause = capture_.errors();
-      throw SumoError(std::string("SUMO ") + what + ": " + (cause.empty() ? e.what() : cause));
+      const std::string printed = capture_.text(printed_from_);
+      throw SumoError(std::string("SUMO ") + what + ": " + failure_message(printed, e.what(), keep_log(printed)));
     }
   }
 
+  // The day's options and what SUMO printed, in a file of their own that stays (mkstemps: O_EXCL, a
+  // fresh name); "" if none can be made.
+  std::string keep_log(const std::string& printed) const {
+    std::string path = (std::filesystem::temp_directory_path() / "ergopark-sumo-XXXXXX.log").string();
+    const int fd = ::mkstemps(path.data(), 4);
+    if (fd < 0) return "";
+    std::string text = "sumo";
+    for (const auto& o : options_) text += " " + o;
+    text += "\n" + printed;
+    const bool written = ::write(fd, text.data(), text.size()) == static_cast<ssize_t>(text.size());
+    ::close(fd);
+    return written ? path : "";
+  }
+
   StderrCapture capture_;
+  off_t printed_from_ = 0;            // where the day's messages begin in the capture
+  std::vector<std::string> options_;  // the day's, for the log of a failure
   bool running_ = false;
   std::set<std::string> subscribed_edges_;     // kSubscribe: edges subscribed in this simulation
   std::set<std::string> subscribed_vehicles_;  // kSubscribe: commuters subscribed and not parked yet

@@ -1,6 +1,7 @@
 #include "sumo/traffic.hpp"
 
 #include "loop/interrupt.hpp"
+#include "sumo/failure.hpp"
 
 #include <fcntl.h>
 #include <signal.h>
