@@ -1152,7 +1152,7 @@ def list_areas(args):
     if args.osm:
         staging = tempfile.mkdtemp(prefix="ergopark-osm-")
         try:
-            _, additional, _, _ = convert_osm(args.osm, staging, "list")
+            _, additional, _, _, _ = convert_osm(args.osm, staging, "list")
             parking, _ = read_stops(additional)
         finally:
             shutil.rmtree(staging, ignore_errors=True)
