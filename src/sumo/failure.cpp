@@ -32,13 +32,20 @@ std::string failure_message(std::string_view printed, const std::string& fallbac
   if (!messages.empty() && messages.back() != shown &&
       std::find(more.begin(), more.end(), messages.back()) == more.end())
     more.push_back(messages.back());
+  // One line, as every error of ergopark's (an MPI rank appends its number to it), in parts split by " | "
+  // (not "; ", which CMake-driven tests would read as list separators).
   std::string out = shown;
-  for (const auto& m : more) out += "\n  " + m;
-  const std::size_t told = 1 + std::count_if(more.begin(), more.end(), [&](const auto& m) {
-                                 return std::find(telling.begin(), telling.end(), m) != telling.end();
-                               });
-  if (telling.size() > told) out += fmt::format("\n  ... and {} more error and warning lines", telling.size() - told);
-  if (!log.empty()) out += "\n  full log (with SUMO's options): " + log;
+  std::vector<std::string> others(more.begin(), more.end());
+  const bool last_is_other = !more.empty() && std::find(telling.begin(), telling.end(), more.back()) == telling.end();
+  if (last_is_other) others.pop_back();
+  if (!others.empty()) {
+    out += " | then: " + others.front();
+    for (std::size_t i = 1; i < others.size(); ++i) out += " | " + others[i];
+  }
+  if (last_is_other) out += " | last: " + more.back();
+  const std::size_t told = 1 + others.size();
+  if (telling.size() > told) out += fmt::format(" | {} more error and warning lines", telling.size() - told);
+  if (!log.empty()) out += " | full log (with SUMO's options): " + log;
   return out;
 }
 

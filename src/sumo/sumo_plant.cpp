@@ -260,7 +260,8 @@ void SumoPlant::begin_day(std::size_t day, random::Rng& rng) {
   for (const CapacitiesFrom& change : capacity_changes_)
     if (change.step == day) apply_capacities(change);
   change_classes(day);
-  traffic_->begin(day_options(day, sumo_seed_ + day));
+  traffic_->begin(day_options(day, sumo_seed_ + day),
+                  outputs_ ? day_directory(day) / "sumo_messages.log" : std::filesystem::path{});
   publish_outputs();  // the begin closed the previous day's
   onward_.begin_day();
   charging_.begin_day();

@@ -3,6 +3,7 @@
 // two transports behind it: libsumo (SUMO inside this process, fastest) and libtraci (a socket to a
 // sumo or sumo-gui process, to watch a run or to use SUMO elsewhere). Only src/sumo/ includes
 // <libsumo/...>. SUMO failures surface as SumoError.
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -39,8 +40,10 @@ class Traffic {
   virtual ~Traffic() = default;
 
   // A fresh simulation with these SUMO options (no binary name): the first call starts SUMO, later
-  // calls reload it, so each day starts afresh.
-  virtual void begin(const std::vector<std::string>& options) = 0;
+  // calls reload it, so each day starts afresh. Should SUMO fail before the next begin, the options and
+  // what it printed are kept in `messages_log` (empty: a fresh ergopark-sumo-XXXXXX.log in TMPDIR), which
+  // the SumoError names.
+  virtual void begin(const std::vector<std::string>& options, const std::filesystem::path& messages_log) = 0;
   // Ends the simulation, flushing SUMO's own outputs. Safe to call when not running.
   virtual void end() = 0;
 

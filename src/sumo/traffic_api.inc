@@ -122,9 +122,10 @@ class ApiTraffic : public Traffic {
  public:
   ~ApiTraffic() override { end(); }
 
-  void begin(const std::vector<std::string>& options) override {
+  void begin(const std::vector<std::string>& options, const std::filesystem::path& messages_log) override {
     printed_from_ = capture_.size();
     options_ = options;
+    messages_log_ = messages_log;
     guarded("start", [&] {
       if (running_) {
         SUMO_API::Simulation::load(options);
@@ -372,15 +373,20 @@ class ApiTraffic : public Traffic {
     }
   }
 
-  // The day's options and what SUMO printed, in a file of their own that stays (mkstemps: O_EXCL, a
-  // fresh name); "" if none can be made.
+  // The day's options and what SUMO printed, in messages_log_ or else a file of its own in TMPDIR that
+  // stays (mkstemps: O_EXCL, a fresh name); "" if it cannot be written.
   std::string keep_log(const std::string& printed) const {
-    std::string path = (std::filesystem::temp_directory_path() / "ergopark-sumo-XXXXXX.log").string();
-    const int fd = ::mkstemps(path.data(), 4);
-    if (fd < 0) return "";
     std::string text = "sumo";
     for (const auto& o : options_) text += " " + o;
     text += "\n" + printed;
+    if (!messages_log_.empty()) {
+      std::ofstream out(messages_log_, std::ios::trunc);
+      out << text;
+      return out.flush() ? messages_log_.string() : "";
+    }
+    std::string path = (std::filesystem::temp_directory_path() / "ergopark-sumo-XXXXXX.log").string();
+    const int fd = ::mkstemps(path.data(), 4);
+    if (fd < 0) return "";
     const bool written = ::write(fd, text.data(), text.size()) == static_cast<ssize_t>(text.size());
     ::close(fd);
     return written ? path : "";
@@ -389,6 +395,7 @@ class ApiTraffic : public Traffic {
   StderrCapture capture_;
   off_t printed_from_ = 0;            // where the day's messages begin in the capture
   std::vector<std::string> options_;  // the day's, for the log of a failure
+  std::filesystem::path messages_log_;
   bool running_ = false;
   std::set<std::string> subscribed_edges_;     // kSubscribe: edges subscribed in this simulation
   std::set<std::string> subscribed_vehicles_;  // kSubscribe: commuters subscribed and not parked yet

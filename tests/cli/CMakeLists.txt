@@ -412,8 +412,8 @@ set_tests_properties(cli.check_scenario_out PROPERTIES FIXTURES_REQUIRED built_s
 ergopark_cli_test(run_scenario_out "-DARGS=run|${start}|--out|${built}/start_run|--days|1|--quiet|--overwrite"
                   -DEXPECT_EXIT=0 "-DFILE_REGEX=${built}/start_run/stats.csv=metric.bus_load_max,[1-9][0-9]*,.*metric.persons_not_arrived,0,")
 set_tests_properties(cli.run_scenario_out PROPERTIES LABELS "cli;sumo" FIXTURES_REQUIRED built_start)
-# SUMO itself failing (a net it cannot parse): SUMO's own error in its words, and where the log with the
-# day's options is kept; exit 1 (a failure while running, not bad input).
+# SUMO itself failing (a net it cannot parse): SUMO's own error in its words on one line, and where the log
+# with the day's options is kept (beside the day's outputs); exit 1 (a failure while running, not bad input).
 set(broken_sumo "${ERGOPARK_CLI_OUT}/broken_sumo")
 file(COPY "${small_net}" "${PROJECT_SOURCE_DIR}/networks/vtypes.add.xml" DESTINATION "${broken_sumo}")
 file(READ "${small_net}/small.net.xml" small_net_text)
@@ -424,7 +424,8 @@ string(REPLACE "network: ../networks/small" "network: small" small_yaml "${small
 file(WRITE "${broken_sumo}/broken.yaml" "${small_yaml}")
 ergopark_cli_test(run_sumo_error "-DARGS=run|${broken_sumo}/broken.yaml|--out|${broken_sumo}/run|--days|1|--overwrite"
                   -DEXPECT_EXIT=1
-                  "-DSTDERR_REGEX=error: SUMO start: Error: [^\n]*small.net.xml[^\n]*\n  full log \\(with SUMO's options\\): [^\n]*ergopark-sumo-[^\n]*[.]log")
+                  "-DFILE_REGEX=${broken_sumo}/run/sumo/run0/day0/sumo_messages.log=^sumo -n [^\n]*small.net.xml.*\nError: "
+                  "-DSTDERR_REGEX=\nerror: SUMO start: Error: [^\n]*small.net.xml[^\n]* \\| full log \\(with SUMO's options\\): [^\n]*/run/sumo/run0/day0/sumo_messages.log\n$")
 set_tests_properties(cli.run_sumo_error PROPERTIES LABELS "cli;sumo")
 # An extract as a download cuts it: a parking way and a landuse way whose nodes lie outside the bounding box.
 # They are dropped and counted in the report, not fatal (polyconvert alone quits on the first).

@@ -182,7 +182,8 @@ TEST(PersonTrip, ParkAndRideFollowsWalkingDistancesAndTheTimetable) {
   traffic->begin({"-n", (net / "small.net.xml").string(), "-a",
                   (net / "../vtypes.add.xml").string() + "," + (net / "parking.add.xml").string(), "-r",
                   (net / "buses.rou.xml").string(), "--pedestrian.model", "nonInteracting", "--default.speeddev", "0",
-                  "--no-step-log", "true", "--no-warnings", "true"});
+                  "--no-step-log", "true", "--no-warnings", "true"},
+                 {});
   traffic->add_route("home_to_s1", traffic->route("hwb_hwa", "s1ol0a_s1ol0b"));
   traffic->add_parking_vehicle("car", "home_to_s1", "commuter_electric", "pa_s1", 36000.0);
   constexpr double kWalk = 1.39;
@@ -342,7 +343,8 @@ TEST(ParkedBattery, ACapacityAtTheChargeStopsChargingAndGivingItBackResumesIt) {
   auto traffic = sumo::make_libsumo_traffic();
   traffic->begin({"-n", (net / "small.net.xml").string(), "-a",
                   (net / "../vtypes.add.xml").string() + "," + (net / "parking.add.xml").string(), "--no-step-log",
-                  "true", "--no-warnings", "true"});
+                  "true", "--no-warnings", "true"},
+                 {});
   traffic->add_route("home_to_s1", traffic->route("hwb_hwa", "s1ol0a_s1ol0b"));
   traffic->add_parking_vehicle("car", "home_to_s1", "commuter_electric", "pa_s1", 36000.0);
   traffic->add_route("home_to_city", traffic->route("hwb_hwa", traffic->parking_area_edge("pa_cbd_0")));
