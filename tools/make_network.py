@@ -5,7 +5,14 @@ Run through `ergopark network ...` (or /usr/bin/python3 tools/make_network.py ..
 
   from a SUMO scenario:  --net my.net.xml --additional parking.add.xml[,more.add.xml]   (or --sumocfg my.sumocfg)
   from OSM:              --osm extract.osm[.gz]   (netconvert with SUMO's typemaps; parking from amenity=parking)
-  locations:             --city ID,ID --suburb east=ID,ID --suburb west=ID   (parkingArea IDs)
+  the areas there:       --list-areas [--format table|tsv]   --areas-geojson areas.geojson   (then stop)
+  locations:             --city ID,ID --suburb east=ID,ID --suburb west=ID   (parkingArea IDs), or by place:
+    --city xy:1670,1230,250           areas whose middle is within 250 m of x,y 1670,1230 (net coordinates, m)
+    --city latlon:48.0010,11.0225,250   ... of that point in WGS84 degrees, latitude first (a projected net: OSM)
+    --city "polygon:X,Y X,Y X,Y ..."  areas whose middle lies inside (net coordinates; quoted: one word)
+    --city name:markt                 areas whose name (OSM: the lot's) or street contains it, any case
+    --suburb east=name:ost            (likewise for each suburb; a place that covers no area, or an area in two
+                                      locations, is refused, naming the nearest areas or both locations)
   output:                --out networks/mycity [--overwrite]
 
 The folder it writes (networks/README.md, "Network folder format") is complete: the net, parking.add.xml (the
@@ -15,6 +22,7 @@ and report.md (areas, capacities, homes, unreachable pairs removed, what was gue
 Bad input: one line `error: <file or option>: <ID>: what was expected`, exit 2; a failing SUMO tool: exit 1.
 """
 import argparse
+import collections
 import gzip
 import json
 import math
@@ -158,26 +166,121 @@ def split_ids(text, option):
     return ids
 
 
-def option_of(location):
-    return "--city" if location == CITY else f"--suburb {location}"
+PLACES = ("xy:", "latlon:", "polygon:", "name:")
+SELECTION = "ID,ID,..., xy:X,Y,R, latlon:LAT,LON,R, polygon:X,Y X,Y X,Y ... or name:TEXT"
+NEAREST_SHOWN = 3
+
+
+class Selection:
+    """One location's --city or --suburb NAME=...: parkingArea IDs, or a place that covers areas, found once the
+    net is read: a circle in the net's coordinates (xy:X,Y,R, m) or in WGS84 degrees (latlon:LAT,LON,R, R in m;
+    latitude first, as maps give it), a polygon in the net's coordinates, or part of a lot's or its street's
+    name (case-insensitive). The syntax is checked here, before any SUMO tool runs."""
+
+    def __init__(self, option, typed, text):
+        self.option, self.typed, self.text = option, typed, text
+        self.kind = next((k[:-1] for k in PLACES if text.startswith(k)), "ids")
+        value = text[len(self.kind) + 1:] if self.kind != "ids" else text
+        if self.kind == "ids":
+            self.ids = [i for i in value.split(",") if i]
+            if not self.ids:
+                raise InputError(f"{option}: expected {SELECTION}, found '{text}'")
+        elif self.kind in ("xy", "latlon"):
+            what = ("X,Y,R (a point in the net's coordinates and a radius > 0, m)" if self.kind == "xy" else
+                    "LAT,LON,R (WGS84 degrees, latitude first, and a radius > 0 in m)")
+            try:
+                a, b, self.radius = (float(v) for v in value.split(","))
+            except ValueError:
+                raise InputError(f"{option}: expected {self.kind}:{what}, found '{text}'")
+            if not all(math.isfinite(v) for v in (a, b, self.radius)) or self.radius <= 0 or (
+                    self.kind == "latlon" and not (abs(a) <= 90 and abs(b) <= 180)):
+                raise InputError(f"{option}: expected {self.kind}:{what}, found '{text}'")
+            self.point = (a, b)
+        elif self.kind == "polygon":
+            self.polygon = parse_polygon([value], option)
+        else:
+            self.needle = value.strip().casefold()
+            if not self.needle:
+                raise InputError(f"{option}: expected name:TEXT (part of a lot's or a street's name), found '{text}'")
+
+    def resolve(self, net, parking, places):
+        """(ID, note) for each area this selection covers (IDs: as given; a place: in natural ID order); the note,
+        for the report, is a circle's distance from its centre."""
+        if self.kind == "ids":
+            for a in self.ids:
+                if a not in parking:
+                    where = ", ".join(sorted({os.path.basename(f) for _, f in parking.values()})) or "the source"
+                    hint = f"; a place is {', '.join(PLACES)}..." if ":" in self.text else ""
+                    raise InputError(f"{self.option}: parking area '{a}' is not defined in {where} "
+                                     f"({len(parking)} parkingAreas there{hint})")
+            return [(a, "") for a in self.ids]
+        located = {a: p.point for a, p in places.items() if p.point}
+        if self.kind == "name":
+            covered = {a: "" for a, p in places.items()
+                       if self.needle in p.name.casefold() or self.needle in p.street.casefold()}
+            if not covered:
+                raise InputError(f"{self.option}: {self.text}: no parkingArea's name or street name contains "
+                                 f"'{self.needle}' (searched {counted(len(places), 'parkingArea')}; --list-areas "
+                                 "shows their names and streets)")
+        elif self.kind == "polygon":
+            covered = {a: "" for a, p in located.items() if sumolib.geomhelper.isWithin(p, self.polygon)}
+            if not covered:
+                outline = self.polygon + self.polygon[:1]
+                raise InputError(f"{self.option}: no parkingArea's middle lies inside the polygon; nearest: " + nearest(
+                    located, lambda p: sumolib.geomhelper.distancePointToPolygon(p, outline), "from it"))
+        else:
+            centre, where = self.point, f"x,y {self.point[0]:g},{self.point[1]:g} (net coordinates)"
+            if self.kind == "latlon":
+                if not projected(net):
+                    raise InputError(f"{self.option}: {self.text}: the net has no geographic projection, so no "
+                                     "lon/lat; give xy:X,Y,R in its coordinates (--list-areas shows the areas' x,y)")
+                need_pyproj()
+                centre = net.convertLonLat2XY(self.point[1], self.point[0])
+                where = f"lat,lon {self.point[0]:g},{self.point[1]:g} (x,y {centre[0]:.0f},{centre[1]:.0f} in the net)"
+            covered = {a: f"{math.dist(p, centre):.0f} m from the centre" for a, p in located.items()
+                       if math.dist(p, centre) <= self.radius}
+            if not covered:
+                raise InputError(f"{self.option}: {self.text}: no parkingArea's middle lies within {self.radius:g} m "
+                                 f"of {where}; nearest: " + nearest(located, lambda p: math.dist(p, centre), "away"))
+        return [(a, covered[a]) for a in sorted(covered, key=natural_key)]
+
+
+def nearest(located, distance, how):
+    """'pa_1 120 m away, pa_2 340 m away': the areas closest by `distance`, for a place that covers none."""
+    ranked = sorted(located, key=lambda a: (distance(located[a]), natural_key(a)))[:NEAREST_SHOWN]
+    return ", ".join(f"{a} {distance(located[a]):.0f} m {how}" for a in ranked) or "none (no parkingArea on the net)"
 
 
 def parse_locations(args):
-    locations = {CITY: split_ids(args.city, "--city")}
+    """Each location's Selection, the City first; a location given twice is refused."""
+    selections = {CITY: Selection("--city", f"--city {args.city}", args.city)}
     for spec in args.suburb:
-        name, sep, ids = spec.partition("=")
+        name, sep, text = spec.partition("=")
         if not sep or not name:
-            raise InputError(f"--suburb: expected NAME=ID,ID,..., found '{spec}'")
-        if name in locations:
+            raise InputError(f"--suburb: expected NAME={SELECTION}, found '{spec}'")
+        if name in selections:
             raise InputError(f"--suburb: location '{name}' is given twice (the City is '{CITY}')")
-        locations[name] = split_ids(ids, f"--suburb {name}")
-    seen = {}
-    for loc, ids in locations.items():
-        for a in ids:
-            if a in seen:
-                raise InputError(f"{option_of(loc)}: parking area '{a}' is already in location {seen[a]}")
-            seen[a] = loc
-    return locations
+        selections[name] = Selection(f"--suburb {name}", f"--suburb {spec}", text)
+    return selections
+
+
+def resolve_locations(selections, net, parking):
+    """Each location's parkingArea IDs, from its selection on this net; an area in two locations is refused,
+    naming both. Also, per location, how it was chosen and its areas with their names, for the report."""
+    places = area_places(net, parking)
+    locations, chosen, owner = {}, [], {}
+    for loc, selection in selections.items():
+        found = selection.resolve(net, parking, places)
+        for a, _ in found:
+            if a in owner:
+                raise InputError(f"{selection.option}: parking area '{a}' is already in location {owner[a]} "
+                                 f"({selections[owner[a]].typed}); an area belongs to one location")
+            owner[a] = loc
+        locations[loc] = [a for a, _ in found]
+        named = [f"`{a}`" + "".join(f" {w}" for w in (places[a].name, places[a].street and f"on {places[a].street}",
+                                                       note and f"({note})") if w) for a, note in found]
+        chosen.append(f"- {loc}, `{selection.typed}`: {', '.join(named)}")
+    return locations, chosen
 
 
 def parse_fallback(args, locations):
@@ -452,6 +555,42 @@ class LaneIndex:
 
 
 # ---------------------------------------------------------------- choosing homes and CBD edges
+
+Place = collections.namedtuple("Place", "point street name")
+
+
+def net_lane(net, lane_id):
+    """The net's lane of that ID, or None."""
+    edge, _, index = lane_id.rpartition("_")
+    if net.hasEdge(edge) and index.isdigit() and int(index) < len(net.getEdge(edge).getLanes()):
+        return net.getEdge(edge).getLane(int(index))
+    return None
+
+
+def area_places(net, parking):
+    """Where each parkingArea is: its middle (None when its lane is not in the net), its edge's street name and
+    its own name ('' where there is none; OSM lots have their `name` tag)."""
+    places = {}
+    for a, (el, _) in parking.items():
+        lane = net_lane(net, el.get("lane", ""))
+        places[a] = Place(area_point(net, el) if lane else None, lane.getEdge().getName() or "" if lane else "",
+                          el.get("name", ""))
+    return places
+
+
+def projected(net):
+    """Whether the net's x,y map to lon/lat: netconvert's OSM import writes a projParameter, a net built from
+    plain x,y "!" (sumolib 1.15 has no getter for it)."""
+    return net._location.get("projParameter", "!") not in ("!", "")
+
+
+def need_pyproj():
+    """sumolib converts to and from lon/lat with pyproj, which Debian packages apart from sumo-tools."""
+    try:
+        import pyproj  # noqa: F401
+    except ImportError:
+        sys.exit("error: lon/lat need pyproj: install Debian's python3-pyproj (tools/setup.sh does)")
+
 
 def area_point(net, element):
     lane = net.getLane(element.get("lane"))
@@ -914,10 +1053,11 @@ def cbd_edges(net, city_points, radius_m):
 
 # ---------------------------------------------------------------- the folder
 
-def report_md(name, source, locations, capacities, area_edges, homes, removed, cbd, args, notes, centre, net,
-              transit_md):
+def report_md(name, source, chosen_md, locations, capacities, area_edges, homes, removed, cbd, args, notes, centre,
+              net, transit_md):
     lines = [f"# Network `{name}`", "", f"Built by `ergopark network` from {source}.", "",
-             "| location | parkingArea | edge | capacity |", "|---|---|---|---:|"]
+             "Locations, as chosen (by parkingArea ID or by place: `xy:`, `latlon:`, `polygon:`, `name:`):", ""]
+    lines += chosen_md + ["", "| location | parkingArea | edge | capacity |", "|---|---|---|---:|"]
     for loc, areas in locations.items():
         lines += [f"| {loc} | `{a}` | `{area_edges[a]}` | {capacities[a]} |" for a in areas]
         lines.append(f"| **{loc}** | {len(areas)} areas | | **{sum(capacities[a] for a in areas)}** |")
@@ -941,8 +1081,8 @@ def build(args):
     """Build the folder in a staging folder beside --out (same filesystem) and rename it to --out only once it is
     complete: a failing or killed build leaves no half-written --out, and --overwrite keeps the old folder until
     the new one has succeeded."""
-    locations = parse_locations(args)
-    fallback = parse_fallback(args, locations)
+    selections = parse_locations(args)
+    fallback = parse_fallback(args, selections)
     out = os.path.normpath(args.out)
     if os.path.exists(out) and not os.path.isdir(out):
         raise InputError(f"--out: '{out}' is a file, not a folder")
@@ -957,7 +1097,7 @@ def build(args):
     os.chmod(staging, 0o777 & ~umask)  # mkdtemp's 0700 would become the folder's
     workdir = tempfile.mkdtemp(prefix="ergopark-network-")
     try:
-        scenario, summary = assemble(args, locations, fallback, name, staging, workdir)
+        scenario, chosen, summary = assemble(args, selections, fallback, name, staging, workdir)
         if os.path.isdir(out):  # moved aside, not deleted, until the new folder is in place
             old = tempfile.mkdtemp(prefix=f".{name}.old-", dir=parent)
             os.rename(out, os.path.join(old, name))
@@ -968,6 +1108,8 @@ def build(args):
     finally:
         shutil.rmtree(workdir, ignore_errors=True)
         shutil.rmtree(staging, ignore_errors=True)  # gone already when the build succeeded
+    for line in chosen:
+        print(line)
     print(f"{out}: {summary}; see {os.path.join(out, 'report.md')}")
     if scenario:
         os.makedirs(os.path.dirname(os.path.abspath(args.scenario_out)), exist_ok=True)
@@ -978,19 +1120,13 @@ def build(args):
     return 0
 
 
-def assemble(args, locations, fallback, name, folder, workdir):
-    """Everything the network folder holds, written to `folder`; returns the one-line summary."""
-    notes, transit = [], None
+def open_source(args, workdir, name):
+    """The source's net file and additional files, a phrase naming the source for the report, and what an OSM
+    extract's conversion found besides (estimated capacities, shapeless ways, transit; else nothing)."""
     if args.osm:
-        source = f"the OSM extract `{os.path.basename(args.osm)}`"
         net_in, additional, estimated, shapeless, transit = convert_osm(args.osm, workdir, name)
-        if shapeless:
-            shown = ", ".join(shapeless[:5]) + (f" and {len(shapeless) - 5} more" if len(shapeless) > 5 else "")
-            notes.append(f"{len(shapeless)} OSM ways without a shape (cut by the extract's bounding box: their "
-                         f"nodes are outside it) were dropped: {shown}")
-        notes += [f"capacity of `{a}` (no capacity tag): {how}" for a, how in sorted(estimated.items())
-                  if any(a in areas for areas in locations.values())]
-    elif args.sumocfg:
+        return net_in, additional, f"the OSM extract `{os.path.basename(args.osm)}`", (estimated, shapeless, transit)
+    if args.sumocfg:
         net_in, additional = sumocfg_inputs(args.sumocfg)
         source = f"the SUMO configuration `{os.path.basename(args.sumocfg)}`"
     else:
@@ -1000,13 +1136,29 @@ def assemble(args, locations, fallback, name, folder, workdir):
         source = f"the SUMO net `{os.path.basename(net_in)}` and `{'`, `'.join(map(os.path.basename, additional))}`"
     if not os.path.isfile(net_in):
         raise InputError(f"--net: cannot read '{net_in}' (no such file)")
+    return net_in, additional, source, ({}, [], None)
+
+
+def assemble(args, selections, fallback, name, folder, workdir):
+    """Everything the network folder holds, written to `folder`; returns a line per location chosen by place
+    (the areas it covers) and the one-line summary."""
+    notes = []
+    net_in, additional, source, (estimated, shapeless, transit) = open_source(args, workdir, name)
+    if shapeless:
+        shown = ", ".join(shapeless[:5]) + (f" and {len(shapeless) - 5} more" if len(shapeless) > 5 else "")
+        notes.append(f"{len(shapeless)} OSM ways without a shape (cut by the extract's bounding box: their "
+                     f"nodes are outside it) were dropped: {shown}")
     parking, charging = read_stops(additional)
-    where = ", ".join(map(os.path.basename, additional))
+    net_file = os.path.join(folder, f"{name}.net.xml")
+    if note := copy_net(net_in, net_file):
+        notes.append(note)
+        print(f"note: {note}", file=sys.stderr)
+    net = sumolib.net.readNet(net_file)
+    locations, chosen_md = resolve_locations(selections, net, parking)
+    notes += [f"capacity of `{a}` (no capacity tag): {how}" for a, how in sorted(estimated.items())
+              if any(a in areas for areas in locations.values())]
     for loc, areas in locations.items():
         for a in areas:
-            if a not in parking:
-                raise InputError(f"{option_of(loc)}: parking area '{a}' is not defined "
-                                 f"in {where} ({len(parking)} parkingAreas there)")
             if capacity(parking[a][0]) < 1:
                 raise InputError(f"{parking[a][1]}: parkingArea '{a}': expected at least 1 space "
                                  "(roadsideCapacity or <space>s), found 0")
@@ -1015,15 +1167,10 @@ def assemble(args, locations, fallback, name, folder, workdir):
     if len(set(caps.values())) == 1 and len(caps) > 2:
         notes.append(f"every chosen area has {next(iter(caps.values()))} spaces: that looks like a generator's "
                      "default, not a count; check the capacities in the source")
-    net_file = os.path.join(folder, f"{name}.net.xml")
-    if note := copy_net(net_in, net_file):
-        notes.append(note)
-        print(f"note: {note}", file=sys.stderr)
-    net = sumolib.net.readNet(net_file)
     area_edges = {}
     for a in chosen:
         lane = parking[a][0].get("lane", "")
-        if not net.hasEdge(lane.rpartition("_")[0]) or not net.getLane(lane).allows(COMMUTER_CLASS):
+        if not (net_lane(net, lane) and net_lane(net, lane).allows(COMMUTER_CLASS)):
             raise InputError(f"{parking[a][1]}: parkingArea '{a}': lane '{lane}' is not a lane cars may use in "
                              f"{os.path.basename(net_in)}")
         area_edges[a] = lane.rpartition("_")[0]
@@ -1136,31 +1283,112 @@ def assemble(args, locations, fallback, name, folder, workdir):
     write(os.path.join(folder, "layout.json"), layout_json(files, ids))
     write(os.path.join(folder, f"{name}.sumocfg"), sumocfg_xml(files))
     write(os.path.join(folder, "report.md"),
-          report_md(name, source, locations, caps, area_edges, homes, removed, cbd, args, notes, centre, net, transit_md))
+          report_md(name, source, chosen_md, locations, caps, area_edges, homes, removed, cbd, args, notes, centre, net,
+                    transit_md))
+    by_place = [f"{loc} ({selections[loc].text}): {', '.join(areas)}" for loc, areas in locations.items()
+                if selections[loc].kind != "ids"]
     scenario = None
     if args.scenario_out:
         legs = trip_legs(net, locations, parking, area_edges, homes, stop_elements, bus_period)
         network = os.path.relpath(os.path.abspath(args.out), os.path.dirname(os.path.abspath(args.scenario_out)))
         scenario = starting_scenario(name, network, locations, caps, legs, set(station_of), bool(bus_lines), args.currency)
-    return scenario, (f"{len(chosen)} parking areas in {len(locations)} locations "
+    return scenario, by_place, (f"{len(chosen)} parking areas in {len(locations)} locations "
             f"({', '.join(f'{l} {sum(caps[a] for a in locations[l])}' for l in locations)} spaces), {len(homes)} homes, "
             f"{len(cbd)} CBD edges, {len(removed)} unreachable pairs removed")
 
 
+LIST_COLUMNS = ("id", "capacity", "lane", "x", "y", "lon", "lat", "street", "name")
+RIGHT_ALIGNED = {"capacity", "x", "y", "lon", "lat"}
+
+
+def natural_key(text):
+    """'pa_2' before 'pa_10', OSM ID 999 before 1000."""
+    return [int(t) if t.isdigit() else t for t in re.split(r"(\d+)", text)]
+
+
+def area_rows(net, parking):
+    """Per parkingArea in natural ID order, what --list-areas shows: the LIST_COLUMNS (x, y, lon, lat None where
+    unknown: lon/lat without a projection, all four for an area whose lane is not in the net)."""
+    places = area_places(net, parking)
+    geo = projected(net)
+    if geo:
+        need_pyproj()
+    rows = []
+    for a in sorted(parking, key=natural_key):
+        point = places[a].point
+        x, y = point or (None, None)
+        lon, lat = net.convertXY2LonLat(x, y) if geo and point else (None, None)
+        rows.append({"id": a, "capacity": capacity(parking[a][0]), "lane": parking[a][0].get("lane", ""), "x": x,
+                     "y": y, "lon": lon, "lat": lat, "street": places[a].street, "name": places[a].name})
+    return rows
+
+
+def print_areas(rows, form, geo):
+    """The rows as an aligned table with a header and a total (`-`: unknown; no lon, lat columns without a
+    projection), or as tab-separated values, every column, with a header line and nothing else (`--format tsv`:
+    names have spaces, so a table does not split cleanly)."""
+    digits = {"x": 1, "y": 1, "lon": 6, "lat": 6}
+
+    def cell(row, column):
+        value = row[column]
+        if value is None:
+            return ""
+        return f"{value:.{digits[column]}f}" if column in digits else " ".join(str(value).split())
+    cells = [[cell(r, c) for c in LIST_COLUMNS] for r in rows]
+    if form == "tsv":
+        for line in [LIST_COLUMNS] + cells:
+            print("\t".join(line))
+        return
+    kept = [i for i, c in enumerate(LIST_COLUMNS) if geo or c not in ("lon", "lat")]  # a table: no empty columns
+    shown = [[LIST_COLUMNS[i] for i in kept]] + [[line[i] or "-" for i in kept] for line in cells]
+    widths = [max(len(line[k]) for line in shown) for k in range(len(kept))]
+    for line in shown:
+        print("  ".join(v.rjust(w) if LIST_COLUMNS[i] in RIGHT_ALIGNED else v.ljust(w)
+                        for i, v, w in zip(kept, line, widths)).rstrip())
+    print(f"{counted(len(rows), 'parkingArea')}, {sum(r['capacity'] for r in rows)} spaces; x, y: the area's middle in "
+          "the net's coordinates (m)" + ("; lon, lat: WGS84" if geo else "; no lon, lat: the net has no geographic "
+                                         "projection"))
+
+
+def areas_geojson(rows, geo):
+    """A FeatureCollection of the areas as points. GeoJSON (RFC 7946) means WGS84 lon/lat; a net without a
+    projection has only its own x,y, which are written instead and the collection says so (a GIS shows them
+    at the wrong place, a plot of the layout is right). One feature a line, to read and to grep."""
+    def geometry(r):
+        if r["x"] is None:
+            return None  # GeoJSON's unlocated feature: the area's lane is not in the net
+        return {"type": "Point", "coordinates": [round(r["lon"], 7), round(r["lat"], 7)] if geo else
+                [round(r["x"], 2), round(r["y"], 2)]}
+    features = [{"type": "Feature", "id": r["id"], "geometry": geometry(r),
+                 "properties": {**{k: r[k] for k in ("id", "capacity", "lane", "street", "name")},
+                                "x": None if r["x"] is None else round(r["x"], 2),
+                                "y": None if r["y"] is None else round(r["y"], 2)}} for r in rows]
+    system = ("WGS84 lon/lat" if geo else "the net's own x,y in metres, not the WGS84 lon/lat GeoJSON requires: "
+              "the net has no geographic projection")
+    head = json.dumps({"type": "FeatureCollection", "coordinate_system": system}, ensure_ascii=False)[:-1]
+    return head + ', "features": [\n' + ",\n".join(json.dumps(f, ensure_ascii=False) for f in features) + "\n]}\n"
+
+
 def list_areas(args):
-    """Print the parking areas a source offers (ID, capacity, lane), to pick locations from."""
-    if args.osm:
-        staging = tempfile.mkdtemp(prefix="ergopark-osm-")
-        try:
-            _, additional, _, _, _ = convert_osm(args.osm, staging, "list")
-            parking, _ = read_stops(additional)
-        finally:
-            shutil.rmtree(staging, ignore_errors=True)
-    else:
-        additional = sumocfg_inputs(args.sumocfg)[1] if args.sumocfg else [a for f in args.additional for a in f.split(",") if a]
+    """--list-areas and --areas-geojson: the parking areas a source offers, where they are and what they are
+    called, to pick locations from (OSM: the net is built first, in a scratch folder)."""
+    if args.areas_geojson and not os.path.isdir(os.path.dirname(os.path.abspath(args.areas_geojson))):
+        raise InputError(f"--areas-geojson: cannot write '{args.areas_geojson}' (its folder does not exist)")
+    workdir = tempfile.mkdtemp(prefix="ergopark-list-")
+    try:
+        net_in, additional, _, _ = open_source(args, workdir, "list")
         parking, _ = read_stops(additional)
-    for a, (el, _) in sorted(parking.items()):
-        print(f"{a}\t{capacity(el)}\t{el.get('lane')}\t{el.get('name', '')}")
+        net = sumolib.net.readNet(net_in)
+    finally:
+        shutil.rmtree(workdir, ignore_errors=True)
+    rows, geo = area_rows(net, parking), projected(net)
+    if args.list_areas:
+        print_areas(rows, args.format, geo)
+    if args.areas_geojson:
+        write(args.areas_geojson, areas_geojson(rows, geo))
+        if not args.list_areas:  # with a list, stdout is the list alone
+            print(f"{args.areas_geojson}: {counted(len(rows), 'parkingArea')} as GeoJSON points "
+                  f"({'WGS84 lon/lat' if geo else 'the net has no projection: its own x,y in m, not lon/lat'})")
     return 0
 
 
@@ -1173,9 +1401,18 @@ def main(argv):
                      "(and chargingStations); comma-separated or repeated")
     src.add_argument("--sumocfg", help="a SUMO configuration naming the net and the additional files")
     src.add_argument("--osm", help="an OpenStreetMap extract (.osm, .osm.xml, .gz): netconvert builds the net")
-    p.add_argument("--list-areas", action="store_true", help="print the source's parkingAreas (ID, capacity, lane) and stop")
-    p.add_argument("--city", help="the City's (CBD's) parkingArea IDs, comma-separated")
-    p.add_argument("--suburb", action="append", default=[], metavar="NAME=ID,ID", help="a suburb and its parkingAreas (repeat)")
+    p.add_argument("--list-areas", action="store_true", help="print the source's parkingAreas and stop: ID, capacity, "
+                   "lane, x,y (the area's middle, net coordinates, m), lon,lat (WGS84, where the net has a projection), "
+                   "street (its edge's name) and name (the lot's; OSM: its name tag)")
+    p.add_argument("--format", choices=("table", "tsv"), default="table", help="--list-areas: an aligned table with a "
+                   "header and a total (default), or tab-separated values with a header line, for scripts")
+    p.add_argument("--areas-geojson", metavar="FILE", help="write the source's parkingAreas as a GeoJSON "
+                   "FeatureCollection of points (properties id, capacity, lane, street, name, x, y) and stop; a net "
+                   "without a projection gets its own x,y, and the file says so")
+    p.add_argument("--city", metavar="IDS|PLACE", help="the City's (CBD's) parkingAreas: IDs, comma-separated, or a "
+                   "place: xy:X,Y,R, latlon:LAT,LON,R, \"polygon:X,Y X,Y X,Y ...\" or name:TEXT (examples below)")
+    p.add_argument("--suburb", action="append", default=[], metavar="NAME=IDS|PLACE",
+                   help="a suburb and its parkingAreas, by ID or by place as for --city (repeat)")
     p.add_argument("--suburb-fallback", default="others", metavar="others|none|S:T,U;...",
                    help="where a full suburb's searchers go after its own areas: the other suburbs (default), "
                         "nowhere, or per suburb a list of suburbs")
@@ -1213,7 +1450,7 @@ def main(argv):
     try:
         if sum(bool(x) for x in (args.net or args.additional, args.sumocfg, args.osm)) != 1:
             raise InputError("--net: expected one source: --net NET --additional FILE, --sumocfg FILE or --osm FILE")
-        if args.list_areas:
+        if args.list_areas or args.areas_geojson:
             return list_areas(args)
         if not args.out or not args.city:
             raise InputError(f"{'--out' if not args.out else '--city'}: missing (required; --list-areas shows the areas)")

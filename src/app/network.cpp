@@ -51,9 +51,10 @@ int run_tool(const std::vector<std::string>& args) {
 CLI::App* add_network_command(CLI::App& app) {
   CLI::App* sub = app.add_subcommand(
       "network", "Build a network folder from a SUMO net + additional files (--net, --additional), a .sumocfg or an "
-                 "OSM extract (--osm): locations by parkingArea ID (--city, --suburb NAME=IDs), location-aware "
-                 "rerouters, homes that reach every area, CBD edges, layout.json and a report; --scenario-out: a "
-                 "starting scenario on it (--help: all options)");
+                 "OSM extract (--osm): locations by parkingArea ID or by place (--city, --suburb NAME=: IDs, xy:X,Y,R, "
+                 "latlon:LAT,LON,R, polygon:..., name:TEXT; --list-areas, --areas-geojson F show the areas), "
+                 "location-aware rerouters, homes that reach every area, CBD edges, layout.json and a report; "
+                 "--scenario-out: a starting scenario on it (--help: all options)");
   // Everything after `network`, --help included, is the tool's: CLI11 leaves it in remaining().
   sub->prefix_command();
   sub->set_help_flag();

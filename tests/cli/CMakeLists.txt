@@ -470,7 +470,16 @@ set_tests_properties(cli.network_failed_overwrite PROPERTIES FIXTURES_REQUIRED k
 set(bad_network "${built}/bad")
 foreach(bad IN ITEMS  # name@locations@what stderr says
         "unknown_area@--city|pa_cbd_0,pa_nope|--suburb|s=pa_s1@--city: parking area 'pa_nope' is not defined in parking.add.xml"
-        "area_twice@--city|pa_cbd_0|--suburb|s=pa_s1|--suburb|t=pa_s1@--suburb t: parking area 'pa_s1' is already in location s"
+        "area_twice@--city|pa_cbd_0|--suburb|s=pa_s1|--suburb|t=pa_s1@--suburb t: parking area 'pa_s1' is already in location s \\(--suburb s=pa_s1\\). an area belongs to one location"
+        "place_claimed_twice@--city|polygon:-100,-100 600,-100 600,600 -100,600|--suburb|s=pa_cbd_0@--suburb s: parking area 'pa_cbd_0' is already in location city \\(--city polygon:-100,-100 600,-100 600,600 -100,600\\)"
+        "circle_covers_nothing@--city|xy:0,0,3@--city: xy:0,0,3: no parkingArea's middle lies within 3 m of x,y 0,0 \\(net coordinates\\). nearest: pa_cbd_0 98 m away, pa_cbd_3 300 m away, pa_cbd_2 363 m away"
+        "polygon_covers_nothing@--city|polygon:1000,1000 1100,1000 1100,1100@--city: no parkingArea's middle lies inside the polygon. nearest: pa_cbd_4 925 m from it, pa_cbd_5 939 m from it"
+        "name_matches_nothing@--city|name:markt@--city: name:markt: no parkingArea's name or street name contains 'markt' \\(searched 8 parkingAreas. --list-areas shows their names and streets\\)"
+        "latlon_without_projection@--city|latlon:48,11,100@--city: latlon:48,11,100: the net has no geographic projection"
+        "circle_without_radius@--city|xy:0,0@--city: expected xy:X,Y,R \\(a point in the net's coordinates and a radius > 0, m\\), found 'xy:0,0'"
+        "latlon_out_of_range@--suburb|s=latlon:11,200,50|--city|pa_cbd_0@--suburb s: expected latlon:LAT,LON,R \\(WGS84 degrees, latitude first"
+        "empty_name@--city|name:@--city: expected name:TEXT"
+        "unknown_place_kind@--city|geo:48,11,100@--city: parking area 'geo:48' is not defined in parking.add.xml \\(8 parkingAreas there. a place is xy:, latlon:, polygon:, name:...\\)"
         "unknown_taz@--city|pa_cbd_0|--taz|${small_net}/districts.taz.xml|--home-taz|nope@--home-taz: TAZ 'nope' is not in .*districts.taz.xml"
         "taz_without_file@--city|pa_cbd_0|--cbd-taz|cbd@--cbd-taz: expected with --taz FILE and without --cbd-edges"
         "polygon_two_points@--city|pa_cbd_0|--home-polygon|1,2|3,4@--home-polygon: expected at least 3 points X,Y enclosing an area, found 2 point.s."
@@ -487,6 +496,72 @@ foreach(bad IN ITEMS  # name@locations@what stderr says
                     -DEXPECT_EXIT=2 -DSTDERR_LINES=1 "-DSTDERR_REGEX=^error: ${message}"
                     "-DREMOVE_FIRST=${bad_network}_${name}" "-DEXPECT_ABSENT=${bad_network}_${name}")
 endforeach()
+# --list-areas: each area's ID, capacity, lane, middle (net x,y; lon,lat where the net has a projection), street
+# and lot name, as a table (small: no projection, no names, so no lon,lat columns) or tab-separated; the town's
+# Am Rathaus node (lon 11.0250) has its area on Hauptstrasse just south of it. --areas-geojson writes them as
+# points (lon/lat, or small's own x,y, said so), one feature a line; each file parses as JSON.
+set(listed "${ERGOPARK_CLI_OUT}/listed")
+set(town_osm "${PROJECT_SOURCE_DIR}/tests/data/osm/town.osm.xml")
+ergopark_cli_test(network_list_areas_small "-DARGS=network|${small_source}|--list-areas" -DEXPECT_EXIT=0
+                  "-DSTDOUT_REGEX=^id +capacity +lane +x +y +street +name\npa_cbd_0 +25 +cA0_cA1_0 +4\\.8 +98\\.0 +- +-\n@@\npa_s2 +250 +s2ol0a_s2ol0b_0 +3600\\.0 +551\\.6 +- +-\n8 parkingAreas, 650 spaces. x, y: the area's middle in the net's coordinates \\(m\\). no lon, lat: the net has no geographic projection\n$")
+ergopark_cli_test(network_list_areas_osm "-DARGS=network|--osm|${town_osm}|--list-areas" -DEXPECT_EXIT=0
+                  "-DSTDOUT_REGEX=^id +capacity +lane +x +y +lon +lat +street +name\n201 +40 +-105#1_0 +1484\\.3 +1335\\.2 +11\\.0199[0-9]+ +48\\.0020[0-9]+ +Querstrasse 5 +Marktplatz\n@@\n301 +15 +-106#0_0 +1864\\.6 +1126\\.0 +11\\.02500[0-9] +48\\.0000[0-9]+ +Hauptstrasse +Am Rathaus\n4 parkingAreas, 507 spaces. .*. lon, lat: WGS84\n$")
+set_tests_properties(cli.network_list_areas_osm PROPERTIES LABELS "cli;sumo")
+ergopark_cli_test(network_list_areas_tsv_geojson "-DARGS=network|--osm|${town_osm}|--list-areas|--format|tsv|--areas-geojson|${listed}/town.geojson"
+                  -DEXPECT_EXIT=0 "-DREMOVE_FIRST=${listed}" "-DWRITE_FIRST=${listed}/.keep=folder"
+                  "-DSTDOUT_REGEX=^id\tcapacity\tlane\tx\ty\tlon\tlat\tstreet\tname\n201\t40\t-105#1_0\t1484\\.3\t1335\\.2\t11\\.0199[0-9]+\t48\\.0020[0-9]+\tQuerstrasse 5\tMarktplatz\n202\t[^\n]*\tHauptstrasse\tP\\+R West\n203\t[^\n]*\n301\t15\t-106#0_0\t[^\n]*\tHauptstrasse\tAm Rathaus\n$"
+                  "-DFILE_REGEX=${listed}/town.geojson=^{\"type\": \"FeatureCollection\", \"coordinate_system\": \"WGS84 lon/lat\", \"features\": \\[\n.*\n{\"type\": \"Feature\", \"id\": \"301\", \"geometry\": {\"type\": \"Point\", \"coordinates\": \\[11\\.02500[0-9]*, 48\\.0000[0-9]+\\]}, \"properties\": {\"id\": \"301\", \"capacity\": 15, \"lane\": \"-106#0_0\", \"street\": \"Hauptstrasse\", \"name\": \"Am Rathaus\", \"x\": 1864\\.6[0-9], \"y\": 1125\\.9[0-9]}}\n\\]}\n$")
+set_tests_properties(cli.network_list_areas_tsv_geojson PROPERTIES LABELS "cli;sumo" FIXTURES_SETUP geojson_osm)
+ergopark_cli_test(network_areas_geojson_small "-DARGS=network|${small_source}|--areas-geojson|${listed}_small.geojson"
+                  -DEXPECT_EXIT=0 "-DREMOVE_FIRST=${listed}_small.geojson"
+                  "-DSTDOUT_REGEX=^[^\n]*listed_small.geojson: 8 parkingAreas as GeoJSON points \\(the net has no projection: its own x,y in m, not lon/lat\\)\n$"
+                  "-DFILE_REGEX=${listed}_small.geojson=^{\"type\": \"FeatureCollection\", \"coordinate_system\": \"the net's own x,y in metres, not the WGS84 lon/lat GeoJSON requires: the net has no geographic projection\", \"features\": \\[\n{\"type\": \"Feature\", \"id\": \"pa_cbd_0\", \"geometry\": {\"type\": \"Point\", \"coordinates\": \\[4\\.8, 98\\.0\\]}, \"properties\": {\"id\": \"pa_cbd_0\", \"capacity\": 25, \"lane\": \"cA0_cA1_0\", \"street\": \"\", \"name\": \"\", \"x\": 4\\.8, \"y\": 98\\.0}},\n")
+set_tests_properties(cli.network_areas_geojson_small PROPERTIES FIXTURES_SETUP geojson_small)
+foreach(case IN ITEMS osm small)
+  set(geojson "${listed}/town.geojson")
+  if(case STREQUAL "small")
+    set(geojson "${listed}_small.geojson")
+  endif()
+  add_test(NAME cli.network_areas_geojson_parses_${case} COMMAND "${Python3_EXECUTABLE}" -m json.tool "${geojson}")
+  set_tests_properties(cli.network_areas_geojson_parses_${case} PROPERTIES FIXTURES_REQUIRED geojson_${case} LABELS cli)
+endforeach()
+ergopark_cli_test(network_areas_geojson_no_folder "-DARGS=network|${small_source}|--areas-geojson|${listed}_nowhere/a.geojson"
+                  -DEXPECT_EXIT=2 -DSTDERR_LINES=1 "-DEXPECT_ABSENT=${listed}_nowhere"
+                  "-DSTDERR_REGEX=^error: --areas-geojson: cannot write '[^']*listed_nowhere/a.geojson' \\(its folder does not exist\\)")
+# Locations by place select the same areas as network_from_{sumo,osm} by ID, and so build the same folder
+# (layout.json byte for byte, in a folder of the same name): small's City as a polygon round its CBD and
+# suburb1 as a circle in net coordinates; the town's City as a circle in lat,lon (Marktplatz and Am Rathaus),
+# west as a circle in net coordinates, east by its lot's name (P+R Ost). stdout and report.md say what each
+# place covered.
+set(by_place "${built}/by_place")
+foreach(case IN ITEMS sumo osm)
+  if(case STREQUAL "sumo")
+    set(BUILT_NETWORK small_built)
+    set(places "${small_source}|--city|polygon:-100,-100 600,-100 600,600 -100,600|--suburb|suburb1=xy:-3000,48,30|--suburb|suburb2=pa_s2")
+    set(covered "city \\(polygon:-100,-100 600,-100 600,600 -100,600\\): pa_cbd_0, pa_cbd_1, pa_cbd_2, pa_cbd_3, pa_cbd_4, pa_cbd_5\nsuburb1 \\(xy:-3000,48,30\\): pa_s1\n[^\n]*small_built: 8 parking areas in 3 locations")
+    set(report "- suburb1, `--suburb suburb1=xy:-3000,48,30`: `pa_s1` \\(0 m from the centre\\)\n- suburb2, `--suburb suburb2=pa_s2`: `pa_s2`\n")
+  else()
+    set(BUILT_NETWORK town_built)
+    set(places "--osm|${town_osm}|--city|latlon:48.0010,11.0225,250|--suburb|west=xy:369,1077,50|--suburb|east=name:ost|--homes|6")
+    set(covered "city \\(latlon:48.0010,11.0225,250\\): 201, 301\nwest \\(xy:369,1077,50\\): 202\neast \\(name:ost\\): 203\n[^\n]*town_built: 4 parking areas in 3 locations")
+    set(report "- city, `--city latlon:48.0010,11.0225,250`: `201` Marktplatz on Querstrasse 5 \\(219 m from the centre\\), `301` Am Rathaus on Hauptstrasse \\(215 m from the centre\\)\n- west, `--suburb west=xy:369,1077,50`: `202` P\\+R West on Hauptstrasse \\(1 m from the centre\\)\n- east, `--suburb east=name:ost`: `203` P\\+R Ost on Hauptstrasse\n")
+  endif()
+  ergopark_cli_test(network_by_place_${case} "-DARGS=network|${places}|--out|${by_place}/${BUILT_NETWORK}|--overwrite"
+                    -DEXPECT_EXIT=0 "-DSTDOUT_REGEX=^${covered}" "-DFILE_REGEX=${by_place}/${BUILT_NETWORK}/report.md=${report}")
+  set_tests_properties(cli.network_by_place_${case} PROPERTIES LABELS "cli;sumo" FIXTURES_SETUP by_place_${case})
+  add_test(NAME cli.network_by_place_same_${case}
+           COMMAND ${CMAKE_COMMAND} -E compare_files "${built}/${BUILT_NETWORK}/layout.json" "${by_place}/${BUILT_NETWORK}/layout.json")
+  set_tests_properties(cli.network_by_place_same_${case} PROPERTIES FIXTURES_REQUIRED "built_${case};by_place_${case}" LABELS "cli;sumo")
+endforeach()
+# By name over street names too, in any case: HAUPTSTRASSE covers the three lots on it, west's among them.
+ergopark_cli_test(network_place_claimed_twice_osm "-DARGS=network|--osm|${town_osm}|--city|name:HAUPTSTRASSE|--suburb|west=202|--out|${built}/claimed"
+                  -DEXPECT_EXIT=2 -DSTDERR_LINES=1 "-DREMOVE_FIRST=${built}/claimed" "-DEXPECT_ABSENT=${built}/claimed"
+                  "-DSTDERR_REGEX=^error: --suburb west: parking area '202' is already in location city \\(--city name:HAUPTSTRASSE\\). an area belongs to one location\n$")
+set_tests_properties(cli.network_place_claimed_twice_osm PROPERTIES LABELS "cli;sumo")
+ergopark_cli_test(network_latlon_covers_nothing "-DARGS=network|--osm|${town_osm}|--city|latlon:48.0,10.99,100|--out|${built}/nowhere"
+                  -DEXPECT_EXIT=2 -DSTDERR_LINES=1 "-DREMOVE_FIRST=${built}/nowhere" "-DEXPECT_ABSENT=${built}/nowhere"
+                  "-DSTDERR_REGEX=^error: --city: latlon:48.0,10.99,100: no parkingArea's middle lies within 100 m of lat,lon 48,10.99 \\(x,y -746,1053 in the net\\). nearest: 202 1116 m away, 201 2248 m away, 301 2612 m away\n$")
+set_tests_properties(cli.network_latlon_covers_nothing PROPERTIES LABELS "cli;sumo")
 # check warns (exit 0) when the peak's departures outrun what the home edges insert; small.yaml's do not.
 ergopark_cli_test(check_saturated_homes "-DARGS=check|${PROJECT_SOURCE_DIR}/tests/data/saturated_homes.yaml" -DEXPECT_EXIT=0
                   "-DSTDERR_REGEX=the homes cannot absorb the peak's departures: 36000 commuters/h at the peak over 24 home edges is 1500/h per home")
