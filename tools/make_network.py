@@ -808,7 +808,7 @@ def suburb_charging_stations(locations, parking, power_kw):
 
 
 def bus_stops_by_location(net, transit, locations, parking, walk_m):
-    """The bus lines, the busStops they serve by location, and the report's section on them.
+    """The bus lines, the busStops they serve by location, the lines at each stop, and the report's section on them.
 
     A served stop belongs to the location whose nearest parkingArea is closest (straight line between the
     middles), if that is within walk_m: there its persons wait (layout.json bus_stops; a stop counted in one
@@ -841,7 +841,7 @@ def bus_stops_by_location(net, transit, locations, parking, walk_m):
         if not stops_of[loc]:
             nearest = min(lines_at, key=lambda stop: (distance[loc, stop], stop))
             md.append(f"| {loc} | none (nearest `{nearest}` at {distance[loc, nearest]:.0f} m) | | | |")
-    return bus_lines, stops_of, md
+    return bus_lines, stops_of, lines_at, md
 
 
 def bus_stop_near(net, point, walk_m, stop_id, line):
@@ -957,10 +957,9 @@ def starting_scenario(name, network, locations, caps, legs, chargers, persons, c
     """A scenario for the folder, whose utilities come from the net (trip_legs) and stated assumptions; its
     controllers are placeholders that `ergopark network` has `ergopark tune` design right after."""
     capacity = {loc: sum(caps[a] for a in areas) for loc, areas in locations.items()}
-    drivers = max(10, round(0.7 * sum(capacity.values())))
-    counts = {"electric": round(0.2 * drivers), "combustion": drivers - round(0.2 * drivers)}
+    classes = {"electric": 0.2, "combustion": 0.8}  # shares of the commuters, as in the paper
     attributes = {}
-    for cls in counts:
+    for cls in classes:
         attributes[cls] = {}
         for loc, leg in legs.items():
             a = {k: round(v, 2) for k, v in leg.items()}
@@ -969,17 +968,22 @@ def starting_scenario(name, network, locations, caps, legs, chargers, persons, c
             attributes[cls][loc] = a
     weights = {**{k: v for k, v in STARTING_WEIGHTS.items() if k != "money"}, "fare": STARTING_WEIGHTS["money"],
                "charging": STARTING_CHARGE}
-    expected = {loc: 0.0 for loc in locations}
-    for cls, n in counts.items():
+    share = {loc: 0.0 for loc in locations}  # of all commuters, at no incentive
+    for cls, part in classes.items():
         utility = {loc: sum(weights[k] * x for k, x in a.items()) for loc, a in attributes[cls].items()}
-        for loc, share in logit_shares(utility).items():
-            expected[loc] += n * share
-    # The references: a fifth of the City's expected demand moved out (at least enough to bring it within 85 %
-    # of its spaces), spread over the suburbs by capacity, none above 90 % of its own.
+        for loc, p in logit_shares(utility).items():
+            share[loc] += part * p
+    # The references: a fifth of the City's expected demand moved out (at least enough to bring it within 85 % of
+    # its spaces), spread over the suburbs by capacity, none above 90 % of its own; the commuters 70 % of the
+    # spaces, or fewer where a suburb's share at no incentive would leave it no room for that.
     suburbs = [loc for loc in locations if loc != CITY]
+    total_suburb = sum(capacity[loc] for loc in suburbs)
+    room = min(0.9 * capacity[loc] / (share[loc] + 0.2 * share[CITY] * capacity[loc] / total_suburb) for loc in suburbs)
+    drivers = max(10, round(min(0.7 * sum(capacity.values()), room)))
+    counts = {"electric": round(0.2 * drivers), "combustion": drivers - round(0.2 * drivers)}
+    expected = {loc: drivers * share[loc] for loc in locations}
     target_city = min(0.85 * capacity[CITY], 0.8 * expected[CITY])
     moved = expected[CITY] - target_city
-    total_suburb = sum(capacity[loc] for loc in suburbs)
     references = {loc: max(1, min(round(0.9 * capacity[loc]), round(expected[loc] + moved * capacity[loc] / total_suburb)))
                   for loc in suburbs}
     money = -STARTING_WEIGHTS["money"]
@@ -995,7 +999,8 @@ def starting_scenario(name, network, locations, caps, legs, chargers, persons, c
         f"#   the City's parking fee {STARTING_CITY_FEE:g} {currency} a day, the suburbs' lots free, the bus fare "
         f"{STARTING_FARE:g} {currency};",
         f"#   an electric car's driver values a charger at {STARTING_CHARGE:g} utils (~{STARTING_CHARGE / money:g} {currency});",
-        f"#   {drivers} commuters (70 % of the {sum(capacity.values())} spaces), 20 % electric, as in the paper;",
+        f"#   {drivers} commuters ({100 * drivers / sum(capacity.values()):.0f} % of the {sum(capacity.values())} spaces: 70 %, or "
+        "fewer where a suburb would have no room for its reference), 20 % electric, as in the paper;",
         "#   each suburb's reference: its expected occupancy at no incentive plus its share (by capacity) of a fifth",
         "#   of the City's demand (at least enough for the City to be within 85 % of its spaces), at most 90 % of its spaces.",
         "# At no incentive the logit expects " + ", ".join(f"{loc} {expected[loc]:.0f}" for loc in locations) + ".",
@@ -1235,9 +1240,11 @@ def assemble(args, selections, fallback, name, folder, workdir):
     write(os.path.join(folder, "vtypes.add.xml"), vtypes_xml())
     files = {"net": f"{name}.net.xml", "vehicle_types": "vtypes.add.xml", "parking": "parking.add.xml",
              "additional": ["rerouters.add.xml"], "routes": []}
-    transit_md, bus_lines, stops_of, stop_elements, bus_period = [], [], {}, {}, BUS_PERIOD_S
+    transit_md, bus_lines, stops_of, lines_at, stop_elements, bus_period = [], [], {}, {}, {}, BUS_PERIOD_S
+    if not isinstance(transit, Transit):
+        transit_md = [f"Public transport: {transit or 'none in the source'}."]
     if isinstance(transit, Transit):
-        bus_lines, stops_of, transit_md = bus_stops_by_location(net, transit, locations, parking, args.stop_walk_m)
+        bus_lines, stops_of, lines_at, transit_md = bus_stops_by_location(net, transit, locations, parking, args.stop_walk_m)
         by_id = {el.get("id"): el for el in ET.parse(transit.stops).getroot().iter("busStop")}
         stop_elements = {loc: [by_id[st] for st in ids] for loc, ids in stops_of.items()}
         for source_file, target in ((transit.stops, "bus_stops.add.xml"), (transit.flows, "buses.rou.xml")):
@@ -1248,31 +1255,41 @@ def assemble(args, selections, fallback, name, folder, workdir):
                      "(straight line) of its areas, each given to the nearest location")
         notes.append(f"buses: every {BUS_PERIOD_S} s on each line OSM tags no interval for "
                      "(plant.bus_lines sets a scenario's service)")
-    elif args.shuttle_period > 0:
-        built, missing = shuttle_lines(net, locations, parking, args.stop_walk_m, args.shuttle_period)
-        why = f"{transit}; " if transit else ""
+    # Suburbs that no line of the source's joins to the City (none stops both at one of theirs and at one of
+    # the City's) get a shuttle of their own.
+    def lines_of(loc):
+        return {line for stop in stops_of.get(loc, []) for line in lines_at.get(stop, ())}
+    unserved = [loc for loc in locations if loc != CITY and not lines_of(loc) & lines_of(CITY)]
+    if unserved and args.shuttle_period > 0:
+        built, missing = shuttle_lines(net, {loc: locations[loc] for loc in [CITY] + unserved}, parking,
+                                       args.stop_walk_m, args.shuttle_period)
         if built:
-            shuttle_stops, flows, stops_of, bus_lines = built
+            shuttle_stops, flows, shuttle_stops_of, new_lines = built
             by_id = {el.get("id"): el for el in shuttle_stops}
-            stop_elements, bus_period = {loc: [by_id[st] for st in ids] for loc, ids in stops_of.items()}, args.shuttle_period
-            write(os.path.join(folder, "bus_stops.add.xml"),
+            for loc, ids in shuttle_stops_of.items():
+                stops_of.setdefault(loc, []).extend(ids)
+                stop_elements.setdefault(loc, []).extend(by_id[st] for st in ids)
+            if not bus_lines:
+                bus_period = args.shuttle_period
+            bus_lines = bus_lines + new_lines
+            write(os.path.join(folder, "shuttle_stops.add.xml"),
                   xml_doc("additional", [ET.tostring(el, encoding="unicode").strip() for el in shuttle_stops]))
-            write(os.path.join(folder, "buses.rou.xml"), xml_doc("routes", flows))
-            files.update({"additional": ["bus_stops.add.xml", "rerouters.add.xml"], "routes": ["buses.rou.xml"]})
-            transit_md = [f"Public transport: {why}a shuttle generated from each suburb's lot to the City, every "
-                          f"{args.shuttle_period:g} s all day (--shuttle-period; 0 for none), timetabled at "
-                          f"{SHUTTLE_SLACK:g}x the free-flow time:", "", "| line | from | busStop | to |", "|---|---|---|---|"]
-            transit_md += [f"| `{line}` | {loc} | `{stops_of[loc][0]}` | `bs_shuttle_city` |"
-                           for loc, line in ((l[len('shuttle_'):], l) for l in bus_lines)]
-            notes.append(f"buses: {counted(len(bus_lines), 'generated shuttle line')} (no bus service in the source)")
+            write(os.path.join(folder, "shuttles.rou.xml"), xml_doc("routes", flows))
+            files["additional"] = [f for f in files["additional"] if f != "rerouters.add.xml"] + \
+                ["shuttle_stops.add.xml", "rerouters.add.xml"]
+            files["routes"] = files["routes"] + ["shuttles.rou.xml"]
+            served = [line[len("shuttle_"):] for line in new_lines]
+            transit_md += ["", f"A shuttle generated from each suburb's lot to the City where the source has no line "
+                               f"between them ({', '.join(served)}), every {args.shuttle_period:g} s all day "
+                               f"(--shuttle-period; 0 for none), timetabled at {SHUTTLE_SLACK:g}x the free-flow time:", "",
+                           "| line | from | busStop | to |", "|---|---|---|---|"]
+            transit_md += [f"| `shuttle_{loc}` | {loc} | `{shuttle_stops_of[loc][0]}` | `bs_shuttle_city` |" for loc in served]
+            notes.append(f"buses: {counted(len(new_lines), 'generated shuttle line')} for "
+                         f"{', '.join(served)} (no line of the source's to the City)")
         for loc, reason in missing.items():
             note = f"no shuttle for {loc}: {reason} (its persons walk)"
             notes.append(note)
             print(f"warning: {note}", file=sys.stderr)
-        if not built:
-            transit_md = [f"Public transport: {why}no shuttle could be generated."]
-    elif transit:
-        transit_md = [f"Public transport: {transit}."]
     station_of = {}
     for c, el in stations.items():
         loc = next(l for l, areas in locations.items() if any(parking[a][0].get("lane") == el.get("lane") for a in areas))

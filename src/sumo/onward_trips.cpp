@@ -24,10 +24,12 @@ void OnwardTrips::begin_day() {
 void OnwardTrips::parked(std::size_t driver, const std::string& vehicle, double now, double depart_s, std::size_t chosen,
                          StepTotals& totals) {
   if (!persons_on_) return;
-  const SetOff& trip = set_off_.emplace_back(SetOff{fmt::format("person{}", driver), now, traffic_.parked_place(vehicle),
-                                                    destinations_[driver]});
-  traffic_.add_person_trip(trip.person, trip.from, trip.to_edge);
+  SetOff trip{fmt::format("person{}", driver), now, traffic_.parked_place(vehicle), destinations_[driver]};
+  // A person SUMO finds no way for (a real net's walkable streets need not all join up) never arrives: it
+  // stays among the travelling, counted as not arrived (and door to door until the day ends).
   persons_[trip.person] = Person{depart_s, chosen};
+  if (!traffic_.add_person_trip(trip.person, trip.from, trip.to_edge)) return;
+  set_off_.push_back(std::move(trip));
   ++totals.persons_set_off;
 }
 

@@ -84,9 +84,9 @@ class Traffic {
   // Where a parked car stands (SUMO keeps a parked car off its lane: its position, mapped back to the road).
   virtual Place parked_place(const std::string& vehicle) = 0;
   // A person appears now at `from` and goes to the middle of `to_edge` on foot and by public transport,
-  // the stages SUMO's intermodal router finds (walking only where that is quicker). Throws SumoError
-  // when it finds none.
-  virtual void add_person_trip(const std::string& person, const Place& from, const std::string& to_edge) = 0;
+  // the stages SUMO's intermodal router finds (walking only where that is quicker). False, and no person,
+  // when it finds none (a real net's walkable streets need not all join up).
+  virtual bool add_person_trip(const std::string& person, const Place& from, const std::string& to_edge) = 0;
   virtual std::vector<std::string> persons_arrived() = 0;  // this step
   virtual int waiting_at(const std::string& bus_stop) = 0;  // persons waiting there now
   virtual std::vector<std::string> departed() = 0;          // vehicles inserted this step

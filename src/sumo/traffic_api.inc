@@ -299,11 +299,11 @@ class ApiTraffic : public Traffic {
       return Place{road.edgeID, road.pos};
     });
   }
-  void add_person_trip(const std::string& person, const Place& from, const std::string& to_edge) override {
-    guarded("person", [&] {
+  bool add_person_trip(const std::string& person, const Place& from, const std::string& to_edge) override {
+    return guarded("person", [&] {
       const auto stages = SUMO_API::Simulation::findIntermodalRoute(from.edge, to_edge, "public", SUMO_API::Simulation::getTime(),
                                                                     0, -1.0, -1.0, from.pos_m);
-      if (stages.empty()) throw std::runtime_error("no way on foot or by bus from edge '" + from.edge + "' to '" + to_edge + "'");
+      if (stages.empty()) return false;
       SUMO_API::Person::add(person, from.edge, from.pos_m);
       // Walks and rides appended as such (SUMO 1.15's router gives a ride's arrivalPos as its length,
       // which the next walk would start from); a ride ends at its stop, a walk where the router said.
@@ -311,6 +311,7 @@ class ApiTraffic : public Traffic {
         if (s.type == libsumo::STAGE_DRIVING) SUMO_API::Person::appendDrivingStage(person, s.edges.back(), s.line, s.destStop);
         else SUMO_API::Person::appendWalkingStage(person, s.edges, s.arrivalPos, -1.0, -1.0, s.destStop);
       }
+      return true;
     });
   }
   std::vector<std::string> persons_arrived() override {

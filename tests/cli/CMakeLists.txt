@@ -307,9 +307,9 @@ foreach(case IN ITEMS sumo osm)
     set(summary "8 parking areas in 3 locations \\(city 150, suburb1 250, suburb2 250 spaces\\), 24 homes, [0-9]+ CBD edges, 0 unreachable")
     # The source has no buses: a shuttle is generated from each suburb's lot to the City, and its
     # persons ride it (its chargingStations are the source's own, kept).
-    set(layout_regex "\"routes\": \\[[^]a-z]*\"buses.rou.xml\"[^]a-z]*\\],.*\"charging_stations\": {[^a-z0-9_\"]*\"suburb1\": [^a-z0-9_\"]*\"cs_s1\".*\"bus_stops\": {[^a-z]*\"city\": \\[[^]a-z]*\"bs_shuttle_city\"[^]a-z]*\\],[^a-z]*\"suburb1\": \\[[^]a-z]*\"bs_shuttle_suburb1\"[^]a-z]*\\],[^a-z]*\"suburb2\": \\[[^]a-z]*\"bs_shuttle_suburb2\"[^]a-z]*\\][^a-z]*},[^a-z]*\"bus_lines\": \\[[^]a-z]*\"shuttle_suburb1\",[^]a-z]*\"shuttle_suburb2\"[^]a-z]*\\]")
+    set(layout_regex "\"routes\": \\[[^]a-z]*\"shuttles.rou.xml\"[^]a-z]*\\],.*\"charging_stations\": {[^a-z0-9_\"]*\"suburb1\": [^a-z0-9_\"]*\"cs_s1\".*\"bus_stops\": {[^a-z]*\"city\": \\[[^]a-z]*\"bs_shuttle_city\"[^]a-z]*\\],[^a-z]*\"suburb1\": \\[[^]a-z]*\"bs_shuttle_suburb1\"[^]a-z]*\\],[^a-z]*\"suburb2\": \\[[^]a-z]*\"bs_shuttle_suburb2\"[^]a-z]*\\][^a-z]*},[^a-z]*\"bus_lines\": \\[[^]a-z]*\"shuttle_suburb1\",[^]a-z]*\"shuttle_suburb2\"[^]a-z]*\\]")
     set(PERSONS true)
-    set(pt_files "|${built}/${BUILT_NETWORK}/bus_stops.add.xml|${built}/${BUILT_NETWORK}/buses.rou.xml")
+    set(pt_files "|${built}/${BUILT_NETWORK}/shuttle_stops.add.xml|${built}/${BUILT_NETWORK}/shuttles.rou.xml")
     set(day_regex "metric.bus_load_max,[1-9][0-9]*,.*metric.persons_not_arrived,0,.*metric.energy_charged_kwh,[1-9]")
   else()
     set(BUILT_NETWORK town_built)
@@ -372,7 +372,7 @@ string(REGEX REPLACE "  <relation .*</relation>\n" "" town_osm "${town_osm}")
 file(WRITE "${built}/town_without_buses.osm.xml" "${town_osm}")
 set(town_no_buses "${built}/town_no_buses")
 ergopark_cli_test(network_from_osm_without_buses "-DARGS=network|--osm|${built}/town_without_buses.osm.xml|--city|201,301|--suburb|west=202|--suburb|east=203|--homes|6|--shuttle-period|0|--out|${town_no_buses}|--overwrite"
-                  -DEXPECT_EXIT=0 "-DEXPECT_ABSENT=${town_no_buses}/bu*"
+                  -DEXPECT_EXIT=0 "-DEXPECT_ABSENT=${town_no_buses}/bu*|${town_no_buses}/shuttle*"
                   "-DFILE_REGEX=${town_no_buses}/report.md=Public transport: netconvert found 0 busStops and 0 bus ptLines in the extract, no bus line with two stops: no buses")
 # A SUMO net whose parking file has no chargingStations: one over each suburb lot (reported), so electric
 # cars charge; with --charging-kw 0 --shuttle-period 0 neither chargers nor buses, and a comparison there
@@ -391,7 +391,7 @@ set(SUBURB2 suburb2)
 set(PERSONS true)
 configure_file("${PROJECT_SOURCE_DIR}/tests/data/built_network.yaml.in" "${built}/bare.yaml" @ONLY)
 ergopark_cli_test(network_bare "-DARGS=network|${no_chargers}|--charging-kw|0|--shuttle-period|0|--out|${built}/bare|--overwrite"
-                  -DEXPECT_EXIT=0 "-DEXPECT_ABSENT=${built}/bare/bu*"
+                  -DEXPECT_EXIT=0 "-DEXPECT_ABSENT=${built}/bare/bu*|${built}/bare/shuttle*"
                   "-DFILE_REGEX=${built}/bare/report.md=charging: none \\(--charging-kw 0\\): energy charged is not measured on this net")
 set_tests_properties(cli.network_bare PROPERTIES LABELS "cli;sumo" FIXTURES_SETUP built_bare)
 ergopark_cli_test(compare_bare "-DARGS=compare|${built}/bare.yaml|--out|${built}/bare_compare|--runs|1|--days|1|--quiet|--overwrite"

@@ -8,7 +8,7 @@
 #   STDERR_LINES     exact number of lines on stderr (e.g. one per scenario problem)
 #   REMOVE_FIRST     path removed before running (a fresh output directory)
 #   WRITE_FIRST      FILE=TEXT: FILE written before running (after REMOVE_FIRST)
-#   EXPECT_ABSENT    path that must not exist afterwards (a glob: nothing may match it)
+#   EXPECT_ABSENT    paths that must not exist afterwards (globs separated by |: nothing may match them)
 #   EXPECT_FILES     '|'-separated files that must exist afterwards
 #   FIRST_LINE       FILE=LINE: the first line of FILE must be exactly LINE
 #   FILE_REGEX       FILE=REGEX: FILE's content must match REGEX
@@ -71,7 +71,8 @@ if(DEFINED STDERR_LINES)
   endif()
 endif()
 if(DEFINED EXPECT_ABSENT)
-  file(GLOB present LIST_DIRECTORIES true "${EXPECT_ABSENT}")
+  string(REPLACE "|" ";" absent "${EXPECT_ABSENT}")
+  file(GLOB present LIST_DIRECTORIES true ${absent})
   if(present)
     fail("${present} exists but should not")
   endif()

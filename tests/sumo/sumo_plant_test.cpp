@@ -201,7 +201,7 @@ TEST(PersonTrip, ParkAndRideFollowsWalkingDistancesAndTheTimetable) {
       place = traffic->parked_place("car");
       EXPECT_EQ(place.edge, "s1ol0a_s1ol0b");
       EXPECT_EQ(traffic->parked("pa_s1"), 1);  // the car holds its space while its driver rides on
-      traffic->add_person_trip("commuter", place, "cC2_cC3");
+      EXPECT_TRUE(traffic->add_person_trip("commuter", place, "cC2_cC3"));
     }
     if (at_stop_s < 0.0 && parked_s >= 0.0 && traffic->waiting_at("bs_s1_in") == 1) at_stop_s = now;
     if (bus_in_city_s < 0.0 && at_stop_s >= 0.0) {
