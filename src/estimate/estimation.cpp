@@ -79,9 +79,10 @@ Fit fit_model(const ModelSpec& model, const Likelihood& f, const Eigen::VectorXd
             h(static_cast<Eigen::Index>(free[a]), static_cast<Eigen::Index>(free[b]));
     return r;
   };
-  // The logit's singularities are structural (a parameter in no utility, collinear regressors): found
-  // at the start already, before Newton wanders along them.
-  if (f.analytic_hessian()) check_identified(model, free, -restricted(hessian(f, start)));
+  // The linear logit's singularities are structural (a parameter in no utility, collinear regressors):
+  // found at the start already, before Newton wanders along them. Not so with a scale: at zero
+  // coefficients the utilities it multiplies are 0, and so its derivatives, wherever the optimum is.
+  if (f.concave()) check_identified(model, free, -restricted(hessian(f, start)));
   fit.optimiser = maximise(f, model.parameters, start, settings);
   const Eigen::VectorXd& theta = fit.optimiser.theta;
   const Eigen::MatrixXd negative = -restricted(hessian(f, theta));
@@ -127,6 +128,8 @@ double constants_only(const Design& design) {
   Design c = design;
   const std::size_t J = design.alternatives, N = design.observations();
   c.parameters = J - 1;
+  c.scale.resize(0, 0);
+  c.boxcox.clear();
   c.x = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(N * J), static_cast<Eigen::Index>(J - 1));
   for (std::size_t n = 0; n < N; ++n)
     for (std::size_t j = 1; j < J; ++j) c.x(static_cast<Eigen::Index>(n * J + j), static_cast<Eigen::Index>(j - 1)) = 1.0;

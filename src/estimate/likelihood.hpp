@@ -25,6 +25,8 @@ class Likelihood {
   virtual ~Likelihood() = default;
   virtual Evaluation evaluate(const Eigen::VectorXd& theta, Need need) const = 0;
   virtual bool analytic_hessian() const = 0;
+  // Concave in the parameters (a singular Hessian anywhere is then structural: a parameter not identified).
+  virtual bool concave() const = 0;
   // Each observation's probability of each alternative (N x J; 0 where unavailable): the model's
   // prediction, for shares.
   virtual Eigen::MatrixXd probabilities(const Eigen::VectorXd& theta) const = 0;
@@ -34,14 +36,27 @@ class Likelihood {
 //   dLL/dtheta = sum_n w_n (x_nc - xbar_n),  xbar_n = sum_j P_nj x_nj,
 //   d2LL/dtheta2 = -sum_n w_n sum_j P_nj (x_nj - xbar_n)(x_nj - xbar_n)^T   (negative semidefinite: concave).
 // Scores are summed per individual (a panel's sandwich is clustered by individual).
+// With a scale or Box-Cox terms (Design::linear() false) x_nj is replaced by the gradient G_nj of V_nj in
+// theta, and the Hessian gains sum_n w_n sum_j (1[j chosen] - P_nj) d2V_nj/dtheta2: no longer concave.
 class LogitLikelihood : public Likelihood {
  public:
   explicit LogitLikelihood(const Design& design) : d_(design) {}
   Evaluation evaluate(const Eigen::VectorXd& theta, Need need) const override;
   bool analytic_hessian() const override { return true; }
+  bool concave() const override { return d_.linear(); }
   Eigen::MatrixXd probabilities(const Eigen::VectorXd& theta) const override;
 
  private:
+  // A nonlinear design's utilities of one observation: V_j = s U_j, U_j = x_j . theta + Box-Cox terms.
+  struct Utilities {
+    Eigen::VectorXd v, inner;                 // J: V and U
+    Eigen::MatrixXd gradient, inner_gradient; // J x K: dV/dtheta and dU/dtheta, when asked for
+    double scale = 1.0;
+    std::vector<BoxCox> boxcox;               // per Design::boxcox term
+  };
+  void utilities(std::size_t n, const Eigen::VectorXd& theta, const Eigen::VectorXd& xtheta, bool gradients,
+                 Utilities& u) const;
+
   const Design& d_;
 };
 

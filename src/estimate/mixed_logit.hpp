@@ -28,6 +28,7 @@ class MixedLikelihood : public Likelihood {
   MixedLikelihood(const ModelSpec& model, const Design& design, const Integration& integration, std::size_t threads);
   Evaluation evaluate(const Eigen::VectorXd& theta, Need need) const override;
   bool analytic_hessian() const override { return false; }
+  bool concave() const override { return false; }
   Eigen::MatrixXd probabilities(const Eigen::VectorXd& theta) const override;
 
   // How the integral is computed, in words (for the report).

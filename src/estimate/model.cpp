@@ -71,6 +71,39 @@ std::optional<std::size_t> parameter_named(Diagnostics& d, const ModelSpec& m, c
   return static_cast<std::size_t>(k);
 }
 
+// A mapping of parameters to expressions: a utility's terms (a term may be {boxcox: EXPRESSION, lambda:
+// PARAMETER}) or the scale's (plain expressions only).
+std::vector<Term> read_terms(Diagnostics& d, const YAML::Node& node, const std::string& key, const ModelSpec& m,
+                             bool allow_boxcox) {
+  std::vector<Term> terms;
+  for (const auto& term : node) {
+    const std::string tkey = key + "." + term.first.Scalar();
+    const auto k = parameter_named(d, m, term.first, tkey, term.first.Scalar());
+    Term t{k.value_or(0), "", place_of(term.second, tkey)};
+    if (allow_boxcox && term.second.IsMap()) {
+      MapReader r(d, term.second, tkey);
+      const auto x = expression(r, "boxcox", true);
+      const auto lambda = r.text("lambda", true);
+      r.finish();
+      if (!x || !lambda) continue;
+      t.expression = *x;
+      t.place = place_of(term.second["boxcox"], tkey + ".boxcox");
+      const auto l = parameter_named(d, m, term.second["lambda"], tkey + ".lambda", *lambda);
+      if (!l) continue;
+      t.lambda = static_cast<int>(*l);
+    } else if (!term.second.IsScalar() || term.second.Scalar().empty()) {
+      d.report(term.second.Mark(), tkey,
+               fmt::format("expected an expression over the data's columns{}, found {}",
+                           allow_boxcox ? " or {boxcox: EXPRESSION, lambda: PARAMETER}" : "", scenario::describe(term.second)));
+      continue;
+    } else {
+      t.expression = term.second.Scalar();
+    }
+    if (k) terms.push_back(std::move(t));
+  }
+  return terms;
+}
+
 void read_random(Diagnostics& d, const YAML::Node& node, ModelSpec& m) {
   if (!node.IsMap()) {
     d.report(node.Mark(), "random", "expected a mapping of parameters to {distribution, spread}");
@@ -134,6 +167,30 @@ const char* name(Distribution d) {
   return "?";
 }
 
+BoxCox boxcox(double x, double lambda) {
+  if (x == 0.0) return {0.0, 0.0, 0.0};
+  const double l = std::log(x), u = lambda * l;
+  if (std::abs(u) < 0.5) {
+    // The series value = l sum_{k>=1} u^(k-1) / k!, d1 = l^2 sum_{k>=2} (k-1) u^(k-2) / k!,
+    // d2 = l^3 sum_{k>=3} (k-1)(k-2) u^(k-3) / k!: the closed forms below cancel catastrophically as
+    // u = lambda l -> 0. 30 terms: 0.5^27 / 30! is far below rounding.
+    double value = 0.0, d1 = 0.0, d2 = 0.0, factorial = 1.0, u1 = 1.0, u2 = 0.0, u3 = 0.0;  // u^(k-1), ^(k-2), ^(k-3)
+    for (int k = 1; k <= 30; ++k) {
+      factorial /= k;
+      value += u1 * factorial;
+      d1 += (k - 1) * u2 * factorial;
+      d2 += (k - 1) * (k - 2) * u3 * factorial;
+      u3 = u2;
+      u2 = u1;
+      u1 *= u;
+    }
+    return {l * value, l * l * d1, l * l * l * d2};
+  }
+  const double xl = std::exp(u);
+  return {(xl - 1.0) / lambda, (l * xl * lambda - (xl - 1.0)) / (lambda * lambda),
+          (l * l * xl * lambda * lambda - 2.0 * l * xl * lambda + 2.0 * (xl - 1.0)) / (lambda * lambda * lambda)};
+}
+
 int ModelSpec::find(const std::string& name) const {
   for (std::size_t k = 0; k < parameters.size(); ++k)
     if (parameters[k].name == name) return static_cast<int>(k);
@@ -162,6 +219,13 @@ ModelSpec parse_model(const std::string& text, const std::string& file) {
   if (const YAML::Node p = r.child("parameters", true); p.IsDefined()) read_parameters(d, p, m);
   if (const YAML::Node p = r.child("random", false); p.IsDefined()) read_random(d, p, m);
   if (const YAML::Node p = r.child("integration", false); p.IsDefined()) read_integration(d, p, m);
+  if (const YAML::Node p = r.child("scale", false); p.IsDefined()) {
+    if (!p.IsMap() || p.size() == 0)
+      d.report(p.Mark(), "scale", "expected a mapping of parameters to expressions (the scale is their sum of products), found " +
+                                      scenario::describe(p));
+    else
+      m.scale = read_terms(d, p, "scale", m, false);
+  }
   const YAML::Node alternatives = r.child("alternatives", true);
   if (alternatives.IsDefined() && (!alternatives.IsSequence() || alternatives.size() < 2))
     d.report(alternatives.Mark(), "alternatives", "expected a list of at least two alternatives");
@@ -179,21 +243,19 @@ ModelSpec parse_model(const std::string& text, const std::string& file) {
       if (a.has("available")) alt.available_place = place_of(alternatives[j]["available"], key + ".available");
       const YAML::Node u = a.child("utility", true);
       if (u.IsDefined() && !u.IsMap()) a.report("utility", "expected a mapping of parameters to expressions");
-      else if (u.IsDefined())
-        for (const auto& term : u) {
-          const std::string tkey = key + ".utility." + term.first.Scalar();
-          const auto k = parameter_named(d, m, term.first, tkey, term.first.Scalar());
-          if (!term.second.IsScalar() || term.second.Scalar().empty()) {
-            d.report(term.second.Mark(), tkey, "expected an expression over the data's columns, found " + scenario::describe(term.second));
-            continue;
-          }
-          if (k) alt.utility.push_back({*k, term.second.Scalar(), place_of(term.second, tkey)});
-        }
+      else if (u.IsDefined()) alt.utility = read_terms(d, u, key + ".utility", m, true);
       a.finish();
       m.alternatives.push_back(std::move(alt));
     }
   }
   r.finish();
+  bool boxcox = false;
+  for (const auto& a : m.alternatives)
+    for (const Term& t : a.utility) boxcox = boxcox || t.lambda >= 0;
+  if (m.mixed() && (boxcox || !m.scale.empty()))
+    d.report(root["random"].Mark(), "random",
+             fmt::format("random coefficients do not combine with {} yet: the mixed logit's utilities are linear",
+                         m.scale.empty() ? "Box-Cox terms" : "a scale"));
   if (m.mixed() && m.integration.method == IntegrationMethod::quadrature && m.random.size() > 2)
     d.report(root["random"].Mark(), "random",
              fmt::format("quadrature integrates one or two random coefficients, found {}; use integration: "
@@ -258,11 +320,12 @@ int column_of(const DataTable& table, const ModelSpec& model, const std::string&
                             std::move(message)}});
 }
 
-double finite_regressor(const DataTable& table, std::size_t row, const ModelSpec& model, const Term& term, double v) {
-  if (!std::isfinite(v))
-    throw InputError({Problem{table.file, table.lines[row], 1, "",
-                              fmt::format("{} ({}:{}) is {} on this row", term.expression, model.file, term.place.line, v)}});
-  return v;
+// A regressor that is not a number (or, for Box-Cox, negative) on a row: bad data, named there.
+[[noreturn]] void bad_value(const DataTable& table, std::size_t row, const ModelSpec& model, const Term& term, double v,
+                            const char* expected) {
+  throw InputError({Problem{table.file, table.lines[row], 1, "",
+                            fmt::format("{} ({}:{}) is {} on this row{}", term.expression, model.file, term.place.line, v,
+                                        expected)}});
 }
 
 }  // namespace
@@ -288,6 +351,8 @@ Design make_design(const ModelSpec& model, const DataTable& table, const std::st
     available[j] = eval.evaluate(a.available, a.available_place);
     for (const Term& t : a.utility) regressors[j].push_back(eval.evaluate(t.expression, t.place));
   }
+  std::vector<std::vector<double>> scale;
+  for (const Term& t : model.scale) scale.push_back(eval.evaluate(t.expression, t.place));
 
   // Individuals in the order they first appear; each one's rows in the file's order.
   std::vector<std::size_t> kept;
@@ -318,10 +383,18 @@ Design make_design(const ModelSpec& model, const DataTable& table, const std::st
   d.chosen.assign(N, -1);
   d.weight = Eigen::VectorXd::Ones(static_cast<Eigen::Index>(N));
   d.rows.resize(N);
+  if (!scale.empty()) d.scale = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(N), static_cast<Eigen::Index>(K));
+  for (std::size_t j = 0; j < J; ++j)
+    for (const Term& t : model.alternatives[j].utility)
+      if (t.lambda >= 0)
+        d.boxcox.push_back({j, t.parameter, static_cast<std::size_t>(t.lambda), Eigen::VectorXd(static_cast<Eigen::Index>(N))});
+  // A regressor, scale term or Box-Cox argument that is not finite (or, Box-Cox, negative) on a row.
+
   for (std::size_t n = 0; n < N; ++n) {
     const std::size_t r = kept[n];
     d.rows[n] = static_cast<int>(r);
     if (seg >= 0) d.segment.push_back(table.columns[static_cast<std::size_t>(seg)][r]);
+    std::size_t b = 0;  // this row's Box-Cox term
     for (std::size_t j = 0; j < J; ++j) {
       const double av = available[j][r];
       if (!std::isfinite(av))
@@ -330,9 +403,17 @@ Design make_design(const ModelSpec& model, const DataTable& table, const std::st
       d.available[n * J + j] = av != 0.0;
       for (std::size_t t = 0; t < regressors[j].size(); ++t) {
         const Term& term = model.alternatives[j].utility[t];
-        const double v = finite_regressor(table, r, model, term, regressors[j][t][r]);
-        d.x(static_cast<Eigen::Index>(n * J + j), static_cast<Eigen::Index>(term.parameter)) += v;
+        const double v = regressors[j][t][r];
+        if (!std::isfinite(v)) bad_value(table, r, model, term, v, "");
+        if (term.lambda < 0) d.x(static_cast<Eigen::Index>(n * J + j), static_cast<Eigen::Index>(term.parameter)) += v;
+        else if (v < 0.0) bad_value(table, r, model, term, v, ": Box-Cox needs 0 or more");
+        else d.boxcox[b++].x(static_cast<Eigen::Index>(n)) = v;  // d.boxcox is in this order: by alternative, then term
       }
+    }
+    for (std::size_t t = 0; t < scale.size(); ++t) {
+      const double v = scale[t][r];
+      if (!std::isfinite(v)) bad_value(table, r, model, model.scale[t], v, "");
+      d.scale(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(model.scale[t].parameter)) += v;
     }
     const double id = table.columns[static_cast<std::size_t>(choice)][r];
     for (std::size_t j = 0; j < J; ++j)
@@ -380,8 +461,8 @@ Eigen::MatrixXd regressors_at(const ModelSpec& model, const DataTable& table, co
       const std::vector<double> v = eval.evaluate(term.expression, term.place);
       for (std::size_t n = 0; n < N; ++n) {
         const auto r = static_cast<std::size_t>(design.rows[n]);
-        x(static_cast<Eigen::Index>(n * J + j), static_cast<Eigen::Index>(term.parameter)) +=
-            finite_regressor(set, r, model, term, v[r]);
+        if (!std::isfinite(v[r])) bad_value(set, r, model, term, v[r], "");
+        x(static_cast<Eigen::Index>(n * J + j), static_cast<Eigen::Index>(term.parameter)) += v[r];
       }
     }
   return x;

@@ -12,14 +12,21 @@
 //   random:                             # optional: random coefficients (mixed logit)
 //     B_TIME: {distribution: normal, spread: B_TIME_S}   # B_TIME ~ N(B_TIME, B_TIME_S^2)
 //   integration: {method: quadrature, tolerance: 1e-10}  # or {method: simulation, draws: 10000, seed: 1}
+//   scale: {SCALE_G3: GROUP == 3, SCALE_OTHER: GROUP != 3}   # optional: every utility of a row times
+//                                       # sum parameter x expression (heteroscedastic logit)
 //   alternatives:
 //     - name: train
 //       id: 1                           # its value in the choice column
 //       available: TRAIN_AV * (SP != 0) # default 1
 //       utility: {ASC_TRAIN: 1, B_TIME: TRAIN_TT / 100, B_COST: TRAIN_CO * (GA == 0) / 100}
+//       # a term may be Box-Cox transformed, its exponent a parameter: B_TIME x (x^L - 1) / L
+//       # (log x at L = 0; 0 where x = 0, as Biogeme's boxcox):
+//       #   utility: {B_TIME: {boxcox: TRAIN_TT / 100, lambda: L}}
 //
 // A utility is a sum of parameter x expression; expressions are muParser's (arithmetic, comparisons,
 // &&, ||, functions such as log and exp) over the data's columns, compiled once and evaluated on every row.
+// The scale and Box-Cox terms make the utilities nonlinear in the parameters; they are for the logit
+// (not with random coefficients).
 #include <Eigen/Core>
 
 #include <cstddef>
@@ -71,6 +78,7 @@ struct Term {
   std::size_t parameter;
   std::string expression;
   Place place;
+  int lambda = -1;  // >= 0: a Box-Cox term, the parameter index of its exponent
 };
 
 struct Alternative {
@@ -92,6 +100,7 @@ struct ModelSpec {
   std::vector<Parameter> parameters;
   std::vector<RandomCoefficient> random;
   Integration integration;
+  std::vector<Term> scale;  // empty: every utility's scale is 1
   std::vector<Alternative> alternatives;
 
   // The index of parameter `name`, or -1.
@@ -102,6 +111,19 @@ struct ModelSpec {
 // Reads a model file; every problem at once (scenario::InputError: file, line, column, key, what).
 ModelSpec read_model(const std::string& path);
 ModelSpec parse_model(const std::string& text, const std::string& file);
+
+// A Box-Cox term of alternative j's utility: theta_parameter x boxcox(x_n, theta_lambda).
+struct BoxCoxTerm {
+  std::size_t alternative, parameter, lambda;
+  Eigen::VectorXd x;  // N: the transformed expression on each observation
+};
+
+// (x^lambda - 1) / lambda and its first two derivatives in lambda (log x and its limits at lambda = 0);
+// all 0 at x = 0.
+struct BoxCox {
+  double value, d1, d2;
+};
+BoxCox boxcox(double x, double lambda);
 
 // The estimation's data: the rows kept, as utilities' regressors.
 struct Design {
@@ -117,6 +139,12 @@ struct Design {
   std::vector<int> rows;                   // N: the table's row of each observation
   std::vector<double> segment;             // N: the segment column's value, when asked for
   std::size_t excluded = 0;                // rows dropped by `exclude`
+  // Nonlinear utilities: V_nj = s_n (x_nj . theta + sum of j's Box-Cox terms), s_n = scale.row(n) . theta.
+  Eigen::MatrixXd scale;                   // N x K, or empty: s_n = 1
+  std::vector<BoxCoxTerm> boxcox;
+
+  // Utilities linear in the parameters: the logit's log-likelihood is concave.
+  bool linear() const { return scale.size() == 0 && boxcox.empty(); }
 
   std::size_t observations() const { return chosen.size(); }
   std::size_t individuals() const { return individual_start.size() - 1; }

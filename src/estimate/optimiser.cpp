@@ -92,12 +92,24 @@ OptimiserResult maximise(const Likelihood& f, const std::vector<Parameter>& para
       for (Eigen::Index b = 0; b < M; ++b)
         A(a, b) = newton ? -e.hessian(m[static_cast<std::size_t>(a)], m[static_cast<std::size_t>(b)])
                          : inverse(m[static_cast<std::size_t>(a)], m[static_cast<std::size_t>(b)]);
-    if (newton) {
+    if (newton && f.concave()) {
       const Eigen::LDLT<Eigen::MatrixXd> ldlt(A);
       step_m = ldlt.solve(g);
       // Concave in theory; a singular or indefinite matrix (a parameter not identified) falls back to the
       // gradient, and the identification check afterwards names the culprit.
       if (ldlt.info() != Eigen::Success || !step_m.allFinite() || step_m.dot(g) <= 0.0) step_m = g / std::max(1.0, g.norm());
+    } else if (newton) {
+      // Not concave (a scale, a Box-Cox exponent): away from the optimum the negative Hessian may be
+      // indefinite, and its Newton step leads anywhere. Shifted by mu I until positive definite
+      // (Levenberg-Marquardt's modified Newton): the full Newton step where it is, near the optimum.
+      const double size = std::max(A.diagonal().cwiseAbs().maxCoeff(), 1e-300);
+      for (double mu = 0.0;; mu = std::max(2.0 * mu, 1e-8 * size)) {
+        const Eigen::LLT<Eigen::MatrixXd> llt(A + mu * Eigen::MatrixXd::Identity(M, M));
+        if (llt.info() == Eigen::Success) {
+          step_m = llt.solve(g);
+          break;
+        }
+      }
     } else {
       step_m = A * g;
       if (step_m.dot(g) <= 0.0) step_m = g / std::max(1.0, g.norm());

@@ -3,7 +3,9 @@
 //
 // With an analytic Hessian (the logit): Newton's method with a backtracking (Armijo) line search. The
 // logit's log-likelihood is concave, so Newton converges quadratically, in a handful of iterations, and
-// the Hessian is needed anyway for the standard errors. Without one (mixed logit): BFGS on the analytic
+// the Hessian is needed anyway for the standard errors. With a scale or Box-Cox terms it is not concave:
+// the negative Hessian is shifted by a multiple of the identity until positive definite (modified
+// Newton), which is plain Newton near the optimum and a shortened gradient step far from it. Without one (mixed logit): BFGS on the analytic
 // gradient, its first inverse Hessian from the BHHH matrix (the outer product of the individuals' scores,
 // which needs no extra evaluation). Bounds are kept by projection: a parameter at a bound whose gradient
 // points outwards is held there for the step, and every trial point is projected onto the box. This was

@@ -82,8 +82,11 @@ std::string markdown_report(const Results& r, const ReportSources& sources) {
   row("convergence", fmt::format("{}{}", o.converged ? "" : "NOT CONVERGED: ", o.message));
   row("estimation time", fmt::format("{:.2f} s", r.fit.seconds));
   md += "\n## Estimates\n\n" + parameter_table(r.fit);
-  md += "\nRobust standard errors are the sandwich H^-1 B H^-1 (B: the outer products of the individuals' scores), as "
-        "Biogeme's; p-values are two-sided.\n";
+  md += fmt::format("\nRobust standard errors are the sandwich H^-1 B H^-1 (B: the outer products of the individuals' "
+                    "scores), as Biogeme's{}; p-values are two-sided.\n",
+                    r.weighted ? " without weights (with them Biogeme's B has one factor of the weight, not two, and "
+                                 "its errors change with the weights' scale)"
+                               : "");
   md += "\n## Correlation of the estimates (robust)\n\n|  |";
   for (const auto& n : r.fit.estimated) md += " " + n + " |";
   md += "\n|---|";
