@@ -51,6 +51,7 @@ foreach(source IN ITEMS
         unit/comparison_validation_test.cpp
         unit/estimate_test.cpp
         unit/estimate_transfer_test.cpp
+        unit/estimate_variants_test.cpp
         unit/sumo_failure_test.cpp)
   ergopark_add_gtest(${source} unit)
 endforeach()
