@@ -656,6 +656,8 @@ ergopark_estimate_bad(unknown_parameter good.dat unknown_parameter.yaml
                       "^error: .*unknown_parameter.yaml:8:[0-9]+: alternatives\\[1\\]\\.utility\\.BETA: 'BETA' is not a parameter")
 ergopark_estimate_bad(not_identified good.dat not_identified.yaml
                       "^error: .*not_identified.yaml:6:3: parameters\\.UNUSED: UNUSED is not identified")
+ergopark_estimate_bad(unknown_lambda good.dat unknown_lambda.yaml
+                      "^error: .*unknown_lambda.yaml:8:[0-9]+: alternatives\\[1\\]\\.utility\\.B\\.lambda: 'LAMBDA' is not a parameter")
 
 # Into a scenario (--scenario --map --cost): options that cannot work are refused before anything is
 # estimated; the worked example (Swissmetro into the paper's scenario) writes a scenario `check` passes,
