@@ -6,27 +6,19 @@
 #include "estimate/likelihood.hpp"
 #include "estimate/mixed_logit.hpp"
 #include "estimate/model.hpp"
+#include "unit/estimate_testing.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <filesystem>
 
 namespace ergopark::estimate {
 namespace {
 
-const std::string kSwissmetro = ERGOPARK_SOURCE_DIR "/../shared/data/swissmetro.dat";
+using test_support::find;
+using test_support::kSwissmetro;
+
 const std::string kMixtureModel = ERGOPARK_SOURCE_DIR "/scenarios/estimation/swissmetro-normal-mixture.yaml";
-
-#define REQUIRE_SWISSMETRO()                                                                             \
-  if (!std::filesystem::exists(kSwissmetro))                                                            \
-  GTEST_SKIP() << kSwissmetro << " is absent (tools/get_swissmetro.sh fetches Biogeme's copy)"
-
-const ParameterEstimate& find(const Fit& fit, const std::string& name) {
-  for (const auto& p : fit.parameters)
-    if (p.name == name) return p;
-  throw std::runtime_error("no parameter " + name);
-}
 
 // The mixed logit's adaptive quadrature against a brute-force reference: the trapezoid rule on
 // z in [-12, 12] with 6001 points, exponentially accurate for this smooth, Gaussian-weighted integrand.

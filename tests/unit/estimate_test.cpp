@@ -5,41 +5,23 @@
 #include "estimate/likelihood.hpp"
 #include "estimate/model.hpp"
 #include "random/random.hpp"
-#include "scenario/input_error.hpp"
+#include "unit/estimate_testing.hpp"
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <filesystem>
 #include <fstream>
 #include <sstream>
 
 namespace ergopark::estimate {
 namespace {
 
-const std::string kSwissmetro = ERGOPARK_SOURCE_DIR "/../shared/data/swissmetro.dat";
+using test_support::find;
+using test_support::kSwissmetro;
+using test_support::problem_of;
+
 const std::string kLogitModel = ERGOPARK_SOURCE_DIR "/scenarios/estimation/swissmetro-logit.yaml";
-
-#define REQUIRE_SWISSMETRO()                                                                             \
-  if (!std::filesystem::exists(kSwissmetro))                                                            \
-  GTEST_SKIP() << kSwissmetro << " is absent (tools/get_swissmetro.sh fetches Biogeme's copy)"
-
-// The first problem's "file:line:col: key: message".
-std::string problem_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const scenario::InputError& e) {
-    return e.problems().front().to_string();
-  }
-  return "no error";
-}
-
-const ParameterEstimate& find(const Fit& fit, const std::string& name) {
-  for (const auto& p : fit.parameters)
-    if (p.name == name) return p;
-  throw std::runtime_error("no parameter " + name);
-}
 
 TEST(DataTable, ReadsTabsSpacesAndCsv) {
   const DataTable tabs = parse_table("A\tB  C\n1\t2 3\n4\t5\t6\n", "t.dat");

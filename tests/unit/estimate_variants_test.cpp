@@ -18,34 +18,22 @@
 #include "estimate/likelihood.hpp"
 #include "estimate/model.hpp"
 #include "random/random.hpp"
-#include "scenario/input_error.hpp"
+#include "unit/estimate_testing.hpp"
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <filesystem>
-#include <functional>
 #include <map>
 
 namespace ergopark::estimate {
 namespace {
 
-const std::string kSwissmetro = ERGOPARK_SOURCE_DIR "/../shared/data/swissmetro.dat";
+using test_support::find;
+using test_support::kSwissmetro;
+using test_support::problem_of;
+
 const std::string kScenarios = ERGOPARK_SOURCE_DIR "/scenarios/estimation/";
-
-#define REQUIRE_SWISSMETRO()                                                                             \
-  if (!std::filesystem::exists(kSwissmetro))                                                            \
-  GTEST_SKIP() << kSwissmetro << " is absent (tools/get_swissmetro.sh fetches Biogeme's copy)"
-
-std::string problem_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const scenario::InputError& e) {
-    return e.problems().front().to_string();
-  }
-  return "no error";
-}
 
 struct Expected {
   const char* name;
@@ -55,9 +43,7 @@ struct Expected {
 void expect_estimates(const Results& r, const std::vector<Expected>& expected) {
   EXPECT_TRUE(r.fit.optimiser.converged) << r.fit.optimiser.message;
   for (const Expected& e : expected) {
-    const auto it = std::find_if(r.fit.parameters.begin(), r.fit.parameters.end(),
-                                 [&](const ParameterEstimate& p) { return p.name == e.name; });
-    ASSERT_NE(it, r.fit.parameters.end()) << e.name;
+    const ParameterEstimate* it = &find(r.fit, e.name);
     EXPECT_NEAR(it->value, e.value, e.value_tolerance) << e.name;
     if (!std::isnan(e.std_err)) {
       EXPECT_NEAR(it->std_err, e.std_err, 0.01 * e.std_err) << e.name;
