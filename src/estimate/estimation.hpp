@@ -7,7 +7,9 @@
 // individual's term w_i log P_i; with a panel, clustered by individual). With weights (WESML) the
 // weights are rescaled to sum to the number of observations kept (model.hpp) and only the robust
 // errors are valid: B holds the weighted scores w_i g_i, so w_i^2 g_i g_i^T (Manski and Lerman's WESML
-// covariance; Biogeme's has w_i g_i g_i^T, which is not invariant to the weights' scale). p-values are two-sided under the normal. Fixed parameters have no errors.
+// covariance). Biogeme and Larch have w_i g_i g_i^T, the formula of frequency weights (a row counted w_i
+// times), which changes with the weights' scale; a WESML weight corrects a share and adds no data.
+// p-values are two-sided under the normal. Fixed parameters have no errors.
 //
 // Summary statistics: LL at zero (every parameter 0: equal shares among each observation's available
 // alternatives), LL with constants only (an alternative-specific constant for every alternative but the

@@ -249,9 +249,9 @@ ModelSpec parse_model(const std::string& text, const std::string& file) {
     }
   }
   r.finish();
-  bool boxcox = false;
+  bool boxcox = false;  // with an exponent estimated (a fixed one makes a term linear)
   for (const auto& a : m.alternatives)
-    for (const Term& t : a.utility) boxcox = boxcox || t.lambda >= 0;
+    for (const Term& t : a.utility) boxcox = boxcox || (t.lambda >= 0 && !m.parameters[static_cast<std::size_t>(t.lambda)].fixed);
   if (m.mixed() && (boxcox || !m.scale.empty()))
     d.report(root["random"].Mark(), "random",
              fmt::format("random coefficients do not combine with {} yet: the mixed logit's utilities are linear",
@@ -384,9 +384,13 @@ Design make_design(const ModelSpec& model, const DataTable& table, const std::st
   d.weight = Eigen::VectorXd::Ones(static_cast<Eigen::Index>(N));
   d.rows.resize(N);
   if (!scale.empty()) d.scale = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(N), static_cast<Eigen::Index>(K));
+  // A Box-Cox term whose exponent is fixed is a regressor like any other (the log of a cost: lambda 0).
+  const auto estimated_exponent = [&](const Term& t) {
+    return t.lambda >= 0 && !model.parameters[static_cast<std::size_t>(t.lambda)].fixed;
+  };
   for (std::size_t j = 0; j < J; ++j)
     for (const Term& t : model.alternatives[j].utility)
-      if (t.lambda >= 0)
+      if (estimated_exponent(t))
         d.boxcox.push_back({j, t.parameter, static_cast<std::size_t>(t.lambda), Eigen::VectorXd(static_cast<Eigen::Index>(N))});
   // A regressor, scale term or Box-Cox argument that is not finite (or, Box-Cox, negative) on a row.
 
@@ -405,8 +409,10 @@ Design make_design(const ModelSpec& model, const DataTable& table, const std::st
         const Term& term = model.alternatives[j].utility[t];
         const double v = regressors[j][t][r];
         if (!std::isfinite(v)) bad_value(table, r, model, term, v, "");
-        if (term.lambda < 0) d.x(static_cast<Eigen::Index>(n * J + j), static_cast<Eigen::Index>(term.parameter)) += v;
-        else if (v < 0.0) bad_value(table, r, model, term, v, ": Box-Cox needs 0 or more");
+        if (term.lambda >= 0 && v < 0.0) bad_value(table, r, model, term, v, ": Box-Cox needs 0 or more");
+        double& x = d.x(static_cast<Eigen::Index>(n * J + j), static_cast<Eigen::Index>(term.parameter));
+        if (term.lambda < 0) x += v;
+        else if (!estimated_exponent(term)) x += boxcox(v, model.parameters[static_cast<std::size_t>(term.lambda)].start).value;
         else d.boxcox[b++].x(static_cast<Eigen::Index>(n)) = v;  // d.boxcox is in this order: by alternative, then term
       }
     }

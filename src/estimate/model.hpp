@@ -25,8 +25,9 @@
 //
 // A utility is a sum of parameter x expression; expressions are muParser's (arithmetic, comparisons,
 // &&, ||, functions such as log and exp) over the data's columns, compiled once and evaluated on every row.
-// The scale and Box-Cox terms make the utilities nonlinear in the parameters; they are for the logit
-// (not with random coefficients).
+// The scale and Box-Cox terms with an estimated exponent make the utilities nonlinear in the parameters;
+// they are for the logit (not with random coefficients). A fixed exponent (lambda 0: the log of a cost)
+// keeps them linear.
 #include <Eigen/Core>
 
 #include <cstddef>
@@ -112,7 +113,8 @@ struct ModelSpec {
 ModelSpec read_model(const std::string& path);
 ModelSpec parse_model(const std::string& text, const std::string& file);
 
-// A Box-Cox term of alternative j's utility: theta_parameter x boxcox(x_n, theta_lambda).
+// A Box-Cox term of alternative j's utility whose exponent is estimated: theta_parameter x
+// boxcox(x_n, theta_lambda).
 struct BoxCoxTerm {
   std::size_t alternative, parameter, lambda;
   Eigen::VectorXd x;  // N: the transformed expression on each observation

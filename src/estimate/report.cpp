@@ -84,8 +84,8 @@ std::string markdown_report(const Results& r, const ReportSources& sources) {
   md += "\n## Estimates\n\n" + parameter_table(r.fit);
   md += fmt::format("\nRobust standard errors are the sandwich H^-1 B H^-1 (B: the outer products of the individuals' "
                     "scores), as Biogeme's{}; p-values are two-sided.\n",
-                    r.weighted ? " without weights (with them Biogeme's B has one factor of the weight, not two, and "
-                                 "its errors change with the weights' scale)"
+                    r.weighted ? " without weights (with them Biogeme's B is sum w g g^T, frequency weights' formula; "
+                                 "this is WESML's, sum w^2 g g^T)"
                                : "");
   md += "\n## Correlation of the estimates (robust)\n\n|  |";
   for (const auto& n : r.fit.estimated) md += " " + n + " |";

@@ -58,8 +58,9 @@ Results estimate_swissmetro(const ModelSpec& m) { return estimate(m, make_design
 
 // With weights Biogeme's robust errors are not the WESML sandwich ergopark reports, H^-1 (sum_n w_n^2
 // g_n g_n^T) H^-1 (g_n the gradient of log P_n; Manski and Lerman's, the outer products of the scores of
-// the weighted log-likelihood), but H^-1 (sum_n w_n g_n g_n^T) H^-1, which, unlike the sandwich, changes
-// with the weights' scale (all weights times 4 would halve every error). 1 to 4 % apart on Swissmetro.
+// the weighted log-likelihood), but H^-1 (sum_n w_n g_n g_n^T) H^-1, frequency weights' formula (a row
+// counted w_n times; Larch's too), which changes with the weights' scale (all weights times 4 would
+// halve every error). 1 to 4 % apart on Swissmetro.
 // Biogeme's are computed here from ergopark's Hessian and scores, and compared with its report; ergopark's
 // own reported errors differ by design.
 std::map<std::string, double> biogeme_weighted_robust(const ModelSpec& m, const Design& d, const Results& r) {
@@ -164,6 +165,24 @@ TEST(SwissmetroBoxCox, MatchesBiogemeB08) {
                        {"LAMBDA", 0.5100585119, 0.001, 0.0518891, 0.0773048},
                        {"B_COST", -1.0785345257, 0.001, 0.0520082, 0.0680082},
                        {"ASC_CAR", -0.0046233516, 0.001, 0.0470809, 0.0480083}});
+}
+
+// The log of cost (a Box-Cox term with its exponent fixed at 0, so linear: concave) against Larch's
+// example 104 (Biogeme publishes no log-cost Swissmetro model): github.com/jpn--/larch,
+// doc/example/104_mnl_tranform.rst (classical errors to 4 printed digits) and its test suite's
+// test_swissmetro04transforms (LL and estimates in full precision; B_TIME there per minute, here per 100).
+// No robust errors published.
+TEST(SwissmetroLogCost, MatchesLarch104) {
+  REQUIRE_SWISSMETRO();
+  const ModelSpec m = read_model(kScenarios + "swissmetro-log-cost.yaml");
+  const Design d = make_design(m, read_table(kSwissmetro));
+  EXPECT_TRUE(d.linear());
+  const Results r = estimate(m, d, {});
+  EXPECT_NEAR(r.final_log_likelihood, -5423.299182871572, 0.001);
+  expect_estimates(r, {{"ASC_TRAIN", -0.8513254051831449, 0.001, 0.05597, NAN},
+                       {"ASC_CAR", -0.2744308889363716, 0.001, 0.04571, NAN},
+                       {"B_TIME", -1.0716067643111737, 0.001, 0.05471, NAN},
+                       {"B_LOGCOST", -1.036332141437882, 0.001, 0.05946, NAN}});
 }
 
 // The transform against its definition: the closed form away from lambda = 0, log x at 0, the series
