@@ -286,6 +286,12 @@ TEST(NonlinearModel, BadInputNamesFileLineAndColumn) {
             }),
             "m.yaml:6:9: random: random coefficients do not combine with Box-Cox terms yet: the mixed logit's "
             "utilities are linear");
+  // A fixed exponent makes the term an ordinary regressor: random coefficients are fine.
+  const ModelSpec fixed = parse_model(with("L: 1}", "L: {start: 0, fixed: true}, S: 1}", "random: {B: {distribution: normal, spread: S}}\n"), "m.yaml");
+  const Design linear = make_design(fixed, parse_table("C X1 X2\n1 1 2\n2 0 0\n", "d.dat"));
+  EXPECT_TRUE(linear.linear());
+  EXPECT_DOUBLE_EQ(linear.x(1, 1), std::log(2.0));  // observation 0, alternative b, parameter B
+  EXPECT_DOUBLE_EQ(linear.x(3, 1), 0.0);            // Box-Cox of 0
   const ModelSpec m = parse_model(kTiny, "m.yaml");
   EXPECT_EQ(problem_of([&] { make_design(m, parse_table("C X1 X2\n1 1 2\n2 0 -1\n", "d.dat")); }),
             "d.dat:3:1: X2 (m.yaml:5) is -1 on this row: Box-Cox needs 0 or more");
