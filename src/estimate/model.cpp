@@ -320,6 +320,12 @@ int column_of(const DataTable& table, const ModelSpec& model, const std::string&
                             std::move(message)}});
 }
 
+// A Box-Cox term whose exponent is fixed is a regressor like any other (the log of a cost: lambda 0);
+// one whose exponent is estimated makes the utility nonlinear in it.
+bool estimated_boxcox(const ModelSpec& model, const Term& t) {
+  return t.lambda >= 0 && !model.parameters[static_cast<std::size_t>(t.lambda)].fixed;
+}
+
 // A regressor that is not a number (or, for Box-Cox, negative) on a row: bad data, named there.
 [[noreturn]] void bad_value(const DataTable& table, std::size_t row, const ModelSpec& model, const Term& term, double v,
                             const char* expected) {
@@ -384,10 +390,7 @@ Design make_design(const ModelSpec& model, const DataTable& table, const std::st
   d.weight = Eigen::VectorXd::Ones(static_cast<Eigen::Index>(N));
   d.rows.resize(N);
   if (!scale.empty()) d.scale = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(N), static_cast<Eigen::Index>(K));
-  // A Box-Cox term whose exponent is fixed is a regressor like any other (the log of a cost: lambda 0).
-  const auto estimated_exponent = [&](const Term& t) {
-    return t.lambda >= 0 && !model.parameters[static_cast<std::size_t>(t.lambda)].fixed;
-  };
+  const auto estimated_exponent = [&](const Term& t) { return estimated_boxcox(model, t); };
   for (std::size_t j = 0; j < J; ++j)
     for (const Term& t : model.alternatives[j].utility)
       if (estimated_exponent(t))
@@ -468,10 +471,20 @@ Eigen::MatrixXd regressors_at(const ModelSpec& model, const DataTable& table, co
       for (std::size_t n = 0; n < N; ++n) {
         const auto r = static_cast<std::size_t>(design.rows[n]);
         if (!std::isfinite(v[r])) bad_value(set, r, model, term, v[r], "");
-        x(static_cast<Eigen::Index>(n * J + j), static_cast<Eigen::Index>(term.parameter)) += v[r];
+        if (term.lambda >= 0 && v[r] < 0.0) bad_value(set, r, model, term, v[r], ": Box-Cox needs 0 or more");
+        // A fixed exponent only (a model with an estimated one is no sum of parameter x regressor).
+        x(static_cast<Eigen::Index>(n * J + j), static_cast<Eigen::Index>(term.parameter)) +=
+            term.lambda < 0 ? v[r] : boxcox(v[r], model.parameters[static_cast<std::size_t>(term.lambda)].start).value;
       }
     }
   return x;
+}
+
+bool ModelSpec::linear_in_parameters() const {
+  for (const auto& a : alternatives)
+    for (const Term& t : a.utility)
+      if (estimated_boxcox(*this, t)) return false;
+  return scale.empty();
 }
 
 }  // namespace ergopark::estimate

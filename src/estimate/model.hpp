@@ -107,6 +107,8 @@ struct ModelSpec {
   // The index of parameter `name`, or -1.
   int find(const std::string& name) const;
   bool mixed() const { return !random.empty(); }
+  // Every utility a sum of parameter x regressor: no scale, no Box-Cox term with an estimated exponent.
+  bool linear_in_parameters() const;
 };
 
 // Reads a model file; every problem at once (scenario::InputError: file, line, column, key, what).

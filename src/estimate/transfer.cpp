@@ -112,6 +112,9 @@ std::string class_lines(const YAML::Node& original, const estimate::TransferredC
 
 void check_transfer(const ModelSpec& model, const DataTable& table, const TransferSpec& spec,
                     const std::vector<std::string>& locations) {
+  if (!model.linear_in_parameters())
+    bad_option("--scenario", fmt::format("{} has a scale or an estimated Box-Cox exponent: its utilities are no sums of "
+                                         "parameter x attribute, which a scenario's classes are", model.file));
   mapped_alternatives(model, spec, locations);
   CostExpression{model, spec.cost};
   for (const auto& [column, value] : spec.at)

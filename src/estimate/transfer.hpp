@@ -48,7 +48,8 @@ struct TransferredClass {
 };
 
 // `locations`: the scenario's suburbs then its City. What can be checked before estimating: throws
-// scenario::InputError naming the option for an unknown alternative or location, a location mapped
+// scenario::InputError naming the option for a model that is not linear in its parameters (a scale, an
+// estimated Box-Cox exponent: --scenario), an unknown alternative or location, a location mapped
 // twice or not at all (--map), a cost expression that does not compile over the parameters (--cost), a
 // column the table lacks (--at).
 void check_transfer(const ModelSpec& model, const DataTable& table, const TransferSpec& spec,
