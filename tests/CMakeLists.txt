@@ -50,6 +50,7 @@ foreach(source IN ITEMS
         unit/gate_test.cpp
         unit/comparison_validation_test.cpp
         unit/estimate_test.cpp
+        unit/estimate_mixed_logit_test.cpp
         unit/estimate_transfer_test.cpp
         unit/estimate_variants_test.cpp
         unit/sumo_failure_test.cpp)

@@ -25,21 +25,6 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 
 double two_sided_p(double t) { return std::erfc(std::abs(t) / std::sqrt(2.0)); }
 
-// The Hessian at theta: analytic, or central differences of the analytic gradient.
-Eigen::MatrixXd hessian(const Likelihood& f, const Eigen::VectorXd& theta) {
-  if (f.analytic_hessian()) return f.evaluate(theta, Need::hessian).hessian;
-  const auto K = theta.size();
-  Eigen::MatrixXd h(K, K);
-  for (Eigen::Index k = 0; k < K; ++k) {
-    const double step = 1e-5 * std::max(1.0, std::abs(theta(k)));
-    Eigen::VectorXd up = theta, down = theta;
-    up(k) += step;
-    down(k) -= step;
-    h.col(k) = (f.evaluate(up, Need::value_and_gradient).gradient - f.evaluate(down, Need::value_and_gradient).gradient) / (2 * step);
-  }
-  return 0.5 * (h + h.transpose());
-}
-
 // Throws InputError naming the parameters along which the negative Hessian of the free parameters is
 // singular (relative to its largest eigenvalue).
 void check_identified(const ModelSpec& model, const std::vector<std::size_t>& free, const Eigen::MatrixXd& negative_hessian) {
@@ -82,12 +67,12 @@ Fit fit_model(const ModelSpec& model, const Likelihood& f, const Eigen::VectorXd
   // The linear logit's singularities are structural (a parameter in no utility, collinear regressors):
   // found at the start already, before Newton wanders along them. Not so with a scale: at zero
   // coefficients the utilities it multiplies are 0, and so its derivatives, wherever the optimum is.
-  if (f.concave()) check_identified(model, free, -restricted(hessian(f, start)));
+  if (f.concave()) check_identified(model, free, -restricted(f.evaluate(start, Need::hessian).hessian));
   fit.optimiser = maximise(f, model.parameters, start, settings);
   const Eigen::VectorXd& theta = fit.optimiser.theta;
-  const Eigen::MatrixXd negative = -restricted(hessian(f, theta));
+  const Eigen::MatrixXd negative = -restricted(fit.optimiser.hessian);
   check_identified(model, free, negative);
-  const Eigen::MatrixXd scores = f.evaluate(theta, Need::scores).scores;
+  const Eigen::MatrixXd& scores = fit.optimiser.scores;
   Eigen::MatrixXd s(scores.rows(), static_cast<Eigen::Index>(free.size()));
   for (std::size_t a = 0; a < free.size(); ++a) s.col(static_cast<Eigen::Index>(a)) = scores.col(static_cast<Eigen::Index>(free[a]));
   fit.covariance = negative.inverse();

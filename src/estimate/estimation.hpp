@@ -1,8 +1,8 @@
 #pragma once
 // Maximum likelihood estimation of a model on its design, and the statistics a reviewer asks for.
 //
-// Standard errors: classical from the inverse of the negative Hessian H at the estimate (analytic for
-// the logit, central differences of the analytic gradient for the mixed logit); robust (sandwich, as
+// Standard errors: classical from the inverse of the negative Hessian H at the estimate (analytic, the
+// optimiser's last); robust (sandwich, as
 // Biogeme) from H^-1 B H^-1, B = sum_i s_i s_i^T over the individuals' scores s_i (the gradient of each
 // individual's term w_i log P_i; with a panel, clustered by individual). With weights (WESML) the
 // weights are rescaled to sum to the number of observations kept (model.hpp) and only the robust

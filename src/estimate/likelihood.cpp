@@ -56,7 +56,7 @@ Evaluation LogitLikelihood::evaluate(const Eigen::VectorXd& theta, Need need) co
   e.gradient = Eigen::VectorXd::Zero(K);
   if (need == Need::hessian) e.hessian = Eigen::MatrixXd::Zero(K, K);
   Eigen::MatrixXd observation_scores;
-  if (need == Need::scores) observation_scores.resize(static_cast<Eigen::Index>(N), K);
+  if (need == Need::hessian) observation_scores.resize(static_cast<Eigen::Index>(N), K);
   Eigen::VectorXd p(static_cast<Eigen::Index>(J)), v(static_cast<Eigen::Index>(J)), xbar(K), dx(K), q(K);
   Utilities u;
   for (std::size_t n = 0; n < N; ++n) {
@@ -76,7 +76,7 @@ Evaluation LogitLikelihood::evaluate(const Eigen::VectorXd& theta, Need need) co
       xbar.noalias() = G.transpose() * p;
       dx = G.row(c).transpose() - xbar;
       e.gradient += w * dx;
-      if (need == Need::scores) observation_scores.row(static_cast<Eigen::Index>(n)) = w * dx.transpose();
+      if (need == Need::hessian) observation_scores.row(static_cast<Eigen::Index>(n)) = w * dx.transpose();
       if (need == Need::hessian)
         for (std::size_t j = 0; j < J; ++j) {
           const auto jj = static_cast<Eigen::Index>(j);
@@ -109,7 +109,7 @@ Evaluation LogitLikelihood::evaluate(const Eigen::VectorXd& theta, Need need) co
       e.hessian(l, l) += coefficient * theta(b) * u.boxcox[t].d2;
     }
   }
-  if (need == Need::scores) {
+  if (need == Need::hessian) {
     e.scores = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(d_.individuals()), K);
     for (std::size_t i = 0; i < d_.individuals(); ++i)
       for (std::size_t n = d_.individual_start[i]; n < d_.individual_start[i + 1]; ++n)

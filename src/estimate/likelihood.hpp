@@ -1,10 +1,10 @@
 #pragma once
 // Log-likelihoods of a Design as functions of the full parameter vector theta (every parameter of the
-// model, fixed ones included), with analytic gradients:
+// model, fixed ones included), with analytic gradients and Hessians:
 //   LL(theta) = sum_i w_i log P_i(theta),
 // P_i the probability of individual i's choices (without a panel, each observation is an individual).
-// The multinomial logit also gives its analytic Hessian; each individual's score (the gradient of its
-// term w_i log P_i) gives the BHHH matrix of the robust (sandwich) standard errors.
+// Each individual's score (the gradient of its term w_i log P_i) gives the BHHH matrix of the robust
+// (sandwich) standard errors.
 #include "estimate/model.hpp"
 
 #include <Eigen/Core>
@@ -14,17 +14,17 @@ namespace ergopark::estimate {
 struct Evaluation {
   double value = 0.0;
   Eigen::VectorXd gradient;  // K
-  Eigen::MatrixXd hessian;   // K x K, when asked for and analytic
-  Eigen::MatrixXd scores;    // I x K, when asked for
+  Eigen::MatrixXd hessian;   // K x K, when asked for
+  Eigen::MatrixXd scores;    // I x K, with the Hessian
 };
 
-enum class Need { value_and_gradient, hessian, scores };
+// hessian: the Hessian and the individuals' scores too.
+enum class Need { value_and_gradient, hessian };
 
 class Likelihood {
  public:
   virtual ~Likelihood() = default;
   virtual Evaluation evaluate(const Eigen::VectorXd& theta, Need need) const = 0;
-  virtual bool analytic_hessian() const = 0;
   // Concave in the parameters (a singular Hessian anywhere is then structural: a parameter not identified).
   virtual bool concave() const = 0;
   // Each observation's probability of each alternative (N x J; 0 where unavailable): the model's
@@ -42,7 +42,6 @@ class LogitLikelihood : public Likelihood {
  public:
   explicit LogitLikelihood(const Design& design) : d_(design) {}
   Evaluation evaluate(const Eigen::VectorXd& theta, Need need) const override;
-  bool analytic_hessian() const override { return true; }
   bool concave() const override { return d_.linear(); }
   Eigen::MatrixXd probabilities(const Eigen::VectorXd& theta) const override;
 

@@ -2,7 +2,6 @@
 
 #include "random/random.hpp"
 
-#include <boost/math/distributions/normal.hpp>
 #include <boost/math/quadrature/gauss.hpp>
 #include <boost/math/quadrature/gauss_kronrod.hpp>
 #include <fmt/format.h>
@@ -58,12 +57,55 @@ struct Box {
 
 }  // namespace
 
-double normal_quantile(double u) { return boost::math::quantile(boost::math::normal_distribution<double>(), u); }
+// Wichura's AS 241 (PPND16, Applied Statistics 37, 1988): rational approximations in q = u - 1/2 near
+// the centre and in sqrt(-log(min(u, 1 - u))) in the tails, relative error about 1e-16; Boost.Math's
+// quantile agrees to a few ulps (tests) at a tenth of the cost, which matters for 10^8 draws.
+double normal_quantile(double u) {
+  const double q = u - 0.5;
+  if (std::abs(q) <= 0.425) {
+    const double r = 0.180625 - q * q;
+    return q *
+           (((((((2509.0809287301226727 * r + 33430.575583588128105) * r + 67265.770927008700853) * r +
+                45921.953931549871457) * r + 13731.693765509461125) * r + 1971.5909503065514427) * r +
+             133.14166789178437745) * r + 3.387132872796366608) /
+           (((((((5226.495278852854561 * r + 28729.085735721942674) * r + 39307.89580009271061) * r +
+                21213.794301586595867) * r + 5394.1960214247511077) * r + 687.1870074920579083) * r +
+             42.313330701600911252) * r + 1.0);
+  }
+  double r = std::sqrt(-std::log(q < 0.0 ? u : 1.0 - u)), value;
+  if (r <= 5.0) {
+    r -= 1.6;
+    value = (((((((7.7454501427834140764e-4 * r + 0.0227238449892691845833) * r + 0.24178072517745061177) * r +
+                 1.27045825245236838258) * r + 3.64784832476320460504) * r + 5.7694972214606914055) * r +
+              4.6303378461565452959) * r + 1.42343711074968357734) /
+            (((((((1.05075007164441684324e-9 * r + 5.475938084995344946e-4) * r + 0.0151986665636164571966) * r +
+                 0.14810397642748007459) * r + 0.68976733498510000455) * r + 1.6763848301838038494) * r +
+              2.05319162663775882187) * r + 1.0);
+  } else {
+    r -= 5.0;
+    value = (((((((2.01033439929228813265e-7 * r + 2.71155556874348757815e-5) * r + 0.0012426609473880784386) * r +
+                 0.026532189526576123093) * r + 0.29656057182850489123) * r + 1.7848265399172913358) * r +
+              5.4637849111641143699) * r + 6.6579046435011037772) /
+            (((((((2.04426310338993978564e-15 * r + 1.4215117583164458887e-7) * r + 1.8463183175100546818e-5) * r +
+                 7.868691311456132591e-4) * r + 0.0148753612908506148525) * r + 0.13692988092273580531) * r +
+              0.59983220655588793769) * r + 1.0);
+  }
+  return q < 0.0 ? -value : value;
+}
 
 double van_der_corput(std::uint64_t n, unsigned base) {
   double value = 0.0, scale = 1.0 / base;
   for (; n > 0; n /= base, scale /= base) value += static_cast<double>(n % base) * scale;
   return value;
+}
+
+Eigen::ArrayXd mlhs(std::size_t R, std::uint64_t seed, std::size_t individual, std::size_t dimension) {
+  random::Rng rng = random::make_rng(seed, individual, dimension);
+  const double xi = random::uniform01(rng);
+  Eigen::ArrayXd u(static_cast<Eigen::Index>(R));
+  for (std::size_t k = 0; k < R; ++k) u(static_cast<Eigen::Index>(k)) = (static_cast<double>(k) + xi) / static_cast<double>(R);
+  std::shuffle(u.begin(), u.end(), rng);
+  return u;
 }
 
 MixedLikelihood::MixedLikelihood(const ModelSpec& model, const Design& design, const Integration& integration,
@@ -72,31 +114,39 @@ MixedLikelihood::MixedLikelihood(const ModelSpec& model, const Design& design, c
       random_(model.random) {
   if (random_.empty()) throw std::invalid_argument("a mixed logit needs a random coefficient");
   if (random_.size() > std::size(kPrimes)) throw std::invalid_argument("at most 16 random coefficients");
-  for (Eigen::Index k = 0; k < d_.x.cols(); ++k) in_utility_.push_back(!d_.x.col(k).isZero(0.0));
   if (integration_.method != IntegrationMethod::simulation) return;
   const std::size_t dims = random_.size(), R = integration_.draws, I = d_.individuals();
-  draws_.resize(static_cast<Eigen::Index>(I * dims), static_cast<Eigen::Index>(R));
+  draws_.resize(static_cast<Eigen::Index>(R), static_cast<Eigen::Index>(I * dims));
   std::vector<double> shift(dims);
   for (std::size_t r = 0; r < dims; ++r)
     shift[r] = static_cast<double>(random::mix64(integration_.seed ^ random::mix64(r + 1)) >> 11) * 0x1.0p-53;
   for_blocks(
       [&](std::size_t first, std::size_t last, std::size_t) {
         for (std::size_t i = first; i < last; ++i)
-          for (std::size_t r = 0; r < dims; ++r)
-            for (std::size_t k = 0; k < R; ++k) {
-              double u = van_der_corput(i * R + k + 1, kPrimes[r]) + shift[r];
-              if (u >= 1.0) u -= 1.0;
-              u = std::clamp(u, 0x1.0p-53, 1.0 - 0x1.0p-53);
-              draws_(static_cast<Eigen::Index>(i * dims + r), static_cast<Eigen::Index>(k)) =
-                  random_[r].distribution == Distribution::uniform ? 2.0 * u - 1.0 : normal_quantile(u);
+          for (std::size_t r = 0; r < dims; ++r) {
+            auto column = draws_.col(static_cast<Eigen::Index>(i * dims + r));
+            if (integration_.sequence == Sequence::mlhs) {
+              column = mlhs(R, integration_.seed, i, r);
+            } else {
+              for (std::size_t k = 0; k < R; ++k) {
+                const double u = van_der_corput(i * R + k + 1, kPrimes[r]) + shift[r];
+                column(static_cast<Eigen::Index>(k)) = u >= 1.0 ? u - 1.0 : u;
+              }
             }
+            column = column.cwiseMax(0x1.0p-53).cwiseMin(1.0 - 0x1.0p-53);
+            if (random_[r].distribution == Distribution::uniform)
+              column = 2.0 * column - 1.0;
+            else
+              column = column.unaryExpr(&normal_quantile);
+          }
       },
       (I + kBlock - 1) / kBlock);
 }
 
 std::string MixedLikelihood::describe() const {
   if (integration_.method == IntegrationMethod::simulation)
-    return fmt::format("simulation: {} Halton draws per individual (seed {})", integration_.draws, integration_.seed);
+    return fmt::format("simulation: {} {} draws per individual (seed {})", integration_.draws,
+                       integration_.sequence == Sequence::mlhs ? "MLHS" : "Halton", integration_.seed);
   return fmt::format("adaptive Gauss-Kronrod (7, 15) quadrature, relative tolerance {:.0e}", integration_.tolerance);
 }
 
@@ -113,106 +163,150 @@ void MixedLikelihood::for_blocks(const std::function<void(std::size_t, std::size
   for (auto& t : pool) t.join();
 }
 
-Eigen::MatrixXd MixedLikelihood::kernel(std::size_t i, const Eigen::VectorXd& theta, const Eigen::ArrayXXd& z,
-                                        const Eigen::MatrixXd& w, bool marginal) const {
+Eigen::MatrixXd MixedLikelihood::kernel(std::size_t i, const Eigen::VectorXd& theta, const Eigen::Ref<const Eigen::ArrayXXd>& z,
+                                        const Eigen::MatrixXd& w, Moments moments) const {
   const std::size_t J = d_.alternatives, dims = random_.size();
   const auto K = static_cast<Eigen::Index>(d_.parameters);
-  const Eigen::Index D = z.cols();
+  const Eigen::Index D = z.rows(), A = static_cast<Eigen::Index>(1 + 2 * dims);
   const std::size_t first = d_.individual_start[i], T = d_.individual_start[i + 1] - first;
-  // The coefficients at each point, and their derivatives with respect to the mean and the spread.
-  std::vector<Eigen::ArrayXd> beta(dims), d_mean(dims), d_spread(dims);
+  const auto n = static_cast<Eigen::Index>(1 + T * J);
+  // phi: the derivatives of the coefficients at each point in their mean and spread (columns 1 + 2r,
+  // 2 + 2r), after a column of ones.
+  Eigen::ArrayXXd beta(D, static_cast<Eigen::Index>(dims)), phi(D, A);
+  phi.col(0).setOnes();
   Eigen::VectorXd fixed = theta;
   for (std::size_t r = 0; r < dims; ++r) {
     const RandomCoefficient& c = random_[r];
+    const auto rr = static_cast<Eigen::Index>(r);
     const double mean = theta(static_cast<Eigen::Index>(c.mean)), spread = theta(static_cast<Eigen::Index>(c.spread));
     fixed(static_cast<Eigen::Index>(c.mean)) = 0.0;
-    const auto zr = z.row(static_cast<Eigen::Index>(r)).transpose();
     if (c.distribution == Distribution::lognormal) {
-      beta[r] = (mean + spread * zr).exp();
-      d_mean[r] = beta[r];
-      d_spread[r] = beta[r] * zr;
+      beta.col(rr) = (mean + spread * z.col(rr)).exp();
+      phi.col(1 + 2 * rr) = beta.col(rr);
+      phi.col(2 + 2 * rr) = beta.col(rr) * z.col(rr);
     } else {
-      beta[r] = mean + spread * zr;
-      d_mean[r] = Eigen::ArrayXd::Ones(D);
-      d_spread[r] = zr;
+      beta.col(rr) = mean + spread * z.col(rr);
+      phi.col(1 + 2 * rr).setOnes();
+      phi.col(2 + 2 * rr) = z.col(rr);
     }
   }
-  std::vector<Eigen::ArrayXd> p(T * J);
+  // q: a column of ones, then each observation's probabilities P_tj (0 where unavailable); like: the
+  // product of the chosen ones.
+  Eigen::ArrayXXd q = Eigen::ArrayXXd::Zero(D, n);
+  q.col(0).setOnes();
   Eigen::ArrayXd like = Eigen::ArrayXd::Ones(D), top(D), total(D);
   for (std::size_t t = 0; t < T; ++t) {
-    const std::size_t n = first + t;
+    const std::size_t obs = first + t;
+    const auto column = [&](std::size_t j) { return q.col(static_cast<Eigen::Index>(1 + t * J + j)); };
     top.setConstant(-INFINITY);
     for (std::size_t j = 0; j < J; ++j) {
-      if (!d_.available[n * J + j]) continue;
-      const auto row = d_.x.row(static_cast<Eigen::Index>(n * J + j));
-      Eigen::ArrayXd& v = p[t * J + j];
-      v = Eigen::ArrayXd::Constant(D, row.dot(fixed));
+      if (!d_.available[obs * J + j]) continue;
+      const auto row = d_.x.row(static_cast<Eigen::Index>(obs * J + j));
+      auto v = column(j);
+      v.setConstant(row.dot(fixed));
       for (std::size_t r = 0; r < dims; ++r)
-        if (const double x = row(static_cast<Eigen::Index>(random_[r].mean)); x != 0.0) v += x * beta[r];
+        if (const double x = row(static_cast<Eigen::Index>(random_[r].mean)); x != 0.0) v += x * beta.col(static_cast<Eigen::Index>(r));
       top = top.max(v);
     }
     total.setZero();
-    for (std::size_t j = 0; j < J; ++j) {
-      if (!d_.available[n * J + j]) continue;
-      p[t * J + j] = (p[t * J + j] - top).exp();
-      total += p[t * J + j];
-    }
     for (std::size_t j = 0; j < J; ++j)
-      if (d_.available[n * J + j]) p[t * J + j] /= total;
-    like *= p[t * J + static_cast<std::size_t>(d_.chosen[n])];
+      if (d_.available[obs * J + j]) {
+        column(j) = (column(j) - top).exp();
+        total += column(j);
+      }
+    total = total.inverse();
+    for (std::size_t j = 0; j < J; ++j)
+      if (d_.available[obs * J + j]) column(j) *= total;
+    like *= column(static_cast<std::size_t>(d_.chosen[obs]));
   }
   const Eigen::Index m = w.cols();
-  if (marginal) {
-    Eigen::MatrixXd out = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(T * J), m);
-    for (std::size_t k = 0; k < T * J; ++k)
-      if (p[k].size() > 0) out.row(static_cast<Eigen::Index>(k)) = p[k].matrix().transpose() * w;
-    return out;
-  }
-  // Row 0: the integral of prod_t P_it; rows 1..K: of its gradient, sum_t (x_tc - sum_j P_tj x_tj) per
-  // unit of each coefficient, times the coefficient's derivative in theta.
-  Eigen::MatrixXd out = Eigen::MatrixXd::Zero(1 + K, m);
-  const auto gradient_rows = [&](const Eigen::MatrixXd& lw, const Eigen::RowVectorXd& s, Eigen::Index k) {
-    Eigen::RowVectorXd g = Eigen::RowVectorXd::Zero(m);
-    for (std::size_t t = 0; t < T; ++t) {
-      const std::size_t n = first + t;
-      g += d_.x(static_cast<Eigen::Index>(n * J + static_cast<std::size_t>(d_.chosen[n])), k) * s;
-      for (std::size_t j = 0; j < J; ++j)
-        if (d_.available[n * J + j])
-          if (const double x = d_.x(static_cast<Eigen::Index>(n * J + j), k); x != 0.0)
-            g -= x * (p[t * J + j].matrix().transpose() * lw);
+  if (moments == Moments::marginal) return q.rightCols(n - 1).matrix().transpose() * w;
+  // The gradient of log L at a point is Jac^T b^T q_d: b's row 0 the chosen alternatives' regressors
+  // summed, then -x_tj, and Jac the coefficients' Jacobian in theta, phi_a(d) E_a summed over a (E_0 the
+  // identity without the means' rows; E_{1+2r} moves row mean_r to mean_r, E_{2+2r} to spread_r). So the
+  // integrals are those of phi_a phi_b q q^T, weighted by w L, mapped by b and the E_a.
+  Eigen::MatrixXd b(n, K);
+  b.row(0).setZero();
+  for (std::size_t t = 0; t < T; ++t) b.row(0) += d_.x.row(static_cast<Eigen::Index>((first + t) * J + static_cast<std::size_t>(d_.chosen[first + t])));
+  b.bottomRows(n - 1) = -d_.x.middleRows(static_cast<Eigen::Index>(first * J), n - 1);
+  const auto lift = [&](Eigen::Index a, const Eigen::MatrixXd& y) {  // E_a y
+    if (a == 0) {
+      Eigen::MatrixXd out = y;
+      for (const RandomCoefficient& c : random_) out.row(static_cast<Eigen::Index>(c.mean)).setZero();
+      return out;
     }
-    return g;
+    const RandomCoefficient& c = random_[static_cast<std::size_t>((a - 1) / 2)];
+    Eigen::MatrixXd out = Eigen::MatrixXd::Zero(K, y.cols());
+    out.row(static_cast<Eigen::Index>(a % 2 == 1 ? c.mean : c.spread)) = y.row(static_cast<Eigen::Index>(c.mean));
+    return out;
   };
-  const Eigen::MatrixXd lw = w.array().colwise() * like;
-  const Eigen::RowVectorXd s = lw.colwise().sum();
-  out.row(0) = s;
-  for (Eigen::Index k = 0; k < K; ++k) {
-    if (!in_utility_[static_cast<std::size_t>(k)]) continue;
-    out.row(1 + k) = gradient_rows(lw, s, k);
+  const bool hessian = moments == Moments::hessian;
+  Eigen::MatrixXd out = Eigen::MatrixXd::Zero(1 + K + (hessian ? K * K : 0), m);
+  Eigen::MatrixXd qphi;  // hessian: q_k phi_a in column a n + k
+  if (hessian) {
+    qphi.resize(D, n * A);
+    for (Eigen::Index a = 0; a < A; ++a) qphi.middleCols(a * n, n) = (q.colwise() * phi.col(a)).matrix();
   }
-  for (std::size_t r = 0; r < dims; ++r) {
-    const auto k = static_cast<Eigen::Index>(random_[r].mean);
-    const Eigen::MatrixXd lw_mean = lw.array().colwise() * d_mean[r];
-    const Eigen::MatrixXd lw_spread = lw.array().colwise() * d_spread[r];
-    out.row(1 + k) = gradient_rows(lw_mean, lw_mean.colwise().sum(), k);
-    out.row(1 + static_cast<Eigen::Index>(random_[r].spread)) += gradient_rows(lw_spread, lw_spread.colwise().sum(), k);
+  for (Eigen::Index c = 0; c < m; ++c) {
+    const Eigen::ArrayXd omega = w.col(c).array() * like;
+    // The sums over points of omega phi_a q_k (k, a) and, for the Hessian, of omega phi_a phi_b q_k q_l.
+    // (The first apart, so that the value and gradient are the same bits whether or not the Hessian is
+    // asked for.)
+    const Eigen::MatrixXd first_moments = q.matrix().transpose() * (phi.colwise() * omega).matrix();
+    Eigen::MatrixXd all;
+    if (hessian) all = qphi.transpose() * (qphi.array().colwise() * omega).matrix();
+    const Eigen::MatrixXd bm = b.transpose() * first_moments;  // K x A
+    out(0, c) = first_moments(0, 0);
+    for (Eigen::Index a = 0; a < A; ++a) out.col(c).segment(1, K) += lift(a, bm.col(a));
+    if (!hessian) continue;
+    Eigen::Map<Eigen::MatrixXd> h(out.col(c).data() + 1 + K, K, K);
+    for (Eigen::Index a = 0; a < A; ++a)
+      for (Eigen::Index e = 0; e < A; ++e) {
+        // g g^T, and each observation's logit Hessian -b_t^T (diag(sum omega P_t) - sum omega P_t P_t^T) b_t.
+        const Eigen::MatrixXd moment = all.block(a * n, e * n, n, n);
+        Eigen::MatrixXd y = b.transpose() * moment * b;
+        for (std::size_t t = 0; t < T; ++t) {
+          const auto at = static_cast<Eigen::Index>(1 + t * J), JJ = static_cast<Eigen::Index>(J);
+          const Eigen::MatrixXd logit = Eigen::MatrixXd(moment.block(0, at, 1, JJ).transpose().asDiagonal()) - moment.block(at, at, JJ, JJ);
+          y -= b.middleRows(at, JJ).transpose() * logit * b.middleRows(at, JJ);
+        }
+        h += lift(a, lift(e, y.transpose()).transpose());
+      }
+    // A lognormal's second derivatives: d2 beta / d mean2 = beta, / d mean d spread = beta z,
+    // / d spread2 = beta z^2, times the gradient of log L in beta.
+    for (std::size_t r = 0; r < dims; ++r) {
+      const RandomCoefficient& rc = random_[r];
+      if (rc.distribution != Distribution::lognormal) continue;
+      const auto mean = static_cast<Eigen::Index>(rc.mean), spread = static_cast<Eigen::Index>(rc.spread);
+      const auto rr = static_cast<Eigen::Index>(r);
+      const double z2 = b.col(mean).dot(q.matrix().transpose() * (omega * phi.col(2 + 2 * rr) * z.col(rr)).matrix());
+      h(mean, mean) += bm(mean, 1 + 2 * rr);
+      h(mean, spread) += bm(mean, 2 + 2 * rr);
+      h(spread, mean) += bm(mean, 2 + 2 * rr);
+      h(spread, spread) += z2;
+    }
   }
   return out;
 }
 
-Eigen::VectorXd MixedLikelihood::integrate(std::size_t i, const Eigen::VectorXd& theta, bool marginal,
+Eigen::VectorXd MixedLikelihood::integrate(std::size_t i, const Eigen::VectorXd& theta, Moments moments,
                                            std::size_t* boxes) const {
   const std::size_t dims = random_.size();
   if (integration_.method == IntegrationMethod::simulation) {
-    const Eigen::ArrayXXd z = draws_.middleRows(static_cast<Eigen::Index>(i * dims), static_cast<Eigen::Index>(dims));
-    const Eigen::MatrixXd w = Eigen::MatrixXd::Constant(z.cols(), 1, 1.0 / static_cast<double>(z.cols()));
-    return kernel(i, theta, z, w, marginal).col(0);
+    const auto R = static_cast<Eigen::Index>(integration_.draws);
+    return kernel(i, theta, draws_.middleCols(static_cast<Eigen::Index>(i * dims), static_cast<Eigen::Index>(dims)),
+                  Eigen::MatrixXd::Constant(R, 1, 1.0 / static_cast<double>(R)), moments)
+        .col(0);
   }
   const Rule& g = rule();
   const std::size_t points = dims == 1 ? 15 : 225;
+  // The error is that of the likelihood and its gradient (or the probabilities), not of the Hessian's
+  // rows: the boxes, and so the value, do not depend on whether the Hessian is asked for.
+  const auto checked = static_cast<Eigen::Index>(moments == Moments::marginal ? (d_.individual_start[i + 1] - d_.individual_start[i]) * d_.alternatives
+                                                                              : 1 + d_.parameters);
   // The rule on a box: Kronrod and Gauss estimates, the difference as the error.
   const auto apply = [&](Box& b) {
-    Eigen::ArrayXXd z(static_cast<Eigen::Index>(dims), static_cast<Eigen::Index>(points));
+    Eigen::ArrayXXd z(static_cast<Eigen::Index>(points), static_cast<Eigen::Index>(dims));
     Eigen::MatrixXd w(static_cast<Eigen::Index>(points), 2);
     for (std::size_t q = 0; q < points; ++q) {
       double wk = 1.0, wg = 1.0;
@@ -223,17 +317,20 @@ Eigen::VectorXd MixedLikelihood::integrate(std::size_t i, const Eigen::VectorXd&
         if (random_[r].distribution != Distribution::uniform) {
           zr = t / (1.0 - t * t);
           density = std::exp(-0.5 * zr * zr) / std::sqrt(2.0 * M_PI) * (1.0 + t * t) / ((1.0 - t * t) * (1.0 - t * t));
+          // Far out (|z| > 38) the density underflows and the point adds nothing, but a lognormal's
+          // exp(mean + spread z) could overflow there and make 0 times infinity.
+          if (density == 0.0) zr = 0.0;
         }
-        z(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(q)) = zr;
+        z(static_cast<Eigen::Index>(q), static_cast<Eigen::Index>(r)) = zr;
         wk *= half * g.kronrod[a] * density;
         wg *= half * g.gauss[a] * density;
       }
       w(static_cast<Eigen::Index>(q), 0) = wk;
       w(static_cast<Eigen::Index>(q), 1) = wg;
     }
-    const Eigen::MatrixXd both = kernel(i, theta, z, w, marginal);
+    const Eigen::MatrixXd both = kernel(i, theta, z, w, moments);
     b.estimate = both.col(0);
-    b.error = (both.col(0) - both.col(1)).cwiseAbs().sum();
+    b.error = (both.col(0) - both.col(1)).head(checked).cwiseAbs().sum();
   };
   // Start from 4 boxes per dimension: the likelihood's features are within |z| < 3, t in (-0.75, 0.75).
   std::vector<Box> active;
@@ -254,7 +351,7 @@ Eigen::VectorXd MixedLikelihood::integrate(std::size_t i, const Eigen::VectorXd&
     total += b.estimate;
     error += b.error;
   }
-  while (error > integration_.tolerance * total.cwiseAbs().maxCoeff() && active.size() < kMaxBoxes) {
+  while (error > integration_.tolerance * total.head(checked).cwiseAbs().maxCoeff() && active.size() < kMaxBoxes) {
     std::pop_heap(active.begin(), active.end(), by_error);
     Box worst = std::move(active.back());
     active.pop_back();
@@ -280,34 +377,42 @@ Eigen::VectorXd MixedLikelihood::integrate(std::size_t i, const Eigen::VectorXd&
 
 std::size_t MixedLikelihood::quadrature_boxes(const Eigen::VectorXd& theta, std::size_t individual) const {
   std::size_t boxes = 0;
-  integrate(individual, theta, false, &boxes);
+  integrate(individual, theta, Moments::gradient, &boxes);
   return boxes;
 }
 
 Evaluation MixedLikelihood::evaluate(const Eigen::VectorXd& theta, Need need) const {
   const std::size_t I = d_.individuals(), blocks = (I + kBlock - 1) / kBlock;
   const auto K = static_cast<Eigen::Index>(d_.parameters);
+  const bool hessian = need == Need::hessian;
   std::vector<double> values(blocks, 0.0);
   Eigen::MatrixXd gradients = Eigen::MatrixXd::Zero(K, static_cast<Eigen::Index>(blocks));
+  std::vector<Eigen::MatrixXd> hessians(hessian ? blocks : 0, Eigen::MatrixXd::Zero(K, K));
   Evaluation e;
-  if (need == Need::scores) e.scores.resize(static_cast<Eigen::Index>(I), K);
+  if (hessian) e.scores.resize(static_cast<Eigen::Index>(I), K);
   for_blocks(
       [&](std::size_t first, std::size_t last, std::size_t b) {
         for (std::size_t i = first; i < last; ++i) {
-          const Eigen::VectorXd v = integrate(i, theta, false);
+          const Eigen::VectorXd v = integrate(i, theta, hessian ? Moments::hessian : Moments::gradient);
           const double w = d_.weight(static_cast<Eigen::Index>(d_.individual_start[i]));
-          const Eigen::VectorXd score = w * v.tail(K) / v(0);
+          const Eigen::VectorXd s = v.segment(1, K) / v(0);  // the gradient of log P_i
           values[b] += w * std::log(v(0));
-          gradients.col(static_cast<Eigen::Index>(b)) += score;
-          if (need == Need::scores) e.scores.row(static_cast<Eigen::Index>(i)) = score.transpose();
+          gradients.col(static_cast<Eigen::Index>(b)) += w * s;
+          if (!hessian) continue;
+          e.scores.row(static_cast<Eigen::Index>(i)) = w * s.transpose();
+          // d2 log P = (d2 P) / P - s s^T.
+          hessians[b] += w * (v.tail(K * K).reshaped(K, K) / v(0) - s * s.transpose());
         }
       },
       blocks);
   e.gradient = Eigen::VectorXd::Zero(K);
+  if (hessian) e.hessian = Eigen::MatrixXd::Zero(K, K);
   for (std::size_t b = 0; b < blocks; ++b) {
     e.value += values[b];
     e.gradient += gradients.col(static_cast<Eigen::Index>(b));
+    if (hessian) e.hessian += hessians[b];
   }
+  if (hessian) e.hessian = 0.5 * (e.hessian + e.hessian.transpose());
   return e;
 }
 
@@ -317,7 +422,7 @@ Eigen::MatrixXd MixedLikelihood::probabilities(const Eigen::VectorXd& theta) con
   for_blocks(
       [&](std::size_t first, std::size_t last, std::size_t) {
         for (std::size_t i = first; i < last; ++i) {
-          const Eigen::VectorXd v = integrate(i, theta, true);
+          const Eigen::VectorXd v = integrate(i, theta, Moments::marginal);
           for (std::size_t n = d_.individual_start[i]; n < d_.individual_start[i + 1]; ++n)
             for (std::size_t j = 0; j < J; ++j)
               p(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(j)) =

@@ -150,6 +150,11 @@ void read_integration(Diagnostics& d, const YAML::Node& node, ModelSpec& m) {
     const auto seed = r.integer("seed", false).value_or(1);
     r.check("seed", seed >= 0, "a seed of 0 or more", static_cast<double>(seed));
     in.seed = static_cast<std::uint64_t>(std::max(0LL, seed));
+    const auto sequence = r.text("sequence", false).value_or("halton");
+    if (sequence == "mlhs")
+      in.sequence = Sequence::mlhs;
+    else if (sequence != "halton")
+      r.report("sequence", fmt::format("expected halton or mlhs, found '{}'", sequence));
   } else {
     r.report("method", fmt::format("expected quadrature or simulation, found '{}'", method));
   }

@@ -11,7 +11,8 @@
 //     ASC_SM: {start: 0, fixed: true}
 //   random:                             # optional: random coefficients (mixed logit)
 //     B_TIME: {distribution: normal, spread: B_TIME_S}   # B_TIME ~ N(B_TIME, B_TIME_S^2)
-//   integration: {method: quadrature, tolerance: 1e-10}  # or {method: simulation, draws: 10000, seed: 1}
+//   integration: {method: quadrature, tolerance: 1e-10}  # or {method: simulation, draws: 10000, seed: 1,
+//                                                        #     sequence: halton}  (or mlhs)
 //   scale: {SCALE_G3: GROUP == 3, SCALE_OTHER: GROUP != 3}   # optional: every utility of a row times
 //                                       # sum parameter x expression (heteroscedastic logit)
 //   alternatives:
@@ -67,12 +68,16 @@ struct RandomCoefficient {
 };
 
 enum class IntegrationMethod { quadrature, simulation };
+// Simulation's points: Halton (shifted), or modified Latin hypercube sampling (Hess, Train and Polak
+// 2006: per individual and dimension, (k + xi) / R for k < R, one uniform xi, in a random order).
+enum class Sequence { halton, mlhs };
 
 struct Integration {
   IntegrationMethod method = IntegrationMethod::quadrature;
   double tolerance = 1e-10;      // quadrature: relative error of each individual's likelihood
   std::size_t draws = 1000;      // simulation: per individual
   std::uint64_t seed = 1;        // simulation: the draws' randomisation
+  Sequence sequence = Sequence::halton;  // simulation
 };
 
 struct Term {

@@ -1,6 +1,6 @@
 #include "estimate/optimiser.hpp"
 
-#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -42,36 +42,22 @@ double relative_gradient(const Eigen::VectorXd& theta, const Eigen::VectorXd& g,
 
 OptimiserResult maximise(const Likelihood& f, const std::vector<Parameter>& parameters, Eigen::VectorXd start,
                          const OptimiserSettings& settings) {
-  const bool newton = f.analytic_hessian();
   OptimiserResult r;
   r.theta = projected(start, parameters);
-  Evaluation e = f.evaluate(r.theta, newton ? Need::hessian : Need::scores);
+  Evaluation e = f.evaluate(r.theta, Need::hessian);
   ++r.evaluations;
-  if (!std::isfinite(e.value)) {
-    r.message = "the log-likelihood is not finite at the start values";
+  const auto finish = [&] {
     r.value = e.value;
     r.gradient = e.gradient;
+    r.hessian = std::move(e.hessian);
+    r.scores = std::move(e.scores);
     return r;
+  };
+  if (!std::isfinite(e.value)) {
+    r.message = "the log-likelihood is not finite at the start values";
+    return finish();
   }
   const auto K = r.theta.size();
-  // BFGS's approximation of the inverse of the negative Hessian, over all parameters (rows of those that
-  // do not move are ignored).
-  Eigen::MatrixXd inverse;
-  if (!newton) {
-    // Over the free parameters only: a fixed one is often collinear with the others (the constant of the
-    // reference alternative), which would make the full matrix singular.
-    std::vector<Eigen::Index> free;
-    for (std::size_t k = 0; k < parameters.size(); ++k)
-      if (!parameters[k].fixed) free.push_back(static_cast<Eigen::Index>(k));
-    const auto F = static_cast<Eigen::Index>(free.size());
-    Eigen::MatrixXd s(e.scores.rows(), F);
-    for (Eigen::Index a = 0; a < F; ++a) s.col(a) = e.scores.col(free[static_cast<std::size_t>(a)]);
-    const Eigen::MatrixXd bhhh = s.transpose() * s + 1e-8 * Eigen::MatrixXd::Identity(F, F);
-    const Eigen::MatrixXd small = bhhh.ldlt().solve(Eigen::MatrixXd::Identity(F, F));
-    inverse = Eigen::MatrixXd::Zero(K, K);
-    for (Eigen::Index a = 0; a < F; ++a)
-      for (Eigen::Index b = 0; b < F; ++b) inverse(free[static_cast<std::size_t>(a)], free[static_cast<std::size_t>(b)]) = small(a, b);
-  }
   for (;;) {
     const std::vector<Eigen::Index> m = moving(r.theta, e.gradient, parameters);
     r.relative_gradient = relative_gradient(r.theta, e.gradient, e.value, m);
@@ -87,36 +73,20 @@ OptimiserResult maximise(const Likelihood& f, const std::vector<Parameter>& para
     const auto M = static_cast<Eigen::Index>(m.size());
     Eigen::VectorXd g(M), step_m(M);
     for (Eigen::Index a = 0; a < M; ++a) g(a) = e.gradient(m[static_cast<std::size_t>(a)]);
-    Eigen::MatrixXd A(M, M);  // the negative Hessian (Newton) or the inverse approximation (BFGS)
+    Eigen::MatrixXd A(M, M);  // the negative Hessian
     for (Eigen::Index a = 0; a < M; ++a)
-      for (Eigen::Index b = 0; b < M; ++b)
-        A(a, b) = newton ? -e.hessian(m[static_cast<std::size_t>(a)], m[static_cast<std::size_t>(b)])
-                         : inverse(m[static_cast<std::size_t>(a)], m[static_cast<std::size_t>(b)]);
-    if (newton && f.concave()) {
-      const Eigen::LDLT<Eigen::MatrixXd> ldlt(A);
-      step_m = ldlt.solve(g);
-      // Concave in theory; a singular or indefinite matrix (a parameter not identified) falls back to the
-      // gradient, and the identification check afterwards names the culprit.
-      if (ldlt.info() != Eigen::Success || !step_m.allFinite() || step_m.dot(g) <= 0.0) step_m = g / std::max(1.0, g.norm());
-    } else if (newton) {
-      // Not concave (a scale, a Box-Cox exponent): away from the optimum the negative Hessian may be
-      // indefinite, and its Newton step leads anywhere. Shifted by mu I until positive definite
-      // (Levenberg-Marquardt's modified Newton): the full Newton step where it is, near the optimum.
-      const double size = std::max(A.diagonal().cwiseAbs().maxCoeff(), 1e-300);
-      for (double mu = 0.0;; mu = std::max(2.0 * mu, 1e-8 * size)) {
-        const Eigen::LLT<Eigen::MatrixXd> llt(A + mu * Eigen::MatrixXd::Identity(M, M));
-        if (llt.info() == Eigen::Success) {
-          step_m = llt.solve(g);
-          break;
-        }
-      }
-    } else {
-      step_m = A * g;
-      if (step_m.dot(g) <= 0.0) step_m = g / std::max(1.0, g.norm());
-    }
+      for (Eigen::Index b = 0; b < M; ++b) A(a, b) = -e.hessian(m[static_cast<std::size_t>(a)], m[static_cast<std::size_t>(b)]);
+    // Newton's step, on A's eigenvalues made positive: their absolute values, at least 1e-8 of the
+    // largest. Where the log-likelihood is concave (the logit; the mixed logit near its optimum) that is
+    // Newton's step itself; elsewhere (a mixed logit far from its optimum, a parameter not identified,
+    // which the check afterwards names) still an ascent direction scaled by the curvature.
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(A);
+    const Eigen::ArrayXd lambda = eig.eigenvalues().array().abs();
+    step_m = eig.eigenvectors() * ((eig.eigenvectors().transpose() * g).array() / lambda.max(1e-8 * lambda.maxCoeff())).matrix();
+    if (!step_m.allFinite() || step_m.dot(g) <= 0.0) step_m = g / std::max(1.0, g.norm());
     Eigen::VectorXd step = Eigen::VectorXd::Zero(K);
     for (Eigen::Index a = 0; a < M; ++a) step(m[static_cast<std::size_t>(a)]) = step_m(a);
-    // No parameter moves by more than kMaxStep times its size (at least 1) in one step: a first BFGS step
+    // No parameter moves by more than kMaxStep times its size (at least 1) in one step: a first step
     // from a poor start can be enormous, and a simulated or integrated likelihood far from any optimum is
     // as slow to evaluate as it is useless.
     double scale = 1.0;
@@ -129,7 +99,7 @@ OptimiserResult maximise(const Likelihood& f, const std::vector<Parameter>& para
     bool accepted = false;
     for (int halving = 0; halving < 40; ++halving, alpha *= 0.5) {
       next = projected(r.theta + alpha * step, parameters);
-      trial = f.evaluate(next, newton ? Need::hessian : Need::value_and_gradient);
+      trial = f.evaluate(next, Need::hessian);
       ++r.evaluations;
       if (std::isfinite(trial.value) && trial.value >= e.value + 1e-4 * e.gradient.dot(next - r.theta)) {
         accepted = true;
@@ -150,21 +120,10 @@ OptimiserResult maximise(const Likelihood& f, const std::vector<Parameter>& para
       r.converged = r.relative_gradient < std::sqrt(settings.tolerance);
       break;
     }
-    if (!newton) {
-      // BFGS update of the inverse of the negative Hessian, skipped when the curvature is not positive.
-      const Eigen::VectorXd s = next - r.theta, y = e.gradient - trial.gradient;
-      const double sy = s.dot(y);
-      if (sy > 1e-12 * s.norm() * y.norm()) {
-        const Eigen::VectorXd hy = inverse * y;
-        inverse += ((sy + y.dot(hy)) / (sy * sy)) * s * s.transpose() - (hy * s.transpose() + s * hy.transpose()) / sy;
-      }
-    }
     r.theta = next;
     e = std::move(trial);
   }
-  r.value = e.value;
-  r.gradient = e.gradient;
-  return r;
+  return finish();
 }
 
 }  // namespace ergopark::estimate

@@ -69,7 +69,7 @@ std::map<std::string, double> biogeme_weighted_robust(const ModelSpec& m, const 
     for (std::size_t k = 0; k < r.fit.parameters.size(); ++k) t(static_cast<Eigen::Index>(k)) = r.fit.parameters[k].value;
     return t;
   }();
-  const Eigen::MatrixXd scores = LogitLikelihood(d).evaluate(theta, Need::scores).scores;  // w_n g_n, no panel
+  const Eigen::MatrixXd scores = LogitLikelihood(d).evaluate(theta, Need::hessian).scores;  // w_n g_n, no panel
   std::vector<Eigen::Index> free;
   for (std::size_t k = 0; k < m.parameters.size(); ++k)
     if (!m.parameters[k].fixed) free.push_back(static_cast<Eigen::Index>(k));
@@ -251,7 +251,7 @@ alternatives:
       EXPECT_NEAR(e.hessian(l, k), column(l), 1e-6 * std::max(1.0, e.hessian.norm())) << l << "," << k;
   }
   // Scores sum to the gradient.
-  const Evaluation s = f.evaluate(theta, Need::scores);
+  const Evaluation s = f.evaluate(theta, Need::hessian);
   EXPECT_LT((s.scores.colwise().sum().transpose() - e.gradient).norm(), 1e-10 * std::max(1.0, e.gradient.norm()));
 }
 
