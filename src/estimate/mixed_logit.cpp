@@ -99,6 +99,36 @@ double van_der_corput(std::uint64_t n, unsigned base) {
   return value;
 }
 
+Eigen::ArrayXd halton_points(std::uint64_t first, std::size_t count, unsigned base) {
+  // n's digits d_j (least significant first) and the integer sum_j d_j base^(M - 1 - j) with M digits
+  // enough for the last point: the radical inverse is that integer over base^M, and adding 1 to n
+  // changes a digit or carries, amortised O(1) integer operations against a division per digit.
+  const std::uint64_t last = first + count;
+  std::vector<std::uint64_t> weight;  // base^(M - 1 - j), filled from j = M - 1 down
+  std::uint64_t whole = 1;
+  while (whole <= last) whole *= base;
+  for (std::uint64_t p = whole / base; p > 0; p /= base) weight.push_back(p);
+  std::vector<unsigned> digit(weight.size(), 0);
+  std::uint64_t reversed = 0;
+  for (std::uint64_t n = first, j = 0; n > 0; n /= base, ++j) {
+    digit[j] = static_cast<unsigned>(n % base);
+    reversed += digit[j] * weight[j];
+  }
+  const double scale = 1.0 / static_cast<double>(whole);
+  Eigen::ArrayXd u(static_cast<Eigen::Index>(count));
+  for (std::size_t k = 0; k < count; ++k) {
+    u(static_cast<Eigen::Index>(k)) = static_cast<double>(reversed) * scale;
+    std::size_t j = 0;
+    for (; digit[j] + 1 == base; ++j) {
+      reversed -= digit[j] * weight[j];
+      digit[j] = 0;
+    }
+    ++digit[j];
+    reversed += weight[j];
+  }
+  return u;
+}
+
 Eigen::ArrayXd mlhs(std::size_t R, std::uint64_t seed, std::size_t individual, std::size_t dimension) {
   random::Rng rng = random::make_rng(seed, individual, dimension);
   const double xi = random::uniform01(rng);
@@ -128,10 +158,8 @@ MixedLikelihood::MixedLikelihood(const ModelSpec& model, const Design& design, c
             if (integration_.sequence == Sequence::mlhs) {
               column = mlhs(R, integration_.seed, i, r);
             } else {
-              for (std::size_t k = 0; k < R; ++k) {
-                const double u = van_der_corput(i * R + k + 1, kPrimes[r]) + shift[r];
-                column(static_cast<Eigen::Index>(k)) = u >= 1.0 ? u - 1.0 : u;
-              }
+              column = halton_points(i * R + 1, R, kPrimes[r]) + shift[r];
+              column = (column >= 1.0).select(column - 1.0, column);
             }
             column = column.cwiseMax(0x1.0p-53).cwiseMin(1.0 - 0x1.0p-53);
             if (random_[r].distribution == Distribution::uniform)
@@ -242,10 +270,24 @@ Eigen::MatrixXd MixedLikelihood::kernel(std::size_t i, const Eigen::VectorXd& th
   };
   const bool hessian = moments == Moments::hessian;
   Eigen::MatrixXd out = Eigen::MatrixXd::Zero(1 + K + (hessian ? K * K : 0), m);
-  Eigen::MatrixXd qphi;  // hessian: q_k phi_a in column a n + k
+  // hessian: q_k phi_a in column slot(a) n + k, a column of phi equal to an earlier one (a normal's or
+  // uniform's d beta / d mean = 1) sharing its slot, which halves the products for one such coefficient.
+  Eigen::MatrixXd qphi;
+  std::vector<Eigen::Index> slot(static_cast<std::size_t>(A));
   if (hessian) {
+    Eigen::Index slots = 0;
     qphi.resize(D, n * A);
-    for (Eigen::Index a = 0; a < A; ++a) qphi.middleCols(a * n, n) = (q.colwise() * phi.col(a)).matrix();
+    for (Eigen::Index a = 0; a < A; ++a) {
+      Eigen::Index same = 0;
+      while (same < a && !(phi.col(same) == phi.col(a)).all()) ++same;
+      if (same < a) {
+        slot[static_cast<std::size_t>(a)] = slot[static_cast<std::size_t>(same)];
+      } else {
+        slot[static_cast<std::size_t>(a)] = slots;
+        qphi.middleCols(slots++ * n, n) = (q.colwise() * phi.col(a)).matrix();
+      }
+    }
+    qphi.conservativeResize(D, n * slots);
   }
   for (Eigen::Index c = 0; c < m; ++c) {
     const Eigen::ArrayXd omega = w.col(c).array() * like;
@@ -263,7 +305,7 @@ Eigen::MatrixXd MixedLikelihood::kernel(std::size_t i, const Eigen::VectorXd& th
     for (Eigen::Index a = 0; a < A; ++a)
       for (Eigen::Index e = 0; e < A; ++e) {
         // g g^T, and each observation's logit Hessian -b_t^T (diag(sum omega P_t) - sum omega P_t P_t^T) b_t.
-        const Eigen::MatrixXd moment = all.block(a * n, e * n, n, n);
+        const Eigen::MatrixXd moment = all.block(slot[static_cast<std::size_t>(a)] * n, slot[static_cast<std::size_t>(e)] * n, n, n);
         Eigen::MatrixXd y = b.transpose() * moment * b;
         for (std::size_t t = 0; t < T; ++t) {
           const auto at = static_cast<Eigen::Index>(1 + t * J), JJ = static_cast<Eigen::Index>(J);

@@ -65,7 +65,10 @@ double normal_quantile(double u);
 // R points (k + xi) / R, k < R, xi one uniform, shuffled; from a generator of (seed, individual,
 // dimension) alone, so the same whatever the threads.
 Eigen::ArrayXd mlhs(std::size_t R, std::uint64_t seed, std::size_t individual, std::size_t dimension);
-// Point n (0-based) of the van der Corput sequence in base b: the Halton sequence's coordinate.
+// Point n (0-based) of the van der Corput sequence in base b: the Halton sequence's coordinate, by its
+// definition (digit by digit).
 double van_der_corput(std::uint64_t n, unsigned base);
+// Points first, first + 1, ..., first + count - 1 of it, as van_der_corput's to an ulp, incrementally.
+Eigen::ArrayXd halton_points(std::uint64_t first, std::size_t count, unsigned base);
 
 }  // namespace ergopark::estimate

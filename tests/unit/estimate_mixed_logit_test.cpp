@@ -37,6 +37,21 @@ TEST(MixedLogitDraws, NormalQuantileMatchesBoost) {
   EXPECT_EQ(normal_quantile(0.5), 0.0);
 }
 
+// The incremental Halton points against the definition digit by digit, across carries in every base
+// used, from 1 and from far along (individual i's draws start at i R + 1): within 1e-15 relative (the
+// definition rounds at each of up to 27 digits, so it is the less accurate one; a wrong digit or carry
+// would be off by 1/base^M or more).
+TEST(MixedLogitDraws, HaltonPointsMatchTheDefinition) {
+  for (unsigned base : {2u, 3u, 5u, 7u, 53u})
+    for (std::uint64_t first : {std::uint64_t{1}, std::uint64_t{67'670'001}}) {
+      const Eigen::ArrayXd u = halton_points(first, 3000, base);
+      for (std::uint64_t k = 0; k < 3000; ++k) {
+        const double expected = van_der_corput(first + k, base);
+        EXPECT_NEAR(u(static_cast<Eigen::Index>(k)), expected, 1e-15 * expected) << base << " " << first + k;
+      }
+    }
+}
+
 // MLHS: one point in each interval [k / R, (k + 1) / R) per individual and dimension, in a shuffled
 // order, the same for the same (seed, individual, dimension) and another for another.
 TEST(MixedLogitDraws, MlhsIsStratifiedShuffledAndSeeded) {
