@@ -1,8 +1,13 @@
 // Speed of the abstract loop: the paper's ensemble end to end (statistics and stats.csv included), the
 // ensemble against the number of drivers, raw driver decisions of a heterogeneous population, a
-// homogeneous class's draws driver by driver against one multinomial, and the merge of one batch's message.
+// homogeneous class's draws driver by driver against one multinomial, the merge of one batch's message,
+// and `ergopark estimate`'s likelihoods on Swissmetro (the logit, the mixture by simulation).
 #include "abstract/abstract_plant.hpp"
 #include "app/output.hpp"
+#include "estimate/data_table.hpp"
+#include "estimate/likelihood.hpp"
+#include "estimate/mixed_logit.hpp"
+#include "estimate/model.hpp"
 #include "loop/ensemble.hpp"
 #include "scenario/scenario.hpp"
 
@@ -10,6 +15,7 @@
 
 #include <filesystem>
 #include <limits>
+#include <optional>
 
 namespace {
 
@@ -116,6 +122,68 @@ void MergeBatchMessage(benchmark::State& state) {
   state.counters["message_bytes"] = static_cast<double>(message.size() * sizeof(double));
 }
 BENCHMARK(MergeBatchMessage)->Unit(benchmark::kMicrosecond);
+
+// Swissmetro's design for a model of scenarios/estimation/, or nothing (a skip) when the data is absent.
+std::optional<estimate::Design> swissmetro(const estimate::ModelSpec& model, benchmark::State& state) {
+  const std::filesystem::path data = std::filesystem::path(ERGOPARK_SOURCE_DIR) / "../shared/data/swissmetro.dat";
+  if (!std::filesystem::exists(data)) {
+    state.SkipWithError((data.string() + " is absent (tools/get_swissmetro.sh fetches Biogeme's copy)").c_str());
+    return std::nullopt;
+  }
+  return estimate::make_design(model, estimate::read_table(data.string()));
+}
+
+estimate::ModelSpec estimation_model(const char* file) {
+  return estimate::read_model((std::filesystem::path(ERGOPARK_SOURCE_DIR) / "scenarios/estimation" / file).string());
+}
+
+// Near the optimum of test_01 (ASC_CAR, ASC_TRAIN, ASC_SM, B_TIME, B_COST) and of the mixture (B_TIME_S
+// after B_TIME).
+const Eigen::VectorXd kLogitPoint = (Eigen::VectorXd(5) << -0.15, -0.7, 0.0, -1.28, -1.08).finished();
+const Eigen::VectorXd kMixturePoint = (Eigen::VectorXd(6) << 0.14, -0.4, 0.0, -2.26, 1.66, -1.29).finished();
+
+// One evaluation of test_01's logit: value and gradient (arg 0) or with the Hessian and scores (arg 1).
+void SwissmetroLogitEvaluation(benchmark::State& state) {
+  const estimate::ModelSpec m = estimation_model("swissmetro-logit.yaml");
+  const auto d = swissmetro(m, state);
+  if (!d) return;
+  const estimate::LogitLikelihood f(*d);
+  const auto need = state.range(0) == 1 ? estimate::Need::hessian : estimate::Need::value_and_gradient;
+  for (auto _ : state) benchmark::DoNotOptimize(f.evaluate(kLogitPoint, need).value);
+}
+BENCHMARK(SwissmetroLogitEvaluation)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
+// One evaluation of the normal mixture's simulated likelihood, 6,768 observations x arg 0 Halton draws
+// on arg 2 threads: value and gradient (arg 1 = 0) or with the Hessian and scores (1). The draws are made
+// once, outside the timing.
+void SwissmetroMixtureSimulation(benchmark::State& state) {
+  estimate::ModelSpec m = estimation_model("swissmetro-normal-mixture.yaml");
+  const auto d = swissmetro(m, state);
+  if (!d) return;
+  m.integration = {estimate::IntegrationMethod::simulation, 1e-10, static_cast<std::size_t>(state.range(0)), 1,
+                   estimate::Sequence::halton};
+  const estimate::MixedLikelihood f(m, *d, m.integration, static_cast<std::size_t>(state.range(2)));
+  const auto need = state.range(1) == 1 ? estimate::Need::hessian : estimate::Need::value_and_gradient;
+  for (auto _ : state) benchmark::DoNotOptimize(f.evaluate(kMixturePoint, need).value);
+  state.counters["draws_per_s"] = benchmark::Counter(static_cast<double>(d->observations()) * static_cast<double>(state.range(0)) *
+                                                         static_cast<double>(state.iterations()),
+                                                     benchmark::Counter::kIsRate);
+}
+BENCHMARK(SwissmetroMixtureSimulation)
+    ->ArgsProduct({{1000, 10000}, {0, 1}, {1, 2}})
+    ->ArgNames({"draws", "hessian", "threads"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// Making the mixture's 6,768 x 10,000 Halton draws (normal quantiles included) on arg 0 threads.
+void SwissmetroMixtureDraws(benchmark::State& state) {
+  estimate::ModelSpec m = estimation_model("swissmetro-normal-mixture.yaml");
+  const auto d = swissmetro(m, state);
+  if (!d) return;
+  m.integration = {estimate::IntegrationMethod::simulation, 1e-10, 10000, 1, estimate::Sequence::halton};
+  for (auto _ : state) benchmark::DoNotOptimize(estimate::MixedLikelihood(m, *d, m.integration, static_cast<std::size_t>(state.range(0))));
+}
+BENCHMARK(SwissmetroMixtureDraws)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 
