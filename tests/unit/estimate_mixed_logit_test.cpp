@@ -7,6 +7,7 @@
 #include "estimate/likelihood.hpp"
 #include "estimate/mixed_logit.hpp"
 #include "estimate/model.hpp"
+#include "estimate_reference.hpp"
 #include "random/random.hpp"
 
 #include <boost/math/distributions/normal.hpp>
@@ -109,7 +110,7 @@ alternatives:
 )", panel ? "panel: ID\n" : "", random, integration), "mixed.yaml");
 }
 
-// A point away from any optimum, the cost's spread included (start values of mixed_model).
+// A point away from the start values (and from any optimum), every parameter free.
 Eigen::VectorXd test_point() {
   Eigen::VectorXd theta(6);
   theta << 0.2, -0.4, -1.1, 0.7, -0.3, 0.5;
@@ -167,15 +168,9 @@ INSTANTIATE_TEST_SUITE_P(
                        "{method: quadrature, tolerance: 1e-12}", true}),
     [](const testing::TestParamInfo<DerivativeCase>& param) { return std::string(param.param.name); });
 
-// Each individual's likelihood P_i and the variance of its integrand L_i(z) at theta for B_TIME normal
-// and B_COST uniform, by a tensor rule independent of the adaptive one: the trapezoid rule on
-// z1 in [-10, 10] (401 points; exponentially accurate for a smooth integrand weighted by the normal's
-// density) times 40-point Gauss-Legendre on z2 in [-1, 1].
-struct Reference {
-  double log_likelihood = 0.0;
-  double simulation_variance = 0.0;  // sum_i Var(L_i) / P_i^2: R times the variance of a simulated LL
-};
-
+// The reference at theta for B_TIME normal and B_COST uniform, by a tensor rule independent of the
+// adaptive one: the trapezoid rule on z1 in [-10, 10] (401 points; exponentially accurate for a smooth
+// integrand weighted by the normal's density) times 40-point Gauss-Legendre on z2 in [-1, 1].
 Reference tensor_reference(const Design& d, const Eigen::VectorXd& theta) {
   using GL = boost::math::quadrature::gauss<double, 40>;
   std::vector<std::pair<double, double>> z2;  // node, weight (the density 1/2 included)
@@ -183,31 +178,18 @@ Reference tensor_reference(const Design& d, const Eigen::VectorXd& theta) {
     z2.emplace_back(GL::abscissa()[a], 0.5 * GL::weights()[a]);
     if (GL::abscissa()[a] != 0.0) z2.emplace_back(-GL::abscissa()[a], 0.5 * GL::weights()[a]);
   }
-  const LogitLikelihood logit(d);
-  std::vector<double> p(d.individuals(), 0.0), p2(d.individuals(), 0.0);
+  std::vector<std::pair<double, Eigen::VectorXd>> points;
   constexpr int kPoints = 401;
   const double h = 20.0 / (kPoints - 1);
   for (int q = 0; q < kPoints; ++q)
     for (const auto& [z, weight] : z2) {
-      const double z1 = -10.0 + h * q, w = weight * h * std::exp(-0.5 * z1 * z1) / std::sqrt(2.0 * M_PI);
+      const double z1 = -10.0 + h * q;
       Eigen::VectorXd at = theta;
       at(2) = theta(2) + theta(3) * z1;
       at(4) = theta(4) + theta(5) * z;
-      const Eigen::MatrixXd probabilities = logit.probabilities(at);
-      for (std::size_t i = 0; i < d.individuals(); ++i) {
-        double like = 1.0;
-        for (std::size_t n = d.individual_start[i]; n < d.individual_start[i + 1]; ++n)
-          like *= probabilities(static_cast<Eigen::Index>(n), d.chosen[n]);
-        p[i] += w * like;
-        p2[i] += w * like * like;
-      }
+      points.emplace_back(weight * h * std::exp(-0.5 * z1 * z1) / std::sqrt(2.0 * M_PI), at);
     }
-  Reference r;
-  for (std::size_t i = 0; i < d.individuals(); ++i) {
-    r.log_likelihood += std::log(p[i]);
-    r.simulation_variance += (p2[i] - p[i] * p[i]) / (p[i] * p[i]);
-  }
-  return r;
+  return reference_integral(d, points);
 }
 
 // Two random coefficients by adaptive 2-D quadrature against the tensor rule: within 1e-8 (each

@@ -7,6 +7,7 @@
 #include "estimate/likelihood.hpp"
 #include "estimate/mixed_logit.hpp"
 #include "estimate/model.hpp"
+#include "estimate_reference.hpp"
 #include "unit/estimate_testing.hpp"
 
 #include <gtest/gtest.h>
@@ -22,36 +23,20 @@ using test_support::kSwissmetro;
 
 const std::string kMixtureModel = ERGOPARK_SOURCE_DIR "/scenarios/estimation/swissmetro-normal-mixture.yaml";
 
-// The mixture's log-likelihood at theta by a brute-force rule: the trapezoid rule on z in [-12, 12] with
-// 6001 points, exponentially accurate for this smooth, Gaussian-weighted integrand; and the variance of
-// a simulated log-likelihood, sum_i Var(P_i(z)) / P_i^2, over R (the delta method for independent draws).
-struct Reference {
-  double log_likelihood = 0.0, simulation_variance = 0.0;
-};
-
+// The reference at theta by the trapezoid rule on z in [-12, 12] with 6001 points, exponentially
+// accurate for this smooth, Gaussian-weighted integrand.
 Reference trapezoid_reference(const Design& d, const Eigen::VectorXd& theta) {
-  const LogitLikelihood logit(d);
+  std::vector<std::pair<double, Eigen::VectorXd>> points;
   constexpr int kPoints = 6001;
   const double h = 24.0 / (kPoints - 1);
-  std::vector<double> p(d.observations(), 0.0), p2(d.observations(), 0.0);
   for (int q = 0; q < kPoints; ++q) {
-    const double z = -12.0 + h * q, w = h * std::exp(-0.5 * z * z) / std::sqrt(2.0 * M_PI);
+    const double z = -12.0 + h * q;
     Eigen::VectorXd at = theta;
     at(3) = theta(3) + theta(4) * z;
     at(4) = 0.0;
-    const Eigen::MatrixXd probabilities = logit.probabilities(at);
-    for (std::size_t n = 0; n < d.observations(); ++n) {
-      const double chosen = probabilities(static_cast<Eigen::Index>(n), d.chosen[n]);
-      p[n] += w * chosen;
-      p2[n] += w * chosen * chosen;
-    }
+    points.emplace_back(h * std::exp(-0.5 * z * z) / std::sqrt(2.0 * M_PI), at);
   }
-  Reference r;
-  for (std::size_t n = 0; n < d.observations(); ++n) {
-    r.log_likelihood += std::log(p[n]);
-    r.simulation_variance += (p2[n] - p[n] * p[n]) / (p[n] * p[n]);
-  }
-  return r;
+  return reference_integral(d, points);
 }
 
 // The mixed logit's adaptive quadrature against the brute-force reference.
