@@ -13,6 +13,8 @@
 #include <stdexcept>
 #include <thread>
 
+#include <sys/mman.h>
+
 namespace ergopark::estimate {
 namespace {
 
@@ -47,6 +49,16 @@ struct Rule {
 const Rule& rule() {
   static const Rule r;
   return r;
+}
+
+// The draws are hundreds of MB written once: on 2 MB pages (where the kernel offers them on request, as
+// Debian's does) their first touch faults 512 times less often; perf put a third of the draws' making
+// in page faults on 4 kB pages.
+void advise_huge_pages(void* data, std::size_t bytes) {
+  constexpr std::uintptr_t kPage = std::uintptr_t{2} << 20;
+  const auto at = reinterpret_cast<std::uintptr_t>(data);
+  const std::uintptr_t begin = (at + kPage - 1) & ~(kPage - 1), end = (at + bytes) & ~(kPage - 1);
+  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);  // a hint: failure is harmless
 }
 
 struct Box {
@@ -147,6 +159,7 @@ MixedLikelihood::MixedLikelihood(const ModelSpec& model, const Design& design, c
   if (integration_.method != IntegrationMethod::simulation) return;
   const std::size_t dims = random_.size(), R = integration_.draws, I = d_.individuals();
   draws_.resize(static_cast<Eigen::Index>(R), static_cast<Eigen::Index>(I * dims));
+  advise_huge_pages(draws_.data(), static_cast<std::size_t>(draws_.size()) * sizeof(double));
   std::vector<double> shift(dims);
   for (std::size_t r = 0; r < dims; ++r)
     shift[r] = static_cast<double>(random::mix64(integration_.seed ^ random::mix64(r + 1)) >> 11) * 0x1.0p-53;
