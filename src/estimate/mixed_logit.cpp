@@ -270,26 +270,18 @@ Eigen::MatrixXd MixedLikelihood::kernel(std::size_t i, const Eigen::VectorXd& th
   b.row(0).setZero();
   for (std::size_t t = 0; t < T; ++t) b.row(0) += d_.x.row(static_cast<Eigen::Index>((first + t) * J + static_cast<std::size_t>(d_.chosen[first + t])));
   b.bottomRows(n - 1) = -d_.x.middleRows(static_cast<Eigen::Index>(first * J), n - 1);
-  const auto lift = [&](Eigen::Index a, const Eigen::MatrixXd& y) {  // E_a y
-    if (a == 0) {
-      Eigen::MatrixXd out = y;
-      for (const RandomCoefficient& c : random_) out.row(static_cast<Eigen::Index>(c.mean)).setZero();
-      return out;
-    }
-    const RandomCoefficient& c = random_[static_cast<std::size_t>((a - 1) / 2)];
-    Eigen::MatrixXd out = Eigen::MatrixXd::Zero(K, y.cols());
-    out.row(static_cast<Eigen::Index>(a % 2 == 1 ? c.mean : c.spread)) = y.row(static_cast<Eigen::Index>(c.mean));
-    return out;
-  };
   const bool hessian = moments == Moments::hessian;
   Eigen::MatrixXd out = Eigen::MatrixXd::Zero(1 + K + (hessian ? K * K : 0), m);
   // hessian: q_k phi_a in column slot(a) n + k, a column of phi equal to an earlier one (a normal's or
-  // uniform's d beta / d mean = 1) sharing its slot, which halves the products for one such coefficient.
-  Eigen::MatrixXd qphi;
+  // uniform's d beta / d mean = 1) sharing its slot, which halves the products for one such coefficient;
+  // and the slots' b E_a^T summed (the rows of slot s: s n + k), so that the Hessian's integral is
+  // bs^T M bs - sum_t (the logit's part) with M the moments of the slots.
+  Eigen::MatrixXd qphi, bs;
   std::vector<Eigen::Index> slot(static_cast<std::size_t>(A));
+  Eigen::Index slots = 0;
   if (hessian) {
-    Eigen::Index slots = 0;
     qphi.resize(D, n * A);
+    bs = Eigen::MatrixXd::Zero(n * A, K);
     for (Eigen::Index a = 0; a < A; ++a) {
       Eigen::Index same = 0;
       while (same < a && !(phi.col(same) == phi.col(a)).all()) ++same;
@@ -299,34 +291,53 @@ Eigen::MatrixXd MixedLikelihood::kernel(std::size_t i, const Eigen::VectorXd& th
         slot[static_cast<std::size_t>(a)] = slots;
         qphi.middleCols(slots++ * n, n) = (q.colwise() * phi.col(a)).matrix();
       }
+      auto rows = bs.middleRows(slot[static_cast<std::size_t>(a)] * n, n);
+      if (a == 0) {
+        rows += b;
+        for (const RandomCoefficient& c : random_) rows.col(static_cast<Eigen::Index>(c.mean)) -= b.col(static_cast<Eigen::Index>(c.mean));
+      } else {
+        const RandomCoefficient& c = random_[static_cast<std::size_t>((a - 1) / 2)];
+        rows.col(static_cast<Eigen::Index>(a % 2 == 1 ? c.mean : c.spread)) += b.col(static_cast<Eigen::Index>(c.mean));
+      }
     }
     qphi.conservativeResize(D, n * slots);
+    bs.conservativeResize(n * slots, K);
   }
   for (Eigen::Index c = 0; c < m; ++c) {
     const Eigen::ArrayXd omega = w.col(c).array() * like;
-    // The sums over points of omega phi_a q_k (k, a) and, for the Hessian, of omega phi_a phi_b q_k q_l.
-    // (The first apart, so that the value and gradient are the same bits whether or not the Hessian is
-    // asked for.)
+    // The sums over points of omega phi_a q_k (k, a): the likelihood and, by E_a b^T, the gradient.
     const Eigen::MatrixXd first_moments = q.matrix().transpose() * (phi.colwise() * omega).matrix();
-    Eigen::MatrixXd all;
-    if (hessian) all = qphi.transpose() * (qphi.array().colwise() * omega).matrix();
     const Eigen::MatrixXd bm = b.transpose() * first_moments;  // K x A
     out(0, c) = first_moments(0, 0);
-    for (Eigen::Index a = 0; a < A; ++a) out.col(c).segment(1, K) += lift(a, bm.col(a));
-    if (!hessian) continue;
+    auto gradient = out.col(c).segment(1, K);
+    gradient = bm.col(0);
+    for (std::size_t r = 0; r < dims; ++r) {
+      const auto mean = static_cast<Eigen::Index>(random_[r].mean), rr = static_cast<Eigen::Index>(r);
+      gradient(mean) = bm(mean, 1 + 2 * rr);
+      gradient(static_cast<Eigen::Index>(random_[r].spread)) += bm(mean, 2 + 2 * rr);
+    }
+    // The Hessian for the first weight column only: quadrature's second (Gauss) serves the error
+    // estimate, which is the value's and the gradient's.
+    if (!hessian || c > 0) continue;
+    // The sums of omega phi_a phi_b q_k q_l by slots: g g^T's integral, and each observation's logit
+    // Hessian -b_t^T (diag(sum omega P_t) - sum omega P_t P_t^T) b_t, per pair of slots.
+    const Eigen::MatrixXd all = qphi.transpose() * (qphi.array().colwise() * omega).matrix();
     Eigen::Map<Eigen::MatrixXd> h(out.col(c).data() + 1 + K, K, K);
-    for (Eigen::Index a = 0; a < A; ++a)
-      for (Eigen::Index e = 0; e < A; ++e) {
-        // g g^T, and each observation's logit Hessian -b_t^T (diag(sum omega P_t) - sum omega P_t P_t^T) b_t.
-        const Eigen::MatrixXd moment = all.block(slot[static_cast<std::size_t>(a)] * n, slot[static_cast<std::size_t>(e)] * n, n, n);
-        Eigen::MatrixXd y = b.transpose() * moment * b;
-        for (std::size_t t = 0; t < T; ++t) {
-          const auto at = static_cast<Eigen::Index>(1 + t * J), JJ = static_cast<Eigen::Index>(J);
-          const Eigen::MatrixXd logit = Eigen::MatrixXd(moment.block(0, at, 1, JJ).transpose().asDiagonal()) - moment.block(at, at, JJ, JJ);
-          y -= b.middleRows(at, JJ).transpose() * logit * b.middleRows(at, JJ);
+    h = bs.transpose() * all * bs;
+    const auto JJ = static_cast<Eigen::Index>(J);
+    Eigen::MatrixXd logit(JJ * slots, JJ * slots), bt(JJ * slots, K);
+    for (std::size_t t = 0; t < T; ++t) {
+      const auto at = static_cast<Eigen::Index>(1 + t * J);
+      for (Eigen::Index u = 0; u < slots; ++u) {
+        bt.middleRows(u * JJ, JJ) = bs.middleRows(u * n + at, JJ);
+        for (Eigen::Index v = 0; v < slots; ++v) {
+          auto block = logit.block(u * JJ, v * JJ, JJ, JJ);
+          block = -all.block(u * n + at, v * n + at, JJ, JJ);
+          block.diagonal() += all.block(u * n, v * n + at, 1, JJ).transpose();
         }
-        h += lift(a, lift(e, y.transpose()).transpose());
       }
+      h -= bt.transpose() * logit * bt;
+    }
     // A lognormal's second derivatives: d2 beta / d mean2 = beta, / d mean d spread = beta z,
     // / d spread2 = beta z^2, times the gradient of log L in beta.
     for (std::size_t r = 0; r < dims; ++r) {
