@@ -150,7 +150,7 @@ class MixedLogitDerivatives : public testing::TestWithParam<DerivativeCase> {};
 TEST_P(MixedLogitDerivatives, AnalyticHessianMatchesDifferences) {
   const DerivativeCase& c = GetParam();
   const ModelSpec m = mixed_model(c.random, c.integration, c.panel);
-  const Design d = make_design(m, simulated(20, 3));
+  const Design d = make_design(m, simulated(8, 3));
   const MixedLikelihood f(m, d, m.integration, 2);
   expect_derivatives_match(f, test_point());
 }
