@@ -9,8 +9,8 @@
 // bound whose gradient points outwards is held there for the step, and every trial point is projected
 // onto the box. This was chosen over LBFGSpp's L-BFGS-B and over BFGS: the problems have a few to a few
 // dozen parameters, where a Newton step on the full matrix is cheap and converges in far fewer
-// evaluations of an expensive simulated likelihood (on the Swissmetro mixture, 5 or 6 Newton iterations
-// against BFGS's 15 or more, plus the 2K gradients its standard errors needed by differences);
+// evaluations of an expensive simulated likelihood (on the Swissmetro mixture, 4 Newton iterations
+// against BFGS's 9, which also left the standard errors 2K gradients by differences);
 // limited memory pays only with thousands of parameters.
 //
 // Converged when the relative gradient max_k |g_k| max(|theta_k|, 1) / max(|LL|, 1) (Biogeme's measure)
