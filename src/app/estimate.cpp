@@ -170,18 +170,11 @@ std::string estimation_comment(const EstimateArgs& args, const IntoScenario& int
   return comment_lines(paragraphs);
 }
 
-std::vector<std::string> locations_of(const scenario::Scenario& s) {
-  std::vector<std::string> locations = s.suburb_names();
-  locations.push_back(s.city);
-  return locations;
-}
-
 // Writes the scenario with the estimated classes.
 void write_scenario(const EstimateArgs& args, const IntoScenario& into, const estimate::ModelSpec& model,
                     const estimate::DataTable& table, const estimate::Design& design, const estimate::Results& results) {
   const scenario::Scenario& s = into.scenario;
-  const std::vector<std::string> locations = locations_of(s);
-  const estimate::TransferredClass t = estimate::transfer(model, table, design, results, into.spec, locations);
+  const estimate::TransferredClass t = estimate::transfer(model, table, design, results, into.spec, s.location_names());
   std::string text = estimate::scenario_text(s, into.chosen, t, estimation_comment(args, into, results, t), args.currency);
   text = scenario::with_network_from(text, s, into.out);
   scenario::parse_scenario(text, into.out.string());  // the file written must load: a failure here is ours
@@ -198,7 +191,7 @@ int command_estimate(const EstimateArgs& args) {
   const estimate::ModelSpec model = estimate::read_model(args.model);
   const estimate::DataTable table = estimate::read_table(args.data);
   const estimate::Design design = estimate::make_design(model, table, args.segment);
-  if (into) estimate::check_transfer(model, table, into->spec, locations_of(into->scenario));
+  if (into) estimate::check_transfer(model, table, into->spec, into->scenario.location_names());
   const estimate::Results results =
       estimate::estimate(model, design, {args.threads.value_or(default_threads()), args.segment});
   claim_output_directory(args.out, args.overwrite, args.model);

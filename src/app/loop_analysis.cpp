@@ -1,6 +1,5 @@
 #include "app/loop_analysis.hpp"
 
-#include "choice/logit.hpp"
 
 #include "choice/response.hpp"
 #include "design/mean_field.hpp"
@@ -66,28 +65,6 @@ std::vector<std::string> format_model_errors(const design::LoopAnalysis& loop, c
   return out;
 }
 
-namespace {
-
-// E[share of class c at location l] at `offer`, over the population's groups.
-std::vector<std::vector<double>> class_shares(const choice::Population& population, std::span<const double> offer) {
-  const std::size_t L = population.num_locations();
-  std::vector<std::vector<double>> shares(population.num_classes(), std::vector<double>(L, 0.0));
-  std::vector<double> counts(population.num_classes(), 0.0), p(L);
-  for (std::size_t g = 0; g < population.num_groups(); ++g) {
-    population.group_utilities(g, offer, p);
-    choice::logit_probabilities(p, p);
-    const std::size_t c = population.group_class(g);
-    const auto n = static_cast<double>(population.group_size(g));
-    for (std::size_t l = 0; l < L; ++l) shares[c][l] += n * p[l];
-    counts[c] += n;
-  }
-  for (std::size_t c = 0; c < shares.size(); ++c)
-    for (double& x : shares[c]) x /= counts[c];
-  return shares;
-}
-
-}  // namespace
-
 LoopReport analyse_loop(const scenario::Scenario& s, double model_error_utility) {
   const choice::Population population = s.population();
   std::vector<loop::SuburbControl> controls;
@@ -101,11 +78,13 @@ LoopReport analyse_loop(const scenario::Scenario& s, double model_error_utility)
   r.loop = design::analyse(controls, r.point.jacobian(), r.point.covariance());
   if (!r.loop.stable) r.swing = design::mean_field_swing(s.feedback_loop(), population);
   r.model_errors = model_error_effects(s, r.point.incentive, r.loop, model_error_utility);
-  r.class_shares = class_shares(population, r.point.incentive);
-  for (std::size_t c = 0; c < r.class_shares.size(); ++c) {
-    const std::vector<double>& x = r.class_shares[c];
-    if (*std::max_element(x.begin(), x.end()) >= kAllOrNothing || x.back() <= 1.0 - kAllOrNothing)
-      r.all_or_nothing.push_back(population.class_names()[c]);
+  // The response at pi* has each class's expected choices already: as shares of its drivers.
+  const Eigen::MatrixXd& expected = r.point.response.class_expected;
+  for (Eigen::Index c = 0; c < expected.rows(); ++c) {
+    const Eigen::RowVectorXd x = expected.row(c) / expected.row(c).sum();
+    r.class_shares.emplace_back(x.begin(), x.end());
+    if (x.maxCoeff() >= kAllOrNothing || x(x.size() - 1) <= 1.0 - kAllOrNothing)
+      r.all_or_nothing.push_back(population.class_names()[static_cast<std::size_t>(c)]);
   }
   return r;
 }
@@ -145,8 +124,7 @@ std::string format_report(const scenario::Scenario& s, const LoopReport& r) {
                                                    r.swing[j]));
   }
   out += fmt::format("  closed-loop poles: {}\n", format_poles(r.loop.poles, 4));
-  std::vector<std::string> locations = s.suburb_names();
-  locations.push_back(s.city);
+  const std::vector<std::string> locations = s.location_names();
   out += "Choices at pi*, by class (expected shares):\n";
   for (std::size_t c = 0; c < r.class_shares.size(); ++c) {
     std::vector<std::string> shares;

@@ -6,6 +6,7 @@
 #include "scenario/scenario.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <muParser.h>
 
 #include <algorithm>
@@ -23,12 +24,6 @@ using scenario::Problem;
   throw InputError({Problem{"command line", 0, 0, option, message}});
 }
 
-std::string listed(const std::vector<std::string>& names) {
-  std::string out;
-  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
-  return out;
-}
-
 // `cost` over the parameters: its value at theta, and the parameters it depends on.
 class CostExpression {
  public:
@@ -41,7 +36,7 @@ class CostExpression {
       std::vector<std::string> names;
       for (const auto& p : model.parameters) names.push_back(p.name);
       bad_option("--cost", fmt::format("'{}': {} (expected an expression of the parameters: {})", expression,
-                                       e.GetMsg(), listed(names)));
+                                       e.GetMsg(), fmt::join(names, ", ")));
     }
   }
   double at(const Eigen::VectorXd& theta) {
@@ -73,10 +68,10 @@ std::vector<std::size_t> mapped_alternatives(const ModelSpec& model, const Trans
     const auto a = std::find(alternatives.begin(), alternatives.end(), alternative);
     if (a == alternatives.end())
       bad_option("--map", fmt::format("'{}' is not an alternative of {} (expected one of {})", alternative, model.file,
-                                      listed(alternatives)));
+                                      fmt::join(alternatives, ", ")));
     const auto l = std::find(locations.begin(), locations.end(), location);
     if (l == locations.end())
-      bad_option("--map", fmt::format("'{}' is not a location of the scenario (expected one of {})", location, listed(locations)));
+      bad_option("--map", fmt::format("'{}' is not a location of the scenario (expected one of {})", location, fmt::join(locations, ", ")));
     int& s = source[static_cast<std::size_t>(l - locations.begin())];
     if (s >= 0) bad_option("--map", fmt::format("{} is mapped twice ({} and {})", location, alternatives[static_cast<std::size_t>(s)], alternative));
     s = static_cast<int>(a - alternatives.begin());
@@ -191,8 +186,7 @@ TransferredClass transfer(const ModelSpec& model, const DataTable& table, const 
 
 std::string scenario_text(const scenario::Scenario& s, const std::vector<bool>& chosen, const TransferredClass& t,
                           const std::string& comment, const std::string& currency) {
-  std::vector<std::string> locations = s.suburb_names();
-  locations.push_back(s.city);
+  const std::vector<std::string> locations = s.location_names();
   const std::string file = s.path.string();
   std::string text = scenario::with_list_items(s.source, file, "classes", [&](std::size_t c, const YAML::Node& node) {
     return chosen[c] ? std::optional<std::string>(class_lines(node, t, locations)) : std::nullopt;

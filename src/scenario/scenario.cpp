@@ -749,6 +749,12 @@ std::vector<std::string> Scenario::suburb_names() const {
   return names;
 }
 
+std::vector<std::string> Scenario::location_names() const {
+  std::vector<std::string> names = suburb_names();
+  names.push_back(city);
+  return names;
+}
+
 std::vector<std::string> Scenario::class_names() const {
   std::vector<std::string> names;
   for (const auto& c : classes) names.push_back(c.name);

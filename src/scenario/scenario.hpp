@@ -81,6 +81,7 @@ struct Scenario {
   choice::Population population(std::span<const choice::DriverClass> other) const;
   std::vector<std::optional<control::Limits>> incentive_limits() const;
   std::vector<std::string> suburb_names() const;
+  std::vector<std::string> location_names() const;  // the suburbs, then the City: the population's order
   std::vector<std::string> class_names() const;
   // The loop under the named policy (default: the suburbs' own controllers), with the events'
   // reference changes. Throws InputError naming the policies there are for an unknown name.
