@@ -374,16 +374,19 @@ class ApiTraffic : public Traffic {
     }
   }
 
-  // The day's options and what SUMO printed, in messages_log_ or else a file of its own in TMPDIR that
-  // stays (mkstemps: O_EXCL, a fresh name); "" if it cannot be written.
+  // The day's options and what SUMO printed, in messages_log_ (as every output: io::write_atomically) or
+  // else a file of its own in TMPDIR that stays (mkstemps: O_EXCL, a fresh name); "" if it cannot be written.
   std::string keep_log(const std::string& printed) const {
     std::string text = "sumo";
     for (const auto& o : options_) text += " " + o;
     text += "\n" + printed;
     if (!messages_log_.empty()) {
-      std::ofstream out(messages_log_, std::ios::trunc);
-      out << text;
-      return out.flush() ? messages_log_.string() : "";
+      try {
+        io::write_atomically(messages_log_, text);
+        return messages_log_.string();
+      } catch (const std::exception&) {
+        return "";  // the failure's message is what matters; without its log it still says SUMO's words
+      }
     }
     std::string path = (std::filesystem::temp_directory_path() / "ergopark-sumo-XXXXXX.log").string();
     const int fd = ::mkstemps(path.data(), 4);

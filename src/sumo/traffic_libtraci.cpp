@@ -1,5 +1,6 @@
 #include "sumo/traffic.hpp"
 
+#include "io/atomic_write.hpp"
 #include "loop/interrupt.hpp"
 #include "sumo/failure.hpp"
 
