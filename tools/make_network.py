@@ -861,17 +861,15 @@ def bus_stop_near(net, point, walk_m, stop_id, line):
                                   "endPos": f"{start + 20.0:.2f}", "lines": line}), distance
 
 
-def shuttle_lines(net, locations, parking, walk_m, period_s):
-    """A generated bus line from each suburb's lot to the City, for a net whose source brings none.
+def shuttle_lines(net, locations, parking, centre, walk_m, period_s):
+    """A generated bus line from each suburb's lot to the City, for the suburbs no line of the source joins to it.
 
     Each suburb gets a busStop on the bus lane nearest its first area and the line `shuttle_<suburb>` to one
-    City stop (on the bus lane nearest the centre of the City's areas, within 2 km), every
+    City stop (on the bus lane nearest `centre`, the City's areas' centre, within 2 km), every
     period_s s all day by SUMO's fastest bus route, with a timetable (`until`) from the free-flow time times
     SHUTTLE_SLACK, which SUMO's intermodal router plans the persons' rides on. Returns the busStops, the
     flows, the stops per location, the lines, and what could not be served (suburb: why).
     """
-    city_points = [area_point(net, parking[a][0]) for a in locations[CITY]]
-    centre = (sum(p[0] for p in city_points) / len(city_points), sum(p[1] for p in city_points) / len(city_points))
     city_stop = bus_stop_near(net, centre, max(walk_m, 2000.0), "bs_shuttle_city", "")
     if city_stop is None:
         return None, {loc: "no bus lane within 2000 m of the City's areas" for loc in locations if loc != CITY}
@@ -918,14 +916,12 @@ def walk_min(a, b):
     return WALK_DETOUR * math.dist(a, b) / WALK_M_PER_S / 60.0
 
 
-def trip_legs(net, locations, parking, area_edges, homes, stops, bus_period_s):
+def trip_legs(net, locations, parking, area_edges, homes, centre, stops, bus_period_s):
     """Per location, the legs of a commuter's trip by the net: car_min, the mean free-flow drive from the homes
-    (up to 12 of them) to the location's first area; then City: walk_min from the lot to the City's centre;
+    (up to 12 of them) to the location's first area; then City: walk_min from the lot to `centre`, the City's;
     a suburb with a bus stop: walk to it, wait_min (half the period), bus_min (the fastest bus route from its
     stop to the City's stop nearest the centre, times SHUTTLE_SLACK) and the walk from there; a suburb without
     one: the whole walk. `stops`: busStop elements by location (the City's first), or none."""
-    city_points = [area_point(net, parking[a][0]) for a in locations[CITY]]
-    centre = (sum(p[0] for p in city_points) / len(city_points), sum(p[1] for p in city_points) / len(city_points))
     sample = homes[:: max(1, len(homes) // 12)][:12]
     legs = {}
     for loc, areas in locations.items():
@@ -1261,7 +1257,7 @@ def assemble(args, selections, fallback, name, folder, workdir):
         return {line for stop in stops_of.get(loc, []) for line in lines_at.get(stop, ())}
     unserved = [loc for loc in locations if loc != CITY and not lines_of(loc) & lines_of(CITY)]
     if unserved and args.shuttle_period > 0:
-        built, missing = shuttle_lines(net, {loc: locations[loc] for loc in [CITY] + unserved}, parking,
+        built, missing = shuttle_lines(net, {loc: locations[loc] for loc in [CITY] + unserved}, parking, centre,
                                        args.stop_walk_m, args.shuttle_period)
         if built:
             shuttle_stops, flows, shuttle_stops_of, new_lines = built
@@ -1307,7 +1303,7 @@ def assemble(args, selections, fallback, name, folder, workdir):
                 if selections[loc].kind != "ids"]
     scenario = None
     if args.scenario_out:
-        legs = trip_legs(net, locations, parking, area_edges, homes, stop_elements, bus_period)
+        legs = trip_legs(net, locations, parking, area_edges, homes, centre, stop_elements, bus_period)
         network = os.path.relpath(os.path.abspath(args.out), os.path.dirname(os.path.abspath(args.scenario_out)))
         scenario = starting_scenario(name, network, locations, caps, legs, set(station_of), bool(bus_lines), args.currency)
     return scenario, by_place, (f"{len(chosen)} parking areas in {len(locations)} locations "
