@@ -31,6 +31,7 @@ foreach(source IN ITEMS
         unit/step_statistics_test.cpp
         unit/ensemble_test.cpp
         unit/ensemble_resume_test.cpp
+        unit/checkpoint_test.cpp
         unit/scenario_test.cpp
         unit/output_test.cpp
         unit/response_test.cpp

@@ -1079,6 +1079,32 @@ def report_md(name, source, chosen_md, locations, capacities, area_edges, homes,
     return "\n".join(lines) + "\n"
 
 
+def source_files(args):
+    """Every file the build reads: the source options' files and those a .sumocfg names."""
+    files = [f for f in (args.net, args.sumocfg, args.osm, args.taz) if f]
+    files += [f for group in args.additional for f in group.split(",") if f]
+    if args.sumocfg and os.path.isfile(args.sumocfg):
+        net, additional = sumocfg_inputs(args.sumocfg)
+        files += [net] + additional
+    return files
+
+
+def check_outputs(args, out):
+    """--out may not hold a source file (--overwrite would delete it, and the folder replaces what it holds), nor
+    --scenario-out be one; neither may be a device or other special file."""
+    folder = os.path.realpath(out)
+    for f in source_files(args):
+        source = os.path.realpath(f)
+        if source == folder or source.startswith(folder + os.sep):
+            raise InputError(f"--out: '{out}' holds {f}, a source of this build: choose another folder")
+    if args.scenario_out:
+        target = os.path.realpath(args.scenario_out)
+        if any(os.path.realpath(f) == target for f in source_files(args)) or target.startswith(folder + os.sep):
+            raise InputError(f"--scenario-out: '{args.scenario_out}' is a source of this build or inside --out")
+        if os.path.exists(args.scenario_out) and not os.path.isfile(args.scenario_out):
+            raise InputError(f"--scenario-out: '{args.scenario_out}' exists and is not a regular file")
+
+
 def build(args):
     """Build the folder in a staging folder beside --out (same filesystem) and rename it to --out only once it is
     complete: a failing or killed build leaves no half-written --out, and --overwrite keeps the old folder until
@@ -1088,6 +1114,7 @@ def build(args):
     out = os.path.normpath(args.out)
     if os.path.exists(out) and not os.path.isdir(out):
         raise InputError(f"--out: '{out}' is a file, not a folder")
+    check_outputs(args, out)
     if os.path.isdir(out) and os.listdir(out) and not args.overwrite:
         raise InputError(f"--out: '{out}' is not empty (give --overwrite to replace it)")
     parent = os.path.dirname(os.path.abspath(out))
@@ -1116,8 +1143,12 @@ def build(args):
     if scenario:
         os.makedirs(os.path.dirname(os.path.abspath(args.scenario_out)), exist_ok=True)
         staged = f"{args.scenario_out}.writing"
-        write(staged, scenario)
-        os.replace(staged, args.scenario_out)
+        try:
+            write(staged, scenario)
+            os.replace(staged, args.scenario_out)
+        finally:
+            if os.path.exists(staged):
+                os.remove(staged)
         print(f"{args.scenario_out}: a starting scenario on it (utilities from the net, assumptions in its comments)")
     return 0
 
@@ -1406,8 +1437,18 @@ def list_areas(args):
     return 0
 
 
+def interrupted(signum, frame):
+    """SIGINT, SIGTERM, SIGHUP: unwind through build's cleanup. Once: a second signal (Ctrl-C reaches the tool
+    and ergopark, which passes its own on) must not cut the cleanup short."""
+    for s in (signal.SIGINT, signal.SIGTERM, signal.SIGHUP):
+        signal.signal(s, signal.SIG_IGN)
+    raise KeyboardInterrupt
+
+
 def main(argv):
     signal.signal(signal.SIGPIPE, signal.SIG_DFL)  # `--list-areas | head` ends quietly, as a shell tool does
+    for s in (signal.SIGINT, signal.SIGTERM, signal.SIGHUP):
+        signal.signal(s, interrupted)
     p = argparse.ArgumentParser(prog="ergopark network", description=__doc__.split("\n\n")[0],
                                 formatter_class=argparse.RawDescriptionHelpFormatter, epilog=__doc__.split("\n\n", 1)[1])
     src = p.add_argument_group("source (one of)")
@@ -1497,6 +1538,9 @@ def main(argv):
     except InputError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt:
+        print("error: interrupted: nothing was built (the half-built folder is removed)", file=sys.stderr)
+        return 130
 
 
 if __name__ == "__main__":

@@ -1,4 +1,4 @@
-add_library(ergopark_app OBJECT arguments.cpp inputs.cpp output.cpp progress.cpp experiment.cpp process.cpp results.cpp checkpoint.cpp
+add_library(ergopark_app OBJECT arguments.cpp inputs.cpp output_paths.cpp output.cpp progress.cpp experiment.cpp process.cpp results.cpp checkpoint.cpp
             commands.cpp loop_analysis.cpp tune.cpp comparison.cpp diagnose.cpp diagnose_statistics.cpp network.cpp
             gate.cpp estimate.cpp)
 target_include_directories(ergopark_app PUBLIC ${PROJECT_SOURCE_DIR}/src)

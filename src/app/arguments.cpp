@@ -94,22 +94,6 @@ sumo::Transport transport_for(bool gui, const std::optional<std::string>& connec
   return sumo::Transport{gui || connect.has_value(), gui ? "sumo-gui" : "sumo", connect};
 }
 
-void claim_output_directory(const std::filesystem::path& out, bool overwrite, const std::filesystem::path& scenario) {
-  namespace fs = std::filesystem;
-  if (!fs::exists(out) || (fs::is_directory(out) && fs::is_empty(out))) return;
-  const auto refuse = [&out](const std::string& message) {
-    throw scenario::InputError({scenario::Problem{"command line", 0, 0, "--out", out.string() + ": " + message}});
-  };
-  if (!fs::is_directory(out)) refuse("exists and is not a directory");
-  if (!overwrite) refuse("is not empty (an earlier result?): choose another directory, or --overwrite to replace it wholly");
-  const fs::path dir = fs::weakly_canonical(out);
-  for (const fs::path& inside : {fs::current_path(), fs::weakly_canonical(fs::absolute(scenario))}) {
-    const auto [end, rest] = std::mismatch(dir.begin(), dir.end(), inside.begin(), inside.end());
-    if (end == dir.end()) refuse("holds " + inside.string() + ": --overwrite would remove it");
-  }
-  fs::remove_all(out);
-}
-
 void check_count(const std::string& option, std::uint64_t value, CountRange range) {
   if (std::string problem = range_problem(value, range); !problem.empty())
     throw scenario::InputError({scenario::Problem{"command line", 0, 0, option, problem}});

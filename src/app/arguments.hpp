@@ -57,11 +57,6 @@ CLI::Validator host_port_check();
 // Exit 2 for gui without a display.
 sumo::Transport transport_for(bool gui, const std::optional<std::string>& connect);
 
-// --out DIR of a new experiment: refused (exit 2) when it holds anything, since stale files of an
-// earlier result (trace.csv, sumo/ of another scenario) would sit beside the new ones; with overwrite
-// it is removed wholly first, unless it holds the working directory or the scenario.
-void claim_output_directory(const std::filesystem::path& out, bool overwrite, const std::filesystem::path& scenario);
-
 // A value that did not come from the option's text (a default from the scenario): exit 2 naming
 // the option unless within range.
 void check_count(const std::string& option, std::uint64_t value, CountRange range);

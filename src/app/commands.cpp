@@ -7,10 +7,12 @@
 #include "app/estimate.hpp"
 #include "app/experiment.hpp"
 #include "app/gate.hpp"
+#include "app/inputs.hpp"
 #include "app/process.hpp"
 #include "app/loop_analysis.hpp"
 #include "app/network.hpp"
 #include "app/output.hpp"
+#include "app/output_paths.hpp"
 #include "app/progress.hpp"
 #include "app/results.hpp"
 #include "app/tune.hpp"
@@ -200,16 +202,17 @@ void refuse_with_resume(const RunArgs& args) {
 int command_ensemble(const RunArgs& args, bool single_run) {
   if (args.resume) {
     refuse_with_resume(args);
+    if (writes_outputs()) lock_output_directory(*args.resume, "--resume");
     resume_experiment(*args.resume, args.quiet);
     return 0;
   }
   if (args.out.empty()) bad_argument("--out", "expected an output directory");
   const scenario::Scenario s = load(args);
   RunSettings settings = settings_for(s, args, single_run ? 1 : s.ensemble.runs);
-  if (writes_outputs()) claim_output_directory(args.out, args.overwrite, args.scenario);
+  s.feedback_loop(args.policy);  // an unknown policy is bad input: say so before anything is created
+  if (writes_outputs()) claim_output_directory(args.out, args.overwrite, input_files(s, args.scenario));
   settings.sumo_outputs = settings.sumo_outputs || single_run;
   settings.trace = single_run;
-  s.feedback_loop(args.policy);  // an unknown policy is bad input: say so before anything is created
   run_experiment(s, args.scenario, settings, args.out, args.policy);
   return 0;
 }
@@ -433,6 +436,7 @@ StudyDesign study_design(const RunArgs& args, const CompareArgs& c, const scenar
 int command_compare(const RunArgs& args, const CompareArgs& c) {
   if (args.resume) {
     refuse_with_resume(args);
+    if (writes_outputs()) lock_output_directory(*args.resume, "--resume");
     return finish_comparison(*args.resume, args.quiet);
   }
   if (args.out.empty()) bad_argument("--out", "expected an output directory");
@@ -463,7 +467,7 @@ int command_compare(const RunArgs& args, const CompareArgs& c) {
   // folder while the others would read it.
   const std::optional<KeptOutcome> kept =
       args.overwrite && !on_mpi() ? reusable_baseline(out / "none", s, args.scenario, settings) : std::nullopt;
-  if (writes_outputs()) claim_output_directory(out, args.overwrite, args.scenario);
+  if (writes_outputs()) claim_output_directory(out, args.overwrite, input_files(s, args.scenario));
   if (writes_outputs()) {
     for (const auto& name : policies) plan_experiment(s, args.scenario, settings, out / name, name);
     io::write_atomically(out / "compare.json",
@@ -535,6 +539,7 @@ int command_probabilities(const ProbabilityArgs& args) {
       }
   }
   const fs::path out(args.out);
+  check_output_file(out, input_files(s, args.scenario), "--out");
   if (out.has_parent_path()) fs::create_directories(out.parent_path());
   io::write_atomically(out, fmt::to_string(csv));
   spdlog::info("choice probabilities of {} classes on a {}-point grid written to {}", s.classes.size(), args.points,

@@ -8,6 +8,7 @@
 #include "app/process.hpp"
 #include "app/progress.hpp"
 #include "io/atomic_write.hpp"
+#include "io/threads.hpp"
 #include "loop/ensemble.hpp"
 #include "scenario/input_error.hpp"
 #include "scenario/scenario.hpp"
@@ -25,7 +26,6 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
-#include <thread>
 
 namespace ergopark::app {
 namespace {
@@ -320,9 +320,7 @@ class Diagnosis {
                                           smoothed.end());
       }
     };
-    std::vector<std::thread> threads;
-    for (std::size_t t = 0; t < std::min(settings_.threads, kNoiseSplits); ++t) threads.emplace_back(worker);
-    for (auto& t : threads) t.join();
+    io::run_on_threads(std::min(settings_.threads, kNoiseSplits), worker);
     return maxima;
   }
 

@@ -1,6 +1,8 @@
 #include "app/estimate.hpp"
 
 #include "app/arguments.hpp"
+#include "app/inputs.hpp"
+#include "app/output_paths.hpp"
 #include "estimate/data_table.hpp"
 #include "estimate/estimation.hpp"
 #include "estimate/model.hpp"
@@ -192,11 +194,18 @@ int command_estimate(const EstimateArgs& args) {
   const estimate::DataTable table = estimate::read_table(args.data);
   const estimate::Design design = estimate::make_design(model, table, args.segment);
   if (into) estimate::check_transfer(model, table, into->spec, into->scenario.location_names());
+  std::vector<std::filesystem::path> inputs{args.data, args.model};
+  if (into) {
+    // The scenario written may replace the one read (as tune's may), never the data, model or network.
+    const auto network = input_files(into->scenario, into->scenario.path);
+    inputs.insert(inputs.end(), network.begin() + 1, network.end());
+    check_output_file(into->out, inputs, "--scenario-out");
+    inputs.push_back(into->scenario.path);
+  }
   const estimate::Results results =
       estimate::estimate(model, design, {args.threads.value_or(default_threads()), args.segment});
-  claim_output_directory(args.out, args.overwrite, args.model);
+  claim_output_directory(args.out, args.overwrite, inputs);
   const std::filesystem::path out(args.out);
-  std::filesystem::create_directories(out);
   const estimate::ReportSources sources{args.data, args.model};
   const std::string md = estimate::markdown_report(results, sources);
   io::write_atomically(out / "estimates.md", md);

@@ -239,23 +239,53 @@ void write_kept(const KeptOutcome& kept, const scenario::Scenario& s, const std:
                    kept.outcome.stats, out);
 }
 
-Outcome resume_experiment(const fs::path& out, bool quiet, std::optional<std::size_t> runs) {
-  const fs::path file = out / "checkpoint.json";
-  std::ifstream in(file);
-  if (!in)
-    throw scenario::InputError({scenario::Problem{file.string(), 0, 0, "", "no checkpoint to resume from (nothing was interrupted there?)"}});
+namespace {
+
+// The checkpoint's statistics, which must be those of the `merged` runs its batches say: a table of the
+// right shape, each step counting every merged run, no negative sum of squares.
+loop::StepStatistics checkpoint_statistics(const std::vector<double>& flat, std::size_t steps, std::size_t signals,
+                                           std::size_t merged, const fs::path& file) {
+  const auto refuse = [&](const std::string& message) { refuse_checkpoint(file, "statistics", message); };
+  loop::StepStatistics stats(steps, signals);
+  try {
+    stats.read_flat(flat);
+  } catch (const std::invalid_argument&) {
+    refuse(fmt::format("expected the table of {} steps x {} signals the checkpoint's settings describe, found {} numbers",
+                       steps, signals, flat.size()));
+  }
+  for (std::size_t k = 0; k < steps; ++k)
+    if (stats.count(k) != merged)
+      refuse(fmt::format("step {} counts {} runs where batches_merged makes {}", k, stats.count(k), merged));
+  if (stats.runs() != 0 && (stats.first_run() != 0 || stats.runs() != merged))
+    refuse(fmt::format("holds the rows of runs {} to {} where batches_merged makes 0 to {}", stats.first_run(),
+                       stats.first_run() + stats.runs(), merged));
+  const loop::StepStatistics::Raw raw = stats.raw();
+  for (std::size_t i = 0; i < raw.m2.size(); ++i)
+    if (raw.m2[i] < 0.0)
+      refuse(fmt::format("entry {} (step {}) has a negative sum of squares ({}): not the moments of runs", i, i / signals,
+                         raw.m2[i]));
+  return stats;
+}
+
+}  // namespace
+
+Resumption read_checkpoint(std::string_view text, const fs::path& file) {
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw scenario::InputError({scenario::Problem{file.string(), 0, 0, "", std::string("not a valid checkpoint: ") + e.what()}});
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    refuse_checkpoint(file, "", fmt::format("not a checkpoint ergopark wrote: not JSON at byte {}", e.byte));
   }
+  if (!j.is_object()) refuse_checkpoint(file, "", "not a checkpoint ergopark wrote: expected a JSON object, found " + std::string(j.type_name()));
   // Inputs first: a changed network would otherwise fail later with a misleading message, or mix runs.
-  check_inputs_unchanged(
-      checkpoint_value<std::map<std::string, std::string>>(j, "inputs", "a map from input file to fingerprint", file), file);
+  const auto recorded = checkpoint_value<std::map<std::string, std::string>>(j, "inputs", "a map from input file to fingerprint", file);
+  check_inputs_unchanged(recorded, file);
   const auto path = checkpoint_value<std::string>(j, "scenario_path", "a path", file);
-  const scenario::Scenario s =
+  scenario::Scenario s =
       scenario::parse_scenario(checkpoint_value<std::string>(j, "scenario_text", "a scenario's text", file), path);
+  check_inputs_complete(recorded, input_fingerprints(s, path), file);
+  if (fingerprint_of(s.source) != recorded.at(fs::absolute(path).lexically_normal().string()))
+    refuse_checkpoint(file, "scenario_text", "differs from " + path + ", the scenario file it was read from");
   RunSettings settings;
   settings.runs = checkpoint_count(j, "runs", kRuns, file);
   settings.steps = checkpoint_count(j, "steps", kSteps, file);
@@ -280,27 +310,39 @@ Outcome resume_experiment(const fs::path& out, bool quiet, std::optional<std::si
   }
   settings.keep_checkpoint = checkpoint_value<bool>(j, "keep_checkpoint", "true or false", file);
   settings.resume_command = checkpoint_value<std::string>(j, "resume_command", "a command line", file);
-  settings.quiet = quiet;
   loop::EnsembleOptions shape;
   shape.runs = settings.runs;
   shape.runs_per_batch = runs_per_batch(s);
   const auto batches = checkpoint_count(j, "batches_merged", {0, shape.batches(), "batches"}, file);
-  if (runs && *runs != settings.runs) {
-    // More runs: the batches so far must be whole, or run numbers would shift.
-    if (*runs < settings.runs || batches != shape.batches() || settings.runs % shape.runs_per_batch != 0)
-      throw std::logic_error("extending " + out.string() + ": its runs so far are not whole batches, or more than asked");
-    settings.runs = *runs;
-  }
   std::optional<loop::StepStatistics> stats;
-  const std::size_t signals = layout_of(s).size();
   if (batches > 0)
-    stats = loop::deserialise(settings.steps, signals,
-                              checkpoint_value<std::vector<double>>(j, "statistics", "a list of numbers", file));
-  if (runs && *runs != shape.runs) spdlog::info("{}: {} runs more, to {}", out.string(), *runs - shape.runs, *runs);
-  else spdlog::info("resuming {} after {} finished batches", out.string(), batches);
+    stats = checkpoint_statistics(checkpoint_value<std::vector<double>>(j, "statistics", "a list of numbers", file),
+                                  settings.steps, layout_of(s).size(), std::min(batches * shape.runs_per_batch, shape.runs),
+                                  file);
   const auto policy = checkpoint_value<std::string>(j, "policy", "a policy name", file);
   s.feedback_loop(policy);  // a policy the scenario does not have is the checkpoint's fault
-  return run_from(s, path, settings, out, policy, std::move(stats), batches);
+  return Resumption{std::move(s), path, policy, std::move(settings), std::move(stats), batches};
+}
+
+Outcome resume_experiment(const fs::path& out, bool quiet, std::optional<std::size_t> runs) {
+  const fs::path file = out / "checkpoint.json";
+  std::ifstream in(file, std::ios::binary);
+  if (!in)
+    throw scenario::InputError({scenario::Problem{file.string(), 0, 0, "", "no checkpoint to resume from (nothing was interrupted there?)"}});
+  Resumption r = read_checkpoint(std::string(std::istreambuf_iterator<char>(in), {}), file);
+  r.settings.quiet = quiet;
+  const std::size_t recorded_runs = r.settings.runs;
+  if (runs && *runs != recorded_runs) {
+    // More runs: the batches so far must be whole, or run numbers would shift.
+    const std::size_t per_batch = runs_per_batch(r.scenario);
+    if (*runs < recorded_runs || r.batches * per_batch < recorded_runs || recorded_runs % per_batch != 0)
+      throw std::logic_error("extending " + out.string() + ": its runs so far are not whole batches, or more than asked");
+    r.settings.runs = *runs;
+    spdlog::info("{}: {} runs more, to {}", out.string(), *runs - recorded_runs, *runs);
+  } else {
+    spdlog::info("resuming {} after {} finished batches", out.string(), r.batches);
+  }
+  return run_from(r.scenario, r.scenario_path, r.settings, out, r.policy, std::move(r.stats), r.batches);
 }
 
 }  // namespace ergopark::app

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace ergopark::app {
@@ -44,6 +45,17 @@ Outcome run_experiment(const scenario::Scenario& s, const std::string& scenario_
 // it (compare plans every policy before running the first).
 void plan_experiment(const scenario::Scenario& s, const std::string& scenario_path, const RunSettings& settings,
                      const std::filesystem::path& out, const std::string& policy);
+
+// What a checkpoint's text says, checked against what it claims (exit 2 naming the key when it is
+// hand-edited, truncated or lists other inputs): the scenario, settings, policy and what was merged.
+struct Resumption {
+  scenario::Scenario scenario;
+  std::string scenario_path, policy;
+  RunSettings settings;
+  std::optional<loop::StepStatistics> stats;
+  std::size_t batches = 0;  // merged so far
+};
+Resumption read_checkpoint(std::string_view text, const std::filesystem::path& file);
 
 // Continues the stopped experiment in DIR (its checkpoint.json names the scenario, policy and settings).
 // With runs, a finished experiment that kept its checkpoint goes on to that many runs in all: run r keeps

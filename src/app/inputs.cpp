@@ -12,23 +12,28 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// 64-bit FNV-1a of the file's bytes, as 16 hex digits; "" when it cannot be read.
+// The fingerprint of a file, "" when it cannot be read.
 std::string fingerprint(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
   if (!in) return "";
+  return fingerprint_of(std::string(std::istreambuf_iterator<char>(in), {}));
+}
+
+}  // namespace
+
+std::string fingerprint_of(std::string_view bytes) {
   std::uint64_t hash = 14695981039346656037ULL;
-  for (std::istreambuf_iterator<char> it(in), end; it != end; ++it) {
-    hash ^= static_cast<unsigned char>(*it);
+  for (const char c : bytes) {
+    hash ^= static_cast<unsigned char>(c);
     hash *= 1099511628211ULL;
   }
   return fmt::format("{:016x}", hash);
 }
 
-}  // namespace
-
-nlohmann::json input_fingerprints(const scenario::Scenario& s, const fs::path& scenario_file) {
+std::vector<fs::path> input_files(const scenario::Scenario& s, const fs::path& scenario_file) {
   std::vector<fs::path> files{scenario_file};
   if (s.sumo) {
+    files.push_back(s.sumo->network.directory);  // the folder itself: no output may go inside it
     for (const auto& e : fs::recursive_directory_iterator(s.sumo->network.directory))
       if (e.is_regular_file()) files.push_back(e.path());
     // layout.json may name files outside its folder (the vehicle types beside it, a shared net)
@@ -37,8 +42,13 @@ nlohmann::json input_fingerprints(const scenario::Scenario& s, const fs::path& s
     files.insert(files.end(), n.additional_files.begin(), n.additional_files.end());
     files.insert(files.end(), n.route_files.begin(), n.route_files.end());
   }
+  return files;
+}
+
+nlohmann::json input_fingerprints(const scenario::Scenario& s, const fs::path& scenario_file) {
   nlohmann::json j = nlohmann::json::object();
-  for (const fs::path& f : files) {
+  for (const fs::path& f : input_files(s, scenario_file)) {
+    if (fs::is_directory(f)) continue;
     const std::string name = fs::absolute(f).lexically_normal().string();
     if (!j.contains(name)) j[name] = fingerprint(f);
   }
@@ -54,6 +64,19 @@ void check_inputs_unchanged(const std::map<std::string, std::string>& recorded, 
       problems.push_back({checkpoint.string(), 0, 0, "inputs",
                           file + ": changed since the interrupted run (resuming would mix runs of two inputs)"});
   }
+  if (!problems.empty()) throw scenario::InputError(std::move(problems));
+}
+
+void check_inputs_complete(const std::map<std::string, std::string>& recorded, const nlohmann::json& current,
+                           const fs::path& checkpoint) {
+  std::vector<scenario::Problem> problems;
+  for (const auto& [file, hash] : current.items())
+    if (!recorded.contains(file))
+      problems.push_back({checkpoint.string(), 0, 0, "inputs",
+                          file + ": read by the checkpoint's scenario but not recorded (a checkpoint ergopark wrote lists it)"});
+  for (const auto& [file, hash] : recorded)
+    if (!current.contains(file))
+      problems.push_back({checkpoint.string(), 0, 0, "inputs", file + ": recorded but not read by the checkpoint's scenario"});
   if (!problems.empty()) throw scenario::InputError(std::move(problems));
 }
 

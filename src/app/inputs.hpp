@@ -10,8 +10,17 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <string_view>
+#include <vector>
 
 namespace ergopark::app {
+
+// Every file an experiment on s reads: scenario_file first, then its network folder and the files in
+// it and those its layout names (none for an abstract scenario).
+std::vector<std::filesystem::path> input_files(const scenario::Scenario& s, const std::filesystem::path& scenario_file);
+
+// 64-bit FNV-1a of the bytes, as 16 hex digits.
+std::string fingerprint_of(std::string_view bytes);
 
 // {absolute path: fingerprint} of every input of s, read from scenario_file.
 nlohmann::json input_fingerprints(const scenario::Scenario& s, const std::filesystem::path& scenario_file);
@@ -19,5 +28,10 @@ nlohmann::json input_fingerprints(const scenario::Scenario& s, const std::filesy
 // Exit 2 naming each input recorded (by input_fingerprints) in `checkpoint` that is now missing or
 // different.
 void check_inputs_unchanged(const std::map<std::string, std::string>& recorded, const std::filesystem::path& checkpoint);
+
+// Exit 2 unless `recorded` lists exactly the inputs the checkpoint's scenario reads now (`current`, from
+// input_fingerprints): a hand-edited list (emptied, another scenario's) would let a resume mix inputs.
+void check_inputs_complete(const std::map<std::string, std::string>& recorded, const nlohmann::json& current,
+                           const std::filesystem::path& checkpoint);
 
 }  // namespace ergopark::app

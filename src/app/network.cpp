@@ -1,16 +1,20 @@
 #include "app/network.hpp"
 
 #include "app/tune.hpp"
+#include "loop/interrupt.hpp"
 
 #include <spdlog/spdlog.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <csignal>
 #include <cerrno>
+#include <chrono>
 #include <cstdlib>
 #include <cstring>
 #include <optional>
 #include <stdexcept>
+#include <thread>
 
 namespace ergopark::app {
 namespace {
@@ -25,7 +29,8 @@ std::optional<std::string> scenario_out(const std::vector<std::string>& args) {
   return std::nullopt;
 }
 
-// Runs the tool and waits for it: its exit code, or 1 when a signal ended it.
+// Runs the tool and waits for it: its exit code, or 1 when a signal ended it. A stop asked of ergopark
+// (SIGINT, SIGTERM) is passed on to the tool, which removes what it was building; then Interrupted.
 int run_tool(const std::vector<std::string>& args) {
   std::vector<std::string> words{ERGOPARK_PYTHON, ERGOPARK_SOURCE_DIR "/tools/make_network.py"};
   words.insert(words.end(), args.begin(), args.end());
@@ -40,9 +45,19 @@ int run_tool(const std::vector<std::string>& args) {
     std::fprintf(stderr, "error: cannot run %s for tools/make_network.py: %s\n", ERGOPARK_PYTHON, std::strerror(errno));
     ::_exit(1);
   }
+  // Polled, not a blocking waitpid: the stop handlers restart system calls, so a blocked wait would not
+  // see a stop until the tool ended by itself.
   int status = 0;
-  while (::waitpid(child, &status, 0) < 0)
-    if (errno != EINTR) throw std::runtime_error(std::string("waiting for tools/make_network.py: ") + std::strerror(errno));
+  bool passed_on = false;
+  for (pid_t done; (done = ::waitpid(child, &status, WNOHANG)) != child;) {
+    if (done < 0 && errno != EINTR) throw std::runtime_error(std::string("waiting for tools/make_network.py: ") + std::strerror(errno));
+    if (loop::stop_requested() && !passed_on) {
+      ::kill(child, SIGTERM);
+      passed_on = true;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  if (passed_on) throw loop::Interrupted();
   return WIFEXITED(status) ? WEXITSTATUS(status) : 1;
 }
 

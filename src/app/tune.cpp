@@ -1,6 +1,8 @@
 #include "app/tune.hpp"
 
 #include "app/arguments.hpp"
+#include "app/inputs.hpp"
+#include "app/output_paths.hpp"
 #include "app/loop_analysis.hpp"
 #include "io/atomic_write.hpp"
 #include "scenario/input_error.hpp"
@@ -157,6 +159,9 @@ int command_tune(const TuneArgs& args) {
   if (args.goals.settle_steps && *args.goals.settle_steps == 0) bad_argument("--settle", "expected at least 1 step, found 0");
   if (args.out.empty()) bad_argument("--out", "expected the file to write the tuned scenario to");
   const scenario::Scenario s = scenario::load_scenario(args.scenario);
+  // The tuned scenario may replace the one read (tuning in place), never a file of its network.
+  const std::vector<fs::path> inputs = input_files(s, s.path);
+  check_output_file(args.out, {inputs.begin() + 1, inputs.end()}, "--out");
   if (args.identify_days && !s.sumo)
     bad_argument("--identify", "expected a SUMO scenario (an abstract scenario's plant is its logit model)");
   if (!(args.steady_error_percent > 0.0 && args.steady_error_percent < 100.0))

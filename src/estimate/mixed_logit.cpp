@@ -1,5 +1,6 @@
 #include "estimate/mixed_logit.hpp"
 
+#include "io/threads.hpp"
 #include "random/random.hpp"
 
 #include <boost/math/quadrature/gauss.hpp>
@@ -11,7 +12,6 @@
 #include <cassert>
 #include <cmath>
 #include <stdexcept>
-#include <thread>
 
 #include <sys/mman.h>
 
@@ -198,10 +198,7 @@ void MixedLikelihood::for_blocks(const std::function<void(std::size_t, std::size
   const auto worker = [&] {
     for (std::size_t b; (b = next.fetch_add(1)) < blocks;) work(b * kBlock, std::min(I, (b + 1) * kBlock), b);
   };
-  std::vector<std::thread> pool;
-  for (std::size_t t = 1; t < std::min(threads_, blocks); ++t) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
+  io::run_on_threads(std::min(threads_, blocks), worker);
 }
 
 Eigen::MatrixXd MixedLikelihood::kernel(std::size_t i, const Eigen::VectorXd& theta, const Eigen::Ref<const Eigen::ArrayXXd>& z,

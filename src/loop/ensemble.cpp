@@ -1,5 +1,6 @@
 #include "loop/ensemble.hpp"
 
+#include "io/threads.hpp"
 #include "loop/interrupt.hpp"
 #include "loop/run_window.hpp"
 #include "loop/worker_processes.hpp"
@@ -9,7 +10,6 @@
 #include <condition_variable>
 #include <mutex>
 #include <stdexcept>
-#include <thread>
 #include <utility>
 
 namespace ergopark::loop {
@@ -157,14 +157,7 @@ EnsembleResult run_on_threads(const FeedbackLoop& loop, const PlantFactory& make
   // worker there would allocate its run's state beside it, so its writes would keep taking those cache
   // lines from the other workers (false sharing: 2 threads were 1.0-1.6x over 1, by the heap's layout).
   // A thread's own arena keeps what it writes away from what they all read.
-  const std::size_t n_threads = std::min(options.threads, batches - options.resume_batches);
-  if (n_threads <= 1) {
-    worker();
-  } else {
-    std::vector<std::thread> threads;
-    for (std::size_t t = 0; t < n_threads; ++t) threads.emplace_back(worker);
-    for (auto& t : threads) t.join();
-  }
+  io::run_on_threads(std::min(options.threads, batches - options.resume_batches), worker);
   return make_result(merge, options, error);
 }
 

@@ -19,6 +19,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -613,6 +615,12 @@ TEST(BadInput, NetworksAndScenariosThatCrashedOrMisledAreRefused) {
 // is named (not nlohmann's exception text).
 TEST(BadInput, CheckpointWithCountsOutOfRangeIsRefused) {
   const std::string scenario = read(test_support::source_path("scenarios/paper.yaml"));
+  // The scenario's fingerprint as ergopark records it (64-bit FNV-1a, hex): an input list that is right, so
+  // that each case fails at its own key.
+  std::uint64_t hash = 14695981039346656037ULL;
+  for (const char c : scenario) hash = (hash ^ static_cast<unsigned char>(c)) * 1099511628211ULL;
+  char fingerprint[17];
+  std::snprintf(fingerprint, sizeof fingerprint, "%016llx", static_cast<unsigned long long>(hash));
   const std::vector<std::pair<std::string, std::string>> cases{
       {"\"workers\": 0", "workers"}, {"\"workers\": -1", "workers"}, {"\"runs\": 0", "runs"},
       {"\"runs\": 18446744073709551615", "runs"}, {"\"steps\": 1.5", "steps"}, {"\"batches_merged\": 9", "batches_merged"},
@@ -626,7 +634,8 @@ TEST(BadInput, CheckpointWithCountsOutOfRangeIsRefused) {
                         {"scenario_text", scenario}, {"policy", "controlled"}, {"runs", 2}, {"steps", 3}, {"seed", 1},
                         {"threads", 1}, {"workers", 1}, {"window_from", 1}, {"sumo_outputs", false}, {"trace", false},
                         {"sumo_options", nlohmann::json::array()}, {"batches_merged", 0},
-                        {"inputs", nlohmann::json::object()}, {"gui", false}, {"connect", ""},
+                        {"inputs", {{test_support::source_path("scenarios/paper.yaml").lexically_normal().string(), fingerprint}}},
+                        {"gui", false}, {"connect", ""},
                         {"keep_checkpoint", false}, {"resume_command", ""}};
     j.merge_patch(nlohmann::json::parse("{" + field + "}"));
     std::ofstream(dir / "checkpoint.json") << j.dump();
