@@ -4,6 +4,7 @@
 #   cli         the built `ergopark` binary, run through tests/cli/run_cli.cmake
 #   mpi         `mpiexec -n 2 ergopark ensemble` against one process (when ERGOPARK_MPI is on)
 #   estimation  `ergopark estimate`: the mixed logit on Swissmetro, self-consistency over many surveys (tens of seconds)
+#   docs        every relative link and anchor of README.md and docs/ resolves (tools/check_doc_links.py)
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -78,3 +79,8 @@ add_subdirectory(faults)
 if(ERGOPARK_MPI)
   add_subdirectory(mpi)
 endif()
+
+# Every relative link and anchor of README.md and docs/ resolves (--self-test: broken ones are caught).
+add_test(NAME docs_links COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/tools/check_doc_links.py" --self-test
+                                 "${PROJECT_SOURCE_DIR}")
+set_tests_properties(docs_links PROPERTIES LABELS docs)
