@@ -34,7 +34,7 @@ find_package(Threads REQUIRED)
 find_package(PCG REQUIRED)
 find_package(Boost 1.74 REQUIRED)  # header-only: Boost.Random's exact binomial draws
 find_package(muparser REQUIRED)    # `ergopark estimate`'s expressions over data columns
-find_package(SUMO 1.15 REQUIRED)  # Debian bookworm's; newer ones: README, "SUMO versions"
+find_package(SUMO 1.15 REQUIRED)  # Debian bookworm's; newer ones: docs/sumo-plants.md, "SUMO versions"
 if(ERGOPARK_MPI)
   find_package(MPI REQUIRED COMPONENTS CXX)
 endif()

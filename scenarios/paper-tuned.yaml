@@ -1,7 +1,7 @@
 # The paper's Section IV with controllers designed by `ergopark tune scenarios/paper.yaml --out
 # scenarios/paper-tuned.yaml`: everything else is paper.yaml's. The paper's gains give a loop gain of
 # ~26 and a herding invariant measure (+-40 vehicles per step); these hold the references within
-# 1.2x the binomial floor (see README, "Why the paper's gains herd").
+# 1.2x the binomial floor (see docs/studies.md, "Why the paper's gains herd").
 name: paper-tuned
 description: >
   Satti et al., "A Feedback Control Framework for Incentivised Suburban Parking Utilisation and

@@ -1,5 +1,5 @@
 # Three park-and-ride suburbs around one City, 600 commuters in two classes: a scenario on which to see
-# what feedback does when the drivers' model is wrong (README, "Why the paper's gains herd, and what
+# what feedback does when the drivers' model is wrong (docs/studies.md, "Why the paper's gains herd, and what
 # `ergopark tune` does"). Its controllers are designed by `ergopark tune scenarios/three-suburbs.yaml
 # --out scenarios/three-suburbs.yaml`.
 name: three-suburbs

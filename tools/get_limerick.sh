@@ -3,7 +3,7 @@
 # OpenStreetMap extract an osmWebWizard build in the public SmartParkSim repository ships
 # (osm_bbox.osm.xml.gz, 0.7 MB, SUMO 1.25's wizard; OSM data (c) OpenStreetMap contributors, ODbL). Neither
 # the extract nor the net built from it is in this repository (networks/limerick/ and out/ are ignored);
-# this script gets the one and builds the other, with a starting scenario (README, "A real town from zero").
+# this script gets the one and builds the other, with a starting scenario (docs/your-own-city.md, "A real town from zero").
 #
 #   tools/get_limerick.sh [EXTRACT]     EXTRACT: a local copy instead of downloading it
 set -eu

@@ -59,7 +59,7 @@ SUMO_1_15_CLASSES = {
 # SUMO's own OSM import (tools/osmBuild.py, osmWebWizard.py) for cars and buses, keeping only the edges they may
 # use: ergopark's persons walk on the road lanes (the typemaps let pedestrians use every street but motorways
 # and trunk roads), so no sidewalks, footways or crossings; on Bad Hersfeld those made each step 2.5x slower
-# and 93 commuters a day teleport (README.md, "Worked example"). The stops and route relations OSM has come
+# and 93 commuters a day teleport (docs/your-own-city.md, "Step times"). The stops and route relations OSM has come
 # out as busStops and ptLines (stops 20 m long, room for a bus).
 OSM_TYPEMAPS = ("osmNetconvert.typ.xml", "osmNetconvertUrbanDe.typ.xml")
 OSM_OPTIONS = ["--geometry.remove", "--roundabouts.guess", "--ramps.guess", "--junctions.join", "--tls.guess-signals",

@@ -552,7 +552,7 @@ int command_probabilities(const ProbabilityArgs& args) {
 int run_cli(int argc, char** argv) {
   CLI::App app{"ergopark: feedback-controlled incentives that steer where commuters park.\n"
                "Each suburb's authority runs a stable controller on the filtered error between its reference\n"
-               "and the realised occupancy; drivers choose by multinomial logit (see README.md)."};
+               "and the realised occupancy; drivers choose by multinomial logit (see README.md and docs/)."};
   app.set_version_flag("--version", std::string("ergopark ") + kVersion);
   app.require_subcommand(1);
   app.footer("Examples:\n"

@@ -30,7 +30,7 @@ CLI::App* add_estimate_command(CLI::App& app, EstimateArgs& args) {
                   "maximum likelihood: multinomial logit, or mixed logit with random coefficients; write "
                   "estimates.md, estimates.json and shares.csv");
   sub->add_option("data", args.data, "The data: CSV, or tab/space separated with a header row (swissmetro.dat)")->required();
-  sub->add_option("--model", args.model, "The model file (YAML: alternatives, utilities, parameters; README.md)")->required();
+  sub->add_option("--model", args.model, "The model file (YAML: alternatives, utilities, parameters; docs/estimation.md)")->required();
   sub->add_option("--out", args.out, "Output directory (created; refused if not empty, unless --overwrite)")->required();
   sub->add_flag("--overwrite", args.overwrite, "Replace a non-empty --out wholly");
   sub->add_option("--threads", args.threads, "Threads for the mixed logit (default: all cores); results do not depend on it")
@@ -39,7 +39,7 @@ CLI::App* add_estimate_command(CLI::App& app, EstimateArgs& args) {
   const char* group = "Into a scenario";
   sub->add_option("--scenario", args.scenario,
                   "Also write a copy of this scenario whose classes choose by the estimate: each location takes the "
-                  "utility of the alternative --map gives it (README: Drivers estimated from data)")
+                  "utility of the alternative --map gives it (docs/estimation.md, "Into a scenario")")
       ->group(group);
   sub->add_option("--map", args.map, "ALTERNATIVE=LOCATION, one for every location of the scenario (train=suburb1 car=city)")
       ->group(group);

@@ -5,7 +5,7 @@
 //   X_a,l[0] = the scenario's value,   X_a,l[k] = (1 - w_a) X_a,l[k-1] + w_a m_a,l[k-1]
 // where m_a,l[k-1] is the plant's measurement of day k-1 (a location nobody's measurement reached that day
 // keeps its value). Its utility term gamma_a,l X_a,l[k] replaces gamma_a,l X_a,l[0] in the class's
-// attribute utility, so the choice adds gamma_a,l (X_a,l[k] - X_a,l[0]). See README.md, "Persons".
+// attribute utility, so the choice adds gamma_a,l (X_a,l[k] - X_a,l[0]). See docs/sumo-plants.md, "Persons".
 #include <span>
 #include <string>
 #include <vector>

@@ -65,7 +65,7 @@ std::size_t draw_location(std::span<const double> probabilities, random::Rng& rn
 // at once (conditional binomials, exact in distribution) instead of one uniform per driver: a
 // multinomial costs about the same whatever the group's size, per-driver draws grow with it, and from
 // here on it is no slower (ergopark_bench's GroupDraws: even at 128 drivers since the generator makes
-// words 256 at a time, 1.3x at 256, 160x at 65536; README "Benchmarks"). The paper's classes (20 and 80)
+// words 256 at a time, 1.3x at 256, 160x at 65536; docs/benchmarks.md). The paper's classes (20 and 80)
 // stay below it, so their random stream is unchanged.
 inline constexpr std::size_t kMultinomialFrom = 128;
 

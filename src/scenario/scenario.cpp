@@ -303,7 +303,7 @@ double positive_seconds(MapReader& map, std::string_view key, double fallback) {
   return value.value_or(fallback);
 }
 
-// plant: {type: sumo, network: DIR, ...}: see README.md, "SUMO scenarios".
+// plant: {type: sumo, network: DIR, ...}: see docs/scenarios.md, "SUMO scenarios".
 std::optional<sumo::SumoSettings> parse_sumo(MapReader& pm, const std::filesystem::path& base,
                                              const std::vector<std::string>& suburbs, const std::string& city,
                                              const std::vector<std::string>& classes) {

@@ -1,6 +1,6 @@
 #pragma once
-// A scenario file (YAML) and the typed, validated experiment it describes. See README.md, "Scenario
-// files", for the format; scenarios/paper.yaml is the paper's Section IV.
+// A scenario file (YAML) and the typed, validated experiment it describes. See docs/scenarios.md for
+// the format; scenarios/paper.yaml is the paper's Section IV.
 #include "choice/population.hpp"
 #include "loop/feedback_loop.hpp"
 #include "loop/signals.hpp"

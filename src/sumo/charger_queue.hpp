@@ -1,5 +1,5 @@
 #pragma once
-// One car park's charge points (park-and-charge with finite chargers, README.md "Persons"). An electric
+// One car park's charge points (park-and-charge with finite chargers, docs/sumo-plants.md "Persons"). An electric
 // car that parks takes a free charger if there is one, else it waits; a charger frees when its car is
 // full or leaves, and the car that has waited longest takes it (first come, first served). Free of
 // SUMO's headers: charging.hpp drives it from what SUMO reports.

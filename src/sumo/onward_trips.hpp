@@ -1,6 +1,6 @@
 #pragma once
 // What follows a commuter's parking in the SUMO plant: the trip on foot and by bus from the car park to
-// the commuter's destination in the City (park-and-ride; park-and-charge is charging.hpp). See README.md,
+// the commuter's destination in the City (park-and-ride; park-and-charge is charging.hpp). See docs/sumo-plants.md,
 // "Persons".
 //
 // With persons on, each commuter has a destination: one of the network's CBD edges (its middle), drawn

@@ -7,7 +7,7 @@ namespace {
 
 enum class Takes { value, nothing };
 
-// Options that change how SUMO simulates and nothing else (the README's list, "SUMO options"): a value
+// Options that change how SUMO simulates and nothing else (the list in docs/reliability.md, "SUMO options"): a value
 // option is "--name V" or "--name=V", a flag "--name", "--name true|false" or "--name=true|false".
 const std::map<std::string, Takes>& allowed() {
   static const std::map<std::string, Takes> options{
@@ -51,7 +51,7 @@ std::vector<std::string> sumo_option_problems(const std::vector<std::string>& wo
     const auto it = allowed().find(name);
     if (it == allowed().end()) {
       problems.push_back(name.rfind('-', 0) == 0
-                             ? "SUMO option '" + name + "' is not allowed (only simulation options are: see README, "
+                             ? "SUMO option '" + name + "' is not allowed (only simulation options are: see docs/reliability.md, "
                                                         "'SUMO options'; files, ports, the net and the run's end are ergopark's)"
                              : "expected a SUMO option, found '" + word + "'");
       continue;

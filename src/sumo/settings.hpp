@@ -82,11 +82,11 @@ struct SumoSettings {
   // A day that takes longer than this in wall time fails its run (--max-day-wall-s): a SUMO day can
   // crawl for hours (parking search in a gridlock) with nothing to show for it. None: no limit.
   std::optional<double> max_day_wall_s;
-  // Park-and-ride (README.md, "Persons"): every commuter is a SUMO person whose trip goes on from where
+  // Park-and-ride (docs/sumo-plants.md, "Persons"): every commuter is a SUMO person whose trip goes on from where
   // its car parked, on foot and by bus, to its destination in the City. Off: a trip ends at the car park.
   bool persons = false;
   std::map<std::string, BusService> bus_lines;  // line -> its service, for the lines the scenario sets
-  // Park-and-charge with finite chargers (README.md, "Persons"): location -> its charge points
+  // Park-and-charge with finite chargers (docs/sumo-plants.md, "Persons"): location -> its charge points
   // (plant.chargers). SUMO 1.15's chargingStation charges every car parked along it, so ergopark hands
   // out the chargers (charger_queue.hpp); a location not named charges every electric car, as SUMO does.
   std::map<std::string, int> chargers;

@@ -1,7 +1,7 @@
 #pragma once
 // What the SUMO plant accumulates over one step (a day, or a control period within one), and the
 // congestion metrics it yields: each metric is declared once, its name (signal metric.<name>) beside
-// how its value follows from the totals, so names and values cannot drift apart. See README.md,
+// how its value follows from the totals, so names and values cannot drift apart. See docs/sumo-plants.md,
 // "Congestion metrics". Free of SUMO's headers: the CLI lays out the signals from the same table.
 // Some metrics depend on the plant (MetricShape): per location chosen and per bus line with persons,
 // the chargers' with finite chargers; a plant without them leaves them out rather than reporting 0.

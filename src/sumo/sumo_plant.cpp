@@ -480,7 +480,7 @@ void SumoPlant::search_step(Commuter& c, const std::string& road, double now, St
   }
   // On to the next area as a fresh vehicle from the edge after this one. The car it was is left to stop,
   // uncounted, at the full area: in SUMO 1.15's meso, changing a driving car's stop or route
-  // (replaceStop) and removing a car both trip assertions in MESegment (README.md, "Mesoscopic SUMO").
+  // (replaceStop) and removing a car both trip assertions in MESegment (docs/sumo-plants.md, "Mesoscopic SUMO").
   std::vector<std::string> edges = traffic_->route(road, area_edge_.at(*next));
   if (edges.size() > 1) edges.erase(edges.begin());
   c.vehicle = fmt::format("commuter{}_{}", c.driver, *next);

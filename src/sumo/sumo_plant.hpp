@@ -14,7 +14,7 @@
 // What is fed back is y, or with `feedback: committed` the choices of the commuters departed so far,
 // projected to the day (see Feedback).
 //
-// Metrics (per step: the day, or the period), defined in README.md "Congestion metrics".
+// Metrics (per step: the day, or the period), defined in docs/sumo-plants.md "Congestion metrics".
 #include "choice/population.hpp"
 #include "loop/plant.hpp"
 #include "sumo/charging.hpp"

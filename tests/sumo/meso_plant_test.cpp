@@ -1,7 +1,7 @@
 // The mesoscopic SUMO plant (model: meso) against the microscopic one on the same days of networks/small
 // (label "sumo"): the same seed and incentives give the same commuters, departures and choices, so where
 // a capacity binds both models must park exactly the same numbers in each location; congestion metrics
-// agree within the tolerances below (README.md, "Mesoscopic SUMO").
+// agree within the tolerances below (docs/sumo-plants.md, "Mesoscopic SUMO").
 #include "scenario/scenario.hpp"
 #include "support/test_support.hpp"
 #include "sumo/sumo_plant.hpp"
@@ -63,7 +63,7 @@ TEST(MesoPlant, AgreesWithMicroOnTheSameDays) {
     EXPECT_EQ(meso[k].metrics.at("overflows") > 0, micro[k].metrics.at("overflows") > 0);
     // Commuter time on the road agrees within 35 % (measured: 31 % and 26 % low: meso has no queues at
     // the areas' entrances nor car following). CBD vehicle-km, speeds, halting, emissions and time loss are not compared: a micro
-    // searcher with nowhere to go cruises the CBD, a meso one waits at its full area (README.md).
+    // searcher with nowhere to go cruises the CBD, a meso one waits at its full area (docs/sumo-plants.md).
     EXPECT_NEAR(meso[k].metrics.at("vehicle_hours"), micro[k].metrics.at("vehicle_hours"),
                 0.35 * micro[k].metrics.at("vehicle_hours"));
     // Insertion waits are whole SUMO steps, so the mean is 0 or at least one step over all commuters: the

@@ -113,7 +113,7 @@ TEST(CityPolicy, PriceAndReliefHoldTheCityAtItsReference) {
   EXPECT_NEAR(mean_city("price"), 30.0, 1.0);
   EXPECT_NEAR(mean_city("relief"), 30.0, 1.0);
   // The band rule only keeps the City inside 30 x (1 +- 0.1); with steps of 0.05 (a utility of 0.5) it
-  // arrives by step ~100 (the fee it needs is ~5.2). Steps of 0.25 herd: see the README.
+  // arrives by step ~100 (the fee it needs is ~5.2). Steps of 0.25 herd: see docs/policies-and-events.md.
   EXPECT_NEAR(mean_city("sfpark"), 30.0, 1.5);
 }
 

@@ -1,4 +1,4 @@
-# Regression gate on the small SUMO scenario (README, "Regression gate"): every push runs `compare` on
+# Regression gate on the small SUMO scenario (docs/studies.md, "Regression gate"): every push runs `compare` on
 # scenarios/small.yaml (3 runs x 6 days, ~70 s on 2 cores) and gates it against baseline/small, a compare
 # result the team commits. To use it, copy this file to .github/workflows/gate-small.yml.
 #
