@@ -1,12 +1,23 @@
 # SUMO tests on networks/small (label "sumo"): each gtest case is its own ctest test, hence its own
 # process, since libsumo holds one simulation per process. The longest (a 5-policy compare of 24 days)
 # takes minutes alone; the timeout leaves room for a CI machine that is busy with something else.
+# The statistical targets over many SUMO days, the slowest tests of all (together half of ctest's time),
+# also carry the label "long": tools/test.sh leaves them to tools/test.sh --all (docs/testing.md).
+set(long_cases "SumoEvents.FeedbackBeatsAFixedIncentiveThroughTheEvents"
+               "SumoTuned.SmallHoldsItsReferencesWithSmallDayToDaySwings"
+               "SumoCompare.IncentivesMoveCommutersOutOfTheCbd"
+               "SumoCompare.FiniteChargersShowInTheTradeOff"
+               "SumoClosedLoop.MeanSuburbanOccupancyNearReferences"
+               "SumoLearning.SlowParkAndRideTodayMeansFewerInTheSuburbsTomorrow")
+list(JOIN long_cases ":" long_filter)
 foreach(name sumo_plant_test sumo_cli_test meso_plant_test)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE ergopark_sumo SUMO::libsumo
                         nlohmann_json::nlohmann_json GTest::gtest_main ergopark_options)
   target_include_directories(${name} PRIVATE "${PROJECT_SOURCE_DIR}/tests")
   target_compile_definitions(${name} PRIVATE ERGOPARK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${name} PROPERTIES LABELS "sumo" ENVIRONMENT "SUMO_HOME=/usr/share/sumo" TIMEOUT 1500
-                       DISCOVERY_TIMEOUT 120)
+  gtest_discover_tests(${name} TEST_FILTER "-${long_filter}" PROPERTIES LABELS "sumo"
+                       ENVIRONMENT "SUMO_HOME=/usr/share/sumo" TIMEOUT 1500 DISCOVERY_TIMEOUT 120)
+  gtest_discover_tests(${name} TEST_FILTER "${long_filter}" PROPERTIES LABELS "sumo;long"
+                       ENVIRONMENT "SUMO_HOME=/usr/share/sumo" TIMEOUT 1500 DISCOVERY_TIMEOUT 120)
 endforeach()
