@@ -39,7 +39,7 @@ CLI::App* add_estimate_command(CLI::App& app, EstimateArgs& args) {
   const char* group = "Into a scenario";
   sub->add_option("--scenario", args.scenario,
                   "Also write a copy of this scenario whose classes choose by the estimate: each location takes the "
-                  "utility of the alternative --map gives it (docs/estimation.md, "Into a scenario")")
+                  "utility of the alternative --map gives it (docs/estimation.md, 'Into a scenario')")
       ->group(group);
   sub->add_option("--map", args.map, "ALTERNATIVE=LOCATION, one for every location of the scenario (train=suburb1 car=city)")
       ->group(group);
