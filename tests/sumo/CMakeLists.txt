@@ -18,6 +18,12 @@ foreach(name sumo_plant_test sumo_cli_test meso_plant_test)
   target_compile_definitions(${name} PRIVATE ERGOPARK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(${name} TEST_FILTER "-${long_filter}" PROPERTIES LABELS "sumo"
                        ENVIRONMENT "SUMO_HOME=/usr/share/sumo" TIMEOUT 1500 DISCOVERY_TIMEOUT 120)
-  gtest_discover_tests(${name} TEST_FILTER "${long_filter}" PROPERTIES LABELS "sumo;long"
-                       ENVIRONMENT "SUMO_HOME=/usr/share/sumo" TIMEOUT 1500 DISCOVERY_TIMEOUT 120)
+  # Two labels cannot pass through gtest_discover_tests' PROPERTIES (it splits lists), so a script that
+  # ctest includes after the discovered tests sets them.
+  gtest_discover_tests(${name} TEST_FILTER "${long_filter}" TEST_LIST ${name}_long
+                       PROPERTIES ENVIRONMENT "SUMO_HOME=/usr/share/sumo" TIMEOUT 1500 DISCOVERY_TIMEOUT 120)
+  set(labels_script "${CMAKE_CURRENT_BINARY_DIR}/${name}_long_labels.cmake")
+  file(WRITE "${labels_script}"
+       "if(${name}_long)\n  set_tests_properties(\${${name}_long} PROPERTIES LABELS \"sumo;long\")\nendif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${labels_script}")
 endforeach()
