@@ -5,6 +5,7 @@ target_link_libraries(faults_test PRIVATE GTest::gtest_main ergopark_options)
 target_include_directories(faults_test PRIVATE "${PROJECT_SOURCE_DIR}/tests" "${PROJECT_SOURCE_DIR}/src")
 target_link_libraries(faults_test PRIVATE Eigen3::Eigen PCG::pcg nlohmann_json::nlohmann_json)
 target_compile_definitions(faults_test PRIVATE ERGOPARK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           ERGOPARK_SCRATCH_DIR="${CMAKE_CURRENT_BINARY_DIR}/scratch"
                            ERGOPARK_BINARY="$<TARGET_FILE:ergopark>")
 if(ERGOPARK_MPI)
   target_compile_definitions(faults_test PRIVATE ERGOPARK_MPIEXEC="${MPIEXEC_EXECUTABLE}")

@@ -37,7 +37,7 @@ namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 
 fs::path fresh(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("ergopark_faults_" + name);
+  const fs::path dir = test_support::scratch_path("ergopark_faults_" + name);
   fs::remove_all(dir);
   return dir;
 }
@@ -66,8 +66,8 @@ Process start(const std::vector<std::string>& args, const std::string& name, con
     posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP);
     posix_spawnattr_setpgroup(&attributes, 0);
   }
-  p.stderr_file = fs::temp_directory_path() / ("ergopark_faults_" + name + ".stderr");
-  p.stdout_file = keep_stdout ? fs::temp_directory_path() / ("ergopark_faults_" + name + ".stdout") : fs::path("/dev/null");
+  p.stderr_file = test_support::scratch_path("ergopark_faults_" + name + ".stderr");
+  p.stdout_file = keep_stdout ? test_support::scratch_path("ergopark_faults_" + name + ".stdout") : fs::path("/dev/null");
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, p.stderr_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
@@ -204,7 +204,7 @@ void interrupt_and_resume(const std::vector<std::string>& args, std::size_t batc
   EXPECT_FALSE(has_temporaries(cut));
   EXPECT_NE(read(p.stderr_file).find("--resume"), std::string::npos);
 
-  ASSERT_EQ(run({"ensemble", "--resume", cut.string(), "-q"}, "resume", launcher), 0) << read(fs::temp_directory_path() / "ergopark_faults_resume.stderr");
+  ASSERT_EQ(run({"ensemble", "--resume", cut.string(), "-q"}, "resume", launcher), 0) << read(test_support::scratch_path("ergopark_faults_resume.stderr"));
   EXPECT_FALSE(fs::exists(cut / "checkpoint.json"));
   EXPECT_EQ(read(cut / "stats.csv"), read(whole / "stats.csv"));
 }
@@ -231,7 +231,7 @@ TEST(Interrupt, SigkillKeepsTheCheckpointOfWhatFinished) {
   ASSERT_GT(kept, 0U) << "the killed run left no checkpoint of what finished";
   EXPECT_LT(kept, abstract_batches(20000));
   ASSERT_EQ(run({"ensemble", "--resume", cut.string(), "-q"}, "sigkill_resume"), 0)
-      << read(fs::temp_directory_path() / "ergopark_faults_sigkill_resume.stderr");
+      << read(test_support::scratch_path("ergopark_faults_sigkill_resume.stderr"));
   EXPECT_EQ(read(cut / "stats.csv"), read(whole / "stats.csv"));
 }
 
@@ -318,7 +318,7 @@ TEST(Interrupt, CompareResumesToTheSameComparison) {
   EXPECT_LT(checkpointed_batches(cut / "none"), abstract_batches(20000)) << "the stop came after the policy's last batch";
   EXPECT_NE(read(p.stderr_file).find("ergopark compare --resume " + cut.string()), std::string::npos) << read(p.stderr_file);
   ASSERT_EQ(run({"compare", "--resume", cut.string(), "-q"}, "compare_resume"), 0)
-      << read(fs::temp_directory_path() / "ergopark_faults_compare_resume.stderr");
+      << read(test_support::scratch_path("ergopark_faults_compare_resume.stderr"));
   EXPECT_EQ(read(cut / "comparison.csv"), read(whole / "comparison.csv"));
   EXPECT_EQ(read(cut / "controlled/stats.csv"), read(whole / "controlled/stats.csv"));
   EXPECT_FALSE(fs::exists(cut / "none/checkpoint.json"));
@@ -356,7 +356,7 @@ TEST(Interrupt, PrecisionRoundsGiveTheFixedCompareOfTheirSizeAndResume) {
   ASSERT_EQ(wait_exit_within(p), 130) << read(p.stderr_file);
   ASSERT_TRUE(second_round);
   ASSERT_EQ(run({"compare", "--resume", cut.string(), "-q"}, "precision_resume"), 0)
-      << read(fs::temp_directory_path() / "ergopark_faults_precision_resume.stderr");
+      << read(test_support::scratch_path("ergopark_faults_precision_resume.stderr"));
   EXPECT_EQ(read(cut / "comparison.json"), read(whole / "comparison.json"));
   EXPECT_EQ(read(cut / "runs.csv"), read(whole / "runs.csv"));
   EXPECT_FALSE(fs::exists(cut / "compare.json"));
@@ -546,7 +546,7 @@ TEST(BadInput, SumoOptionsOutsideTheAllowListAreRefusedByName) {
   }
   const fs::path dir = fresh("sumooption_cli");
   const fs::path scenario = small_with_options(dir, "[--time-to-teleport, \"300\", --eager-insert, --no-warnings, \"true\"]");
-  EXPECT_EQ(run({"check", scenario.string()}, "sumooption_ok"), 0) << read(fs::temp_directory_path() / "ergopark_faults_sumooption_ok.stderr");
+  EXPECT_EQ(run({"check", scenario.string()}, "sumooption_ok"), 0) << read(test_support::scratch_path("ergopark_faults_sumooption_ok.stderr"));
   const Process p = start({"run", scenario.string(), "--out", (dir / "out").string(), "--sumo-option=--remote-port",
                            "--sumo-option=8813"}, "sumooption_cli");
   EXPECT_EQ(wait_exit(p), 2);
@@ -760,7 +760,7 @@ TEST(SumoFailure, CheckNamesEveryUnreachablePair) {
   EXPECT_EQ(err.find("'hxb_hxa'"), std::string::npos) << "an east home reaches every area: " << err;
   EXPECT_NE(err.find("layout.json: origins: "), std::string::npos) << err;
   EXPECT_EQ(run({"check", test_support::source_path("scenarios/small.yaml").string()}, "reachable"), 0)
-      << read(fs::temp_directory_path() / "ergopark_faults_reachable.stderr");
+      << read(test_support::scratch_path("ergopark_faults_reachable.stderr"));
 }
 
 // A day slower than --max-day-wall-s fails its run with a message saying so (exit 1), keeps the

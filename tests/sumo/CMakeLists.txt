@@ -15,7 +15,8 @@ foreach(name sumo_plant_test sumo_cli_test meso_plant_test)
   target_link_libraries(${name} PRIVATE ergopark_sumo SUMO::libsumo
                         nlohmann_json::nlohmann_json GTest::gtest_main ergopark_options)
   target_include_directories(${name} PRIVATE "${PROJECT_SOURCE_DIR}/tests")
-  target_compile_definitions(${name} PRIVATE ERGOPARK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_compile_definitions(${name} PRIVATE ERGOPARK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                             ERGOPARK_SCRATCH_DIR="${CMAKE_CURRENT_BINARY_DIR}/scratch")
   gtest_discover_tests(${name} TEST_FILTER "-${long_filter}" PROPERTIES LABELS "sumo"
                        ENVIRONMENT "SUMO_HOME=/usr/share/sumo" TIMEOUT 1500 DISCOVERY_TIMEOUT 120)
   # Two labels cannot pass through gtest_discover_tests' PROPERTIES (it splits lists), so a script that

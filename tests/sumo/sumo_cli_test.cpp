@@ -40,7 +40,7 @@ int cli(std::vector<std::string> args) {
 }
 
 fs::path fresh_directory(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("ergopark_sumo_cli_" + name);
+  const fs::path dir = test_support::scratch_path("ergopark_sumo_cli_" + name);
   fs::remove_all(dir);
   return dir;
 }

@@ -29,7 +29,7 @@ namespace fs = std::filesystem;
 scenario::Scenario small() { return scenario::load_scenario(test_support::source_path("scenarios/small.yaml")); }
 
 fs::path fresh_directory(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("ergopark_sumo_test_" + name);
+  const fs::path dir = test_support::scratch_path("ergopark_sumo_test_" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;

@@ -14,6 +14,15 @@ inline std::filesystem::path source_path(const std::string& relative) {
   return std::filesystem::path(ERGOPARK_SOURCE_DIR) / relative;
 }
 
+#ifdef ERGOPARK_SCRATCH_DIR
+// Where a test writes its files: a folder of the build tree (its CMakeLists.txt sets
+// ERGOPARK_SCRATCH_DIR), not /tmp, where the tests of another clone or build would use the same names.
+inline std::filesystem::path scratch_path(const std::string& name) {
+  std::filesystem::create_directories(ERGOPARK_SCRATCH_DIR);
+  return std::filesystem::path(ERGOPARK_SCRATCH_DIR) / name;
+}
+#endif
+
 // The paper's Section IV drivers: 20 electric and 80 combustion cars, gamma_j0 = 10, bias 35.
 inline std::vector<choice::DriverClass> paper_classes() {
   return {
