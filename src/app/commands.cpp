@@ -33,7 +33,6 @@
 #include <chrono>
 #include <complex>
 #include <filesystem>
-#include <fstream>
 #include <thread>
 
 namespace ergopark::app {
@@ -364,9 +363,10 @@ ComparisonSettings comparison_settings(const StudyDesign& d) {
 // uninterrupted compare.
 int finish_comparison(const fs::path& out, bool quiet) {
   const fs::path file = out / "compare.json";
-  std::ifstream in(file);
-  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
-  if (!in || j.is_discarded() || !j.contains("scenario_text") || !j.contains("policies") || !j.contains("design"))
+  const std::string text =
+      scenario::read_input_file(file.string(), "no interrupted comparison to resume (not written by compare?)");
+  const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
+  if (j.is_discarded() || !j.contains("scenario_text") || !j.contains("policies") || !j.contains("design"))
     throw InputError({Problem{file.string(), 0, 0, "", "no interrupted comparison to resume (not written by compare?)"}});
   const auto path = checkpoint_value<std::string>(j, "scenario_path", "a path", file);
   const scenario::Scenario s =

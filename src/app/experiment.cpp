@@ -10,6 +10,7 @@
 #include "app/results.hpp"
 #include "loop/interrupt.hpp"
 #include "loop/step_statistics.hpp"
+#include "io/input_file.hpp"
 #include "scenario/input_error.hpp"
 #include "sumo/plant_factory.hpp"
 
@@ -19,7 +20,6 @@
 #include <spdlog/spdlog.h>
 
 #include <chrono>
-#include <fstream>
 #include <map>
 #include <memory>
 #include <stdexcept>
@@ -194,9 +194,13 @@ std::map<std::string, std::string> other_inputs(const nlohmann::json& inputs, co
 
 std::optional<KeptOutcome> reusable_baseline(const fs::path& dir, const scenario::Scenario& s,
                                              const std::string& scenario_path, const RunSettings& settings) {
-  std::ifstream in(dir / kBaselineFile);
-  if (!in) return std::nullopt;
-  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  std::string text;
+  try {
+    text = io::read_input(dir / kBaselineFile);
+  } catch (const io::InputFileError&) {
+    return std::nullopt;  // no baseline to reuse: run it
+  }
+  const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
   if (j.is_discarded()) return std::nullopt;
   // Anything missing or of another type means a checkpoint that cannot vouch for itself: run again.
   try {
@@ -218,8 +222,7 @@ std::optional<KeptOutcome> reusable_baseline(const fs::path& dir, const scenario
         loop::deserialise(settings.steps, layout.size(), j.at("statistics").get<std::vector<double>>());
     if (stats.runs() != settings.runs) return std::nullopt;
     double wall_s = 0.0;
-    std::ifstream summary(dir / "summary.json");
-    const nlohmann::json sj = nlohmann::json::parse(summary, nullptr, false);
+    const nlohmann::json sj = nlohmann::json::parse(io::read_input(dir / "summary.json"), nullptr, false);
     if (!sj.is_discarded() && sj.contains("wall_time_s") && sj["wall_time_s"].is_number()) wall_s = sj["wall_time_s"];
     return KeptOutcome{Outcome{layout, std::move(stats)}, wall_s};
   } catch (const std::exception&) {
@@ -326,10 +329,8 @@ Resumption read_checkpoint(std::string_view text, const fs::path& file) {
 
 Outcome resume_experiment(const fs::path& out, bool quiet, std::optional<std::size_t> runs) {
   const fs::path file = out / "checkpoint.json";
-  std::ifstream in(file, std::ios::binary);
-  if (!in)
-    throw scenario::InputError({scenario::Problem{file.string(), 0, 0, "", "no checkpoint to resume from (nothing was interrupted there?)"}});
-  Resumption r = read_checkpoint(std::string(std::istreambuf_iterator<char>(in), {}), file);
+  Resumption r = read_checkpoint(
+      scenario::read_input_file(file.string(), "no checkpoint to resume from (nothing was interrupted there?)"), file);
   r.settings.quiet = quiet;
   const std::size_t recorded_runs = r.settings.runs;
   if (runs && *runs != recorded_runs) {

@@ -12,9 +12,7 @@
 #include <array>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <set>
-#include <sstream>
 #include <stdexcept>
 #include <system_error>
 #include <tuple>
@@ -199,11 +197,7 @@ RunTable read_run_table(const fs::path& path) {
                               directory
                                   ? "expected a result of `ergopark ensemble` or `compare`, found no runs.csv in it"
                                   : "expected a result directory (or its runs.csv), found nothing there"}});
-  std::ifstream in(csv, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  if (!in) throw InputError({Problem{csv.string(), 0, 0, "", "cannot read it"}});
-  RunTable table = parse_run_table(text.str(), csv.string());
+  RunTable table = parse_run_table(scenario::read_input_file(csv.string(), "cannot read it"), csv.string());
   table.source = directory ? path.string() : csv.string();
 
   // summary.json of an ensemble, or one per policy of a compare: the seed, and the runs as a check that
@@ -211,9 +205,9 @@ RunTable read_run_table(const fs::path& path) {
   std::vector<std::optional<std::uint64_t>> seeds;
   std::vector<std::string> scenarios;
   const auto read_summary = [&](const fs::path& file, const PolicyRuns* policy) {
-    std::ifstream s(file);
-    const json j = json::parse(s, nullptr, false);
-    if (!s || j.is_discarded() || !j.is_object())
+    const std::string text = scenario::read_input_file(file.string(), "expected a summary.json of ergopark (a JSON object)");
+    const json j = json::parse(text, nullptr, false);
+    if (j.is_discarded() || !j.is_object())
       throw InputError({Problem{file.string(), 0, 0, "", "expected a summary.json of ergopark (a JSON object)"}});
     if (!j.contains("seed") || !j["seed"].is_number_unsigned())
       throw InputError({Problem{file.string(), 0, 0, "seed", "expected the seed (a whole number)"}});

@@ -1,22 +1,24 @@
 #include "app/inputs.hpp"
 
+#include "io/input_file.hpp"
 #include "scenario/input_error.hpp"
 
 #include <fmt/format.h>
-
-#include <fstream>
-#include <iterator>
 
 namespace ergopark::app {
 namespace {
 
 namespace fs = std::filesystem;
 
-// The fingerprint of a file, "" when it cannot be read.
+// The fingerprint of a file, "" when it cannot be opened. Throws io::InputFileError for a file that is
+// no regular file or too large (the run itself refuses those).
 std::string fingerprint(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) return "";
-  return fingerprint_of(std::string(std::istreambuf_iterator<char>(in), {}));
+  try {
+    return fingerprint_of(io::read_input(file));
+  } catch (const io::InputFileError& e) {
+    if (e.cannot_open()) return "";
+    throw;
+  }
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include "app/commands.hpp"
 #include "app/experiment.hpp"
 #include "app/process.hpp"
+#include "io/input_file.hpp"
 #include "loop/interrupt.hpp"
 #include "scenario/input_error.hpp"
 
@@ -18,6 +19,10 @@ int main(int argc, char** argv) {
     // Every MPI rank reads the same input: rank 0 speaks for them.
     if (ergopark::app::writes_outputs())
       for (const auto& problem : e.problems()) std::fprintf(stderr, "error: %s\n", problem.to_string().c_str());
+    code = 2;
+  } catch (const ergopark::io::InputFileError& e) {
+    // An input that is no regular file, or too large, read where no scenario key names it.
+    if (ergopark::app::writes_outputs()) std::fprintf(stderr, "error: %s\n", e.what());
     code = 2;
   } catch (const ergopark::loop::Interrupted&) {
     code = 130;  // the shell's convention for a process stopped by SIGINT

@@ -1,9 +1,9 @@
 #include "scenario/input_error.hpp"
 
+#include "io/input_file.hpp"
+
 #include <fmt/format.h>
 
-#include <fstream>
-#include <sstream>
 
 namespace ergopark::scenario {
 namespace {
@@ -27,11 +27,11 @@ std::string Problem::to_string() const {
 InputError::InputError(std::vector<Problem> problems) : std::runtime_error(join(problems)), problems_(std::move(problems)) {}
 
 std::string read_input_file(const std::string& path, const std::string& unreadable) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError({Problem{path, 0, 0, "", unreadable}});
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  try {
+    return io::read_input(path);
+  } catch (const io::InputFileError& e) {
+    throw InputError({Problem{path, 0, 0, "", e.cannot_open() ? unreadable : e.reason()}});
+  }
 }
 
 }  // namespace ergopark::scenario

@@ -25,7 +25,8 @@ class InputError : public std::runtime_error {
   std::vector<Problem> problems_;
 };
 
-// The whole of an input file, bytes as they are; InputError "path: <unreadable>" if it cannot be read.
+// The whole of an input file, bytes as they are (io::read_input: a regular file within its size limit);
+// InputError "path: <unreadable>" if it cannot be opened, "path: <why>" if it is no such file.
 std::string read_input_file(const std::string& path, const std::string& unreadable);
 
 }  // namespace ergopark::scenario

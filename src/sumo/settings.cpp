@@ -1,5 +1,6 @@
 #include "sumo/settings.hpp"
 
+#include "io/input_file.hpp"
 #include "sumo/xml_tags.hpp"
 
 #include <fmt/format.h>
@@ -9,7 +10,6 @@
 #include <cmath>
 #include <cstdlib>
 #include <map>
-#include <fstream>
 #include <set>
 #include <utility>
 #include <sstream>
@@ -94,7 +94,7 @@ std::map<std::string, std::pair<std::string, std::vector<std::string>>> elements
 // The capacity SUMO gives each <parkingArea> of an additional file: roadsideCapacity plus its <space> children.
 std::map<std::string, int> parking_capacities(const std::filesystem::path& file) {
   std::map<std::string, int> capacities;
-  for (const auto& [id, element] : elements(read_text(file), "parkingArea", "space")) {
+  for (const auto& [id, element] : elements(io::read_input(file), "parkingArea", "space")) {
     const std::string roadside = attribute_of(element.first, "roadsideCapacity");
     capacities[id] = (roadside.empty() ? 0 : std::atoi(roadside.c_str())) + static_cast<int>(element.second.size());
   }
@@ -110,7 +110,7 @@ struct Rerouter {
 
 std::vector<Rerouter> rerouters_in(const std::filesystem::path& file) {
   std::vector<Rerouter> rerouters;
-  for (const auto& [id, element] : elements(read_text(file), "rerouter", "parkingAreaReroute")) {
+  for (const auto& [id, element] : elements(io::read_input(file), "rerouter", "parkingAreaReroute")) {
     Rerouter& r = rerouters.emplace_back(Rerouter{id, {}, {}});
     std::istringstream edges(attribute_of(element.first, "edges"));
     for (std::string edge; edges >> edge;) r.edges.insert(edge);
@@ -201,12 +201,18 @@ std::optional<std::string> insertion_warning(const SumoSettings& s, std::size_t 
 NetworkLayout load_network_layout(const std::filesystem::path& directory, const std::string& city) {
   namespace fs = std::filesystem;
   const fs::path layout_file = directory / "layout.json";
-  std::ifstream in(layout_file);
-  if (!in) throw std::runtime_error(layout_file.string() + ": cannot read the network layout (does it exist?)");
+  std::string text;
+  try {
+    text = io::read_input(layout_file);
+  } catch (const io::InputFileError& e) {
+    if (e.cannot_open())
+      throw std::runtime_error(layout_file.string() + ": cannot read the network layout (does it exist?)");
+    throw;
+  }
   NetworkLayout layout;
   layout.directory = directory;
   // Messages name the key, not nlohmann's "[json.exception.out_of_range.403] ...".
-  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
   if (j.is_discarded()) throw std::runtime_error(layout_file.string() + ": not valid JSON");
   const auto read = [&](const char* key, auto& value, const char* expected, bool required = true) {
     if (!j.contains(key)) {
@@ -262,8 +268,15 @@ NetworkLayout load_network_layout(const std::filesystem::path& directory, const 
   std::vector<fs::path> files = layout.additional_files;
   files.insert(files.end(), layout.route_files.begin(), layout.route_files.end());
   files.push_back(layout.net_file);
-  for (const auto& file : files)
-    if (!fs::exists(file)) problems.push_back(file.string() + ": missing (layout.json names it, or its default)");
+  // SUMO opens these itself: each must be a regular file, as ergopark's own reads check.
+  for (const auto& file : files) {
+    try {
+      io::check_input(file);
+    } catch (const io::InputFileError& e) {
+      problems.push_back(e.cannot_open() ? file.string() + ": missing (layout.json names it, or its default)"
+                                         : std::string(e.what()));
+    }
+  }
   if (!problems.empty()) throw std::runtime_error(layout_file.string() + ": " + join(problems));
   // Every ID that layout.json names must exist in SUMO's files, with the capacity SUMO will give it.
   const std::map<std::string, int> areas = parking_capacities(layout.parking_file);
@@ -275,7 +288,7 @@ NetworkLayout load_network_layout(const std::filesystem::path& directory, const 
       problems.push_back("capacities." + area + ": " + std::to_string(capacity) + " spaces, but " +
                          layout.parking_file.string() + " gives it " + std::to_string(it->second));
   }
-  const auto parking_tags = elements(read_text(layout.parking_file), "parkingArea", "space");
+  const auto parking_tags = elements(io::read_input(layout.parking_file), "parkingArea", "space");
   std::map<std::string, std::string> edge_of_area;
   for (const auto& [area, capacity] : layout.capacities)
     if (const auto it = parking_tags.find(area); it != parking_tags.end()) {
@@ -283,7 +296,7 @@ NetworkLayout load_network_layout(const std::filesystem::path& directory, const 
       edge_of_area[area] = lane.substr(0, lane.rfind('_'));
     }
   read_rerouters(layout, location_of, edge_of_area, city, problems);
-  const std::string net_text = read_text(layout.net_file);
+  const std::string net_text = io::read_input(layout.net_file);
   const std::set<std::string> edges = element_ids(net_text, "edge");
   const std::set<std::string> lanes = element_ids(net_text, "lane");
   for (const auto& origin : layout.origins) {

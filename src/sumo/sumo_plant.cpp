@@ -1,6 +1,7 @@
 #include "sumo/sumo_plant.hpp"
 
 #include "io/atomic_write.hpp"
+#include "io/input_file.hpp"
 #include "loop/interrupt.hpp"
 #include "sumo/bus_service.hpp"
 #include "sumo/plant_factory.hpp"
@@ -87,7 +88,7 @@ void SumoPlant::apply_capacities(const CapacitiesFrom& change) {
   const std::filesystem::path directory = outputs_ ? day_directory(change.step) : scratch_directory();
   std::filesystem::create_directories(directory);
   // The parking file with each area's roadsideCapacity replaced; everything else as the network has it.
-  const std::string rewritten = edit_tags(read_text(settings_.network.parking_file), "parkingArea", [&change](std::string tag) {
+  const std::string rewritten = edit_tags(io::read_input(settings_.network.parking_file), "parkingArea", [&change](std::string tag) {
     const auto spaces = change.capacities.find(attribute_of(tag, "id"));
     return spaces == change.capacities.end() ? tag : with_attribute(tag, "roadsideCapacity", std::to_string(spaces->second));
   });
@@ -109,12 +110,12 @@ std::filesystem::path SumoPlant::scratch_directory() {
 
 void SumoPlant::apply_bus_service() {
   std::string vehicle_types;
-  for (const auto& file : settings_.network.additional_files) vehicle_types += read_text(file);
+  for (const auto& file : settings_.network.additional_files) vehicle_types += io::read_input(file);
   // Kept beside the run's outputs when there are any (sumo_options.txt names it, to replay a day).
   const std::filesystem::path directory = outputs_ ? *outputs_ : scratch_directory();
   std::filesystem::create_directories(directory);
   for (auto& file : settings_.network.route_files) {
-    const std::string xml = read_text(file);
+    const std::string xml = io::read_input(file);
     std::map<std::string, BusService> here;  // the lines this file runs
     for (const auto& [line, service] : settings_.bus_lines)
       if (xml.find("line=\"" + line + "\"") != std::string::npos) here[line] = service;

@@ -1,8 +1,6 @@
 #include "sumo/xml_tags.hpp"
 
 #include <cctype>
-#include <fstream>
-#include <iterator>
 #include <regex>
 
 namespace ergopark::sumo {
@@ -12,11 +10,6 @@ std::regex opening(const std::string& name) { return std::regex("<" + name + R"r
 std::regex assignment(const std::string& attribute) { return std::regex("(^|\\s)" + attribute + "=\"([^\"]*)\""); }
 
 }  // namespace
-
-std::string read_text(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
 
 std::string edit_tags(const std::string& xml, const std::string& name, const std::function<std::string(std::string)>& edit) {
   const std::regex element = opening(name);

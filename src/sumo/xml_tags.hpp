@@ -1,15 +1,12 @@
 #pragma once
 // Plain-text reads and edits of SUMO's XML files (a network's lanes and parking areas, its bus flows):
 // opening tags found and rewritten, everything else kept byte for byte.
-#include <filesystem>
 #include <functional>
 #include <vector>
 #include <string>
 
 namespace ergopark::sumo {
 
-// A file's whole text ("" if it cannot be read).
-std::string read_text(const std::filesystem::path& file);
 // `xml` with every opening tag of element `name` replaced by edit(tag).
 std::string edit_tags(const std::string& xml, const std::string& name, const std::function<std::string(std::string)>& edit);
 // Every opening tag of element `name`, in order.
