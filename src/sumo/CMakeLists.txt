@@ -2,7 +2,7 @@
 # in one process, checked) is a shared library that the CLI loads on first use (plant_factory.hpp), so
 # abstract runs never load libsumo's dependencies. The scenario loader and the CLI need only the
 # settings and the factory, which do not link SUMO.
-add_library(ergopark_sumo_settings OBJECT settings.cpp option_policy.cpp plant_factory.cpp step_totals.cpp parking_search.cpp bus_service.cpp xml_tags.cpp
+add_library(ergopark_sumo_settings OBJECT settings.cpp option_policy.cpp plant_factory.cpp step_totals.cpp parking_search.cpp bus_service.cpp xml_tags.cpp loaded_files.cpp
             failure.cpp
             charger_queue.cpp)
 target_include_directories(ergopark_sumo_settings PUBLIC ${PROJECT_SOURCE_DIR}/src)

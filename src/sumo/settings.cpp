@@ -1,6 +1,7 @@
 #include "sumo/settings.hpp"
 
 #include "io/input_file.hpp"
+#include "sumo/loaded_files.hpp"
 #include "sumo/xml_tags.hpp"
 
 #include <fmt/format.h>
@@ -277,6 +278,11 @@ NetworkLayout load_network_layout(const std::filesystem::path& directory, const 
                                          : std::string(e.what()));
     }
   }
+  if (!problems.empty()) throw std::runtime_error(layout_file.string() + ": " + join(problems));
+  // Nothing SUMO loads may make it write outside --out (loaded_files.hpp).
+  for (const auto& file : files)
+    if (file != layout.net_file)
+      for (std::string& problem : loaded_file_problems(file)) problems.push_back(std::move(problem));
   if (!problems.empty()) throw std::runtime_error(layout_file.string() + ": " + join(problems));
   // Every ID that layout.json names must exist in SUMO's files, with the capacity SUMO will give it.
   const std::map<std::string, int> areas = parking_capacities(layout.parking_file);
