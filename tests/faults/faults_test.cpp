@@ -531,7 +531,12 @@ TEST(BadInput, SumoOptionsOutsideTheAllowListAreRefusedByName) {
       {"[--output-prefix, /tmp/]", "--output-prefix"}, {"[--log, /tmp/l]", "--log"}, {"[--remote-port, \"8813\"]", "--remote-port"},
       {"[--version]", "--version"}, {"[--help]", "--help"}, {"[-c, x.sumocfg]", "-c"}, {"[--net-file=x.net.xml]", "--net-file"},
       {"[--end, \"10\"]", "--end"}, {"[--seed, \"3\"]", "--seed"}, {"[--time-to-teleport]", "--time-to-teleport"},
-      {"[--no-warnings, \"1\"]", "'1'"}, {"[{a: b}]", "sumo_options[0]"}};
+      {"[--no-warnings, \"1\"]", "'1'"}, {"[{a: b}]", "sumo_options[0]"},
+      // An allowed option's value is checked by kind: never a path or another option.
+      {"[--time-to-teleport, --tripinfo-output=/tmp/t.xml]", "'--time-to-teleport': expected a number, found '--tripinfo-output=/tmp/t.xml'"},
+      {"[--routing-algorithm, ../../etc/passwd]", "'--routing-algorithm': expected one of dijkstra, astar, CH, CHWrapper, found '../../etc/passwd'"},
+      {"[--collision.action=/tmp/x]", "'--collision.action': expected one of none, warn, teleport, remove, found '/tmp/x'"},
+      {"[--time-to-teleport=nan]", "expected a number, found 'nan'"}, {"[--eager-insert=/tmp/x]", "found '/tmp/x'"}};
   for (const auto& [options, named] : cases) {
     const fs::path dir = fresh("sumooption");
     const fs::path scenario = small_with_options(dir, options);
