@@ -86,12 +86,20 @@ CLI::Validator host_port_check() {
       "");
 }
 
-sumo::Transport transport_for(bool gui, const std::optional<std::string>& connect) {
+sumo::Transport transport_for(bool gui, const std::optional<std::string>& connect,
+                              std::optional<double> connect_timeout_s) {
   // sumo-gui without a display exits at once, and libtraci would wait a minute for it to listen.
+  // --connect drives a SUMO someone else started: there is no sumo-gui of ours to open.
+  if (gui && connect)
+    bad_argument("--gui", "cannot be combined with --connect (the SUMO at " + *connect + " is already running)");
   const auto set = [](const char* name) { return std::getenv(name) && *std::getenv(name); };
   if (gui && !set("DISPLAY") && !set("WAYLAND_DISPLAY"))
     bad_argument("--gui", "no display to open sumo-gui on (neither DISPLAY nor WAYLAND_DISPLAY is set); run without --gui");
-  return sumo::Transport{gui || connect.has_value(), gui ? "sumo-gui" : "sumo", connect};
+  if (connect_timeout_s && !connect)
+    bad_argument("--connect-timeout-s", "expected --connect too (it bounds the waits for that SUMO)");
+  sumo::Transport transport{gui || connect.has_value(), gui ? "sumo-gui" : "sumo", connect};
+  if (connect_timeout_s) transport.connect_timeout_s = *connect_timeout_s;
+  return transport;
 }
 
 void check_count(const std::string& option, std::uint64_t value, CountRange range) {

@@ -54,8 +54,9 @@ CLI::Validator confidence_check();
 CLI::Validator host_port_check();
 
 // How SUMO is reached: in-process libsumo, or libtraci to sumo-gui (gui) or to a running server.
-// Exit 2 for gui without a display.
-sumo::Transport transport_for(bool gui, const std::optional<std::string>& connect);
+// Exit 2 for gui without a display, gui with connect, or connect_timeout_s without connect.
+sumo::Transport transport_for(bool gui, const std::optional<std::string>& connect,
+                              std::optional<double> connect_timeout_s);
 
 // A value that did not come from the option's text (a default from the scenario): exit 2 naming
 // the option unless within range.

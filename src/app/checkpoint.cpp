@@ -24,6 +24,7 @@ void write_checkpoint(const std::string& scenario_path, const scenario::Scenario
                       {"inputs", inputs},
                       {"gui", settings.transport.binary == "sumo-gui"},
                       {"connect", settings.transport.connect.value_or("")},  // "": none
+                      {"connect_timeout_s", settings.transport.connect_timeout_s},
                       {"scenario_text", s.source},
                       {"policy", policy},
                       {"runs", settings.runs},

@@ -55,6 +55,7 @@ struct RunArgs {
   bool sumo_outputs = false;  // keep SUMO's own outputs under DIR/sumo/
   bool gui = false;
   std::optional<std::string> connect;
+  std::optional<double> connect_timeout_s;
   std::vector<std::string> sumo_options;
   std::optional<double> max_day_wall_s;
   std::optional<std::size_t> workers;
@@ -161,7 +162,7 @@ RunSettings settings_for(const scenario::Scenario& s, const RunArgs& args, std::
   r.window_from = r.steps / 2;
   r.quiet = args.quiet;
   r.sumo_outputs = args.sumo_outputs;
-  r.transport = transport_for(args.gui, args.connect);
+  r.transport = transport_for(args.gui, args.connect, args.connect_timeout_s);
   check_sumo_options("command line", args.sumo_options);
   r.sumo_options = args.sumo_options;
   if (args.max_day_wall_s && !s.sumo)
@@ -190,6 +191,7 @@ void refuse_with_resume(const RunArgs& args) {
   if (args.sumo_outputs) given.push_back("--sumo-outputs");
   if (args.gui) given.push_back("--gui");
   if (args.connect) given.push_back("--connect");
+  if (args.connect_timeout_s) given.push_back("--connect-timeout-s");
   if (!args.sumo_options.empty()) given.push_back("--sumo-option");
   if (args.max_day_wall_s) given.push_back("--max-day-wall-s");
   if (!given.empty())
@@ -642,6 +644,10 @@ int run_cli(int argc, char** argv) {
     sub->add_flag("--gui", a.gui, "SUMO scenarios: run in sumo-gui through libtraci, to watch");
     sub->add_option("--connect", a.connect, "SUMO scenarios: attach to a running `sumo --remote-port P` at HOST:P")
         ->check(host_port_check());
+    sub->add_option("--connect-timeout-s", a.connect_timeout_s,
+                    "SUMO scenarios with --connect: the longest wait for one answer of that SUMO (s, default 30); "
+                    "then the run fails as on a SUMO failure")
+        ->check(positive_check(1e6));
     sub->add_option("--sumo-option", a.sumo_options, "SUMO scenarios: extra SUMO option words, passed through "
                                                       "(repeat: --sumo-option=--time-to-teleport --sumo-option=120)")
         ->allow_extra_args(false);

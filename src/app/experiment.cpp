@@ -302,8 +302,15 @@ Resumption read_checkpoint(std::string_view text, const fs::path& file) {
   check_sumo_options(file.string(), settings.sumo_options);
   // The interrupted run's transport is kept: a --gui run resumes in sumo-gui.
   const auto connect = checkpoint_value<std::string>(j, "connect", "HOST:PORT or \"\"", file);
+  // Absent from checkpoints written before --connect-timeout-s: the default then.
+  std::optional<double> connect_timeout_s;
+  if (const nlohmann::json t = j.value("connect_timeout_s", nlohmann::json()); !t.is_null() && !connect.empty()) {
+    if (!t.is_number() || !(t.get<double>() > 0.0 && t.get<double>() <= 1e6))
+      refuse_checkpoint(file, "connect_timeout_s", "expected a number of seconds above 0 (at most 1e6), found " + t.dump());
+    connect_timeout_s = t.get<double>();
+  }
   settings.transport = transport_for(checkpoint_value<bool>(j, "gui", "true or false", file),
-                                     connect.empty() ? std::nullopt : std::optional(connect));
+                                     connect.empty() ? std::nullopt : std::optional(connect), connect_timeout_s);
   // Absent from checkpoints written before the option existed: those runs had no limit.
   const nlohmann::json max_day_wall_s = j.value("max_day_wall_s", nlohmann::json());
   if (!max_day_wall_s.is_null()) {

@@ -52,6 +52,7 @@ struct Transport {
   bool traci = false;
   std::string binary = "sumo";         // with traci: sumo or sumo-gui
   std::optional<std::string> connect;  // host:port of a running `sumo --remote-port`
+  double connect_timeout_s = 30.0;     // with connect: the longest wait for one of its answers
 };
 
 // A bus line's service as a scenario sets it (plant.bus_lines); what it leaves unset, the network's

@@ -62,7 +62,8 @@ SumoPlant::SumoPlant(SumoSettings settings, std::vector<std::string> suburbs, st
       class_changes_(std::move(class_changes)), capacity_changes_(std::move(capacity_changes)),
       capacities_(settings_.network.capacities), additional_files_(settings_.network.additional_files),
       outputs_(std::move(outputs)),
-      traffic_(settings_.transport.traci ? make_libtraci_traffic(settings_.transport.binary, settings_.transport.connect)
+      traffic_(settings_.transport.traci ? make_libtraci_traffic(settings_.transport.binary, settings_.transport.connect,
+                                                                    settings_.transport.connect_timeout_s)
                                          : make_libsumo_traffic()),
       metric_shape_(metric_shape(settings_, locations_)),
       onward_(*traffic_, settings_.persons, settings_.network.bus_stops, settings_.network.bus_lines),

@@ -104,8 +104,10 @@ class Traffic {
 // SUMO inside this process. libsumo holds one simulation per process: make one at a time.
 std::unique_ptr<Traffic> make_libsumo_traffic();
 
-// libtraci: with `connect` ("host:port") attaches to a running `sumo --remote-port`; otherwise starts
+// libtraci: with `connect` ("host:port") attaches to a running `sumo --remote-port`, waiting at most
+// connect_timeout_s for each of its answers (then std::runtime_error, a SUMO failure); otherwise starts
 // `binary` (sumo or sumo-gui) itself.
-std::unique_ptr<Traffic> make_libtraci_traffic(std::string binary, std::optional<std::string> connect);
+std::unique_ptr<Traffic> make_libtraci_traffic(std::string binary, std::optional<std::string> connect,
+                                               double connect_timeout_s);
 
 }  // namespace ergopark::sumo

@@ -894,5 +894,78 @@ TEST(SumoFailure, WorkerAbortingInsideSumoPassesOnItsLastWords) {
   EXPECT_NE(err.find("was killed by signal 6 (Aborted); its last message: Error: planted last words"), std::string::npos)
       << err;
 }
+// A server at 127.0.0.1 (a port the system picks) for --connect that is no SUMO. Silent, it never
+// accepts: the kernel completes the handshake into its backlog, so to the client it accepted and never
+// answers. With `noise`, it accepts and sends what a web server would (the first four bytes read as a
+// TraCI length of about 1.2 GB), then nothing more.
+class FakeServer {
+ public:
+  explicit FakeServer(bool noise) {
+    fd_ = ::socket(AF_INET, SOCK_STREAM, 0);
+    sockaddr_in address{};
+    address.sin_family = AF_INET;
+    address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    socklen_t length = sizeof address;
+    EXPECT_EQ(::bind(fd_, reinterpret_cast<sockaddr*>(&address), sizeof address), 0);
+    EXPECT_EQ(::listen(fd_, 8), 0);
+    EXPECT_EQ(::getsockname(fd_, reinterpret_cast<sockaddr*>(&address), &length), 0);
+    port_ = ntohs(address.sin_port);
+    if (noise)
+      thread_ = std::thread([this] {
+        client_ = ::accept(fd_, nullptr, nullptr);
+        const std::string text = "HTTP/1.1 400 Bad Request\r\nContent-Length: 0\r\n\r\n";
+        if (client_ >= 0) EXPECT_EQ(::write(client_, text.data(), text.size()), static_cast<ssize_t>(text.size()));
+      });
+  }
+  FakeServer(const FakeServer&) = delete;
+  FakeServer& operator=(const FakeServer&) = delete;
+  ~FakeServer() {
+    ::shutdown(fd_, SHUT_RDWR);  // ends an accept still waiting
+    if (thread_.joinable()) thread_.join();
+    if (client_ >= 0) ::close(client_);
+    ::close(fd_);
+  }
+  std::string address() const { return "127.0.0.1:" + std::to_string(port_); }
+
+ private:
+  int fd_ = -1, client_ = -1;
+  int port_ = 0;
+  std::thread thread_;
+};
+
+// A --connect server that accepts and never answers, or answers with noise, fails the run as a SUMO
+// failure does (exit 1, one error line naming the server) once --connect-timeout-s has passed without an
+// answer, also with --max-day-wall-s (which a read that never returns would never reach).
+TEST(SumoFailure, ConnectToAServerThatNeverAnswersTimesOut) {
+  for (const bool noise : {false, true})
+    for (const bool day_limit : {false, true}) {
+      const FakeServer server(noise);
+      const fs::path dir = fresh("connect_silent");
+      std::vector<std::string> args{"run", test_support::source_path("scenarios/small.yaml").string(), "--days", "1", "-q",
+                                    "--out", dir.string(), "--connect", server.address(), "--connect-timeout-s", "2"};
+      if (day_limit) args.insert(args.end(), {"--max-day-wall-s", "1"});
+      const Process p = start(args, "connect_silent");
+      EXPECT_EQ(wait_exit_within(p), 1) << noise << day_limit;
+      const std::string err = read(p.stderr_file);
+      EXPECT_NE(err.find("error: "), std::string::npos) << err;
+      EXPECT_NE(err.find("no answer from the SUMO at " + server.address() + " within 2 s"), std::string::npos)
+          << noise << day_limit << ": " << err;
+    }
+}
+
+// SIGTERM while waiting on a server that never answers (the default timeout, 30 s, far off) stops the
+// run as a stop (exit 130), not a failure and not after the timeout: the guard here is below it.
+TEST(InterruptSumo, StopWhileWaitingOnASilentServer) {
+  const FakeServer server(false);
+  const fs::path dir = fresh("connect_stop");
+  const Process p = start({"run", test_support::source_path("scenarios/small.yaml").string(), "--days", "1", "-q", "--out",
+                           dir.string(), "--connect", server.address()},
+                          "connect_stop");
+  ASSERT_TRUE(wait_until(p, [&] { return !children_of(p.pid).empty(); }, "a worker started"));
+  std::this_thread::sleep_for(2s);  // the worker is in libtraci's handshake by now
+  kill(p.pid, SIGTERM);
+  EXPECT_EQ(wait_exit_within(p, std::chrono::seconds(20)), 130) << read(p.stderr_file);
+}
+
 }  // namespace
 }  // namespace ergopark
