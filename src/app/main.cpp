@@ -10,10 +10,11 @@
 
 int main(int argc, char** argv) {
   ergopark::app::log_to_stderr();
-  ergopark::app::use_mpi_if_launched(argc, argv);
-  ergopark::app::install_stop_handlers();
   int code = 0;
   try {
+    // In the try: $ERGOPARK_MPI_PLUGIN naming no library is bad input, not std::terminate.
+    ergopark::app::use_mpi_if_launched(argc, argv);
+    ergopark::app::install_stop_handlers();  // after MPI's start: its handlers are not ours
     code = ergopark::app::run_cli(argc, argv);
   } catch (const ergopark::scenario::InputError& e) {
     // Every MPI rank reads the same input: rank 0 speaks for them.

@@ -8,7 +8,9 @@ namespace ergopark::io {
 
 // The symbol `name` of the module at $env_override if set, else at default_path, loading the module on
 // first use with RTLD_NOW | RTLD_GLOBAL (OpenMPI's own components resolve against libmpi). Throws
-// std::runtime_error naming `what`, the file and the loader's reason.
+// InputFileError (bad input) naming the file, $env_override and the reason when the module the variable
+// names is no regular file, no library or lacks the symbol; else std::runtime_error naming `what`, the
+// file and the loader's reason.
 void* module_symbol(const char* what, const char* env_override, const std::string& default_path, const char* name);
 
 }  // namespace ergopark::io

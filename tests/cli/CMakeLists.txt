@@ -854,4 +854,18 @@ foreach(case IN ITEMS "--gui|--connect|localhost:8813" "--connect-timeout-s|5"
                     "-DSTDERR_REGEX=^error: command line: --(gui: cannot be combined with --connect|connect-timeout-s: expected --connect too|sumo-option: SUMO option '--time-to-teleport': expected a number, found '--tripinfo-output=)"
                     "-DREMOVE_FIRST=${door_out}" "-DEXPECT_ABSENT=${door_out}")
 endforeach()
+
+# Issue 26, class 4: $ERGOPARK_MPI_PLUGIN naming a missing file or no library is bad input: exit 2 naming
+# the variable and the file (not std::terminate). OMPI_COMM_WORLD_SIZE is what mpirun sets: the start of
+# a rank, without launching one.
+if(ERGOPARK_MPI)
+  set(not_a_library "${ERGOPARK_CLI_OUT}/mpi_plugin/not_a_library.so")
+  file(WRITE "${not_a_library}" "not an ELF file\n")
+  foreach(case IN ITEMS missing not_a_library)
+    set(plugin "${ERGOPARK_CLI_OUT}/mpi_plugin/${case}.so")
+    ergopark_cli_test(mpi_plugin_${case} "-DARGS=check|${PROJECT_SOURCE_DIR}/scenarios/paper.yaml" -DEXPECT_EXIT=2
+                      -DSTDERR_LINES=1 "-DSTDERR_REGEX=^error: [^\n]*${case}.so: named by ERGOPARK_MPI_PLUGIN: cannot load MPI ensembles: ")
+    set_tests_properties(cli.mpi_plugin_${case} PROPERTIES ENVIRONMENT "OMPI_COMM_WORLD_SIZE=1;ERGOPARK_MPI_PLUGIN=${plugin}")
+  endforeach()
+endif()
 include(${CMAKE_CURRENT_SOURCE_DIR}/reliability.cmake)

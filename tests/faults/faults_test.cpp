@@ -866,33 +866,38 @@ TEST(InterruptSumo, CutDayLeavesNoTruncatedOutputsAndPlantedLinksAreNotFollowed)
 
 // While SUMO runs, a worker's standard error goes to a private capture file; a crash or abort there
 // (in SUMO, say) copies the file's tail out first, so its last words still reach the user. Here the
-// words are planted in the capture and the worker is sent SIGABRT.
+// words are planted in the capture and the worker is sent SIGABRT, or SIGSEGV (a crash in SUMO): the
+// parent survives it and reports the worker's signal.
 TEST(SumoFailure, WorkerAbortingInsideSumoPassesOnItsLastWords) {
-  const fs::path dir = fresh("abort_in_sumo");
-  const Process p = start({"run", test_support::source_path("scenarios/small.yaml").string(), "--days", "3", "-q", "--out",
-                           dir.string()}, "abort_in_sumo");
-  const auto capturing = [](pid_t w) {
-    std::error_code error;
-    return fs::read_symlink(fs::path("/proc") / std::to_string(w) / "fd/2", error).string().find("ergopark-sumo") !=
-           std::string::npos;
-  };
-  pid_t worker = -1;
-  for (int i = 0; i < 3000 && worker < 0; ++i) {
-    std::this_thread::sleep_for(10ms);
-    for (pid_t w : children_of(p.pid))
-      if (capturing(w)) worker = w;
+  for (const int sig : {SIGABRT, SIGSEGV}) {
+    const fs::path dir = fresh("abort_in_sumo");
+    const Process p = start({"run", test_support::source_path("scenarios/small.yaml").string(), "--days", "3", "-q", "--out",
+                             dir.string()}, "abort_in_sumo");
+    const auto capturing = [](pid_t w) {
+      std::error_code error;
+      return fs::read_symlink(fs::path("/proc") / std::to_string(w) / "fd/2", error).string().find("ergopark-sumo") !=
+             std::string::npos;
+    };
+    pid_t worker = -1;
+    for (int i = 0; i < 3000 && worker < 0; ++i) {
+      std::this_thread::sleep_for(10ms);
+      for (pid_t w : children_of(p.pid))
+        if (capturing(w)) worker = w;
+    }
+    ASSERT_GT(worker, 0) << "no worker capturing SUMO's stderr";
+    const int capture = open((fs::path("/proc") / std::to_string(worker) / "fd/2").c_str(), O_WRONLY | O_APPEND);
+    ASSERT_GE(capture, 0);
+    const std::string words = "Error: planted last words\n";
+    ASSERT_EQ(write(capture, words.data(), words.size()), static_cast<ssize_t>(words.size()));
+    close(capture);
+    kill(worker, sig);
+    EXPECT_EQ(wait_exit(p), 1);
+    const std::string err = read(p.stderr_file);
+    EXPECT_NE(err.find("was killed by signal " + std::to_string(sig) + " (" + strsignal(sig) +
+                       "); its last message: Error: planted last words"),
+              std::string::npos)
+        << err;
   }
-  ASSERT_GT(worker, 0) << "no worker capturing SUMO's stderr";
-  const int capture = open((fs::path("/proc") / std::to_string(worker) / "fd/2").c_str(), O_WRONLY | O_APPEND);
-  ASSERT_GE(capture, 0);
-  const std::string words = "Error: planted last words\n";
-  ASSERT_EQ(write(capture, words.data(), words.size()), static_cast<ssize_t>(words.size()));
-  close(capture);
-  kill(worker, SIGABRT);
-  EXPECT_EQ(wait_exit(p), 1);
-  const std::string err = read(p.stderr_file);
-  EXPECT_NE(err.find("was killed by signal 6 (Aborted); its last message: Error: planted last words"), std::string::npos)
-      << err;
 }
 // A server at 127.0.0.1 (a port the system picks) for --connect that is no SUMO. Silent, it never
 // accepts: the kernel completes the handshake into its backlog, so to the client it accepted and never
