@@ -1,5 +1,6 @@
 // A scenario's bus service written into a network's route file (sumo/bus_service.hpp), on the bundled
 // networks/small files, and the tag edits it is made of (sumo/xml_tags.hpp).
+#include "io/input_file.hpp"
 #include "sumo/bus_service.hpp"
 #include "sumo/xml_tags.hpp"
 #include "support/test_support.hpp"
@@ -27,8 +28,8 @@ TEST(XmlTags, AttributesAreReplacedOrAddedAndNothingElseMoves) {
 }
 
 TEST(BusService, PeriodAndCapacityPerLine) {
-  const std::string routes = sumo::read_text(test_support::source_path("networks/small/buses.rou.xml"));
-  const std::string types = sumo::read_text(test_support::source_path("networks/vtypes.add.xml"));
+  const std::string routes = io::read_input(test_support::source_path("networks/small/buses.rou.xml"));
+  const std::string types = io::read_input(test_support::source_path("networks/vtypes.add.xml"));
   std::map<std::string, sumo::BusService> lines;
   lines["L12"] = {300.0, 10};
   lines["L21"] = {std::nullopt, 40};
@@ -59,7 +60,7 @@ TEST(BusService, PeriodAndCapacityPerLine) {
 }
 
 TEST(BusService, UnknownLineOrTypeIsNamed) {
-  const std::string routes = sumo::read_text(test_support::source_path("networks/small/buses.rou.xml"));
+  const std::string routes = io::read_input(test_support::source_path("networks/small/buses.rou.xml"));
   try {
     sumo::with_bus_service(routes, "<additional/>", {{"L12", {std::nullopt, 10}}});
     FAIL() << "expected an error";
