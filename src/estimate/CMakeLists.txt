@@ -5,5 +5,5 @@ add_library(ergopark_estimate OBJECT data_table.cpp model.cpp likelihood.cpp opt
             estimation.cpp report.cpp transfer.cpp)
 target_include_directories(ergopark_estimate PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(ergopark_estimate
-  PUBLIC Eigen3::Eigen ergopark_yaml ergopark_scenario
+  PUBLIC Eigen3::Eigen ergopark_scenario
   PRIVATE ergopark_io ergopark_options ergopark_random muparser::muparser Boost::headers fmt::fmt nlohmann_json::nlohmann_json)

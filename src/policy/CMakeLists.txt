@@ -1,3 +1,3 @@
-add_library(ergopark_policy OBJECT policy.cpp lti.cpp fixed.cpp band.cpp city.cpp registry.cpp)
+add_library(ergopark_policy OBJECT policy.cpp lti.cpp fixed.cpp band.cpp city.cpp)
 target_include_directories(ergopark_policy PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(ergopark_policy PUBLIC ergopark_control ergopark_yaml ergopark_blocks PRIVATE ergopark_options fmt::fmt)
+target_link_libraries(ergopark_policy PUBLIC ergopark_control PRIVATE ergopark_options fmt::fmt)

@@ -1,8 +1,5 @@
 #include "policy/band.hpp"
 
-#include "policy/registry.hpp"
-#include "scenario/blocks.hpp"
-
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -53,39 +50,6 @@ std::string BandPolicy::describe() const {
   return fmt::format("occupancy-band rule: +-{:.3g} when outside r x (1 +- {:.3g}), at most every {} steps, "
                      "within [{:.3g}, {:.3g}] (not LTI: outside Theorem 1)",
                      rule_.step, rule_.band, rule_.every, rule_.limits.min, rule_.limits.max);
-}
-
-}  // namespace ergopark::policy
-
-namespace ergopark::policy {
-
-BandRule read_band_rule(scenario::MapReader& entry) {
-  BandRule rule;
-  rule.band = entry.number("band", false).value_or(rule.band);
-  entry.check("band", rule.band >= 0.0, "a band >= 0 (a fraction of the reference)", rule.band);
-  rule.step = entry.number("step", false).value_or(rule.step);
-  entry.check("step", rule.step > 0.0, "a step > 0", rule.step);
-  const long long every = entry.integer("every", false).value_or(1);
-  entry.check("every", every >= 1, "at least 1 step between adjustments", static_cast<double>(every));
-  rule.every = static_cast<std::size_t>(std::max(every, 1LL));
-  if (YAML::Node l = entry.child("limits", false); l.IsDefined()) {
-    scenario::MapReader lm(entry.diagnostics(), l, entry.key_path("limits"));
-    rule.limits = scenario::read_limits(lm).value_or(rule.limits);
-    lm.finish();
-  }
-  return rule;
-}
-
-std::shared_ptr<const Policy> parse_band(scenario::MapReader& entry, const Context& context) {
-  const std::size_t before = entry.diagnostics().size();
-  BandRule rule = read_band_rule(entry);
-  if (entry.has("initial")) {
-    if (auto initial = incentives(entry, "initial", context, true)) rule.initial = *initial;
-  } else {
-    rule.initial = context.operating_incentive();
-  }
-  if (entry.diagnostics().size() != before) return nullptr;
-  return std::make_shared<BandPolicy>(std::move(rule));
 }
 
 }  // namespace ergopark::policy

@@ -7,7 +7,6 @@
 // months, capped at 8/h.) Nonlinear and time-varying: Theorem 1 does not cover it.
 #include "control/controller.hpp"
 #include "policy/policy.hpp"
-#include "scenario/yaml_reader.hpp"
 
 #include <vector>
 
@@ -29,9 +28,6 @@ struct BandRule {
 void band_start(const BandRule& rule, double initial, std::span<double> x);
 double band_step(const BandRule& rule, double rise, double measured, double reference, std::span<const double> x,
                  std::span<double> x_next);
-
-// band, step, every and limits from a policy's entry (defaults as in BandRule); `initial` is the caller's.
-BandRule read_band_rule(scenario::MapReader& entry);
 
 class BandPolicy final : public Policy {
  public:

@@ -1,7 +1,5 @@
 #include "policy/fixed.hpp"
 
-#include "policy/registry.hpp"
-
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
@@ -19,18 +17,6 @@ void FixedPolicy::act(std::size_t /*k*/, const Inputs& /*in*/, std::span<const d
 
 std::string FixedPolicy::describe() const {
   return fmt::format("a constant incentive ({}): {:.4g}", origin_, fmt::join(incentive_, ", "));
-}
-
-}  // namespace ergopark::policy
-
-namespace ergopark::policy {
-
-std::shared_ptr<const Policy> parse_fixed(scenario::MapReader& entry, const Context& context) {
-  const bool automatic = entry.has("incentive") && entry.node()["incentive"].IsScalar() &&
-                         entry.node()["incentive"].Scalar() == "auto";
-  const auto values = incentives(entry, "incentive", context, true);
-  if (!values) return nullptr;
-  return std::make_shared<FixedPolicy>(*values, automatic ? "auto: pi* of the logit model" : "given");
 }
 
 }  // namespace ergopark::policy

@@ -9,8 +9,9 @@
 // City's reference and filtered occupancy), and it writes its offer (the incentives pi_j[k], and the
 // change f[k] of the City's parking fee if it prices the City) and its next state.
 //
-// Adding a policy: one file in src/policy/ with the class and its `parse_*` function, plus one line in
-// src/policy/registry.cpp, and its tests.
+// Adding a policy: its class in src/policy/ (which knows no YAML, so the loop below the scenario reader
+// can hold it), its `parse_*` reader and one line of the registry in src/scenario/policies.cpp, and its
+// tests.
 #include <cstddef>
 #include <span>
 #include <string>

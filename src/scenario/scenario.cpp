@@ -3,8 +3,8 @@
 #include "design/operating_point.hpp"
 #include "policy/fixed.hpp"
 #include "policy/lti.hpp"
-#include "policy/registry.hpp"
 #include "scenario/blocks.hpp"
+#include "scenario/policies.hpp"
 #include "scenario/yaml_reader.hpp"
 #include "sumo/option_policy.hpp"
 #include "sumo/step_totals.hpp"
@@ -494,7 +494,7 @@ void parse_policies(MapReader& top, Scenario& s) {
     if (!population) population = s.population();
     return *population;
   };
-  const policy::Context context{
+  const PolicyContext context{
       s.suburb_names(),
       [&] {
         if (!operating) operating = design::operating_point(drivers(), s.references(), s.incentive_limits()).incentive;
@@ -509,7 +509,7 @@ void parse_policies(MapReader& top, Scenario& s) {
       [&](std::span<const double> direction, control::Limits limits) {
         const design::CityOperatingPoint p =
             design::city_operating_point(drivers(), direction, *s.city_control.reference, limits);
-        return policy::CityPoint{p.scale, p.slope, p.reached};
+        return CityPoint{p.scale, p.slope, p.reached};
       }};
   for (std::size_t i = 0; i < list.size(); ++i) {
     MapReader entry(d, list[i], fmt::format("policies[{}]", i));
@@ -520,7 +520,7 @@ void parse_policies(MapReader& top, Scenario& s) {
       entry.report("name", fmt::format("expected a policy name not used before ({} are built in), found '{}'",
                                        "controlled and none", name));
     const std::string type = entry.text("type", true).value_or("");
-    const auto registered = policy::registry();
+    const auto registered = policy_registry();
     const auto it = std::find_if(registered.begin(), registered.end(), [&](const auto& r) { return type == r.type; });
     std::shared_ptr<const policy::Policy> built;
     if (it != registered.end()) {

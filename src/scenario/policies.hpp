@@ -1,6 +1,10 @@
 #pragma once
-// The policies a scenario's `policies:` list may name, by type, each with the function that builds it
-// from its entry. `controlled` (the suburbs' own controllers) and `none` need no entry.
+// Reading the policies a scenario's `policies:` list may name, by type, each with the function that
+// builds it from its entry (the policies themselves are src/policy/'s blocks, which know no YAML).
+// `controlled` (the suburbs' own controllers) and `none` need no entry.
+//
+// Adding a policy: its class in src/policy/, its `parse_*` reader and one line of the registry in
+// src/scenario/policies.cpp, and its tests.
 #include "control/controller.hpp"
 #include "policy/policy.hpp"
 #include "scenario/yaml_reader.hpp"
@@ -12,7 +16,7 @@
 #include <string>
 #include <vector>
 
-namespace ergopark::policy {
+namespace ergopark::scenario {
 
 // Where the drivers' model puts the City along an actuator: the scale u* of a direction of the offer at
 // which E[y_C] meets the City's reference (if it can within the limits), and dE[y_C]/du there.
@@ -23,7 +27,7 @@ struct CityPoint {
 };
 
 // What a policy's parameters may be computed from (each function evaluated only when asked).
-struct Context {
+struct PolicyContext {
   std::vector<std::string> suburbs;
   // pi*, where the drivers' logit model meets the references (computed when a policy asks for `auto`).
   std::function<std::vector<double>()> operating_incentive;
@@ -35,22 +39,13 @@ struct Context {
 
 // Reads a policy's parameters from its entry (name and type already read); reports every problem
 // through the map's diagnostics and returns nullptr if there was one.
-using Parse = std::shared_ptr<const Policy> (*)(scenario::MapReader& entry, const Context& context);
+using PolicyParse = std::shared_ptr<const policy::Policy> (*)(MapReader& entry, const PolicyContext& context);
 
-// The registered parsers, one per policy type (each defined beside its policy).
-std::shared_ptr<const Policy> parse_fixed(scenario::MapReader& entry, const Context& context);  // {type: fixed, incentive}
-std::shared_ptr<const Policy> parse_band(scenario::MapReader& entry, const Context& context);   // {type: band, band, step, ...}
-std::shared_ptr<const Policy> parse_cbd_price(scenario::MapReader& entry, const Context& context);   // {type: cbd_price, ...}
-std::shared_ptr<const Policy> parse_cbd_relief(scenario::MapReader& entry, const Context& context);  // {type: cbd_relief, ...}
-
-struct Registration {
+struct PolicyRegistration {
   const char* type;
-  Parse parse;
+  PolicyParse parse;
 };
-std::span<const Registration> registry();
+// The registered readers, one per policy type: fixed, band, cbd_price, cbd_relief.
+std::span<const PolicyRegistration> policy_registry();
 
-// Per-suburb incentives at `key`: `auto` (pi*), one number for every suburb, or {suburb: value}.
-std::optional<std::vector<double>> incentives(scenario::MapReader& entry, std::string_view key,
-                                              const Context& context, bool required);
-
-}  // namespace ergopark::policy
+}  // namespace ergopark::scenario

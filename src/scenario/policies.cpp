@@ -1,0 +1,177 @@
+#include "scenario/policies.hpp"
+
+#include "policy/band.hpp"
+#include "policy/city.hpp"
+#include "policy/fixed.hpp"
+#include "scenario/blocks.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <numeric>
+
+namespace ergopark::scenario {
+namespace {
+
+// Per-suburb incentives at `key`: `auto` (pi*), one number for every suburb, or {suburb: value}.
+std::optional<std::vector<double>> incentives(MapReader& entry, std::string_view key, const PolicyContext& context,
+                                              bool required) {
+  const YAML::Node node = entry.child(key, required);
+  if (!node.IsDefined()) return std::nullopt;
+  if (node.IsScalar() && node.Scalar() == "auto") return context.operating_incentive();
+  if (const auto one = as_number(node)) return std::vector<double>(context.suburbs.size(), *one);
+  if (!node.IsMap()) {
+    entry.report(key, "expected auto, a number or {suburb: incentive}, found " + describe(node));
+    return std::nullopt;
+  }
+  MapReader values(entry.diagnostics(), node, entry.key_path(key));
+  std::vector<double> out;
+  for (const auto& suburb : context.suburbs) out.push_back(values.number(suburb, true).value_or(0.0));
+  const std::size_t before = entry.diagnostics().size();
+  values.finish();
+  if (entry.diagnostics().size() != before) return std::nullopt;
+  return out;
+}
+
+// {type: fixed, incentive}
+std::shared_ptr<const policy::Policy> parse_fixed(MapReader& entry, const PolicyContext& context) {
+  const bool automatic = entry.has("incentive") && entry.node()["incentive"].IsScalar() &&
+                         entry.node()["incentive"].Scalar() == "auto";
+  const auto values = incentives(entry, "incentive", context, true);
+  if (!values) return nullptr;
+  return std::make_shared<policy::FixedPolicy>(*values, automatic ? "auto: pi* of the logit model" : "given");
+}
+
+// band, step, every and limits from a policy's entry (defaults as in BandRule); `initial` is the caller's.
+policy::BandRule read_band_rule(MapReader& entry) {
+  policy::BandRule rule;
+  rule.band = entry.number("band", false).value_or(rule.band);
+  entry.check("band", rule.band >= 0.0, "a band >= 0 (a fraction of the reference)", rule.band);
+  rule.step = entry.number("step", false).value_or(rule.step);
+  entry.check("step", rule.step > 0.0, "a step > 0", rule.step);
+  const long long every = entry.integer("every", false).value_or(1);
+  entry.check("every", every >= 1, "at least 1 step between adjustments", static_cast<double>(every));
+  rule.every = static_cast<std::size_t>(std::max(every, 1LL));
+  if (YAML::Node l = entry.child("limits", false); l.IsDefined()) {
+    MapReader lm(entry.diagnostics(), l, entry.key_path("limits"));
+    rule.limits = read_limits(lm).value_or(rule.limits);
+    lm.finish();
+  }
+  return rule;
+}
+
+// {type: band, band, step, every, limits, initial}
+std::shared_ptr<const policy::Policy> parse_band(MapReader& entry, const PolicyContext& context) {
+  const std::size_t before = entry.diagnostics().size();
+  policy::BandRule rule = read_band_rule(entry);
+  if (entry.has("initial")) {
+    if (auto initial = incentives(entry, "initial", context, true)) rule.initial = *initial;
+  } else {
+    rule.initial = context.operating_incentive();
+  }
+  if (entry.diagnostics().size() != before) return nullptr;
+  return std::make_shared<policy::BandPolicy>(std::move(rule));
+}
+
+// `controller: auto`: the tuner's recipe on the City's one loop. A lag with alpha 0 and beta 0.98 about
+// the feedforward u* (where the model's City meets its reference), its gain set for a loop gain
+// kappa |dE[y_C]/du| of 0.5: well inside the stable range (0, 2), fast enough to settle in a few steps.
+constexpr double kAutoBeta = 0.98;
+constexpr double kAutoLoopGain = 0.5;
+constexpr control::Limits kAutoLimits{0.0, 1e3};
+
+std::shared_ptr<const policy::Policy> parse_city(MapReader& entry, const PolicyContext& context, bool price) {
+  auto& d = entry.diagnostics();
+  const std::size_t before = d.size();
+  const std::size_t m = context.suburbs.size();
+  if (!context.city_reference)
+    entry.report("type", fmt::format("a {} policy regulates the City: give it a reference (city: {{name: ..., "
+                                     "reference: vehicles}} or share:)",
+                                     price ? "cbd_price" : "cbd_relief"));
+  // The actuator's direction in the offer (M + 1): the fee, or the split of incentives.
+  std::vector<double> split;
+  if (!price) {
+    const YAML::Node node = entry.child("split", false);
+    if (!node.IsDefined() || (node.IsScalar() && node.Scalar() == "jacobian")) {
+      if (context.city_reference) {
+        // Where a unit of incentive takes the most drivers out of the City, at no incentives.
+        const std::vector<double> slope = context.city_sensitivity();
+        for (std::size_t j = 0; j < m; ++j) split.push_back(std::max(0.0, -slope[j]));
+      }
+    } else if (auto given = incentives(entry, "split", context, true)) {
+      split = *given;
+      for (std::size_t j = 0; j < m; ++j)
+        if (!(split[j] >= 0.0)) entry.report("split", fmt::format("expected weights >= 0, found {} for {}", split[j], context.suburbs[j]));
+    }
+    const double total = std::accumulate(split.begin(), split.end(), 0.0);
+    if (context.city_reference && !(total > 0.0)) entry.report("split", "expected weights with a positive sum");
+    for (double& w : split) w = total > 0.0 ? w / total : 0.0;
+  }
+  std::vector<double> direction(m + 1, 0.0);
+  if (price) direction[m] = 1.0;
+  else std::copy(split.begin(), split.end(), direction.begin());
+
+  const YAML::Node controller = entry.child("controller", false);
+  const YAML::Node rule = entry.child("rule", false);
+  std::optional<policy::CityLaw> law;
+  if (controller.IsDefined() == rule.IsDefined()) {
+    entry.report("type", "expected either controller: (an LTI law, or auto) or rule: (a band rule)");
+  } else if (rule.IsDefined()) {
+    MapReader rm(d, rule, entry.key_path("rule"));
+    policy::BandRule band = read_band_rule(rm);
+    band.initial = {rm.number("initial", false).value_or(0.0)};
+    rm.finish();
+    law = band;
+  } else if (controller.IsScalar() && controller.Scalar() == "auto") {
+    if (context.city_reference) {
+      const CityPoint point = context.city_point(direction, kAutoLimits);
+      if (!point.reachable)
+        entry.report("controller", fmt::format("expected a City reference the model can reach along this actuator "
+                                               "within [{}, {}], found {}",
+                                               kAutoLimits.min, kAutoLimits.max, *context.city_reference));
+      else if (!(point.slope < 0.0))
+        entry.report("controller", "expected an actuator that moves drivers out of the City (the model's slope is not negative)");
+      else
+        law = control::Controller(control::lag_controller(0.0, kAutoBeta, kAutoLoopGain / -point.slope), kAutoLimits,
+                                  point.scale);
+    }
+  } else {
+    MapReader cm(d, controller, entry.key_path("controller"));
+    auto block = read_controller(cm);
+    cm.finish();
+    std::optional<control::Limits> limits;
+    if (YAML::Node l = entry.child("limits", false); l.IsDefined()) {
+      MapReader lm(d, l, entry.key_path("limits"));
+      limits = read_limits(lm);
+      lm.finish();
+      if (block && block->system.is_strictly_proper())
+        entry.report("limits", "limits need a controller with direct feedthrough (D != 0) for anti-windup");
+    }
+    if (block && check_stability(entry, "controller", block->system, false) && d.size() == before)
+      law = control::Controller(block->system, limits, block->feedforward);
+  }
+  if (d.size() != before || !law) return nullptr;
+  return std::make_shared<policy::CityPolicy>(std::move(*law), std::move(split), m);
+}
+
+
+// {type: cbd_price, controller | rule, limits}
+std::shared_ptr<const policy::Policy> parse_cbd_price(MapReader& entry, const PolicyContext& context) {
+  return parse_city(entry, context, true);
+}
+
+// {type: cbd_relief, controller | rule, limits, split}
+std::shared_ptr<const policy::Policy> parse_cbd_relief(MapReader& entry, const PolicyContext& context) {
+  return parse_city(entry, context, false);
+}
+
+}  // namespace
+
+std::span<const PolicyRegistration> policy_registry() {
+  static constexpr std::array<PolicyRegistration, 4> kPolicies{
+      {{"fixed", parse_fixed}, {"band", parse_band}, {"cbd_price", parse_cbd_price}, {"cbd_relief", parse_cbd_relief}}};
+  return kPolicies;
+}
+
+}  // namespace ergopark::scenario
