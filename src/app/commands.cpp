@@ -1,18 +1,18 @@
 #include "app/commands.hpp"
 
 #include "abstract/abstract_plant.hpp"
+#include "analysis/comparison.hpp"
+#include "analysis/loop_analysis.hpp"
 #include "app/arguments.hpp"
-#include "app/comparison.hpp"
-#include "app/diagnose.hpp"
+#include "app/diagnose_command.hpp"
 #include "app/estimate.hpp"
 #include "app/experiment.hpp"
-#include "app/gate.hpp"
+#include "app/gate_command.hpp"
 #include "app/inputs.hpp"
-#include "app/process.hpp"
-#include "app/loop_analysis.hpp"
 #include "app/network.hpp"
 #include "app/output.hpp"
 #include "app/output_paths.hpp"
+#include "app/process.hpp"
 #include "app/progress.hpp"
 #include "app/results.hpp"
 #include "app/tune.hpp"
@@ -73,7 +73,7 @@ struct CompareArgs {
   std::optional<std::size_t> max_runs;
   bool select_best = false;
   std::optional<double> delta;
-  std::string metric = kRankingMetric;
+  std::string metric = analysis::kRankingMetric;
   bool larger_is_better = false;
   std::size_t first_runs = 10;
   bool first_runs_given = false;
@@ -85,7 +85,7 @@ constexpr std::size_t kDefaultFirstRuns = 10;
 constexpr std::size_t kDefaultMaxRuns = 200;
 
 // --precision P: "5%" (relative to the mean) or "0.5" (in the metric's unit); exit 2 otherwise.
-Precision parse_precision(const std::string& text) {
+analysis::Precision parse_precision(const std::string& text) {
   const bool relative = !text.empty() && text.back() == '%';
   const std::string number = relative ? text.substr(0, text.size() - 1) : text;
   std::size_t used = 0;
@@ -98,16 +98,16 @@ Precision parse_precision(const std::string& text) {
   if (used == 0 || used != number.size() || !std::isfinite(value) || value <= 0.0 || (relative && value >= 100.0))
     bad_argument("--precision", fmt::format("expected a relative half-width such as 5% (above 0 %, below 100 %) or an "
                                             "absolute one above 0 in the metric's unit, found '{}'", text));
-  return relative ? Precision{value / 100.0, true} : Precision{value, false};
+  return relative ? analysis::Precision{value / 100.0, true} : analysis::Precision{value, false};
 }
 
 // Theorem 1's precondition (the blocks alone) and the linearised closed loop (blocks + drivers),
 // reported apart: the first can hold while the second herds, as with the paper's gains.
 int command_check(const std::string& path, bool json) {
   const scenario::Scenario s = scenario::load_scenario(path);
-  const LoopReport report = analyse_loop(s);
+  const analysis::LoopReport report = analysis::analyse_loop(s);
   if (json) {
-    fmt::print("{}\n", report_json(s, report).dump(2));
+    fmt::print("{}\n", analysis::report_json(s, report).dump(2));
     return 0;
   }
   fmt::print("{}: scenario '{}' is valid: {} in {}, {} and the city '{}'\n", path, s.name,
@@ -117,9 +117,9 @@ int command_check(const std::string& path, bool json) {
     const auto& c = sub.control.controller.system();
     const auto& f = sub.control.filter;
     fmt::print("  {}: reference {}\n", sub.name, sub.control.reference);
-    fmt::print("    controller {}: poles {}; spectral radius {:.6g}: {}\n", scenario::name(sub.controller_kind), format_poles(c.poles(), 6),
+    fmt::print("    controller {}: poles {}; spectral radius {:.6g}: {}\n", scenario::name(sub.controller_kind), analysis::format_poles(c.poles(), 6),
                c.spectral_radius(), c.is_stable() ? "stable" : "NOT stable");
-    fmt::print("    filter {}: poles {}; spectral radius {:.6g}: {}\n", scenario::name(sub.filter_kind), format_poles(f.poles(), 6),
+    fmt::print("    filter {}: poles {}; spectral radius {:.6g}: {}\n", scenario::name(sub.filter_kind), analysis::format_poles(f.poles(), 6),
                f.spectral_radius(), f.is_stable() ? "stable" : "NOT stable");
     for (const auto* block : {&c, &f}) {
       if (block->is_stable()) continue;
@@ -134,8 +134,8 @@ int command_check(const std::string& path, bool json) {
   if (s.city_control.reference)
     fmt::print("  {}: reference {:.4g}{} for the policies that regulate it; filter poles {}\n", s.city,
                *s.city_control.reference, s.city_share ? fmt::format(" ({:.3g} of the drivers)", *s.city_share) : "",
-               format_poles(s.city_control.filter.poles(), 6));
-  fmt::print("{}", format_report(s, report));
+               analysis::format_poles(s.city_control.filter.poles(), 6));
+  fmt::print("{}", analysis::format_report(s, report));
   if (s.sumo)
     if (const auto warning = sumo::insertion_warning(*s.sumo, s.num_drivers())) spdlog::warn("{}: {}", path, *warning);
   if (!report.loop.stable)
@@ -222,14 +222,14 @@ int command_ensemble(const RunArgs& args, bool single_run) {
 // resume (compare.json and the policies' checkpoints), but for a SUMO scenario's none, whose checkpoint
 // becomes what a later compare into DIR may keep (reusable_baseline); an abstract none runs again in
 // less time than reading it back would take.
-void write_comparison(const fs::path& out, const scenario::Scenario& s, const std::vector<PolicyOutcome>& outcomes,
-                      const ComparisonSettings& settings) {
+void write_comparison(const fs::path& out, const scenario::Scenario& s, const std::vector<analysis::PolicyOutcome>& outcomes,
+                      const analysis::ComparisonSettings& settings) {
   std::vector<RunRows> rows;
   for (const auto& o : outcomes) rows.push_back({o.name, &o.stats});
-  write_runs_csv(out / "runs.csv", run_columns(s, outcomes.front().layout), rows);
-  io::write_atomically(out / "comparison.csv", comparison_csv(s, outcomes, settings));
-  io::write_atomically(out / "comparison.json", comparison_json(s, outcomes, settings).dump(2) + "\n");
-  io::write_atomically(out / "comparison.md", comparison_markdown(s, outcomes, settings));
+  write_runs_csv(out / "runs.csv", analysis::run_columns(s, outcomes.front().layout), rows);
+  io::write_atomically(out / "comparison.csv", analysis::comparison_csv(s, outcomes, settings));
+  io::write_atomically(out / "comparison.json", analysis::comparison_json(s, outcomes, settings).dump(2) + "\n");
+  io::write_atomically(out / "comparison.md", analysis::comparison_markdown(s, outcomes, settings));
   for (const auto& o : outcomes)
     if (o.name == "none" && s.sumo) fs::rename(out / o.name / "checkpoint.json", out / o.name / kBaselineFile);
     else fs::remove(out / o.name / "checkpoint.json");
@@ -245,10 +245,10 @@ struct StudyDesign {
   std::size_t from_step = 0;
   double confidence = 0.95;
   std::vector<std::string> metrics;        // named by --metrics (runs-needed, --precision)
-  std::optional<Precision> precision;      // --precision
+  std::optional<analysis::Precision> precision;  // --precision
   std::size_t max_runs = 0;                // --precision, --select-best
   bool select_best = false;
-  std::string metric = kRankingMetric;     // --select-best's
+  std::string metric = analysis::kRankingMetric;  // --select-best's
   bool larger_is_better = false;
   double delta = 0.0;
   std::size_t first_runs = 0;
@@ -274,7 +274,7 @@ struct StudyDesign {
     d.first_runs = checkpoint_count(j, "first_runs", {0, kRuns.max, "runs"}, file);
     const auto p = j.value("precision", nlohmann::json());
     if (!p.is_null())
-      d.precision = Precision{checkpoint_value<double>(p, "value", "a number", file),
+      d.precision = analysis::Precision{checkpoint_value<double>(p, "value", "a number", file),
                               checkpoint_value<bool>(p, "relative", "true or false", file)};
     return d;
   }
@@ -285,7 +285,7 @@ std::size_t whole_batches(std::size_t runs, std::size_t per_batch) {
 }
 
 // A metric named on the command line, as the comparison knows it (exit 2 naming the option otherwise).
-std::string known_metric(const Observations& o, const std::string& option, const std::string& name) {
+std::string known_metric(const analysis::Observations& o, const std::string& option, const std::string& name) {
   if (o.find(name)) return name;
   if (o.find("metric." + name)) return "metric." + name;
   std::vector<std::string> names;
@@ -297,8 +297,9 @@ std::string known_metric(const Observations& o, const std::string& option, const
 // The policies' outcomes after their first round (run, or resumed from their checkpoints), taken on as
 // the design asks: in rounds to a precision, or by Kim and Nelson's procedure. Each step is a pure
 // function of the runs so far, so a resumed study decides exactly as an uninterrupted one.
-std::vector<PolicyOutcome> carry_on(const scenario::Scenario& s, const fs::path& out, const StudyDesign& d,
-                                    std::vector<PolicyOutcome> outcomes, bool quiet, ComparisonSettings& settings) {
+std::vector<analysis::PolicyOutcome> carry_on(const scenario::Scenario& s, const fs::path& out, const StudyDesign& d,
+                                              std::vector<analysis::PolicyOutcome> outcomes, bool quiet,
+                                              analysis::ComparisonSettings& settings) {
   const std::size_t per_batch = runs_per_batch(s);
   const auto extend = [&](std::size_t p, std::size_t runs) {
     if (outcomes[p].stats.runs() >= runs) return;
@@ -306,21 +307,21 @@ std::vector<PolicyOutcome> carry_on(const scenario::Scenario& s, const fs::path&
     outcomes[p].stats = std::move(o.stats);
   };
   const auto observed = [&] {
-    std::vector<Observations> obs;
-    for (const auto& o : outcomes) obs.push_back(observations(s, o));
+    std::vector<analysis::Observations> obs;
+    for (const auto& o : outcomes) obs.push_back(analysis::observations(s, o));
     return obs;
   };
   if (d.precision) {
     std::vector<std::string> metrics;
-    for (const auto& m : d.metrics.empty() ? std::vector<std::string>{kRankingMetric} : d.metrics)
-      metrics.push_back(known_metric(observations(s, outcomes.front()), "--metrics", m));
+    for (const auto& m : d.metrics.empty() ? std::vector<std::string>{analysis::kRankingMetric} : d.metrics)
+      metrics.push_back(known_metric(analysis::observations(s, outcomes.front()), "--metrics", m));
     for (;;) {
       // A round interrupted half-way left some policies ahead: the others catch up first.
       std::size_t runs = 0;
       for (const auto& o : outcomes) runs = std::max(runs, o.stats.runs());
       for (std::size_t p = 0; p < outcomes.size(); ++p) extend(p, runs);
-      const PrecisionCheck check = check_precision(observed(), metrics, *d.precision, d.confidence);
-      settings.goal = PrecisionGoal{*d.precision, metrics, d.max_runs, check.met};
+      const analysis::PrecisionCheck check = analysis::check_precision(observed(), metrics, *d.precision, d.confidence);
+      settings.goal = analysis::PrecisionGoal{*d.precision, metrics, d.max_runs, check.met};
       if (check.met || runs >= d.max_runs) break;
       const std::size_t next = std::min(d.max_runs, whole_batches(std::max(check.runs_needed, runs + 1), per_batch));
       spdlog::info("--precision {}: {} runs are not enough; about {} needed, running to {}", d.precision->text(), runs,
@@ -331,17 +332,17 @@ std::vector<PolicyOutcome> carry_on(const scenario::Scenario& s, const fs::path&
     }
   }
   if (d.select_best) {
-    SelectionRequest request{d.confidence, known_metric(observations(s, outcomes.front()), "--metric", d.metric),
+    analysis::SelectionRequest request{d.confidence, known_metric(analysis::observations(s, outcomes.front()), "--metric", d.metric),
                              !d.larger_is_better, d.delta, d.first_runs, d.max_runs};
     std::vector<std::vector<double>> values(outcomes.size());
     const auto observe = [&](std::size_t p, std::size_t runs) -> const std::vector<double>& {
       if (outcomes[p].stats.runs() < runs || values[p].empty()) {
         extend(p, std::min(d.max_runs, whole_batches(runs, per_batch)));
-        values[p] = *observations(s, outcomes[p]).find(request.metric);
+        values[p] = *analysis::observations(s, outcomes[p]).find(request.metric);
       }
       return values[p];
     };
-    Selection sel = select_best(request, outcomes.size(), observe);
+    analysis::Selection sel = analysis::select_best(request, outcomes.size(), observe);
     sel.selected = outcomes[sel.selected_index].name;
     sel.steps = outcomes.front().stats.steps();
     for (const auto& o : outcomes) sel.runs_made += o.stats.runs();
@@ -351,8 +352,8 @@ std::vector<PolicyOutcome> carry_on(const scenario::Scenario& s, const fs::path&
 }
 
 // The comparison of a study's outcomes, as its design asks.
-ComparisonSettings comparison_settings(const StudyDesign& d) {
-  ComparisonSettings c;
+analysis::ComparisonSettings comparison_settings(const StudyDesign& d) {
+  analysis::ComparisonSettings c;
   c.from_step = d.from_step;
   c.confidence = d.confidence;
   if (d.precision) c.precision = *d.precision;
@@ -375,12 +376,12 @@ int finish_comparison(const fs::path& out, bool quiet) {
       scenario::parse_scenario(checkpoint_value<std::string>(j, "scenario_text", "a scenario's text", file), path);
   const auto policies = checkpoint_value<std::vector<std::string>>(j, "policies", "a list of policy names", file);
   const StudyDesign design = StudyDesign::from_json(j.at("design"), file);
-  std::vector<PolicyOutcome> outcomes;
+  std::vector<analysis::PolicyOutcome> outcomes;
   for (const auto& p : policies) {
     Outcome o = resume_experiment(out / p, quiet);
     outcomes.push_back({p, std::move(o.layout), std::move(o.stats)});
   }
-  ComparisonSettings settings = comparison_settings(design);
+  analysis::ComparisonSettings settings = comparison_settings(design);
   outcomes = carry_on(s, out, design, std::move(outcomes), quiet, settings);
   if (writes_outputs()) write_comparison(out, s, outcomes, settings);
   return 0;
@@ -425,7 +426,7 @@ StudyDesign study_design(const RunArgs& args, const CompareArgs& c, const scenar
     settings.runs = std::min(d.max_runs, whole_batches(c.first_runs, per_batch));
     if (c.first_runs > d.max_runs)
       bad_argument("--max-runs", fmt::format("expected at least --first-runs ({})", c.first_runs));
-  } else if (c.delta || c.metric != kRankingMetric || c.larger_is_better || c.first_runs_given) {
+  } else if (c.delta || c.metric != analysis::kRankingMetric || c.larger_is_better || c.first_runs_given) {
     bad_argument("--delta", "--delta, --metric, --larger-is-better and --first-runs go with --select-best");
   }
   return d;
@@ -458,7 +459,7 @@ int command_compare(const RunArgs& args, const CompareArgs& c) {
   const StudyDesign design = study_design(args, c, s, settings);
   settings.window_from = design.from_step;
   // Metrics named are checked before anything runs (their names do not depend on the runs).
-  const Observations names = observations(s, PolicyOutcome{"none", s.signal_layout(s.plant_metrics()), {}});
+  const analysis::Observations names = analysis::observations(s, analysis::PolicyOutcome{"none", s.signal_layout(s.plant_metrics()), {}});
   for (const auto& m : design.metrics) known_metric(names, "--metrics", m);
   if (design.select_best) known_metric(names, "--metric", design.metric);
   const fs::path out(args.out);
@@ -480,7 +481,7 @@ int command_compare(const RunArgs& args, const CompareArgs& c) {
                                  .dump(2) +
                              "\n");
   }
-  std::vector<PolicyOutcome> outcomes;
+  std::vector<analysis::PolicyOutcome> outcomes;
   for (const auto& name : policies) {
     if (name == "none" && kept) {
       write_kept(*kept, s, args.scenario, settings, out / name, name);
@@ -493,7 +494,7 @@ int command_compare(const RunArgs& args, const CompareArgs& c) {
     Outcome o = run_experiment(s, args.scenario, settings, out / name, name);
     outcomes.push_back({name, std::move(o.layout), std::move(o.stats)});
   }
-  ComparisonSettings comparison = comparison_settings(design);
+  analysis::ComparisonSettings comparison = comparison_settings(design);
   outcomes = carry_on(s, out, design, std::move(outcomes), args.quiet, comparison);
   if (writes_outputs()) write_comparison(out, s, outcomes, comparison);
   return 0;

@@ -1,5 +1,6 @@
 #include "app/results.hpp"
 
+#include "analysis/comparison.hpp"
 #include "app/output.hpp"
 #include "io/atomic_write.hpp"
 #include "loop/run_window.hpp"
@@ -35,16 +36,12 @@ void Trace::add(std::size_t k, std::span<const double> row) {
   io::write_atomically(file_, std::string_view(text_.data(), text_.size()));
 }
 
-std::vector<std::string> run_columns(const scenario::Scenario& s, const loop::SignalLayout& layout) {
-  return loop::RunWindow::columns(s.feedback_loop(), layout);
-}
-
 void write_results(const scenario::Scenario& s, const std::string& scenario_path, const std::string& policy,
                    const RunSettings& settings, const fs::path& out, const loop::SignalLayout& layout,
                    const loop::EnsembleResult& result, double wall_s) {
   write_stats_csv(out / "stats.csv", layout, result.stats);
   const RunRows rows{policy, &result.stats};
-  write_runs_csv(out / "runs.csv", run_columns(s, layout), {&rows, 1});
+  write_runs_csv(out / "runs.csv", analysis::run_columns(s, layout), {&rows, 1});
   // Each location's reference as [[step, value], ...], one pair per change (events, profiles).
   nlohmann::json references = nlohmann::json::object();
   const loop::FeedbackLoop loop = s.feedback_loop();

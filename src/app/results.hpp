@@ -25,9 +25,6 @@ class Trace {
   fmt::memory_buffer text_;
 };
 
-// The names of a run's window means (runs.csv's signals): loop::RunWindow's columns for the scenario.
-std::vector<std::string> run_columns(const scenario::Scenario& s, const loop::SignalLayout& layout);
-
 // DIR/stats.csv, DIR/runs.csv and DIR/summary.json (scenario, policy, settings, references over time, signal
 // summaries, versions, wall time).
 void write_results(const scenario::Scenario& s, const std::string& scenario_path, const std::string& policy,

@@ -1,9 +1,9 @@
 #include "app/tune.hpp"
 
+#include "analysis/loop_analysis.hpp"
 #include "app/arguments.hpp"
 #include "app/inputs.hpp"
 #include "app/output_paths.hpp"
-#include "app/loop_analysis.hpp"
 #include "io/atomic_write.hpp"
 #include "scenario/input_error.hpp"
 #include "scenario/rewrite.hpp"
@@ -35,7 +35,7 @@ struct PlantModel {
   std::vector<std::string> probes;           // identification: one line per probing day
 };
 
-PlantModel logit_model(const LoopReport& r) {
+PlantModel logit_model(const analysis::LoopReport& r) {
   return {r.point.incentive, r.point.jacobian(), r.point.covariance(), "the drivers' logit model", {}};
 }
 
@@ -45,7 +45,7 @@ PlantModel logit_model(const LoopReport& r) {
 // a_j chosen to move suburb j by about three binomial floors (or 10 % of its reference). A least-squares
 // fit y_j = y0_j + sum_m J_jm (pi_m - pi*_m) gives the realised sensitivity; one Newton step on the fit
 // moves the operating point to where the plant, not the model, meets the references.
-PlantModel identify(const scenario::Scenario& s, const LoopReport& r, std::size_t days, std::uint64_t seed) {
+PlantModel identify(const scenario::Scenario& s, const analysis::LoopReport& r, std::size_t days, std::uint64_t seed) {
   const std::size_t m = s.suburbs.size();
   const Eigen::MatrixXd model_j = r.point.jacobian();
   const std::vector<double> floor = r.point.binomial_floor();
@@ -115,7 +115,7 @@ std::string controller_yaml(const design::SuburbDesign& d, design::ControllerFor
                      d.feedforward);
 }
 
-std::string design_comment(const scenario::Scenario& s, const LoopReport& logit, const PlantModel& model,
+std::string design_comment(const scenario::Scenario& s, const analysis::LoopReport& logit, const PlantModel& model,
                            const design::Design& d, const design::TuneGoals& goals, double model_error_utility) {
   std::string c;
   c += fmt::format("# Controllers designed by `ergopark tune` from {},\n"
@@ -141,8 +141,8 @@ std::string design_comment(const scenario::Scenario& s, const LoopReport& logit,
                      model.probes.empty() ? "" : fmt::format(" (logit: {:.4g})", model_j), d.suburbs[j].kappa,
                      d.analysis.error_std[j], d.analysis.floor[j], d.analysis.error_std[j] / d.analysis.floor[j]);
   }
-  c += fmt::format("# Linearised closed loop: {}.\n", loop_verdict(d.analysis, {}));
-  for (const auto& line : format_model_errors(d.analysis, model_error_effects(s, model.operating_incentive, d.analysis, model_error_utility), model_error_utility))
+  c += fmt::format("# Linearised closed loop: {}.\n", analysis::loop_verdict(d.analysis, {}));
+  for (const auto& line : analysis::format_model_errors(d.analysis, analysis::model_error_effects(s, model.operating_incentive, d.analysis, model_error_utility), model_error_utility))
     c += fmt::format("# {}\n", line);
   for (const auto& note : d.notes) c += fmt::format("# Note: {}.\n", note);
   return c;
@@ -174,7 +174,7 @@ int command_tune(const TuneArgs& args) {
   goals.form = args.type == "pi" ? design::ControllerForm::pi : design::ControllerForm::lag;
   goals.steady_error = args.steady_error_percent / 100.0;
 
-  const LoopReport before = analyse_loop(s);
+  const analysis::LoopReport before = analysis::analyse_loop(s);
   if (!before.point.unreachable.empty()) {
     std::vector<std::string> names;
     for (std::size_t j : before.point.unreachable) names.push_back(s.suburbs[j].name);

@@ -4,9 +4,9 @@
 // To regenerate tests/sumo/small_expected.json after a deliberate change of the plant, the network or
 // the random streams: ERGOPARK_UPDATE_EXPECTED=1 ctest --preset release -R SumoRegression, then review
 // and commit the diff.
+#include "analysis/loop_analysis.hpp"
 #include "app/commands.hpp"
 #include "app/experiment.hpp"
-#include "app/loop_analysis.hpp"
 #include "sumo/settings.hpp"
 #include "support/test_support.hpp"
 
@@ -218,7 +218,7 @@ std::map<std::string, std::vector<double>> read_trace(const fs::path& file) {
 TEST(SumoTuned, SmallHoldsItsReferencesWithSmallDayToDaySwings) {
   const fs::path path = test_support::source_path("scenarios/small.yaml");
   const scenario::Scenario s = scenario::load_scenario(path);
-  const std::vector<double> floor = app::analyse_loop(s).point.binomial_floor();
+  const std::vector<double> floor = analysis::analyse_loop(s).point.binomial_floor();
   std::vector<double> error_sum(2, 0.0), swing_sum(2, 0.0), controlled_failed;
   std::size_t days_counted = 0;
   for (const char* seed : {"1", "2"}) {
@@ -310,7 +310,7 @@ void expect_identified_near_the_logit(const fs::path& scenario, const fs::path& 
   }
   EXPECT_EQ(found, 2U);
   const scenario::Scenario s = scenario::load_scenario(out);  // the network path was re-pointed from /tmp
-  EXPECT_TRUE(app::analyse_loop(s).loop.stable);
+  EXPECT_TRUE(analysis::analyse_loop(s).loop.stable);
 }
 
 TEST(SumoTuned, IdentifyMeasuresThePlantsSensitivity) {

@@ -1,14 +1,14 @@
-// Statistical validation of the comparison machinery (app/comparison.hpp, stats/output_analysis.hpp) on
+// Statistical validation of the comparison machinery (analysis/comparison.hpp, stats/output_analysis.hpp) on
 // the abstract plant, where the truth is cheap: "validated, not assumed". The truth of every mean is a
 // very large ensemble (its own seed); then many independent compares, each computing its intervals
-// exactly as `compare` does (app::observations of a PolicyOutcome, then stats::paired_interval /
+// exactly as `compare` does (analysis::observations of a PolicyOutcome, then stats::paired_interval /
 // mean_interval), must cover it at the nominal rate; Kim & Nelson's selection must pick the best with
 // the probability it promises when the best is better by exactly delta; and check_precision's "met" must
 // mean the intervals are that narrow. Seeds are fixed, so each rate is one deterministic number; the
 // tolerances are a few binomial standard errors, so a correct procedure passes with near certainty and
 // one that misses by more than the stated margin fails.
 #include "abstract/abstract_plant.hpp"
-#include "app/comparison.hpp"
+#include "analysis/comparison.hpp"
 #include "choice/response.hpp"
 #include "loop/ensemble.hpp"
 #include "policy/fixed.hpp"
@@ -80,7 +80,7 @@ std::size_t whole_batches(std::size_t runs) {
 // Runs [0, runs) of `policy` from `seed` (run r draws from make_rng(seed, r): common random numbers
 // across policies), as `compare` runs them. With `resume` (whole batches of an earlier call with the same
 // seed) only the new batches run, as `compare --resume` extends a checkpoint.
-app::PolicyOutcome run_policy(const std::string& policy, std::size_t runs, std::uint64_t seed, std::size_t threads,
+analysis::PolicyOutcome run_policy(const std::string& policy, std::size_t runs, std::uint64_t seed, std::size_t threads,
                               std::optional<loop::StepStatistics> resume = std::nullopt) {
   const scenario::Scenario& s = validation();
   loop::EnsembleOptions o;
@@ -99,25 +99,25 @@ app::PolicyOutcome run_policy(const std::string& policy, std::size_t runs, std::
   loop::StepStatistics stats = loop::run_ensemble(
       feedback, [&s] { return std::make_unique<abstract::AbstractPlant>(s.classes, std::nullopt, s.events.classes); },
       layout, o);
-  return app::PolicyOutcome{policy, layout, std::move(stats)};
+  return analysis::PolicyOutcome{policy, layout, std::move(stats)};
 }
 
-app::Observations observe(const std::string& policy, std::size_t runs, std::uint64_t seed) {
-  return app::observations(validation(), run_policy(policy, runs, seed, 1));
+analysis::Observations observe(const std::string& policy, std::size_t runs, std::uint64_t seed) {
+  return analysis::observations(validation(), run_policy(policy, runs, seed, 1));
 }
 
-const std::vector<double>& values(const app::Observations& o, const std::string& metric) {
+const std::vector<double>& values(const analysis::Observations& o, const std::string& metric) {
   const std::vector<double>* x = o.find(metric);
   if (!x) throw std::invalid_argument("no metric " + metric);
   return *x;
 }
 
 // The truth ensemble's observations of a policy (computed once per process).
-const app::Observations& truth(const std::string& policy) {
-  static std::map<std::string, app::Observations> cache;
+const analysis::Observations& truth(const std::string& policy) {
+  static std::map<std::string, analysis::Observations> cache;
   auto it = cache.find(policy);
   if (it == cache.end())
-    it = cache.emplace(policy, app::observations(validation(), run_policy(policy, kTruthRuns, kTruthSeed, 2))).first;
+    it = cache.emplace(policy, analysis::observations(validation(), run_policy(policy, kTruthRuns, kTruthSeed, 2))).first;
   return it->second;
 }
 
@@ -174,14 +174,14 @@ TEST(ComparisonValidation, CompareIntervalsCoverTheTruth) {
   // role of `none`), of suburb1's occupancy and of the ranking metric.
   constexpr std::size_t kCompares = 2000, kRuns = 10;
   const std::vector<std::string> policies{"p0", "p1", "controlled"};
-  const std::vector<std::string> metrics{"occupancy.suburb1", app::kRankingMetric};
+  const std::vector<std::string> metrics{"occupancy.suburb1", analysis::kRankingMetric};
   std::vector<Coverage> own, diff;
   for (const auto& m : metrics) {
     for (const auto& p : policies) own.push_back(own_coverage(p, m));
     for (std::size_t p = 1; p < policies.size(); ++p) diff.push_back(difference_coverage(policies[p], "p0", m));
   }
   for (std::size_t c = 0; c < kCompares; ++c) {
-    std::vector<app::Observations> obs;
+    std::vector<analysis::Observations> obs;
     for (const auto& p : policies) obs.push_back(observe(p, kRuns, 1 + c));
     for (std::size_t m = 0; m < metrics.size(); ++m) {
       const auto& base = values(obs[0], metrics[m]);
@@ -215,27 +215,27 @@ TEST(ComparisonValidation, CompareIntervalsCoverTheTruth) {
 // observations made as `compare --select-best` makes them: a policy that needs more runs gets them in
 // whole batches of 16 (runs_per_batch), only the new batches run (resumed from what it has).
 struct Replication {
-  app::Selection selection;
+  analysis::Selection selection;
   std::size_t runs_made = 0;
-  std::vector<std::optional<app::PolicyOutcome>> outcomes;  // per policy, once observed
+  std::vector<std::optional<analysis::PolicyOutcome>> outcomes;  // per policy, once observed
 };
 
-Replication select(const std::vector<std::string>& policies, const app::SelectionRequest& request, std::uint64_t seed) {
+Replication select(const std::vector<std::string>& policies, const analysis::SelectionRequest& request, std::uint64_t seed) {
   Replication rep;
   rep.outcomes.resize(policies.size());
   std::vector<std::vector<double>> cached(policies.size());
   const auto more = [&](std::size_t p, std::size_t runs) -> const std::vector<double>& {
-    std::optional<app::PolicyOutcome>& o = rep.outcomes[p];
+    std::optional<analysis::PolicyOutcome>& o = rep.outcomes[p];
     if (!o || o->stats.runs() < runs) {
       const std::size_t target = std::min(request.max_runs, whole_batches(runs));
       std::optional<loop::StepStatistics> resume;
       if (o) resume = std::move(o->stats);
       o = run_policy(policies[p], target, seed, 1, std::move(resume));
-      cached[p] = values(app::observations(validation(), *o), request.metric);
+      cached[p] = values(analysis::observations(validation(), *o), request.metric);
     }
     return cached[p];
   };
-  rep.selection = app::select_best(request, policies.size(), more);
+  rep.selection = analysis::select_best(request, policies.size(), more);
   for (const auto& o : rep.outcomes) rep.runs_made += o ? o->stats.runs() : 0;
   return rep;
 }
@@ -247,7 +247,7 @@ TEST(ComparisonValidation, SelectBestFindsTheBestWithTheConfidenceItPromises) {
   // over 40000 runs) is ~1.6 % of it, so the true gap is delta to within a few per cent and the probability
   // of correct selection (continuous in the gap) is unaffected.
   const std::vector<std::string> policies{"p0", "p1", "p3", "p4"};
-  const std::string metric = app::kRankingMetric;
+  const std::string metric = analysis::kRankingMetric;
   std::vector<double> means;
   for (const auto& p : policies) means.push_back(stats::mean_std(values(truth(p), metric)).mean);
   std::vector<std::size_t> order(policies.size());
@@ -264,7 +264,7 @@ TEST(ComparisonValidation, SelectBestFindsTheBestWithTheConfidenceItPromises) {
   ASSERT_GT(gap.mean, 20.0 * gap.se);  // the best is the best beyond doubt, and delta is known to ~5 %
 
   constexpr std::size_t kReplications = 400;
-  app::SelectionRequest request{kConfidence, metric, true, delta, 10, 1000};
+  analysis::SelectionRequest request{kConfidence, metric, true, delta, 10, 1000};
   std::size_t correct = 0, truncated = 0;
   double spent = 0.0, made = 0.0, fixed = 0.0;
   for (std::size_t rep = 0; rep < kReplications; ++rep) {
@@ -276,8 +276,8 @@ TEST(ComparisonValidation, SelectBestFindsTheBestWithTheConfidenceItPromises) {
     fixed += static_cast<double>(r.selection.fixed_design_runs);
     if (rep == 0) {
       // Extending by resumed batches gives exactly the ensemble of those runs from scratch.
-      const app::PolicyOutcome& o = *r.outcomes[best];
-      EXPECT_EQ(values(app::observations(validation(), o), metric),
+      const analysis::PolicyOutcome& o = *r.outcomes[best];
+      EXPECT_EQ(values(analysis::observations(validation(), o), metric),
                 values(observe(policies[best], o.stats.runs(), 50'000), metric));
     }
   }
@@ -301,12 +301,12 @@ TEST(ComparisonValidation, SelectBestFindsTheBestWithTheConfidenceItPromises) {
 // The precisions `compare --precision` is asked for, on the metrics named: every named interval (each
 // policy's mean and its difference against none) must be that narrow once check_precision says met.
 struct PrecisionCase {
-  app::Precision precision;
+  analysis::Precision precision;
   std::vector<std::string> metrics;
 };
 
 TEST(ComparisonValidation, CheckPrecisionMetMeansTheIntervalsAreThatNarrow) {
-  const std::vector<PrecisionCase> cases{{{0.02, true}, {app::kRankingMetric, "to_city"}},
+  const std::vector<PrecisionCase> cases{{{0.02, true}, {analysis::kRankingMetric, "to_city"}},
                                          {{0.1, false}, {"occupancy.suburb1"}}};
   const std::vector<std::string> policies{"none", "p0", "p1"};  // none first, as compare orders them
   constexpr std::size_t kFirstRuns = 10, kMaxRuns = 2000, kSeeds = 10;
@@ -314,14 +314,14 @@ TEST(ComparisonValidation, CheckPrecisionMetMeansTheIntervalsAreThatNarrow) {
     for (std::uint64_t seed = 90'001; seed < 90'001 + kSeeds; ++seed) {
       SCOPED_TRACE(testing::Message() << pc.precision.text() << " on " << pc.metrics.front() << ", seed " << seed);
       const auto compare = [&](std::size_t runs) {
-        std::vector<app::Observations> obs;
+        std::vector<analysis::Observations> obs;
         for (const auto& p : policies) obs.push_back(observe(p, runs, seed));
         return obs;
       };
       // Too few runs: not met, and more runs needed than were made.
       std::size_t runs = kFirstRuns;
-      std::vector<app::Observations> obs = compare(runs);
-      app::PrecisionCheck check = app::check_precision(obs, pc.metrics, pc.precision, kConfidence);
+      std::vector<analysis::Observations> obs = compare(runs);
+      analysis::PrecisionCheck check = analysis::check_precision(obs, pc.metrics, pc.precision, kConfidence);
       EXPECT_FALSE(check.met);
       EXPECT_GT(check.runs_needed, runs);
       // Rounds as compare runs them (whole batches, at least one more run), from scratch with the same seed:
@@ -330,7 +330,7 @@ TEST(ComparisonValidation, CheckPrecisionMetMeansTheIntervalsAreThatNarrow) {
       while (!check.met && runs < kMaxRuns) {
         runs = std::min(kMaxRuns, whole_batches(std::max(check.runs_needed, runs + 1)));
         obs = compare(runs);
-        check = app::check_precision(obs, pc.metrics, pc.precision, kConfidence);
+        check = analysis::check_precision(obs, pc.metrics, pc.precision, kConfidence);
         ++rounds;
       }
       ASSERT_TRUE(check.met) << runs << " runs";

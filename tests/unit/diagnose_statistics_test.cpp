@@ -1,9 +1,9 @@
-// The estimators behind `ergopark diagnose` (app/diagnose_statistics.hpp): exact cases, and an AR(1)
+// The estimators behind `ergopark diagnose` (analysis/diagnose_statistics.hpp): exact cases, and an AR(1)
 // series whose autocorrelation is known, x[k] = a x[k-1] + z[k], z ~ N(0, 1), a = 0.8:
 //   rho(t) = a^t, tau_int = (1 + a) / (1 - a) = 9, exponential time -1 / ln a = 4.48 (memory 4),
 //   SE of the mean = sqrt(tau_int var(x) / n) with var(x) = 1 / (1 - a^2).
 // Tolerances are 5 standard errors of each estimator at n = 200000 (fixed seed), stated at each check.
-#include "app/diagnose_statistics.hpp"
+#include "analysis/diagnose_statistics.hpp"
 #include "random/random.hpp"
 
 #include <gtest/gtest.h>
@@ -14,7 +14,7 @@
 
 namespace {
 
-using namespace ergopark::app;
+using namespace ergopark::analysis;
 
 constexpr double kA = 0.8;
 constexpr std::size_t kN = 200000;

@@ -1,7 +1,7 @@
-// `ergopark diagnose` as a command (app/diagnose.hpp): the same seed gives the same diagnose.json for any
+// `ergopark diagnose` as a command (app/diagnose_command.hpp): the same seed gives the same diagnose.json for any
 // number of threads, and bad arguments fail before anything is written. Its verdicts on the paper's
 // herding gains and on gentle ones are checked through the binary (tests/cli/CMakeLists.txt).
-#include "app/diagnose.hpp"
+#include "app/diagnose_command.hpp"
 #include "scenario/input_error.hpp"
 #include "support/test_support.hpp"
 

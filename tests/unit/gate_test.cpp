@@ -1,7 +1,7 @@
-// The regression gate (app/gate.hpp): reading runs.csv, the verdicts and exit codes on hand-made tables,
+// The regression gate (analysis/gate.hpp): reading runs.csv, the verdicts and exit codes on hand-made tables,
 // and its error rates measured on the abstract plant, where the truth is cheap: false alarms between
 // results that differ only by their seeds, and detection of a real change of twice the tolerance.
-#include "app/gate.hpp"
+#include "analysis/gate.hpp"
 
 #include "abstract/abstract_plant.hpp"
 #include "app/output.hpp"
@@ -30,20 +30,21 @@
 
 namespace {
 
+namespace analysis = ergopark::analysis;
 namespace app = ergopark::app;
 namespace fs = std::filesystem;
 namespace loop = ergopark::loop;
 namespace scenario = ergopark::scenario;
 namespace stats = ergopark::stats;
-using app::GateReport;
-using app::GateSettings;
-using app::MetricVerdict;
-using app::RunTable;
+using analysis::GateReport;
+using analysis::GateSettings;
+using analysis::MetricVerdict;
+using analysis::RunTable;
 
 // The one problem of a refused runs.csv, as main prints it.
 std::string refusal(const std::string& text) {
   try {
-    app::parse_run_table(text, "runs.csv");
+    analysis::parse_run_table(text, "runs.csv");
   } catch (const scenario::InputError& e) {
     EXPECT_EQ(e.problems().size(), 1U);
     return e.problems().at(0).to_string();
@@ -80,7 +81,7 @@ TEST(GateReading, RefusesMalformedRunsCsvNamingTheLine) {
 
 TEST(GateReading, ReadsEveryValueExactly) {
   // CRLF line ends, no final newline, values in runs.csv's shortest round-trip form, nan for a diverged run.
-  const RunTable t = app::parse_run_table(
+  const RunTable t = analysis::parse_run_table(
       "policy,run,signal,value\r\nnone,3,occupancy.s,0.1\r\nnone,4,occupancy.s,1e-300\r\nfixed,0,occupancy.s,"
       "-2.5\r\nnone,3,swing.s,nan\r\nnone,4,swing.s,17\r\nfixed,1,occupancy.s,1.7976931348623157e308",
       "runs.csv");
@@ -108,18 +109,18 @@ const std::string kTwoRuns = std::string(kHeader) + "controlled,0,occupancy.s,1\
 
 TEST(GateReading, TakesTheSeedFromSummaries) {
   const fs::path ensemble = write_result("ensemble", kTwoRuns, R"({"seed": 7, "policy": "controlled", "runs": 2})");
-  EXPECT_EQ(app::read_run_table(ensemble).seed, std::optional<std::uint64_t>(7));
-  EXPECT_EQ(app::read_run_table(ensemble / "runs.csv").seed, std::optional<std::uint64_t>(7));
+  EXPECT_EQ(analysis::read_run_table(ensemble).seed, std::optional<std::uint64_t>(7));
+  EXPECT_EQ(analysis::read_run_table(ensemble / "runs.csv").seed, std::optional<std::uint64_t>(7));
   // A compare directory: one summary per policy, all with the same seed.
   const fs::path compare = write_result("compare", kTwoRuns, "");
   fs::create_directories(compare / "controlled");
   std::ofstream(compare / "controlled" / "summary.json") << R"({"seed": 3, "runs": 2})";
-  EXPECT_EQ(app::read_run_table(compare).seed, std::optional<std::uint64_t>(3));
+  EXPECT_EQ(analysis::read_run_table(compare).seed, std::optional<std::uint64_t>(3));
   // No summary: the seed is unknown (and the gate unpaired).
-  EXPECT_FALSE(app::read_run_table(write_result("bare", kTwoRuns, "")).seed);
+  EXPECT_FALSE(analysis::read_run_table(write_result("bare", kTwoRuns, "")).seed);
   // A summary of another result than runs.csv's.
   try {
-    app::read_run_table(write_result("stale", kTwoRuns, R"({"seed": 7, "policy": "controlled", "runs": 5})"));
+    analysis::read_run_table(write_result("stale", kTwoRuns, R"({"seed": 7, "policy": "controlled", "runs": 5})"));
     ADD_FAILURE() << "a stale runs.csv was read";
   } catch (const scenario::InputError& e) {
     EXPECT_NE(e.problems().at(0).to_string().find("summary.json: runs: expected 2 runs, as runs.csv has of policy "
@@ -127,7 +128,7 @@ TEST(GateReading, TakesTheSeedFromSummaries) {
               std::string::npos)
         << e.what();
   }
-  EXPECT_THROW(app::read_run_table(write_result("empty", "", "") / "nothing"), scenario::InputError);
+  EXPECT_THROW(analysis::read_run_table(write_result("empty", "", "") / "nothing"), scenario::InputError);
   fs::remove_all(ensemble.parent_path());
 }
 
@@ -137,7 +138,7 @@ RunTable table(std::vector<std::pair<std::string, std::vector<double>>> signals,
   RunTable t;
   t.source = "t";
   t.seed = seed;
-  app::PolicyRuns p;
+  analysis::PolicyRuns p;
   p.name = std::move(policy);
   for (std::size_t r = 0; r < signals.at(0).second.size(); ++r) p.runs.push_back(r);
   for (auto& [name, values] : signals) {
@@ -148,7 +149,7 @@ RunTable table(std::vector<std::pair<std::string, std::vector<double>>> signals,
   return t;
 }
 
-const app::MetricResult* metric(const GateReport& r, const std::string& name) {
+const analysis::MetricResult* metric(const GateReport& r, const std::string& name) {
   for (const auto& m : r.metrics)
     if (m.metric == name) return &m;
   return nullptr;
@@ -160,8 +161,8 @@ TEST(Gate, ATableAgainstItselfIsEquivalent) {
                             {"error.s", {1, -1, -0.5, 2}},
                             {"choices.c.s", {24, 26, 25, 23}},
                             {"square_error.s", {1, 1, 0.25, 4}}});
-  const GateReport r = app::gate(t, t, GateSettings{});
-  EXPECT_EQ(r.exit_code, 0) << app::format_gate_report(r);
+  const GateReport r = analysis::gate(t, t, GateSettings{});
+  EXPECT_EQ(r.exit_code, 0) << analysis::format_gate_report(r);
   EXPECT_EQ(r.verdict, "equivalent");
   // choices.* and error.* are left out, square_error.s is tested as its root.
   ASSERT_EQ(r.metrics.size(), 3U);
@@ -174,10 +175,10 @@ TEST(Gate, ATableAgainstItselfIsEquivalent) {
     EXPECT_TRUE(m.identical);
     EXPECT_EQ(m.verdict, MetricVerdict::equivalent);
   }
-  const std::string text = app::format_gate_report(r);
+  const std::string text = analysis::format_gate_report(r);
   EXPECT_EQ(text.substr(text.rfind("verdict:")),
             "verdict: equivalent: all 3 metrics within their tolerances (TOST, Holm-corrected, 95% confidence)\n");
-  const auto j = nlohmann::json::parse(app::gate_report_json(r));
+  const auto j = nlohmann::json::parse(analysis::gate_report_json(r));
   EXPECT_EQ(j["exit_code"], 0);
   EXPECT_EQ(j["metrics"][0]["tolerance_rule"], "5% of |base mean|");
 }
@@ -185,7 +186,7 @@ TEST(Gate, ATableAgainstItselfIsEquivalent) {
 TEST(Gate, ResultsOfOtherSignalsPoliciesOrTooFewRunsCannotBeCompared) {
   const RunTable a = table({{"occupancy.s", {1, 2, 3}}, {"swing.s", {1, 2, 3}}});
   const RunTable b = table({{"occupancy.t", {1, 2, 3}}, {"swing.t", {1, 2, 3}}});
-  GateReport r = app::gate(a, b, GateSettings{});
+  GateReport r = analysis::gate(a, b, GateSettings{});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.verdict, "incomparable");
   ASSERT_EQ(r.problems.size(), 1U);
@@ -193,46 +194,46 @@ TEST(Gate, ResultsOfOtherSignalsPoliciesOrTooFewRunsCannotBeCompared) {
                            "swing.s; in NEW only occupancy.t, swing.t");
   EXPECT_TRUE(r.metrics.empty());
 
-  r = app::gate(a, table({{"occupancy.s", {1, 2, 3}}, {"swing.s", {1, 2, 3}}}, 1, "band"), GateSettings{});
+  r = analysis::gate(a, table({{"occupancy.s", {1, 2, 3}}, {"swing.s", {1, 2, 3}}}, 1, "band"), GateSettings{});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.problems, (std::vector<std::string>{"policy controlled is in BASE only", "policy band is in NEW only"}));
 
-  r = app::gate(a, table({{"occupancy.s", {1}}, {"swing.s", {1}}}), GateSettings{});
+  r = analysis::gate(a, table({{"occupancy.s", {1}}, {"swing.s", {1}}}), GateSettings{});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.problems, (std::vector<std::string>{"policy controlled has 1 run in NEW: an interval needs at least 2"}));
 
   GateSettings only;
   only.metrics = {"controlled/occupancy.s", "metric.cbd_vehicle_km"};
-  r = app::gate(a, a, only);
+  r = analysis::gate(a, a, only);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.problems, (std::vector<std::string>{"--metrics metric.cbd_vehicle_km: no policy of BASE or NEW "
                                                   "has a metric metric.cbd_vehicle_km"}));
   only.metrics = {"swing.s"};
-  r = app::gate(a, table({{"occupancy.s", {1, 2, 3}}}), only);
+  r = analysis::gate(a, table({{"occupancy.s", {1, 2, 3}}}), only);
   EXPECT_EQ(r.problems,
             (std::vector<std::string>{"--metrics swing.s: metric swing.s of policy controlled is missing in NEW"}));
   // A tolerance for a metric not tested is a typo, not a no-op.
   GateSettings typo;
-  app::set_tolerances(typo, {"ocupancy.s=1"});
-  r = app::gate(a, a, typo);
+  analysis::set_tolerances(typo, {"ocupancy.s=1"});
+  r = analysis::gate(a, a, typo);
   EXPECT_EQ(r.problems, (std::vector<std::string>{"--tolerance ocupancy.s: no metric tested is called so"}));
   // A diverged run.
-  r = app::gate(a, table({{"occupancy.s", {1, NAN, 3}}, {"swing.s", {1, 2, 3}}}), GateSettings{});
+  r = analysis::gate(a, table({{"occupancy.s", {1, NAN, 3}}, {"swing.s", {1, 2, 3}}}), GateSettings{});
   EXPECT_EQ(r.problems, (std::vector<std::string>{"controlled/occupancy.s: run 1 of NEW is not a finite number "
                                                   "(nan): a diverged run?"}));
 }
 
 TEST(Gate, ToleranceRules) {
   GateSettings s;
-  app::set_tolerances(s, {"10%", "swing.s=0.5", "controlled/swing.s=0.25", "occupancy.s=1%"});
+  analysis::set_tolerances(s, {"10%", "swing.s=0.5", "controlled/swing.s=0.25", "occupancy.s=1%"});
   EXPECT_DOUBLE_EQ(s.tolerance.value, 0.1);
   EXPECT_FALSE(s.tolerances.at("swing.s").relative);
   EXPECT_TRUE(s.tolerances.at("occupancy.s").relative);
   // incentive.s about zero: its tolerance scales with the base std instead of |mean| (~0).
   const RunTable base = table({{"occupancy.s", {20, 30}}, {"swing.s", {1, 2}}, {"incentive.s", {-1, 1.2}}});
   const RunTable next = table({{"occupancy.s", {21, 29}}, {"swing.s", {1, 2}}, {"incentive.s", {-1, 1}}}, 2);
-  const GateReport r = app::gate(base, next, s);
-  ASSERT_NE(r.exit_code, 2) << app::format_gate_report(r);
+  const GateReport r = analysis::gate(base, next, s);
+  ASSERT_NE(r.exit_code, 2) << analysis::format_gate_report(r);
   EXPECT_DOUBLE_EQ(metric(r, "occupancy.s")->tolerance, 0.01 * 25);
   EXPECT_EQ(metric(r, "occupancy.s")->tolerance_rule, "1% of |base mean|");
   EXPECT_DOUBLE_EQ(metric(r, "swing.s")->tolerance, 0.25);  // the policy-qualified one wins
@@ -243,7 +244,7 @@ TEST(Gate, ToleranceRules) {
   const auto refused = [](std::vector<std::string> texts) {
     GateSettings g;
     try {
-      app::set_tolerances(g, texts);
+      analysis::set_tolerances(g, texts);
     } catch (const scenario::InputError& e) {
       return e.problems().at(0).to_string();
     }
@@ -263,18 +264,18 @@ TEST(Gate, ChangedAndInconclusiveVerdicts) {
   const RunTable base = table({{"occupancy.s", {20, 22, 24, 26, 28}}});
   const RunTable up = table({{"occupancy.s", {21, 23.2, 24.8, 27.1, 28.9}}});
   GateSettings s;
-  app::set_tolerances(s, {"occupancy.s=0.5"});
-  GateReport r = app::gate(base, up, s);
+  analysis::set_tolerances(s, {"occupancy.s=0.5"});
+  GateReport r = analysis::gate(base, up, s);
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(metric(r, "occupancy.s")->verdict, MetricVerdict::changed);
   EXPECT_EQ(r.verdict_line, "verdict: changed: controlled/occupancy.s by +1 [0.8037, 1.196] beyond its tolerance 0.5");
   // Within a tolerance of 2: equivalent; at 1.1, undecided, and the runs to decide are TOST's (the
   // observed difference is within it): the (1 - 2 alpha) interval must fit in the 0.1 left.
-  app::set_tolerances(s = {}, {"occupancy.s=2"});
-  EXPECT_EQ(app::gate(base, up, s).exit_code, 0);
-  app::set_tolerances(s = {}, {"occupancy.s=1.1"});
-  r = app::gate(base, up, s);
-  EXPECT_EQ(r.exit_code, 3) << app::format_gate_report(r);
+  analysis::set_tolerances(s = {}, {"occupancy.s=2"});
+  EXPECT_EQ(analysis::gate(base, up, s).exit_code, 0);
+  analysis::set_tolerances(s = {}, {"occupancy.s=1.1"});
+  r = analysis::gate(base, up, s);
+  EXPECT_EQ(r.exit_code, 3) << analysis::format_gate_report(r);
   const auto* m = metric(r, "occupancy.s");
   EXPECT_EQ(m->verdict, MetricVerdict::undecided);
   EXPECT_EQ(m->runs_needed,
@@ -331,7 +332,7 @@ RunTable ensemble_table(const scenario::Scenario& s, std::size_t runs, std::uint
   const loop::StepStatistics stats = loop::run_ensemble(
       fl, [&s] { return std::make_unique<ergopark::abstract::AbstractPlant>(s.classes); }, layout, o);
   const app::RunRows rows{"controlled", &stats};
-  RunTable t = app::parse_run_table(app::runs_csv(loop::RunWindow::columns(fl, layout), {&rows, 1}),
+  RunTable t = analysis::parse_run_table(app::runs_csv(loop::RunWindow::columns(fl, layout), {&rows, 1}),
                                     "seed " + std::to_string(seed));
   t.seed = seed;
   return t;
@@ -349,21 +350,21 @@ double binomial_se(double p, std::size_t n) { return std::sqrt(p * (1.0 - p) / s
 // 5 % (the occupancies and incentives are equivalent in every gate).
 TEST(GateValidation, FalseAlarmsBetweenSeedsAtMostAlpha) {
   GateSettings zero;
-  app::set_tolerances(zero, {"0%"});
+  analysis::set_tolerances(zero, {"0%"});
   std::size_t alarms = 0, alarms_zero = 0, equivalent = 0, inconclusive = 0;
   for (std::size_t i = 0; i < kGates; ++i) {
     const RunTable base = ensemble_table(tuned(), kRunsPerResult, 1 + i);
     const RunTable next = ensemble_table(tuned(), kRunsPerResult, 1001 + i);
-    const GateReport r = app::gate(base, next, GateSettings{});
-    ASSERT_NE(r.exit_code, 2) << app::format_gate_report(r);
+    const GateReport r = analysis::gate(base, next, GateSettings{});
+    ASSERT_NE(r.exit_code, 2) << analysis::format_gate_report(r);
     ASSERT_EQ(r.metrics.size(), 9U);
     ASSERT_FALSE(r.metrics[0].paired);  // other seeds: Welch
     alarms += r.exit_code == 1;
     equivalent += r.exit_code == 0;
     inconclusive += r.exit_code == 3;
-    alarms_zero += app::gate(base, next, zero).exit_code == 1;
+    alarms_zero += analysis::gate(base, next, zero).exit_code == 1;
   }
-  const double n = static_cast<double>(kGates), alpha = 1.0 - app::kDefaultGateConfidence;
+  const double n = static_cast<double>(kGates), alpha = 1.0 - analysis::kDefaultGateConfidence;
   const double rate = static_cast<double>(alarms) / n, rate_zero = static_cast<double>(alarms_zero) / n;
   std::cout << "[ gate     ] false alarms over " << kGates << " gates of " << kRunsPerResult
             << " runs per result (seeds s, s + 1000): " << 100.0 * rate << " % at the default 5 % tolerance ("
@@ -394,11 +395,11 @@ TEST(GateValidation, DetectsAChangeOfTwiceTheTolerance) {
   ASSERT_LT(effect.se, 0.01 * std::abs(effect.mean));
   const double tolerance = 0.5 * std::abs(effect.mean);
   GateSettings settings;
-  settings.tolerances["occupancy.suburb1"] = app::Tolerance{tolerance, false};
+  settings.tolerances["occupancy.suburb1"] = analysis::Tolerance{tolerance, false};
 
   // The design's power (normal approximation): the beyond test of that metric at Holm's first level
   // alpha / 9 (its p-value is the smallest) must see the difference 2 tolerance clear the tolerance.
-  const double alpha = 1.0 - app::kDefaultGateConfidence, runs = static_cast<double>(kRunsPerResult);
+  const double alpha = 1.0 - analysis::kDefaultGateConfidence, runs = static_cast<double>(kRunsPerResult);
   const double se = std::hypot(stats::mean_std(b).std, stats::mean_std(c).std) / std::sqrt(runs);
   const double z = stats::t_quantile(1.0 - alpha / 9.0, std::numeric_limits<double>::infinity());
   const double power = 0.5 * std::erfc(-(tolerance / se - z) / std::sqrt(2.0));
@@ -406,9 +407,9 @@ TEST(GateValidation, DetectsAChangeOfTwiceTheTolerance) {
   std::size_t detected = 0, changed_verdicts = 0;
   for (std::size_t i = 0; i < kGates; ++i) {
     const GateReport r =
-        app::gate(ensemble_table(tuned(), kRunsPerResult, 1 + i), ensemble_table(changed(), kRunsPerResult, 1001 + i),
+        analysis::gate(ensemble_table(tuned(), kRunsPerResult, 1 + i), ensemble_table(changed(), kRunsPerResult, 1001 + i),
                   settings);
-    ASSERT_NE(r.exit_code, 2) << app::format_gate_report(r);
+    ASSERT_NE(r.exit_code, 2) << analysis::format_gate_report(r);
     detected += metric(r, "occupancy.suburb1")->verdict == MetricVerdict::changed;
     changed_verdicts += r.exit_code == 1;
   }

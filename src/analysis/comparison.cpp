@@ -1,6 +1,6 @@
-#include "app/comparison.hpp"
+#include "analysis/comparison.hpp"
 
-#include "app/results.hpp"
+#include "loop/run_window.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -12,7 +12,7 @@
 #include <optional>
 #include <utility>
 
-namespace ergopark::app {
+namespace ergopark::analysis {
 namespace {
 
 bool starts_with(const std::string& s, const std::string& prefix) { return s.rfind(prefix, 0) == 0; }
@@ -266,6 +266,10 @@ std::string Precision::text() const {
 const std::vector<double>* Observations::find(const std::string& metric) const {
   const auto it = std::find(metrics.begin(), metrics.end(), metric);
   return it == metrics.end() ? nullptr : &runs[static_cast<std::size_t>(it - metrics.begin())];
+}
+
+std::vector<std::string> run_columns(const scenario::Scenario& s, const loop::SignalLayout& layout) {
+  return loop::RunWindow::columns(s.feedback_loop(), layout);
 }
 
 Observations observations(const scenario::Scenario& s, const PolicyOutcome& o) {
@@ -595,4 +599,4 @@ std::string comparison_markdown(const scenario::Scenario& s, const std::vector<P
   return fmt::to_string(md);
 }
 
-}  // namespace ergopark::app
+}  // namespace ergopark::analysis

@@ -1,4 +1,4 @@
-#include "app/diagnose_statistics.hpp"
+#include "analysis/diagnose_statistics.hpp"
 
 #include <unsupported/Eigen/FFT>
 
@@ -8,7 +8,7 @@
 #include <complex>
 #include <limits>
 
-namespace ergopark::app {
+namespace ergopark::analysis {
 namespace {
 
 constexpr double kOneOverE = 0.36787944117144233;
@@ -141,4 +141,4 @@ Histogram histogram_sorted(std::span<const double> sorted) {
   return h;
 }
 
-}  // namespace ergopark::app
+}  // namespace ergopark::analysis

@@ -1,67 +1,23 @@
-#include "app/diagnose.hpp"
-
-#include "app/arguments.hpp"
+#include "analysis/diagnose.hpp"
 
 #include "abstract/abstract_plant.hpp"
-#include "app/diagnose_statistics.hpp"
-#include "app/experiment.hpp"
-#include "app/process.hpp"
-#include "app/progress.hpp"
-#include "io/atomic_write.hpp"
+#include "analysis/diagnose_statistics.hpp"
 #include "io/threads.hpp"
 #include "loop/ensemble.hpp"
-#include "scenario/input_error.hpp"
-#include "scenario/scenario.hpp"
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
-#include <fmt/ranges.h>
-#include <nlohmann/json.hpp>
-#include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <array>
 #include <atomic>
-#include <chrono>
 #include <cmath>
-#include <filesystem>
 #include <limits>
 
-namespace ergopark::app {
+namespace ergopark::analysis {
 namespace {
 
-namespace fs = std::filesystem;
-// Ordered: diagnose.json lists the settings and the verdict before the long per-step series.
+// Ordered: the verdict before the long per-step series.
 using json = nlohmann::ordered_json;
-
-constexpr std::size_t kMinSteadySteps = 1000;  // of the long run after burn-in, for batch means
-constexpr std::array<double, 7> kQuantiles = {0.01, 0.05, 0.25, 0.5, 0.75, 0.95, 0.99};
-
-struct Settings {
-  std::size_t runs = 0, steps = 0, long_steps = 0, threads = 1;
-  std::uint64_t seed = 0;
-  bool quiet = false;
-  std::size_t burn_in() const { return steps; }        // of the long run: the ensembles' horizon
-  std::size_t late_from() const { return steps / 2; }  // the ensembles' late window, as summary.json's
-};
-
-Settings settings_for(const scenario::Scenario& s, const DiagnoseArgs& args) {
-  Settings r;
-  r.runs = args.runs.value_or(kDefaultRuns);
-  r.steps = args.steps.value_or(kDefaultSteps);
-  r.long_steps = args.long_steps.value_or(kDefaultLongSteps);
-  r.threads = args.threads.value_or(default_threads());
-  r.seed = args.seed.value_or(s.ensemble.seed);
-  r.quiet = args.quiet;
-  if (r.runs < 2) bad_argument("--runs", fmt::format("expected at least 2 runs, found {}", r.runs));
-  if (r.steps < 2) bad_argument("--steps", fmt::format("expected at least 2 steps, found {}", r.steps));
-  if (r.long_steps < r.steps + kMinSteadySteps)
-    bad_argument("--long-steps", fmt::format("expected at least --steps + {} = {} (the first --steps steps are "
-                                             "burn-in), found {}",
-                                             kMinSteadySteps, r.steps + kMinSteadySteps, r.long_steps));
-  if (r.threads == 0) bad_argument("--threads", "expected at least 1 thread, found 0");
-  return r;
-}
 
 // The seed of ensemble e: 0 is the random reference, drawn as `ergopark ensemble --seed S` would; 1 its
 // random twin; then one per other initial distribution, the long run and the noise splits.
@@ -128,15 +84,15 @@ using SortedOccupancies = std::vector<std::vector<double>>;
 
 class Diagnosis {
  public:
-  Diagnosis(const scenario::Scenario& s, const Settings& settings)
+  Diagnosis(const scenario::Scenario& s, const DiagnoseSettings& settings,
+            const std::function<void(std::size_t done)>& on_progress)
       : s_(s),
         settings_(settings),
         distributions_(initial_distributions(s)),
         layout_(s.signal_layout()),
         loop_(s.feedback_loop()),
         locations_(layout_.locations()),
-        progress_("steps", (distributions_.size() + 1) * settings.runs * settings.steps + settings.long_steps,
-                  settings.quiet) {
+        on_progress_(on_progress) {
     for (const auto& l : locations_) occupancy_index_.push_back(signal_index(layout_, "occupancy." + l));
   }
 
@@ -193,7 +149,6 @@ class Diagnosis {
                    {"integrated_autocorrelation_time", std::move(integrated)},
                    {"autocorrelation_memory", std::move(memory)}};
     json verdict = judge(long_run, mixing_step, averages);
-    progress_.finish();
     return {{"verdict", std::move(verdict)},
             {"mixing", std::move(mixing)},
             {"averages", std::move(averages)},
@@ -227,7 +182,7 @@ class Diagnosis {
     options.seed = ensemble_seed(settings_.seed, e);
     options.threads = settings_.threads;
     const std::size_t offset = done_;
-    options.on_progress = [this, offset](std::size_t done) { progress_.update(offset + done); };
+    options.on_progress = [this, offset](std::size_t done) { on_progress_(offset + done); };
     // Each run writes only its own slots, so the tables do not depend on which thread ran it.
     options.on_row = [&](std::size_t run, std::size_t k, std::span<const double> row) {
       double* occupancy = data.occupancy.data() + (run * steps + k) * locations;
@@ -360,7 +315,7 @@ class Diagnosis {
       const auto bad = std::find_if(row.begin(), row.end(), [](double v) { return !std::isfinite(v); });
       if (bad != row.end() && !run.diverged)
         run.diverged.emplace(layout_.names()[static_cast<std::size_t>(bad - row.begin())], k);
-      if ((k + 1) % 1024 == 0) progress_.update(done_ + k + 1);
+      if ((k + 1) % 1024 == 0) on_progress_(done_ + k + 1);
     });
     done_ += settings_.long_steps;
     for (std::size_t i = 0; i < signals; ++i) run.autocorrelation.push_back(autocorrelation(run.column(i)));
@@ -504,111 +459,25 @@ class Diagnosis {
   }
 
   const scenario::Scenario& s_;
-  Settings settings_;
+  DiagnoseSettings settings_;
   std::vector<InitialDistribution> distributions_;
   loop::SignalLayout layout_;
   loop::FeedbackLoop loop_;
   std::vector<std::string> locations_;
   std::vector<std::size_t> occupancy_index_;
-  Progress progress_;
+  std::function<void(std::size_t done)> on_progress_;
   std::size_t done_ = 0;  // steps finished by earlier ensembles, for the progress display
 };
 
-void print_summary(const scenario::Scenario& s, const Settings& settings, const json& d) {
-  fmt::print("{}: {} runs x {} steps from each of {} initial distributions, one run of {} steps (seed {})\n", s.name,
-             settings.runs, settings.steps, d["initial_distributions"].size(), settings.long_steps, settings.seed);
-  std::vector<std::string> steps;
-  for (const auto& e : d["initial_distributions"])
-    if (e.contains("mixing_step"))
-      steps.push_back(fmt::format("{} {}", e["name"].get<std::string>(),
-                                  e["mixing_step"].is_null() ? "never"
-                                                             : std::to_string(e["mixing_step"].get<std::size_t>())));
-  fmt::print("  distance to the random start at its noise level (<= {:.3g} drivers) from step: {}\n",
-             d["noise"]["threshold"].get<double>(), fmt::join(steps, ", "));
-  const json& v = d["verdict"];
-  fmt::print("  ensemble vs time averages: {} (largest difference {:.1f} SE, {})\n",
-             v["averages_agree"].get<bool>() ? "agree" : "DIFFER", v["largest_average_difference_in_se"].get<double>(),
-             v["largest_average_difference_signal"].get<std::string>());
-  for (const auto& sub : s.suburbs) {
-    const json& a = d["averages"]["occupancy." + sub.name];
-    const json& sp = v["spread"][sub.name];
-    fmt::print("  {}: mean occupancy {:.2f} +- {:.3f} over time, {:.2f} +- {:.3f} over runs (reference {:g}); "
-               "stationary std {:.2f}, binomial floor {:.2f}: {:.1f}x\n",
-               sub.name, a["time"]["mean"].get<double>(), a["time"]["se"].get<double>(),
-               a["ensemble"]["mean"].get<double>(), a["ensemble"]["se"].get<double>(), sub.control.reference,
-               sp["std"].get<double>(), sp["binomial_floor"].get<double>(), sp["ratio"].get<double>());
-  }
-  std::vector<std::string> memory;
-  for (const auto& [name, m] : d["mixing"]["autocorrelation_memory"].items())
-    memory.push_back(fmt::format("{} {} (tau_int {:.2f})", name.substr(std::string("occupancy.").size()),
-                                 m.get<std::size_t>(), d["mixing"]["integrated_autocorrelation_time"][name].get<double>()));
-  fmt::print("  autocorrelation memory of the occupancies, steps: {}\n", fmt::join(memory, ", "));
-  fmt::print("verdict: {}\n", v["text"].get<std::string>());
-}
-
 }  // namespace
 
-CLI::App* add_diagnose_command(CLI::App& app, DiagnoseArgs& args) {
-  CLI::App* sub = app.add_subcommand(
-      "diagnose", "Theorem 1's ergodicity, measured: ensembles from several initial distributions and one long run; "
-                  "write diagnose.json and print whether the loop converges and how its stationary spread compares "
-                  "with the drivers' binomial noise (herding or good)");
-  sub->add_option("scenario", args.scenario, "Scenario file (YAML; abstract plant)")->required();
-  sub->add_option("--out", args.out, "Output directory (created): diagnose.json")->required();
-  sub->add_option("--runs", args.runs, fmt::format("Runs per initial distribution R (default {})", kDefaultRuns));
-  sub->add_option("--steps", args.steps, fmt::format("Steps per run K (default {})", kDefaultSteps));
-  sub->add_option("--long-steps", args.long_steps,
-                  fmt::format("Steps of the long run L; the first K are burn-in (default {})", kDefaultLongSteps));
-  sub->add_option("--seed", args.seed, "Seed (default: the scenario's ensemble.seed)");
-  sub->add_option("--threads", args.threads, "Threads (default: all cores); results do not depend on it");
-  sub->add_flag("--quiet,-q", args.quiet, "No progress display");
-  return sub;
+std::size_t diagnose_steps(const scenario::Scenario& s, const DiagnoseSettings& settings) {
+  return (initial_distributions(s).size() + 1) * settings.runs * settings.steps + settings.long_steps;
 }
 
-int command_diagnose(const DiagnoseArgs& args) {
-  const scenario::Scenario s = scenario::load_scenario(args.scenario);
-  if (s.sumo)
-    throw scenario::InputError({scenario::Problem{
-        args.scenario, 0, 0, "plant.type",
-        "diagnose needs an abstract plant: its ensembles take hundreds of thousands of plant steps and a SUMO step "
-        "is a simulated day (use `ergopark ensemble` for SUMO scenarios)"}});
-  if (!s.events.empty())
-    throw scenario::InputError({scenario::Problem{
-        args.scenario, 0, 0, "events",
-        "diagnose needs a loop that stays the same over time (events change the classes or references from "
-        "a step on, so there is no stationary distribution to find)"}});
-  const Settings settings = settings_for(s, args);
-  const fs::path out(args.out);
-
-  spdlog::info("{}: diagnosing with {} runs x {} steps per initial distribution and a run of {} steps, seed {}, "
-               "{} threads",
-               s.name, settings.runs, settings.steps, settings.long_steps, settings.seed, settings.threads);
-  const auto start = std::chrono::steady_clock::now();
-  json diagnosis = Diagnosis(s, settings).run();
-  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-
-  json references = json::object();
-  for (const auto& sub : s.suburbs) references[sub.name] = sub.control.reference;
-  // No wall time or thread count: the file must be identical for any number of threads.
-  json file = {{"scenario", {{"name", s.name}, {"path", args.scenario}, {"text", s.source}}},
-               {"seed", settings.seed},
-               {"runs", settings.runs},
-               {"steps", settings.steps},
-               {"late_window", {settings.late_from(), settings.steps - 1}},
-               {"long_steps", settings.long_steps},
-               {"burn_in", settings.burn_in()},
-               {"locations", s.signal_layout().locations()},
-               {"references", references},
-               {"distance_window", kDistanceWindowSteps},
-               {"noise_splits", kNoiseSplits},
-               {"quantiles", kQuantiles}};
-  file.update(diagnosis);
-  if (!writes_outputs()) return 0;
-  fs::create_directories(out);
-  io::write_atomically(out / "diagnose.json", file.dump(1) + "\n");
-  print_summary(s, settings, file);
-  spdlog::info("diagnosis in {:.2f} s; results in {}", wall_s, (out / "diagnose.json").string());
-  return 0;
+json diagnose(const scenario::Scenario& s, const DiagnoseSettings& settings,
+              const std::function<void(std::size_t done)>& on_progress) {
+  return Diagnosis(s, settings, on_progress).run();
 }
 
-}  // namespace ergopark::app
+}  // namespace ergopark::analysis

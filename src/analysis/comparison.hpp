@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-namespace ergopark::app {
+namespace ergopark::analysis {
 
 struct PolicyOutcome {
   std::string name;
@@ -93,6 +93,9 @@ struct Observations {
   std::vector<std::vector<double>> runs;  // runs[metric][run]
   const std::vector<double>* find(const std::string& metric) const;
 };
+// The names of a run's window means (runs.csv's signals): loop::RunWindow's columns for the scenario.
+std::vector<std::string> run_columns(const scenario::Scenario& s, const loop::SignalLayout& layout);
+
 // Each run's window means (runs.csv's signals) and the figures derived from them run by run: the RMS
 // error per location (the root of its mean square error), the ranking metric, commuters to the City,
 // incentive paid and fee charged (from the window means where the plant does not measure them).
@@ -119,4 +122,4 @@ std::string comparison_markdown(const scenario::Scenario& s, const std::vector<P
 nlohmann::json comparison_json(const scenario::Scenario& s, const std::vector<PolicyOutcome>& outcomes,
                                const ComparisonSettings& settings);
 
-}  // namespace ergopark::app
+}  // namespace ergopark::analysis

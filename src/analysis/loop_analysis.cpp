@@ -1,4 +1,4 @@
-#include "app/loop_analysis.hpp"
+#include "analysis/loop_analysis.hpp"
 
 
 #include "choice/response.hpp"
@@ -11,7 +11,7 @@
 #include <cmath>
 #include <complex>
 
-namespace ergopark::app {
+namespace ergopark::analysis {
 namespace {
 
 double max_of(const std::vector<double>& v) { return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end()); }
@@ -216,4 +216,4 @@ nlohmann::json report_json(const scenario::Scenario& s, const LoopReport& r) {
           {"suburbs", suburbs}};
 }
 
-}  // namespace ergopark::app
+}  // namespace ergopark::analysis

@@ -1,5 +1,5 @@
 #pragma once
-// `ergopark gate BASE NEW`: a regression gate between two results of the same scenario (ensemble or
+// The regression gate of `ergopark gate BASE NEW` between two results of the same scenario (ensemble or
 // compare directories), metric by metric. Each result's runs.csv holds one observation per policy, run
 // and signal (the run's window mean); the gate takes per metric the interval of mean(NEW) - mean(BASE),
 // paired run by run when both results share their seed and run indices (common random numbers: run r
@@ -23,11 +23,7 @@
 #include <string_view>
 #include <vector>
 
-namespace CLI {
-class App;
-}
-
-namespace ergopark::app {
+namespace ergopark::analysis {
 
 inline constexpr double kDefaultGateConfidence = 0.95;
 inline constexpr double kDefaultRelativeTolerance = 0.05;
@@ -123,20 +119,4 @@ GateReport gate(const RunTable& base, const RunTable& next, const GateSettings& 
 std::string format_gate_report(const GateReport& report);
 std::string gate_report_json(const GateReport& report);
 
-struct GateArgs {
-  std::string base, next;
-  std::vector<std::string> metrics;
-  std::vector<std::string> tolerances;
-  double confidence = kDefaultGateConfidence;
-  std::string json;  // empty: none
-};
-
-// Adds the `gate` subcommand to app, parsing into args (which must outlive the parse).
-CLI::App* add_gate_command(CLI::App& app, GateArgs& args);
-
-// Runs it: prints the report, writes --json, returns 0, 1 or 3; throws scenario::InputError (exit 2) for
-// unreadable results, results that cannot be compared (after writing --json with the problems) and a
-// --json that cannot be written (exit 1, main's code for other failures, would read as "changed").
-int command_gate(const GateArgs& args);
-
-}  // namespace ergopark::app
+}  // namespace ergopark::analysis

@@ -1,10 +1,7 @@
-#include "app/gate.hpp"
+#include "analysis/gate.hpp"
 
-#include "app/arguments.hpp"
-#include "io/atomic_write.hpp"
 #include "scenario/input_error.hpp"
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
@@ -17,7 +14,7 @@
 #include <system_error>
 #include <tuple>
 
-namespace ergopark::app {
+namespace ergopark::analysis {
 namespace {
 
 namespace fs = std::filesystem;
@@ -619,59 +616,4 @@ std::string gate_report_json(const GateReport& report) {
   return j.dump(2) + "\n";
 }
 
-
-CLI::App* add_gate_command(CLI::App& app, GateArgs& args) {
-  CLI::App* sub = app.add_subcommand(
-      "gate", "Regression gate: compare two results of the same scenario (ensemble or compare directories, from "
-              "their runs.csv) metric by metric; exit 0 equivalent, 1 changed, 3 inconclusive (more runs needed), "
-              "2 not comparable");
-  sub->add_option("base", args.base, "The baseline: a directory written by `ergopark ensemble` or `compare`")
-      ->required();
-  sub->add_option("new", args.next, "The result to check against it (same scenario and policies)")->required();
-  sub->add_option("--metrics", args.metrics,
-                  "Metrics to test, names or policy/name (controlled/occupancy.suburb1); default: every signal but "
-                  "choices.*, error.* and square_error.*, tested as rms_error.<location>")
-      ->delimiter(',')
-      ->allow_extra_args(false);
-  sub->add_option("--tolerance", args.tolerances,
-                  "P% (relative, default 5%: times max(|base mean|, base std across runs), so that a metric at zero "
-                  "gets a tolerance too) or NAME=ABS (absolute, for metric NAME or policy/NAME, e.g. "
-                  "metric.cbd_vehicle_km=2.5; NAME=P% is relative); repeatable")
-      ->allow_extra_args(false);
-  sub->add_option("--confidence", args.confidence, "Confidence of the intervals and tests (alpha = 1 - confidence)")
-      ->capture_default_str()
-      ->check(confidence_check());
-  sub->add_option("--json", args.json, "Also write the report as JSON to this file");
-  return sub;
-}
-
-int command_gate(const GateArgs& args) {
-  GateSettings settings;
-  settings.confidence = args.confidence;
-  set_tolerances(settings, args.tolerances);
-  settings.metrics = args.metrics;
-  const RunTable base = read_run_table(args.base);
-  const RunTable next = read_run_table(args.next);
-  const GateReport report = gate(base, next, settings);
-  if (!args.json.empty()) {
-    const fs::path file(args.json);
-    // Exit 1 is "changed" here: a report that cannot be written must not read as one.
-    try {
-      if (file.has_parent_path()) fs::create_directories(file.parent_path());
-      io::write_atomically(file, gate_report_json(report));
-    } catch (const std::exception& e) {
-      throw InputError({Problem{"command line", 0, 0, "--json", fmt::format("cannot write the report: {}", e.what())}});
-    }
-  }
-  if (report.exit_code == 2) {
-    std::vector<Problem> problems;
-    for (const std::string& p : report.problems)
-      problems.push_back(Problem{"gate", 0, 0, "", fmt::format("BASE {} and NEW {} cannot be compared: {}",
-                                                               report.base_source, report.new_source, p)});
-    throw InputError(problems);
-  }
-  fmt::print("{}", format_gate_report(report));
-  return report.exit_code;
-}
-
-}  // namespace ergopark::app
+}  // namespace ergopark::analysis

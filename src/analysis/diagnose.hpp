@@ -1,12 +1,12 @@
 #pragma once
-// `ergopark diagnose SCENARIO --out DIR`: Theorem 1's ergodicity made visible, and a verdict on the
-// design. For an abstract scenario it runs
+// What `ergopark diagnose SCENARIO --out DIR` measures (app/diagnose_command.hpp reads its command
+// line): Theorem 1's ergodicity made visible, and a verdict on the design. For an abstract scenario it runs
 //   - ensembles of R runs x K steps from several initial distributions of the step-0 choices: the
 //     paper's random one (each class's probabilities uniform on the simplex) twice, independently, then
 //     everyone in the City and everyone in suburb j, for each j (controllers and filters start at zero in
 //     all of them, as in the paper);
 //   - one long run of L steps from the random start, of which the first K steps are burn-in;
-// and writes DIR/diagnose.json with
+// and finds, for DIR/diagnose.json,
 //   (a) per signal, the ensemble average (each random run's mean over steps K/2..K-1; SE across the 2R
 //       runs) against the long run's time average (SE by batch means), and their difference in SEs;
 //   (b) per initial distribution and step, the Wasserstein-1 distance between its occupancy distribution
@@ -29,33 +29,22 @@
 //     randomness gives at fixed incentives): the worst suburb's ratio up to kGoodSpreadRatio is "good", up
 //     to kHerdingSpreadRatio "amplified", beyond "herding";
 //   - tracking: whether each suburb's mean occupancy is within its floor of the reference.
-// It prints a short summary and the verdict on stdout.
-//
 // Determinism: ensemble e draws run r from make_rng(seed_e, r): seed_0 = seed for the random reference
 // (exactly `ergopark ensemble --runs R --steps K --seed S`), seed_e = mix64(seed ^ mix64(e)) for the
 // twin (e = 1), the other starts (2, 3, ...), then the long run (its run 0) and the noise splits (split
 // s from run s). Each statistic is computed from its own runs in a fixed order, so the same seed gives
 // a byte-identical diagnose.json for any number of threads (the file holds no wall time).
-//
-// Refused (InputError): SUMO scenarios (the ensembles need hundreds of thousands of plant steps, and a
-// SUMO step is a simulated day) and scenarios with events (a loop that changes over time has no
-// stationary distribution).
+#include "scenario/scenario.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <array>
 #include <cstddef>
 #include <cstdint>
-#include <optional>
-#include <string>
+#include <functional>
 
-namespace CLI {
-class App;
-}
+namespace ergopark::analysis {
 
-namespace ergopark::app {
-
-// The paper's herding loop takes about 150-250 steps to forget its start, hence K = 1000 (the paper's own
-// horizon); all of it takes a few seconds on two cores.
-inline constexpr std::size_t kDefaultRuns = 500;
-inline constexpr std::size_t kDefaultSteps = 1000;
-inline constexpr std::size_t kDefaultLongSteps = 100000;
 // The rules of (b) and of the verdict. Distances are smoothed because a single step's distance between
 // two ensembles of a few hundred runs jumps by a factor of 2-3.
 inline constexpr std::size_t kDistanceWindowSteps = 10;
@@ -63,22 +52,24 @@ inline constexpr std::size_t kNoiseSplits = 40;
 inline constexpr double kAgreementStandardErrors = 5.0;
 inline constexpr double kGoodSpreadRatio = 1.5;
 inline constexpr double kHerdingSpreadRatio = 3.0;
+inline constexpr std::size_t kMinSteadySteps = 1000;  // of the long run after burn-in, for batch means
+inline constexpr std::array<double, 7> kQuantiles = {0.01, 0.05, 0.25, 0.5, 0.75, 0.95, 0.99};  // of (c)
 
-struct DiagnoseArgs {
-  std::string scenario;
-  std::string out;
-  std::optional<std::size_t> runs, steps, long_steps, threads;
-  std::optional<std::uint64_t> seed;
-  bool quiet = false;
+struct DiagnoseSettings {
+  std::size_t runs = 0, steps = 0, long_steps = 0, threads = 1;  // R, K, L
+  std::uint64_t seed = 0;
+  std::size_t burn_in() const { return steps; }        // of the long run: the ensembles' horizon
+  std::size_t late_from() const { return steps / 2; }  // the ensembles' late window, as summary.json's
 };
 
-// Adds the `diagnose` subcommand to app, parsing into args (which must outlive the parse).
-CLI::App* add_diagnose_command(CLI::App& app, DiagnoseArgs& args);
+// The plant steps diagnose takes in all: the total its progress counts to.
+std::size_t diagnose_steps(const scenario::Scenario& s, const DiagnoseSettings& settings);
 
-// Runs it (defaults: R = kDefaultRuns, K = kDefaultSteps, L = kDefaultLongSteps, the scenario's seed,
-// all cores). Throws
-// scenario::InputError for bad arguments or a SUMO scenario, before DIR is created; loop::Interrupted
-// on SIGINT/SIGTERM, writing nothing.
-int command_diagnose(const DiagnoseArgs& args);
+// (a) to (d) and the verdict, as diagnose.json's "verdict", "mixing", "averages", "stationary", "noise"
+// and "initial_distributions" (ordered: the verdict before the long per-step series). on_progress gets
+// the steps done so far (from any thread). An abstract plant without events (the caller checks);
+// loop::Interrupted on SIGINT/SIGTERM.
+nlohmann::ordered_json diagnose(const scenario::Scenario& s, const DiagnoseSettings& settings,
+                                const std::function<void(std::size_t done)>& on_progress);
 
-}  // namespace ergopark::app
+}  // namespace ergopark::analysis

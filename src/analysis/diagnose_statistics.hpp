@@ -6,7 +6,7 @@
 #include <span>
 #include <vector>
 
-namespace ergopark::app {
+namespace ergopark::analysis {
 
 // Wasserstein-1 distance between the empirical distributions of a and b, two samples of the same size:
 // the mean of |a_(i) - b_(i)| over their order statistics. Both must be sorted ascending and non-empty.
@@ -66,4 +66,4 @@ struct Histogram {
 };
 Histogram histogram_sorted(std::span<const double> sorted);
 
-}  // namespace ergopark::app
+}  // namespace ergopark::analysis

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-namespace ergopark::app {
+namespace ergopark::analysis {
 
 // What a model wrong by `utility` utils does to the loop (in vehicles, occupancy minus reference, per
 // suburb): a location's utility off for every class moves the expected occupancies at pi* by d (on the
@@ -64,4 +64,4 @@ std::string format_poles(const Eigen::VectorXcd& poles, int digits);
 // One line: "stable, predicted spread 1.2x the floor, settling ~4 steps" or "UNSTABLE (...)".
 std::string loop_verdict(const design::LoopAnalysis& a, const std::vector<double>& swing);
 
-}  // namespace ergopark::app
+}  // namespace ergopark::analysis
