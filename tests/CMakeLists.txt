@@ -73,6 +73,17 @@ add_test(NAME regression.paper_cross_check_numpy
                  --out "${CMAKE_CURRENT_BINARY_DIR}/cross_check")
 set_tests_properties(regression.paper_cross_check_numpy PROPERTIES LABELS regression TIMEOUT 300)
 
+# The block order of src/include_order.txt: no include in src/ points up (tools/check_include_order.py).
+# Its second test runs the checker on a tree with a back-arrow and an unlisted block, which it must name.
+add_test(NAME unit.include_order
+         COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/tools/check_include_order.py" "${PROJECT_SOURCE_DIR}/src")
+add_test(NAME unit.include_order_finds_back_arrows
+         COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/tools/check_include_order.py"
+                 "${CMAKE_CURRENT_SOURCE_DIR}/data/include_order/src")
+set_tests_properties(unit.include_order PROPERTIES LABELS unit)
+set_tests_properties(unit.include_order_finds_back_arrows PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION
+  "^src/extra: block extra is not listed in include_order.txt\nsrc/loop/feedback_loop.hpp:3: loop includes \"app/commands.hpp\", but app sits above loop in include_order.txt \\(a back-arrow\\)\n2 problem\\(s\\) with the block order\n$")
+
 add_subdirectory(cli)
 add_subdirectory(sumo)
 add_subdirectory(faults)

@@ -1,0 +1,2 @@
+#include "app/commands.hpp"
+#include "loop/feedback_loop.hpp"
