@@ -188,10 +188,11 @@ std::optional<std::vector<double>> attribute_sums(MapReader& map, const std::vec
       const std::string attribute = entry.first.as<std::string>("");
       const auto value = xm.number(attribute, true);
       const YAML::Node w = location_weights[attribute];
+      const std::string weight_key = (per_location ? wm.key_path(l) : wm.path()) + "." + attribute;
+      d.note_read(weight_key, "number");  // read by hand: weights may be shared or per location
       const auto gamma = as_number(w);
       if (!gamma) {
-        d.report(w.IsDefined() ? w.Mark() : location_weights.Mark(),
-                 (per_location ? wm.key_path(l) : wm.path()) + "." + attribute,
+        d.report(w.IsDefined() ? w.Mark() : location_weights.Mark(), weight_key,
                  "expected a weight for attribute '" + attribute + "', found " + describe(w));
         complete = false;
       }
@@ -594,7 +595,7 @@ void parse_events(MapReader& top, const YAML::Node& root, Scenario& s, const std
         }
       cm.finish();
       // The merged classes carry no positions of their own: their problems are the event's.
-      Diagnostics merged_problems(d.file());
+      Diagnostics merged_problems(d.file(), d.keys_read());
       std::vector<choice::DriverClass> changed;
       for (std::size_t c = 0; c < class_nodes.size(); ++c)
         if (auto parsed = parse_class(merged_problems, class_nodes[c], cm.key_path(s.classes[c].name), suburbs, locations))
@@ -782,8 +783,8 @@ std::vector<std::string> Scenario::plant_metrics() const {
   return sumo::metric_names(sumo::metric_shape(*sumo, signal_layout().locations()));
 }
 
-Scenario parse_scenario(const std::string& text, const std::string& file) {
-  Diagnostics d(file);
+Scenario parse_scenario(const std::string& text, const std::string& file, KeysRead* keys_read) {
+  Diagnostics d(file, keys_read);
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -913,9 +914,9 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
   return s;
 }
 
-Scenario load_scenario(const std::filesystem::path& path) {
-  Scenario s =
-      parse_scenario(read_input_file(path.string(), "cannot read the scenario file (does it exist?)"), path.string());
+Scenario load_scenario(const std::filesystem::path& path, KeysRead* keys_read) {
+  Scenario s = parse_scenario(read_input_file(path.string(), "cannot read the scenario file (does it exist?)"),
+                              path.string(), keys_read);
   s.path = path;
   return s;
 }

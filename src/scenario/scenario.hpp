@@ -93,8 +93,9 @@ struct Scenario {
 };
 
 // Parses and validates; throws InputError listing every problem found (file, line, column, key).
-Scenario load_scenario(const std::filesystem::path& path);
+// `keys_read`, if given, collects every key the loader asked for (the schema test's side of the check).
+Scenario load_scenario(const std::filesystem::path& path, KeysRead* keys_read = nullptr);
 // The same from text already in memory (`file` names it in messages).
-Scenario parse_scenario(const std::string& text, const std::string& file);
+Scenario parse_scenario(const std::string& text, const std::string& file, KeysRead* keys_read = nullptr);
 
 }  // namespace ergopark::scenario

@@ -72,15 +72,18 @@ YAML::Mark MapReader::mark_of(std::string_view key) const {
   return value.IsDefined() ? value.Mark() : node_.Mark();
 }
 
-YAML::Node MapReader::child(std::string_view key, bool required) {
+YAML::Node MapReader::child(std::string_view key, bool required) { return lookup(key, required, "any"); }
+
+YAML::Node MapReader::lookup(std::string_view key, bool required, const char* kind) {
   read_.emplace(key);
+  diagnostics_.note_read(key_path(key), kind);
   if (has(key)) return node_[std::string(key)];
   if (required && ok_) diagnostics_.report(node_.Mark(), key_path(key), "missing (required)");
   return YAML::Node(YAML::NodeType::Undefined);
 }
 
 std::optional<double> MapReader::number(std::string_view key, bool required) {
-  const YAML::Node value = child(key, required);
+  const YAML::Node value = lookup(key, required, "number");
   if (!value.IsDefined()) return std::nullopt;
   if (auto n = as_number(value)) return n;
   diagnostics_.report(value.Mark(), key_path(key), "expected a number, found " + describe(value));
@@ -88,7 +91,7 @@ std::optional<double> MapReader::number(std::string_view key, bool required) {
 }
 
 std::optional<long long> MapReader::integer(std::string_view key, bool required) {
-  const YAML::Node value = child(key, required);
+  const YAML::Node value = lookup(key, required, "integer");
   if (!value.IsDefined()) return std::nullopt;
   long long n = 0;
   if (value.IsScalar() && YAML::convert<long long>::decode(value, n)) return n;
@@ -97,7 +100,7 @@ std::optional<long long> MapReader::integer(std::string_view key, bool required)
 }
 
 std::optional<std::string> MapReader::text(std::string_view key, bool required) {
-  const YAML::Node value = child(key, required);
+  const YAML::Node value = lookup(key, required, "string");
   if (!value.IsDefined()) return std::nullopt;
   if (value.IsScalar()) return value.Scalar();
   diagnostics_.report(value.Mark(), key_path(key), "expected a string, found " + describe(value));
@@ -105,7 +108,7 @@ std::optional<std::string> MapReader::text(std::string_view key, bool required) 
 }
 
 std::optional<bool> MapReader::boolean(std::string_view key, bool required) {
-  const YAML::Node value = child(key, required);
+  const YAML::Node value = lookup(key, required, "boolean");
   if (!value.IsDefined()) return std::nullopt;
   bool b = false;
   if (value.IsScalar() && YAML::convert<bool>::decode(value, b)) return b;

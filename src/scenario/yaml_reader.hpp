@@ -7,6 +7,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <functional>
+#include <map>
 #include <optional>
 #include <set>
 #include <string>
@@ -15,10 +16,21 @@
 
 namespace ergopark::scenario {
 
+// Every key a loader asked for (present or not), by dotted path ("suburbs[0].controller.kappa"), with
+// what it asked for: "number", "integer", "string", "boolean" or "any" (a node it decodes itself).
+// tests/unit/schema_test.cpp holds these against scenarios/schema/scenario.schema.json, both ways.
+using KeysRead = std::map<std::string, std::set<std::string>>;
+
 class Diagnostics {
  public:
-  explicit Diagnostics(std::string file) : file_(std::move(file)) {}
+  // `keys_read`, if given, collects every key read through a MapReader on these diagnostics.
+  explicit Diagnostics(std::string file, KeysRead* keys_read = nullptr)
+      : file_(std::move(file)), keys_read_(keys_read) {}
   const std::string& file() const { return file_; }
+  KeysRead* keys_read() const { return keys_read_; }
+  void note_read(std::string key, const char* kind) {
+    if (keys_read_) (*keys_read_)[std::move(key)].insert(kind);
+  }
   void report(const YAML::Mark& mark, std::string key, std::string message);
   bool empty() const { return problems_.empty(); }
   std::size_t size() const { return problems_.size(); }
@@ -28,6 +40,7 @@ class Diagnostics {
 
  private:
   std::string file_;
+  KeysRead* keys_read_;
   std::vector<Problem> problems_;
 };
 
@@ -62,6 +75,7 @@ class MapReader {
 
  private:
   YAML::Mark mark_of(std::string_view key) const;
+  YAML::Node lookup(std::string_view key, bool required, const char* kind);
 
   Diagnostics& diagnostics_;
   YAML::Node node_;
