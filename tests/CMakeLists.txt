@@ -61,6 +61,7 @@ endforeach()
 
 ergopark_add_gtest(unit/estimate_mixture_test.cpp estimation)
 ergopark_add_gtest(unit/estimate_population_test.cpp estimation)
+ergopark_add_gtest(unit/schema_test.cpp unit nlohmann_json::nlohmann_json)
 ergopark_add_gtest(regression/paper_regression_test.cpp regression nlohmann_json::nlohmann_json)
 # The paper's loop against tools/paper_numpy.py, an independent NumPy model, in distribution: each run's
 # window means (Welch's t, log sd ratio) and every step's ensemble mean and std of each occupancy, at
