@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=schema/scenario.schema.json
 # badhersfeld.yaml with park-and-ride as real trips: once its car has parked, every commuter is a SUMO
 # person who walks (on the road lanes: the OSM net has no sidewalks) and rides the town's bus lines
 # (networks/badhersfeld/buses.rou.xml, from OSM's route relations) to a destination in the old town.

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=schema/scenario.schema.json
 # Day-to-day on a real town: Bad Hersfeld (Hesse), its network built from an OpenStreetMap extract by
 # `tools/get_badhersfeld.sh` (ergopark network --osm; networks/badhersfeld/report.md says what was guessed).
 # 1000 commuters (20 % electric) from 24 homes on the edges where the extract begins, all around the town;

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=schema/scenario.schema.json
 # Day-to-day on the `city` network: 3000 commuters (20 % electric), a 5x5 CBD grid with 2400 spaces,
 # four suburbs with 800 park-and-ride spaces each. Suburbs 3 and 4 mirror suburbs 1 and 2 across
 # the city; references ask for 1700 commuters in the suburbs. A commuter who has searched 15 minutes

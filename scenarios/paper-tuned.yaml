@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=schema/scenario.schema.json
 # The paper's Section IV with controllers designed by `ergopark tune scenarios/paper.yaml --out
 # scenarios/paper-tuned.yaml`: everything else is paper.yaml's. The paper's gains give a loop gain of
 # ~26 and a herding invariant measure (+-40 vehicles per step); these hold the references within

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=schema/scenario.schema.json
 # The paper's Section IV (park-and-charge/-ride), exactly: N = 100 drivers (20 electric, 80 combustion),
 # two suburbs with lag controllers, one-step delay filters, 1000 runs x 1000 steps.
 name: paper

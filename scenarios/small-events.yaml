@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=schema/scenario.schema.json
 # Disturbances on `small` (day-to-day), the tuned small.yaml otherwise: a bus fare rise of 1 at both
 # suburbs on day 10 (utility weight -1.444 per unit of fare, as in the paper), and a third of the CBD's
 # parking spaces closing on day 20, when the planner lowers the City's target from 120 to 90 (what the

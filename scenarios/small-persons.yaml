@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=schema/scenario.schema.json
 # small.yaml with park-and-ride as real trips: every commuter is a SUMO person who, once its car has
 # parked, walks (and from a suburb rides the bus) to a destination in the CBD drawn once per run, so
 # `compare` weighs person-hours door to door against CBD congestion. Controllers as tuned for small.yaml

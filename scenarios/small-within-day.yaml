@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=schema/scenario.schema.json
 # Within-day control on `small`: one run is one morning; each suburb's controller updates every
 # 5 minutes, and each commuter samples its destination at departure from the incentives then in force.
 # Occupancy only accumulates over a morning and parked cars lag choices by the drive, so the authority

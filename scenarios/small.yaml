@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=schema/scenario.schema.json
 # Day-to-day on `small`: the paper's two classes, N = 300 commuters for a CBD of 150 spaces (without
 # incentives half search in vain), references the paper's 25 % and 35 % of N. Controllers designed by
 # `ergopark tune scenarios/small.yaml --out scenarios/small.yaml --identify 8`: the paper's lag gains

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=schema/scenario.schema.json
 # Three park-and-ride suburbs around one City, 600 commuters in two classes: a scenario on which to see
 # what feedback does when the drivers' model is wrong (docs/studies.md, "Why the paper's gains herd, and what
 # `ergopark tune` does"). Its controllers are designed by `ergopark tune scenarios/three-suburbs.yaml

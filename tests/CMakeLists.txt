@@ -62,6 +62,23 @@ endforeach()
 ergopark_add_gtest(unit/estimate_mixture_test.cpp estimation)
 ergopark_add_gtest(unit/estimate_population_test.cpp estimation)
 ergopark_add_gtest(unit/schema_test.cpp unit nlohmann_json::nlohmann_json)
+# The scenario schema (scenarios/schema/scenario.schema.json; schema_test.cpp holds it against the loader):
+# every bundled and valid test scenario carries the editors' modeline and validates; the bad scenarios
+# whose mistakes are in the file's shape are refused by it too (the others need the network or the
+# controller's poles: only the loader sees those).
+set(ERGOPARK_SCHEMA "${PROJECT_SOURCE_DIR}/scenarios/schema/scenario.schema.json")
+file(GLOB ERGOPARK_VALID_SCENARIOS "${PROJECT_SOURCE_DIR}/scenarios/*.yaml" "${PROJECT_SOURCE_DIR}/tests/data/*.yaml"
+     "${PROJECT_SOURCE_DIR}/tests/data/schema/*.yaml")
+add_test(NAME schema.scenarios_validate
+         COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/tools/validate_scenarios.py" "${ERGOPARK_SCHEMA}"
+                 ${ERGOPARK_VALID_SCENARIOS})
+set(ERGOPARK_SCHEMA_REFUSES bad_currency missing_key out_of_range three_mistakes unknown_key wrong_type zero_chargers)
+list(TRANSFORM ERGOPARK_SCHEMA_REFUSES PREPEND "${PROJECT_SOURCE_DIR}/tests/data/bad/")
+list(TRANSFORM ERGOPARK_SCHEMA_REFUSES APPEND ".yaml")
+add_test(NAME schema.bad_scenarios_refused
+         COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/tools/validate_scenarios.py" --expect-invalid
+                 "${ERGOPARK_SCHEMA}" ${ERGOPARK_SCHEMA_REFUSES})
+set_tests_properties(schema.scenarios_validate schema.bad_scenarios_refused PROPERTIES LABELS unit)
 ergopark_add_gtest(regression/paper_regression_test.cpp regression nlohmann_json::nlohmann_json)
 # The paper's loop against tools/paper_numpy.py, an independent NumPy model, in distribution: each run's
 # window means (Welch's t, log sd ratio) and every step's ensemble mean and std of each occupancy, at

@@ -10,7 +10,7 @@ packages=(
   sumo sumo-tools
   libopenmpi-dev openmpi-bin
   clang libclang-rt-14-dev
-  python3 python3-numpy python3-matplotlib python3-scipy python3-yaml python3-pyproj
+  python3 python3-numpy python3-matplotlib python3-scipy python3-yaml python3-pyproj python3-jsonschema
 )
 
 missing=()

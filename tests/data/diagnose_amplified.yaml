@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../scenarios/schema/scenario.schema.json
 # paper-tuned.yaml's design (feedforward pi*, beta 0.98) with every kappa 2.7 times larger: loop gain
 # g = kappa J_jj = 1.4 instead of 0.51. Behind the one-step delay the poles are {0, 0.98 - g} = {0, -0.42}:
 # stable, converging within some 10 steps, but each step over-corrects the last one's noise, and the

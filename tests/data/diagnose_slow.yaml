@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../scenarios/schema/scenario.schema.json
 # gentle.yaml with kappa 0.0003 instead of 0.002, and no feedforward: from zero the incentives climb by
 # kappa e = 0.0075 a step (no driver leaves the City until pi is about 4), so the suburbs fill only after
 # some 700 steps. Every start looks alike meanwhile (the controllers all start at zero), so the distances

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../scenarios/schema/scenario.schema.json
 # One suburb under an unstable lag controller (beta = 1.5, run anyway: accept_unstable) with a small
 # kappa: pi[k] = 1.5 pi[k-1] + 0.01 e[k]. Once the incentive passes 0.01 x 75 / 0.5 = 1.5 (75: the
 # largest error of either sign) the error can no longer pull it back, and it grows by half every step:

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../scenarios/schema/scenario.schema.json
 # paper-tuned.yaml with a bus fare rise of 1 for combustion cars at both suburbs from step 300 (utility
 # weight -1.444 per unit of fare), and the policies to compare it under (tests/cli: compare).
 name: fare-rise

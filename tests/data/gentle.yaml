@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../scenarios/schema/scenario.schema.json
 # The paper's drivers and references under gentle lag controllers (alpha 0, beta 0.9999, kappa 0.002):
 # loop gain kappa * dE[y]/dpi of about 0.35 at the operating point (the paper's is about 26), so the loop
 # does not herd and its stationary spread stays near the drivers' binomial floor; beta close to 1 keeps

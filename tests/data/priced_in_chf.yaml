@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../scenarios/schema/scenario.schema.json
 # three-suburbs.yaml's drivers with their incentive weights read as utils per Swiss franc (an estimated
 # cost coefficient): incentives, fees and payments are then francs, and every output says so.
 name: priced-in-chf

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../scenarios/schema/scenario.schema.json
 # 3000 commuters leaving within 10 minutes from small's 24 one-lane home edges: 18000/h, 750/h per home,
 # half what a lane inserts; with the triangular profile's peak (twice the mean) it is 1500/h per home.
 name: saturated_homes
