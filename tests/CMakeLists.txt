@@ -65,7 +65,7 @@ ergopark_add_gtest(unit/schema_test.cpp unit nlohmann_json::nlohmann_json)
 # The scenario schema (scenarios/schema/scenario.schema.json; schema_test.cpp holds it against the loader):
 # every bundled and valid test scenario carries the editors' modeline and validates; the bad scenarios
 # whose mistakes are in the file's shape are refused by it too (the others need the network or the
-# controller's poles: only the loader sees those).
+# controller's poles: only the loader sees those); docs/scenario-keys.md is what tools/schema_docs.py makes.
 set(ERGOPARK_SCHEMA "${PROJECT_SOURCE_DIR}/scenarios/schema/scenario.schema.json")
 file(GLOB ERGOPARK_VALID_SCENARIOS "${PROJECT_SOURCE_DIR}/scenarios/*.yaml" "${PROJECT_SOURCE_DIR}/tests/data/*.yaml"
      "${PROJECT_SOURCE_DIR}/tests/data/schema/*.yaml")
@@ -78,7 +78,10 @@ list(TRANSFORM ERGOPARK_SCHEMA_REFUSES APPEND ".yaml")
 add_test(NAME schema.bad_scenarios_refused
          COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/tools/validate_scenarios.py" --expect-invalid
                  "${ERGOPARK_SCHEMA}" ${ERGOPARK_SCHEMA_REFUSES})
-set_tests_properties(schema.scenarios_validate schema.bad_scenarios_refused PROPERTIES LABELS unit)
+add_test(NAME schema.docs_up_to_date
+         COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/tools/schema_docs.py" --check "${ERGOPARK_SCHEMA}"
+                 "${PROJECT_SOURCE_DIR}/docs/scenario-keys.md")
+set_tests_properties(schema.scenarios_validate schema.bad_scenarios_refused schema.docs_up_to_date PROPERTIES LABELS unit)
 ergopark_add_gtest(regression/paper_regression_test.cpp regression nlohmann_json::nlohmann_json)
 # The paper's loop against tools/paper_numpy.py, an independent NumPy model, in distribution: each run's
 # window means (Welch's t, log sd ratio) and every step's ensemble mean and std of each occupancy, at
