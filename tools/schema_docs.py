@@ -19,7 +19,7 @@ def ref_name(node):
 def type_of(node):
     """A short type for the table: number, integer >= 1, one of a | b, list of ..., {name: ...}, or a link."""
     if "$ref" in node:
-        return f"[{ref_name(node)}](#{ref_name(node).replace('_', '-')})"
+        return f"[{ref_name(node)}](#{ref_name(node)})"
     if "oneOf" in node:
         return " or ".join(type_of(n) for n in node["oneOf"])
     if "not" in node:
@@ -94,13 +94,18 @@ def render(schema):
     for title, node in sections(schema):
         heading = title or "Top level"
         lines += [f"## {heading}", "", node.get("description", ""), ""]
+        lines += [f"Example: `{json.dumps(e)}`" for e in node.get("examples", [])] + ([""] if "examples" in node else [])
         required = set(node.get("required", []))
         lines += ["| Key | Type | Default | Meaning |", "|---|---|---|---|"]
         for key, child in node["properties"].items():
             mark = " (required)" if key in required else ""
             description = child.get("description") or schema["definitions"].get(ref_name(child) or "", {}).get("description", "")
-            lines.append(f"| `{key}`{mark} | {type_of(child)} | {default_of(child)} | {escaped(description)} |")
+            example = "".join(f" Example: `{json.dumps(e)}`." for e in child.get("examples", []))
+            lines.append(f"| `{key}`{mark} | {type_of(child)} | {default_of(child)} | {escaped(description + example)} |")
         lines.append("")
+    for name, node in schema.get("definitions", {}).items():
+        if "properties" not in node:  # a value's shape, linked from the tables above
+            lines += [f"## {name}", "", node.get("description", ""), "", f"Type: {type_of({k: v for k, v in node.items() if k != 'description'})}.", ""]
     return "\n".join(lines)
 
 
