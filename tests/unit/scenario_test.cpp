@@ -369,12 +369,20 @@ std::string small_sumo(const std::string& extra) {
                 "  network: " + ergopark::test_support::source_path("networks/small").string() + "\n" + extra, text.str());
 }
 
+// The 1-based line on which `what` first begins in `text` (so the tests follow the files' comments).
+int line_of(const std::string& text, const std::string& what) {
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(text.find(what)), '\n'));
+}
+
+// The line small_sumo's `extra` starts on.
+int small_plant_line() { return line_of(small_sumo(""), "  network: ") + 1; }
+
 TEST(ScenarioForms, SumoSearchLimit) {
   EXPECT_FALSE(parse_scenario(small_sumo(""), "test.yaml").sumo->search_limit_s.has_value());
   const Scenario s = parse_scenario(small_sumo("  search_limit_s: 600\n"), "test.yaml");
   ASSERT_TRUE(s.sumo->search_limit_s.has_value());
   EXPECT_EQ(*s.sumo->search_limit_s, 600.0);
-  expect_one_problem(small_sumo("  search_limit_s: 0\n"), "plant.search_limit_s", 10, "a duration > 0");
+  expect_one_problem(small_sumo("  search_limit_s: 0\n"), "plant.search_limit_s", small_plant_line(), "a duration > 0");
 }
 
 // The traffic model (micro by default) and what the network's rerouters give meso's own search: small's
@@ -389,8 +397,8 @@ TEST(ScenarioForms, SumoTrafficModel) {
   EXPECT_EQ(network.rerouter_files[0].filename(), "rerouters.add.xml");
   EXPECT_EQ(network.search_alternatives.at("pa_cbd_0"), network.parking_areas.at("city"));
   EXPECT_EQ(network.search_alternatives.at("pa_s1"), (std::vector<std::string>{"pa_s1", "pa_s2"}));
-  expect_one_problem(small_sumo("  model: nano\n"), "plant.model", 10, "expected micro or meso, found 'nano'");
-  expect_one_problem(small_sumo("  model: meso\n  persons: true\n"), "plant.persons", 11,
+  expect_one_problem(small_sumo("  model: nano\n"), "plant.model", small_plant_line(), "expected micro or meso, found 'nano'");
+  expect_one_problem(small_sumo("  model: meso\n  persons: true\n"), "plant.persons", small_plant_line() + 1,
                      "persons need model: micro (SUMO 1.15's meso reports no parked cars to walk on from)");
 }
 
@@ -406,11 +414,11 @@ TEST(ScenarioForms, SumoPersonsAndBusLines) {
   EXPECT_EQ(*s.sumo->bus_lines.at("L12").capacity_persons, 10);
   EXPECT_FALSE(s.sumo->bus_lines.at("L21").period_s.has_value());
   EXPECT_EQ(s.sumo->network.bus_stops.size(), 6U);  // layout.json's, where persons wait
-  expect_one_problem(small_sumo("  bus_lines: {L99: {capacity: 10}}\n"), "plant.bus_lines.L99", 10,
+  expect_one_problem(small_sumo("  bus_lines: {L99: {capacity: 10}}\n"), "plant.bus_lines.L99", small_plant_line(),
                      "expected a bus line of the network (layout.json bus_lines: L12, L21), found 'L99'");
-  expect_one_problem(small_sumo("  bus_lines: {L12: {capacity: 0}}\n"), "plant.bus_lines.L12.capacity", 10,
+  expect_one_problem(small_sumo("  bus_lines: {L12: {capacity: 0}}\n"), "plant.bus_lines.L12.capacity", small_plant_line(),
                      "a whole number of persons >= 1");
-  expect_one_problem(small_sumo("  bus_lines: {L12: {headway: 300}}\n"), "plant.bus_lines.L12.headway", 10, "unknown");
+  expect_one_problem(small_sumo("  bus_lines: {L12: {headway: 300}}\n"), "plant.bus_lines.L12.headway", small_plant_line(), "unknown");
 }
 
 // Finite chargers per location with charging stations (layout.json charging_stations); none: unlimited.
@@ -419,11 +427,11 @@ TEST(ScenarioForms, SumoChargers) {
   const Scenario s = parse_scenario(small_sumo("  chargers: {suburb1: 4, suburb2: 2}\n"), "test.yaml");
   EXPECT_EQ(s.sumo->chargers, (std::map<std::string, int>{{"suburb1", 4}, {"suburb2", 2}}));
   EXPECT_EQ(s.sumo->network.charging_stations.at("suburb1"), (std::vector<std::string>{"cs_s1"}));
-  expect_one_problem(small_sumo("  chargers: {city: 4}\n"), "plant.chargers.city", 10,
+  expect_one_problem(small_sumo("  chargers: {city: 4}\n"), "plant.chargers.city", small_plant_line(),
                      "expected a location with charging stations (layout.json charging_stations: suburb1, suburb2), found 'city'");
-  expect_one_problem(small_sumo("  chargers: {suburb1: 0}\n"), "plant.chargers.suburb1", 10, "a whole number of chargers >= 1");
-  expect_one_problem(small_sumo("  chargers: {suburb1: 2.5}\n"), "plant.chargers.suburb1", 10, "expected an integer");
-  expect_one_problem(small_sumo("  model: meso\n  chargers: {suburb1: 4}\n"), "plant.chargers", 11,
+  expect_one_problem(small_sumo("  chargers: {suburb1: 0}\n"), "plant.chargers.suburb1", small_plant_line(), "a whole number of chargers >= 1");
+  expect_one_problem(small_sumo("  chargers: {suburb1: 2.5}\n"), "plant.chargers.suburb1", small_plant_line(), "expected an integer");
+  expect_one_problem(small_sumo("  model: meso\n  chargers: {suburb1: 4}\n"), "plant.chargers", small_plant_line() + 1,
                      "chargers need model: micro");
 }
 
@@ -509,14 +517,14 @@ TEST(ScenarioForms, FeedforwardAndFilterStart) {
   EXPECT_EQ(s.suburbs[1].control.controller.offset(), 0.0);
   EXPECT_EQ(s.suburbs[0].control.filter_start, ergopark::loop::FilterStart::reference);
   EXPECT_EQ(s.suburbs[1].control.filter_start, ergopark::loop::FilterStart::zero);
-  expect_one_problem(edited(first, "kappa: 0.15}\n    filter: {type: delay, steps: 1, initial: full}\n", text),
-                     "suburbs[0].filter.initial", 13, "expected zero or reference");
+  const std::string full = edited(first, "kappa: 0.15}\n    filter: {type: delay, steps: 1, initial: full}\n", text);
+  expect_one_problem(full, "suburbs[0].filter.initial", line_of(full, "initial: full"), "expected zero or reference");
 }
 
 TEST(ScenarioForms, CommittedFeedbackIsWithinDayOnly) {
   EXPECT_EQ(parse_scenario(small_sumo(""), "test.yaml").sumo->feedback, ergopark::sumo::Feedback::occupancy);
-  expect_one_problem(small_sumo("  feedback: committed\n"), "plant.feedback", 10, "within_day only");
-  expect_one_problem(small_sumo("  feedback: bookings\n"), "plant.feedback", 10, "expected occupancy or committed");
+  expect_one_problem(small_sumo("  feedback: committed\n"), "plant.feedback", small_plant_line(), "within_day only");
+  expect_one_problem(small_sumo("  feedback: bookings\n"), "plant.feedback", small_plant_line(), "expected occupancy or committed");
   const Scenario s = parse_scenario(
       edited("  time_scale: day_to_day\n", "  time_scale: within_day\n", small_sumo("  feedback: committed\n")), "test.yaml");
   EXPECT_EQ(s.sumo->feedback, ergopark::sumo::Feedback::committed);
