@@ -59,7 +59,7 @@ ergopark_cli_test(check_json "-DARGS=check|${ERGOPARK_PAPER}|--json" -DEXPECT_EX
 set(tuned "${ERGOPARK_CLI_OUT}/tune/paper-tuned.yaml")
 ergopark_cli_test(tune "-DARGS=tune|${ERGOPARK_PAPER}|--out|${tuned}" -DEXPECT_EXIT=0 "-DREMOVE_FIRST=${tuned}"
                   "-DSTDOUT_REGEX=loop gain g = kappa J_jj = 0.53@@stable, predicted spread 1.20@@at most 2 % of a model error left in any direction"
-                  "-DFIRST_LINE=${tuned}=# The paper's Section IV (park-and-charge/-ride), exactly: N = 100 drivers (20 electric, 80 combustion),"
+                  "-DFIRST_LINE=${tuned}=# yaml-language-server: $schema=schema/scenario.schema.json"
                   "-DFILE_REGEX=${tuned}=controller: {type: lag, alpha: 0, beta: 0.9927[0-9]+, kappa: 0.0030[0-9]+, feedforward: 5.10[0-9]+}")
 # A stricter steady-error goal moves beta nearer 1 and says what a model error of 1.5 utils leaves.
 ergopark_cli_test(tune_steady_error "-DARGS=tune|${ERGOPARK_PAPER}|--out|${ERGOPARK_CLI_OUT}/tune/strict.yaml|--steady-error|0.5|--model-error|1.5"
