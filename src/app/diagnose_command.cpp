@@ -2,6 +2,7 @@
 
 #include "analysis/diagnose.hpp"
 #include "app/arguments.hpp"
+#include "app/output_paths.hpp"
 #include "app/process.hpp"
 #include "app/progress.hpp"
 #include "io/atomic_write.hpp"
@@ -107,6 +108,8 @@ int command_diagnose(const DiagnoseArgs& args) {
         "a step on, so there is no stationary distribution to find)"}});
   const analysis::DiagnoseSettings settings = settings_for(s, args);
   const fs::path out(args.out);
+  if (fs::exists(out) && !fs::is_directory(out)) bad_argument("--out", out.string() + ": exists and is not a directory");
+  check_output_file(out / "diagnose.json", {args.scenario}, "--out");
 
   spdlog::info("{}: diagnosing with {} runs x {} steps per initial distribution and a run of {} steps, seed {}, "
                "{} threads",

@@ -1,6 +1,7 @@
 #include "app/gate_command.hpp"
 
 #include "app/arguments.hpp"
+#include "app/output_paths.hpp"
 #include "io/atomic_write.hpp"
 #include "scenario/input_error.hpp"
 
@@ -46,6 +47,7 @@ int command_gate(const GateArgs& args) {
   settings.confidence = args.confidence;
   analysis::set_tolerances(settings, args.tolerances);
   settings.metrics = args.metrics;
+  if (!args.json.empty()) check_output_file(args.json, {}, "--json");
   const analysis::RunTable base = analysis::read_run_table(args.base);
   const analysis::RunTable next = analysis::read_run_table(args.next);
   const analysis::GateReport report = analysis::gate(base, next, settings);
