@@ -54,19 +54,28 @@ add_test(NAME cli.threads_beyond_limit
 set_tests_properties(cli.threads_beyond_limit PROPERTIES LABELS cli
                      PASS_REGULAR_EXPRESSION "started [0-9]+ of 1024 threads.*exit=0")
 
-# Class 7: SIGINT or SIGTERM while `network` builds (netconvert of the town under way, 1 s in) exits 130,
-# removes the staging folder and leaves --out as it was (the old folder with --overwrite). timeout signals
-# ergopark and its process group, as Ctrl-C does; SIGTERM to ergopark alone is passed on to the tool.
+# Class 7: SIGINT or SIGTERM while `network` builds (signalled once its staging folder exists, netconvert
+# of the town under way) exits 130, removes the staging folder and leaves --out as it was (the old folder
+# with --overwrite). INT goes to ergopark's process group, as Ctrl-C does; TERM to ergopark alone, which
+# passes it on to the tool.
 set(interrupted_net "${ERGOPARK_CLI_OUT}/interrupted_network")
 foreach(signal IN ITEMS INT TERM)
   if(signal STREQUAL "INT")
-    set(how "timeout --preserve-status -s INT 1")
+    set(whom "-$pid")
   else()
-    set(how "timeout --preserve-status --foreground -s TERM 1")  # --foreground: ergopark alone is signalled
+    set(whom "$pid")
   endif()
   add_test(NAME cli.network_interrupted_${signal}
-           COMMAND sh -c "rm -rf '${interrupted_net}' && mkdir -p '${interrupted_net}/town' && echo old > '${interrupted_net}/town/old.txt' && ${how} '$<TARGET_FILE:ergopark>' network --osm '${PROJECT_SOURCE_DIR}/tests/data/osm/town.osm.xml' --city 201,301 --suburb west=202 --suburb east=203 --homes 6 --out '${interrupted_net}/town' --overwrite 2>&1; echo exit=$?; ls -a '${interrupted_net}' '${interrupted_net}/town'")
-  set_tests_properties(cli.network_interrupted_${signal} PROPERTIES LABELS "cli;sumo" RUN_SERIAL TRUE
+           COMMAND sh -c "rm -rf '${interrupted_net}' && mkdir -p '${interrupted_net}/town' && echo old > '${interrupted_net}/town/old.txt'
+setsid '$<TARGET_FILE:ergopark>' network --osm '${PROJECT_SOURCE_DIR}/tests/data/osm/town.osm.xml' --city 201,301 --suburb west=202 --suburb east=203 --homes 6 --out '${interrupted_net}/town' --overwrite 2>&1 &
+pid=$!
+i=0
+while [ $i -lt 600 ] && ! ls -d '${interrupted_net}'/.town.building-* >/dev/null 2>&1; do sleep 0.05; i=$((i + 1)); done
+kill -${signal} ${whom}
+wait $pid
+echo exit=$?
+ls -a '${interrupted_net}' '${interrupted_net}/town'")
+  set_tests_properties(cli.network_interrupted_${signal} PROPERTIES LABELS "cli;sumo" RUN_SERIAL TRUE TIMEOUT 120
                        PASS_REGULAR_EXPRESSION "interrupted: nothing was built.*exit=130.*old.txt"
                        FAIL_REGULAR_EXPRESSION "building-|Traceback|layout.json")
 endforeach()
