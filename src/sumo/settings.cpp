@@ -17,6 +17,10 @@
 #include <stdexcept>
 
 namespace ergopark::sumo {
+
+// The most spaces one parking area may have (the largest car parks hold a few tens of thousands).
+constexpr std::uint64_t kMaxAreaSpaces = 1'000'000;
+
 namespace {
 
 // The id attributes of every <tag ...> element in an XML text.
@@ -236,7 +240,9 @@ NetworkLayout load_network_layout(const std::filesystem::path& directory, const 
   read("additional", additional, "a list of file names (additional files loaded after the parking areas)", false);
   read("routes", routes, "a list of file names (route files: background traffic, may be empty)", false);
   read("locations", layout.parking_areas, "a map from location to a list of parking area ids");
-  read("capacities", layout.capacities, "a map from parking area id to a whole number of spaces");
+  // Read as JSON numbers and checked here: a converted 250.7 or 2^32 + 1 would become 250 or 1 spaces.
+  std::map<std::string, nlohmann::json> capacities;
+  read("capacities", capacities, "a map from parking area id to a whole number of spaces");
   read("origins", layout.origins, "a list of edge ids");
   read("cbd_edges", layout.cbd_edges, "a list of edge ids");
   std::map<std::string, std::vector<std::string>> bus_stops;
@@ -247,19 +253,24 @@ NetworkLayout load_network_layout(const std::filesystem::path& directory, const 
   // Every problem at once, on one line: a run would crash on an empty list (no origin to draw a home
   // from, no area to park in) or count an area listed twice for neither location correctly.
   std::vector<std::string> problems;
+  for (const auto& [area, capacity] : capacities) {
+    if (capacity.is_number_unsigned() && capacity.get<std::uint64_t>() >= 1 && capacity.get<std::uint64_t>() <= kMaxAreaSpaces)
+      layout.capacities[area] = capacity.get<int>();
+    else
+      problems.push_back("capacities." + area + ": expected a whole number of spaces from 1 to " +
+                         std::to_string(kMaxAreaSpaces) + ", found " + capacity.dump());
+  }
   if (layout.origins.empty()) problems.push_back("origins: expected at least one edge where commuters start, found none");
   std::map<std::string, std::string> location_of;
   for (const auto& [location, areas] : layout.parking_areas) {
     if (areas.empty()) problems.push_back("locations." + location + ": expected at least one parking area, found none");
     for (const auto& area : areas) {
-      if (!layout.capacities.count(area))
+      if (!capacities.count(area))
         problems.push_back("capacities: no entry for parking area '" + area + "' of " + location);
       if (const auto [it, fresh] = location_of.emplace(area, location); !fresh)
         problems.push_back("locations." + location + ": parking area '" + area + "' is already listed under " + it->second);
     }
   }
-  for (const auto& [area, capacity] : layout.capacities)
-    if (capacity < 1) problems.push_back("capacities." + area + ": expected at least 1 space, found " + std::to_string(capacity));
   const auto in_folder = [&directory](const std::string& file) { return (directory / file).lexically_normal(); };
   layout.net_file = in_folder(net);
   layout.parking_file = in_folder(parking);

@@ -79,3 +79,17 @@ ls -a '${interrupted_net}' '${interrupted_net}/town'")
                        PASS_REGULAR_EXPRESSION "interrupted: nothing was built.*exit=130.*old.txt"
                        FAIL_REGULAR_EXPRESSION "building-|Traceback|layout.json")
 endforeach()
+
+# Class 5 (in part): a layout capacity is a whole number of spaces in range; 250.7 or 2^32 + 1 were taken
+# as 250 and 1.
+set(fractional "${ERGOPARK_CLI_OUT}/fractional_capacity")
+file(REMOVE_RECURSE "${fractional}")
+file(COPY "${PROJECT_SOURCE_DIR}/scenarios/small.yaml" DESTINATION "${fractional}/scenarios")
+file(COPY "${PROJECT_SOURCE_DIR}/networks/small" "${PROJECT_SOURCE_DIR}/networks/vtypes.add.xml"
+     DESTINATION "${fractional}/networks")
+file(READ "${fractional}/networks/small/layout.json" layout)
+string(REPLACE "\"pa_s1\": 250" "\"pa_s1\": 250.7" layout "${layout}")
+string(REPLACE "\"pa_s2\": 250" "\"pa_s2\": 4294967297" layout "${layout}")
+file(WRITE "${fractional}/networks/small/layout.json" "${layout}")
+ergopark_cli_test(layout_capacity_not_whole "-DARGS=check|${fractional}/scenarios/small.yaml" -DEXPECT_EXIT=2 -DSTDERR_LINES=1
+                  "-DSTDERR_REGEX=capacities.pa_s1: expected a whole number of spaces from 1 to 1000000, found 250.7. capacities.pa_s2: expected a whole number of spaces from 1 to 1000000, found 4294967297")
