@@ -24,9 +24,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A private copy of networks/small (and the vehicle types beside it) whose files the inputs replace.
+// A private copy of networks/small (and the vehicle types beside it) whose files the inputs replace,
+// removed at exit. Never destroyed itself: the exit handler that removes it runs after static destructors.
 const fs::path& network_copy() {
-  static const fs::path folder = [] {
+  static const fs::path* folder = [] {
     char name[] = "/tmp/ergopark-fuzz-XXXXXX";
     if (!::mkdtemp(name)) std::abort();
     const fs::path root(name);
@@ -37,9 +38,9 @@ const fs::path& network_copy() {
       std::error_code ignored;
       fs::remove_all(network_copy().parent_path().parent_path(), ignored);
     });
-    return root / "networks" / "small";
+    return new fs::path(root / "networks" / "small");
   }();
-  return folder;
+  return *folder;
 }
 
 void load_network_with(const std::string& file, const std::string& text) {
