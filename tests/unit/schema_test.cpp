@@ -54,7 +54,7 @@ void declared(const json& schema, const json& node, const std::string& path, std
     if (key && n->contains("enum")) out[path].insert("string");
     const std::string prefix = path.empty() ? "" : path + ".";
     if (n->contains("properties"))
-      for (const auto& [key, value] : (*n)["properties"].items()) declared(schema, value, prefix + key, out);
+      for (const auto& [name, value] : (*n)["properties"].items()) declared(schema, value, prefix + name, out);
     if (n->contains("additionalProperties") && (*n)["additionalProperties"].is_object())
       declared(schema, (*n)["additionalProperties"], prefix + "*", out);
     if (n->contains("items") && (*n)["items"].is_object()) declared(schema, (*n)["items"], path + "[]", out, false);
