@@ -1,9 +1,11 @@
 #include "app/output_paths.hpp"
 
+#include "io/input_file.hpp"
 #include "scenario/input_error.hpp"
 
 #include <fcntl.h>
 #include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -32,23 +34,6 @@ bool within(const fs::path& dir, const fs::path& inside) {
   return end == dir.end();
 }
 
-const char* special_kind(fs::file_type type) {
-  switch (type) {
-    case fs::file_type::directory: return "a directory";
-    case fs::file_type::character: return "a character device";
-    case fs::file_type::block: return "a block device";
-    case fs::file_type::fifo: return "a FIFO";
-    case fs::file_type::socket: return "a socket";
-    default: return "not a regular file";
-  }
-}
-
-// Locks live as long as the process: the kernel releases them when it ends, however it ends.
-std::vector<int>& held_locks() {
-  static std::vector<int> fds;
-  return fds;
-}
-
 void lock(const fs::path& out, const std::string& option) {
   const int fd = ::open(out.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (fd < 0) refuse(option, out, std::string("cannot open: ") + std::strerror(errno));
@@ -59,7 +44,7 @@ void lock(const fs::path& out, const std::string& option) {
       refuse(option, out, "another ergopark process is writing there (wait for it, or choose another directory)");
     refuse(option, out, std::string("cannot lock: ") + std::strerror(error));
   }
-  held_locks().push_back(fd);
+  // fd stays open: the lock lives as long as the process, and the kernel releases it however that ends.
 }
 
 }  // namespace
@@ -88,9 +73,9 @@ void claim_output_directory(const fs::path& out, bool overwrite, const std::vect
 void lock_output_directory(const fs::path& out, const std::string& option) { lock(out, option); }
 
 void check_output_file(const fs::path& file, const std::vector<fs::path>& inputs, const std::string& option) {
-  const fs::file_status status = fs::status(file);
-  if (fs::exists(status) && !fs::is_regular_file(status))
-    refuse(option, file, std::string("exists and is ") + special_kind(status.type()) + ", not a file ergopark may replace");
+  struct stat info {};
+  if (::stat(file.c_str(), &info) == 0 && !S_ISREG(info.st_mode))
+    refuse(option, file, "exists and is " + io::kind_of(info.st_mode) + ", not a file ergopark may replace");
   const fs::path target = resolved(file);
   for (const fs::path& input : inputs)
     if (resolved(input) == target) refuse(option, file, "is " + input.string() + ", an input of this command");

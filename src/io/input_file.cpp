@@ -8,9 +8,8 @@
 #include <cstring>
 
 namespace ergopark::io {
-namespace {
 
-std::string kind_of(mode_t mode) {
+std::string kind_of(unsigned mode) {
   if (S_ISDIR(mode)) return "a directory";
   if (S_ISFIFO(mode)) return "a FIFO (named pipe)";
   if (S_ISSOCK(mode)) return "a socket";
@@ -18,6 +17,8 @@ std::string kind_of(mode_t mode) {
   if (S_ISBLK(mode)) return "a block device";
   return "not a regular file";
 }
+
+namespace {
 
 std::string limit_text() { return std::to_string(kInputLimitBytes >> 20) + " MiB"; }
 

@@ -31,6 +31,9 @@ class InputFileError : public std::runtime_error {
   bool cannot_open_;
 };
 
+// What a file of this st_mode is, for messages ("a FIFO (named pipe)", "a character device", ...).
+std::string kind_of(unsigned mode);
+
 // The whole of `file`, bytes as they are. Reads at most kInputLimitBytes + 1 bytes (a file growing
 // while read is refused too). Throws InputFileError.
 std::string read_input(const std::filesystem::path& file);
