@@ -286,7 +286,7 @@ Resumption read_checkpoint(std::string_view text, const fs::path& file) {
   const auto path = checkpoint_value<std::string>(j, "scenario_path", "a path", file);
   scenario::Scenario s =
       scenario::parse_scenario(checkpoint_value<std::string>(j, "scenario_text", "a scenario's text", file), path);
-  check_inputs_complete(recorded, input_fingerprints(s, path), file);
+  check_inputs_complete(recorded, input_names(s, path), file);  // their contents were checked above
   if (fingerprint_of(s.source) != recorded.at(fs::absolute(path).lexically_normal().string()))
     refuse_checkpoint(file, "scenario_text", "differs from " + path + ", the scenario file it was read from");
   RunSettings settings;

@@ -47,13 +47,16 @@ std::vector<fs::path> input_files(const scenario::Scenario& s, const fs::path& s
   return files;
 }
 
+std::set<std::string> input_names(const scenario::Scenario& s, const fs::path& scenario_file) {
+  std::set<std::string> names;
+  for (const fs::path& f : input_files(s, scenario_file))
+    if (!fs::is_directory(f)) names.insert(fs::absolute(f).lexically_normal().string());
+  return names;
+}
+
 nlohmann::json input_fingerprints(const scenario::Scenario& s, const fs::path& scenario_file) {
   nlohmann::json j = nlohmann::json::object();
-  for (const fs::path& f : input_files(s, scenario_file)) {
-    if (fs::is_directory(f)) continue;
-    const std::string name = fs::absolute(f).lexically_normal().string();
-    if (!j.contains(name)) j[name] = fingerprint(f);
-  }
+  for (const std::string& name : input_names(s, scenario_file)) j[name] = fingerprint(name);
   return j;
 }
 
@@ -69,10 +72,10 @@ void check_inputs_unchanged(const std::map<std::string, std::string>& recorded, 
   if (!problems.empty()) throw scenario::InputError(std::move(problems));
 }
 
-void check_inputs_complete(const std::map<std::string, std::string>& recorded, const nlohmann::json& current,
+void check_inputs_complete(const std::map<std::string, std::string>& recorded, const std::set<std::string>& current,
                            const fs::path& checkpoint) {
   std::vector<scenario::Problem> problems;
-  for (const auto& [file, hash] : current.items())
+  for (const std::string& file : current)
     if (!recorded.contains(file))
       problems.push_back({checkpoint.string(), 0, 0, "inputs",
                           file + ": read by the checkpoint's scenario but not recorded (a checkpoint ergopark wrote lists it)"});

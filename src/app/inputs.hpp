@@ -9,6 +9,7 @@
 
 #include <filesystem>
 #include <map>
+#include <set>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -22,6 +23,9 @@ std::vector<std::filesystem::path> input_files(const scenario::Scenario& s, cons
 // 64-bit FNV-1a of the bytes, as 16 hex digits.
 std::string fingerprint_of(std::string_view bytes);
 
+// The absolute, normalised names of the files among input_files (the keys of input_fingerprints).
+std::set<std::string> input_names(const scenario::Scenario& s, const std::filesystem::path& scenario_file);
+
 // {absolute path: fingerprint} of every input of s, read from scenario_file.
 nlohmann::json input_fingerprints(const scenario::Scenario& s, const std::filesystem::path& scenario_file);
 
@@ -30,8 +34,8 @@ nlohmann::json input_fingerprints(const scenario::Scenario& s, const std::filesy
 void check_inputs_unchanged(const std::map<std::string, std::string>& recorded, const std::filesystem::path& checkpoint);
 
 // Exit 2 unless `recorded` lists exactly the inputs the checkpoint's scenario reads now (`current`, from
-// input_fingerprints): a hand-edited list (emptied, another scenario's) would let a resume mix inputs.
-void check_inputs_complete(const std::map<std::string, std::string>& recorded, const nlohmann::json& current,
+// input_names): a hand-edited list (emptied, another scenario's) would let a resume mix inputs.
+void check_inputs_complete(const std::map<std::string, std::string>& recorded, const std::set<std::string>& current,
                            const std::filesystem::path& checkpoint);
 
 }  // namespace ergopark::app
