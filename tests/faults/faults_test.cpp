@@ -919,7 +919,9 @@ class FakeServer {
       thread_ = std::thread([this] {
         client_ = ::accept(fd_, nullptr, nullptr);
         const std::string text = "HTTP/1.1 400 Bad Request\r\nContent-Length: 0\r\n\r\n";
-        if (client_ >= 0) EXPECT_EQ(::write(client_, text.data(), text.size()), static_cast<ssize_t>(text.size()));
+        if (client_ >= 0) {
+          EXPECT_EQ(::write(client_, text.data(), text.size()), static_cast<ssize_t>(text.size()));
+        }
       });
   }
   FakeServer(const FakeServer&) = delete;
