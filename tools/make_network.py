@@ -252,6 +252,22 @@ def nearest(located, distance, how):
     return ", ".join(f"{a} {distance(located[a]):.0f} m {how}" for a in ranked) or "none (no parkingArea on the net)"
 
 
+# The scenario's rule for names (src/scenario/scenario.cpp valid_name): names become file names and CSV
+# columns, so nothing that could climb out of a folder ("../x") or split a CSV field.
+NAME_RULE = re.compile(r"[A-Za-z][A-Za-z0-9_-]*\Z")
+
+
+def finite_number(text):
+    """argparse's float() takes 'nan' and 'inf'; a length, radius or power must be a finite number."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number, found '{text}'") from None
+    if not math.isfinite(value):
+        raise argparse.ArgumentTypeError(f"expected a finite number, found '{text}'")
+    return value
+
+
 def parse_locations(args):
     """Each location's Selection, the City first; a location given twice is refused."""
     selections = {CITY: Selection("--city", f"--city {args.city}", args.city)}
@@ -259,6 +275,9 @@ def parse_locations(args):
         name, sep, text = spec.partition("=")
         if not sep or not name:
             raise InputError(f"--suburb: expected NAME={SELECTION}, found '{spec}'")
+        if not NAME_RULE.match(name):
+            raise InputError(f"--suburb: expected a NAME of letters, digits, '_' or '-' starting with a letter "
+                             f"(it names files and CSV columns), found '{name}'")
         if name in selections:
             raise InputError(f"--suburb: location '{name}' is given twice (the City is '{CITY}')")
         selections[name] = Selection(f"--suburb {name}", f"--suburb {spec}", text)
@@ -1474,16 +1493,16 @@ def main(argv):
                         "nowhere, or per suburb a list of suburbs")
     p.add_argument("--homes", type=int, default=24, help="how many home edges to choose (default 24)")
     p.add_argument("--home-edges", help="the home edges, comma-separated, instead of choosing them")
-    p.add_argument("--home-min-length", type=float, default=50.0, help="shortest home edge in m (default 50)")
-    p.add_argument("--cbd-radius", type=float, default=CBD_WALK_M, help="CBD: car edges within this many m of a City "
+    p.add_argument("--home-min-length", type=finite_number, default=50.0, help="shortest home edge in m (default 50)")
+    p.add_argument("--cbd-radius", type=finite_number, default=CBD_WALK_M, help="CBD: car edges within this many m of a City "
                    f"area (default {CBD_WALK_M:g}: a walk from a lot)")
     p.add_argument("--cbd-edges", help="the CBD edges, comma-separated, instead of a radius")
-    p.add_argument("--stop-walk-m", type=float, default=500.0, help="OSM: a location's bus stops are those a line "
+    p.add_argument("--stop-walk-m", type=finite_number, default=500.0, help="OSM: a location's bus stops are those a line "
                    "serves within this many m of its areas (default 500)")
-    p.add_argument("--shuttle-period", type=float, default=600.0, help="a source without bus lines (any but an OSM "
+    p.add_argument("--shuttle-period", type=finite_number, default=600.0, help="a source without bus lines (any but an OSM "
                    "extract with them): a generated shuttle from each suburb's lot to the City every this many s "
                    "(default 600; 0: none)")
-    p.add_argument("--charging-kw", type=float, default=22.0, help="a chargingStation of this power (kW) over "
+    p.add_argument("--charging-kw", type=finite_number, default=22.0, help="a chargingStation of this power (kW) over "
                    "each suburb lot the source has none on (default 22; 0: none)")
     p.add_argument("--taz", help="a SUMO TAZ file (<taz id edges> or tazSource/tazSink) for --home-taz and --cbd-taz")
     p.add_argument("--home-taz", metavar="ID", help="the homes: every edge of this TAZ that reaches every area")

@@ -12,16 +12,6 @@
 #include <thread>
 
 namespace ergopark::app {
-namespace {
-
-// "" when value is within range, else what was expected.
-std::string range_problem(std::uint64_t value, CountRange range) {
-  if (value >= range.min && value <= range.max) return "";
-  return fmt::format("expected {} to {} {}, found {}", range.min, range.max, range.units, value);
-}
-
-}  // namespace
-
 void bad_argument(const std::string& option, const std::string& message) {
   throw scenario::InputError({scenario::Problem{"command line", 0, 0, option, message}});
 }
@@ -36,13 +26,7 @@ CLI::Validator count_check(CountRange range) {
   return CLI::Validator(
       [range](std::string& text) -> std::string {
         std::uint64_t value = 0;
-        // from_chars into an unsigned type takes no sign and reports overflow, unlike strtoull.
-        const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-        if (text.empty() || error == std::errc::invalid_argument || end != text.data() + text.size())
-          return fmt::format("expected a whole number from {} to {}, found '{}'", range.min, range.max, text);
-        if (error == std::errc::result_out_of_range)
-          return fmt::format("expected a whole number from {} to {}, found {} (too large)", range.min, range.max, text);
-        return range_problem(value, range);
+        return io::count_problem(text, range, value);
       },
       "");
 }
@@ -57,6 +41,24 @@ CLI::Validator positive_check(double max) {
         return "";
       },
       "");
+}
+
+void harden_options(CLI::App& app) {
+  const CLI::Validator finite(
+      [](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double value = std::strtod(text.c_str(), &end);
+        if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(value))
+          return "expected a finite number, found '" + text + "'";
+        return "";
+      },
+      "");
+  for (CLI::Option* option : app.get_options()) {
+    if (option->get_positional()) continue;
+    if (option->get_expected_max() > 1) option->allow_extra_args(false);
+    if (option->get_type_name().starts_with("FLOAT")) option->check(finite);
+  }
+  for (CLI::App* sub : app.get_subcommands({})) harden_options(*sub);
 }
 
 CLI::Validator confidence_check() {
@@ -103,7 +105,7 @@ sumo::Transport transport_for(bool gui, const std::optional<std::string>& connec
 }
 
 void check_count(const std::string& option, std::uint64_t value, CountRange range) {
-  if (std::string problem = range_problem(value, range); !problem.empty())
+  if (std::string problem = io::range_problem(value, range); !problem.empty())
     throw scenario::InputError({scenario::Problem{"command line", 0, 0, option, problem}});
 }
 
@@ -125,7 +127,7 @@ std::uint64_t checkpoint_count(const nlohmann::json& j, const std::string& key, 
   const nlohmann::json& v = j.at(key);
   if (!v.is_number_unsigned()) refuse(fmt::format("expected a whole number from {} to {}, found {}", range.min, range.max, v.dump()));
   const auto value = v.get<std::uint64_t>();
-  if (std::string problem = range_problem(value, range); !problem.empty()) refuse(problem);
+  if (std::string problem = io::range_problem(value, range); !problem.empty()) refuse(problem);
   return value;
 }
 

@@ -2,6 +2,7 @@
 // Counts and seeds, range-checked at the door. CLI11 converts "-1" into a std::size_t as 2^64-1 and
 // "18446744073709551616" as 2^64-1 too, and a checkpoint is only JSON: both are read here from their
 // text (or JSON number) and refused with exit 2 unless they are whole numbers within their range.
+#include "io/count.hpp"
 #include "sumo/settings.hpp"
 
 #include <CLI/CLI.hpp>
@@ -22,22 +23,8 @@ namespace ergopark::app {
 // Threads and worker processes by default: every core.
 std::size_t default_threads();
 
-// The values a count may take, and what it counts (for messages: "runs", "steps", ...).
-struct CountRange {
-  std::uint64_t min;
-  std::uint64_t max;
-  const char* units;
-};
-
-// The largest values are what one machine can hold: stats.csv keeps every step of every signal, and a
-// process or thread count beyond these only thrashes.
-inline constexpr CountRange kRuns{1, 1'000'000'000, "runs"};
-inline constexpr CountRange kSteps{1, 100'000, "steps"};
-inline constexpr CountRange kDays{kSteps.min, kSteps.max, "days"};
-inline constexpr CountRange kThreads{1, 1024, "threads"};
-inline constexpr CountRange kWorkers{1, 1024, "workers"};
-inline constexpr CountRange kPoints{2, 1001, "points"};
-inline constexpr CountRange kSeed{0, UINT64_MAX, "seeds"};
+using io::CountRange;
+using io::kDays, io::kPoints, io::kRuns, io::kSeed, io::kSteps, io::kThreads, io::kWorkers;
 
 // A CLI11 check on the option's text, before CLI11 converts it: decimal digits only, within range.
 CLI::Validator count_check(CountRange range);
@@ -46,6 +33,11 @@ CLI::Validator count_check(CountRange range);
 std::string counted(std::size_t n, std::string_view one, std::string_view many);
 // The same for a real number: finite and in (0, max].
 CLI::Validator positive_check(double max);
+
+// Every option of `app` and its subcommands, once all are added: a list option takes one value per
+// occurrence (`--policies a,b SCENARIO` leaves SCENARIO positional; repeat the option for more), and a
+// floating one refuses NaN and infinities (CLI11 converts them) whatever else it checks.
+void harden_options(CLI::App& app);
 
 // A confidence level (intervals, tests, a selection's guarantee): in [0.5, 1).
 CLI::Validator confidence_check();

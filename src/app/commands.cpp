@@ -727,6 +727,7 @@ int run_cli(int argc, char** argv) {
   EstimateArgs estimate_args;
   const CLI::App* estimate = add_estimate_command(app, estimate_args);
 
+  harden_options(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

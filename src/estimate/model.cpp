@@ -144,12 +144,8 @@ void read_integration(Diagnostics& d, const YAML::Node& node, ModelSpec& m) {
     r.check("tolerance", in.tolerance > 0.0 && in.tolerance < 1e-2, "a relative tolerance in (0, 0.01)", in.tolerance);
   } else if (method == "simulation") {
     in.method = IntegrationMethod::simulation;
-    const auto draws = r.integer("draws", false).value_or(static_cast<long long>(in.draws));
-    r.check("draws", draws >= 2 && draws <= 1'000'000, "2 to 1000000 draws per individual", static_cast<double>(draws));
-    in.draws = static_cast<std::size_t>(std::max(2LL, draws));
-    const auto seed = r.integer("seed", false).value_or(1);
-    r.check("seed", seed >= 0, "a seed of 0 or more", static_cast<double>(seed));
-    in.seed = static_cast<std::uint64_t>(std::max(0LL, seed));
+    in.draws = r.count("draws", false, {2, 1'000'000, "draws per individual"}).value_or(in.draws);
+    in.seed = r.count("seed", false, io::kSeed).value_or(1);
     const auto sequence = r.text("sequence", false).value_or("halton");
     if (sequence == "mlhs")
       in.sequence = Sequence::mlhs;
@@ -203,12 +199,7 @@ int ModelSpec::find(const std::string& name) const {
 }
 
 ModelSpec parse_model(const std::string& text, const std::string& file) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw InputError({Problem{file, e.mark.line + 1, e.mark.column + 1, "", "not YAML: " + e.msg}});
-  }
+  const YAML::Node root = scenario::load_document(text, file);
   Diagnostics d(file);
   ModelSpec m;
   m.file = file;

@@ -50,13 +50,9 @@ std::optional<control::StateSpace> state_space(MapReader& map) {
 }
 
 std::optional<std::size_t> steps_of(MapReader& map) {
-  auto steps = map.integer("steps", true);
-  if (!steps) return std::nullopt;
   // Shift registers are dense n x n matrices whose poles are computed at load: keep n modest.
-  if (*steps < 1 || *steps > 500) {
-    map.check("steps", false, "an integer from 1 to 500", static_cast<double>(*steps));
-    return std::nullopt;
-  }
+  const auto steps = map.count("steps", true, {1, 500, "steps"});
+  if (!steps) return std::nullopt;
   return static_cast<std::size_t>(*steps);
 }
 

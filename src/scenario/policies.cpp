@@ -50,9 +50,7 @@ policy::BandRule read_band_rule(MapReader& entry) {
   entry.check("band", rule.band >= 0.0, "a band >= 0 (a fraction of the reference)", rule.band);
   rule.step = entry.number("step", false).value_or(rule.step);
   entry.check("step", rule.step > 0.0, "a step > 0", rule.step);
-  const long long every = entry.integer("every", false).value_or(1);
-  entry.check("every", every >= 1, "at least 1 step between adjustments", static_cast<double>(every));
-  rule.every = static_cast<std::size_t>(std::max(every, 1LL));
+  rule.every = entry.count("every", false, {1, io::kSteps.max, "steps between adjustments"}).value_or(1);
   if (YAML::Node l = entry.child("limits", false); l.IsDefined()) {
     MapReader lm(entry.diagnostics(), l, entry.key_path("limits"));
     rule.limits = read_limits(lm).value_or(rule.limits);
@@ -61,12 +59,21 @@ policy::BandRule read_band_rule(MapReader& entry) {
   return rule;
 }
 
+// An `initial` incentive outside the rule's limits would start clamped, silently.
+void check_initial(MapReader& entry, const policy::BandRule& rule, const std::vector<std::string>& names) {
+  for (std::size_t j = 0; j < rule.initial.size(); ++j)
+    if (!(rule.initial[j] >= rule.limits.min && rule.initial[j] <= rule.limits.max))
+      entry.report("initial", fmt::format("expected an incentive within the limits [{}, {}], found {} for {}", rule.limits.min,
+                                          rule.limits.max, rule.initial[j], names[j]));
+}
+
 // {type: band, band, step, every, limits, initial}
 std::shared_ptr<const policy::Policy> parse_band(MapReader& entry, const PolicyContext& context) {
   const std::size_t before = entry.diagnostics().size();
   policy::BandRule rule = read_band_rule(entry);
   if (entry.has("initial")) {
     if (auto initial = incentives(entry, "initial", context, true)) rule.initial = *initial;
+    check_initial(entry, rule, context.suburbs);
   } else {
     rule.initial = context.operating_incentive();
   }
@@ -103,6 +110,10 @@ std::shared_ptr<const policy::Policy> parse_city(MapReader& entry, const PolicyC
       split = *given;
       for (std::size_t j = 0; j < m; ++j)
         if (!(split[j] >= 0.0)) entry.report("split", fmt::format("expected weights >= 0, found {} for {}", split[j], context.suburbs[j]));
+      // A given split is the shares paid; one that does not sum to 1 is a typo, not something to rescale.
+      if (const double sum = std::accumulate(split.begin(), split.end(), 0.0); std::abs(sum - 1.0) > 1e-6)
+        entry.report("split", fmt::format("expected shares summing to 1 (or split: jacobian), found {} summing to {}",
+                                          fmt::join(split, " + "), sum));
     }
     const double total = std::accumulate(split.begin(), split.end(), 0.0);
     if (context.city_reference && !(total > 0.0)) entry.report("split", "expected weights with a positive sum");
@@ -121,6 +132,7 @@ std::shared_ptr<const policy::Policy> parse_city(MapReader& entry, const PolicyC
     MapReader rm(d, rule, entry.key_path("rule"));
     policy::BandRule band = read_band_rule(rm);
     band.initial = {rm.number("initial", false).value_or(0.0)};
+    if (rm.has("initial")) check_initial(rm, band, {"the City"});
     rm.finish();
     law = band;
   } else if (controller.IsScalar() && controller.Scalar() == "auto") {

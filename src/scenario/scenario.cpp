@@ -22,6 +22,10 @@
 namespace ergopark::scenario {
 namespace {
 
+// A class's drivers are each drawn and simulated every step: beyond a million, check and a run take
+// minutes, and the total over all classes is held to the same.
+inline constexpr io::CountRange kClassDrivers{1, 1'000'000, "drivers"};
+
 // [A-Za-z][A-Za-z0-9_-]*, by hand: building a std::regex took ~0.2 ms of every start.
 bool valid_name(const std::string& name) {
   const auto letter = [](char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z'); };
@@ -248,10 +252,7 @@ std::optional<choice::DriverClass> parse_class(Diagnostics& d, const YAML::Node&
   const std::size_t before = d.size();
   choice::DriverClass c;
   c.name = name_of(map).value_or("");
-  if (const auto count = map.integer("count", true)) {
-    map.check("count", *count >= 1, "a class with at least 1 driver", static_cast<double>(*count));
-    c.count = static_cast<std::size_t>(std::max(0LL, *count));
-  }
+  if (const auto count = map.count("count", true, kClassDrivers)) c.count = *count;
   c.city_bias = map.number("bias", false).value_or(0.0);
 
   const YAML::Node iw = map.child("incentive_weight", true);
@@ -382,7 +383,8 @@ std::optional<sumo::SumoSettings> parse_sumo(MapReader& pm, const std::filesyste
   // bus_lines: {LINE: {period_s, capacity}}: the service a planner pairs with its incentives.
   if (YAML::Node lines = pm.child("bus_lines", false); lines.IsDefined()) {
     MapReader lm(d, lines, pm.key_path("bus_lines"));
-    for (const auto& entry : lm.node()) {
+    // A list or scalar here is reported by the reader; its entries are no {LINE: ...} to go through.
+    for (const auto& entry : lm.ok() ? lm.node() : YAML::Node(YAML::NodeType::Map)) {
       const std::string line = entry.first.Scalar();
       if (std::find(s.network.bus_lines.begin(), s.network.bus_lines.end(), line) == s.network.bus_lines.end()) {
         lm.child(line, false);
@@ -393,11 +395,14 @@ std::optional<sumo::SumoSettings> parse_sumo(MapReader& pm, const std::filesyste
       MapReader sm(d, lm.child(line, true), lm.key_path(line));
       sumo::BusService& service = s.bus_lines[line];
       service.period_s = sm.number("period_s", false);
-      if (service.period_s) sm.check("period_s", *service.period_s > 0.0, "a headway > 0 (seconds)", *service.period_s);
-      if (const auto capacity = sm.integer("capacity", false)) {
-        sm.check("capacity", *capacity >= 1, "a whole number of persons >= 1", static_cast<double>(*capacity));
+      // SUMO departs a flow's vehicles on its steps: a headway below a step, or beyond the simulated
+      // day (no second bus), is a typo.
+      if (service.period_s)
+        sm.check("period_s", *service.period_s >= s.step_length_s && *service.period_s <= s.day_end_s,
+                 fmt::format("a headway from the step length {} s to day_end_s {} s", s.step_length_s, s.day_end_s),
+                 *service.period_s);
+      if (const auto capacity = sm.count("capacity", false, {1, 10'000, "persons"}))
         service.capacity_persons = static_cast<int>(*capacity);
-      }
       sm.finish();
     }
     lm.finish();
@@ -407,18 +412,16 @@ std::optional<sumo::SumoSettings> parse_sumo(MapReader& pm, const std::filesyste
     MapReader cm(d, chargers, pm.key_path("chargers"));
     std::vector<std::string> charged;
     for (const auto& [location, stations] : s.network.charging_stations) charged.push_back(location);
-    for (const auto& entry : cm.node()) {
+    for (const auto& entry : cm.ok() ? cm.node() : YAML::Node(YAML::NodeType::Map)) {
       const std::string location = entry.first.Scalar();
-      const auto count = cm.integer(location, true);
+      const auto count = cm.count(location, true, {1, 10'000, "chargers"});
       if (!s.network.charging_stations.count(location)) {
         cm.report(location, fmt::format("expected a location with charging stations (layout.json charging_stations: "
                                         "{}), found '{}'", charged.empty() ? "none" : fmt::format("{}", fmt::join(charged, ", ")),
                                         location));
         continue;
       }
-      if (!count) continue;
-      cm.check(location, *count >= 1, "a whole number of chargers >= 1", static_cast<double>(*count));
-      s.chargers[location] = static_cast<int>(*count);
+      if (count) s.chargers[location] = static_cast<int>(*count);
     }
     cm.finish();
     // Meso measures no charging: it reports no parked cars.
@@ -578,7 +581,7 @@ void parse_events(MapReader& top, const YAML::Node& root, Scenario& s, const std
                               s.sumo->day_end_s),
                   time);
     } else {
-      step = event.integer("step", true).value_or(0);
+      step = static_cast<long long>(event.count("step", true, io::kSteps).value_or(0));
       event.check("step", step > static_cast<long long>(previous),
                   fmt::format("a step after {} (events come in step order, from step 1)", previous),
                   static_cast<double>(step));
@@ -644,7 +647,8 @@ void parse_events(MapReader& top, const YAML::Node& root, Scenario& s, const std
       MapReader cm(d, caps, event.key_path("capacity"));
       for (const auto& l : locations)
         if (auto f = cm.number(l, false)) {
-          cm.check(l, *f >= 0.0, "a factor >= 0 of the location's parking capacity (0 closes it)", *f);
+          // At most 1000: layout.json's largest area (1e6 spaces) times that still fits SUMO's int.
+          cm.check(l, *f >= 0.0 && *f <= 1000.0, "a factor from 0 to 1000 of the location's parking capacity (0 closes it)", *f);
           capacity_factor[l] = *f;
         }
       cm.finish();
@@ -709,6 +713,54 @@ void add_reference_profiles(MapReader& top, const YAML::Node& root, Scenario& s)
   }
   std::sort(s.events.steps.begin(), s.events.steps.end());
   s.events.references = std::move(merged);
+}
+
+// Every reference in force, at step 0 and from each event on, against what can fill it: the suburb's
+// parking spaces and the drivers then in force (one reference, and all together). Wanted occupancies
+// the drivers cannot fill wind the incentives up without end.
+void check_references(Diagnostics& d, const YAML::Node& root, const Scenario& s) {
+  std::vector<double> reference = s.references();
+  double city = s.city_control.reference.value_or(loop::kNoReference);
+  double drivers = static_cast<double>(s.num_drivers());
+  std::vector<std::size_t> steps{0};
+  for (const auto& change : s.events.classes) steps.push_back(change.step);
+  for (const auto& change : s.events.references) steps.push_back(change.step);
+  std::sort(steps.begin(), steps.end());
+  steps.erase(std::unique(steps.begin(), steps.end()), steps.end());
+  for (const std::size_t step : steps) {
+    if (const choice::ClassesFrom* change = choice::change_at(s.events.classes, step); change && change->step == step) {
+      drivers = 0.0;
+      for (const auto& c : change->classes) drivers += static_cast<double>(c.count);
+    }
+    for (const auto& change : s.events.references)
+      if (change.step == step) reference = change.reference, city = change.city;
+    // At step 0 the suburb's own key; later the events (or the suburb's profile) that set it.
+    const std::string from = step == 0 ? "" : fmt::format(" from step {} on", step);
+    const auto report = [&](std::size_t j, const std::string& message) {
+      const bool own = step == 0 || !s.suburbs[j].reference_profile.empty();
+      d.report(own ? root["suburbs"][j]["reference"].Mark() : root["events"].Mark(),
+               own ? fmt::format("suburbs[{}].reference", j) : "events", message);
+    };
+    const std::size_t before = d.size();
+    double wanted = 0.0;
+    for (std::size_t j = 0; j < s.suburbs.size(); ++j) {
+      const Suburb& sub = s.suburbs[j];
+      wanted += reference[j];
+      if (sub.capacity && reference[j] > *sub.capacity)
+        report(j, fmt::format("expected a reference <= the suburb's {} parking spaces{}, found {} for {}", *sub.capacity,
+                              from, reference[j], sub.name));
+      else if (reference[j] > drivers)
+        report(j, fmt::format("expected a reference <= the number of drivers {}{}, found {} for {}", drivers, from,
+                              reference[j], sub.name));
+    }
+    if (s.city_control.reference && city > drivers)
+      d.report(step == 0 ? root["city"].Mark() : root["events"].Mark(), step == 0 ? "city.reference" : "events",
+               fmt::format("expected a City reference <= the number of drivers {}{}, found {}", drivers, from, city));
+    if (wanted > drivers && d.size() == before)  // else the sum only repeats what was said
+      d.report(step == 0 ? root["suburbs"].Mark() : root["events"].Mark(), step == 0 ? "suburbs" : "events",
+               fmt::format("expected references summing to at most the number of drivers {}{}, found {}", drivers,
+                           from, wanted));
+  }
 }
 
 }  // namespace
@@ -784,14 +836,8 @@ std::vector<std::string> Scenario::plant_metrics() const {
 }
 
 Scenario parse_scenario(const std::string& text, const std::string& file, KeysRead* keys_read) {
+  const YAML::Node root = load_document(text, file);
   Diagnostics d(file, keys_read);
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    d.report(e.mark, "", "not valid YAML: " + e.msg);
-    d.throw_if_any();
-  }
   Scenario s;
   s.source = text;
   MapReader top(d, root, "");
@@ -818,6 +864,9 @@ Scenario parse_scenario(const std::string& text, const std::string& file, KeysRe
     return parse_class(d, n, path, suburb_names, locations);
   });
 
+  if (s.num_drivers() > kClassDrivers.max)
+    d.report(root["classes"].Mark(), "classes",
+             fmt::format("expected at most {} drivers in all classes together, found {}", kClassDrivers.max, s.num_drivers()));
   if (s.city_share) s.city_control.reference = *s.city_share * static_cast<double>(s.num_drivers());
 
   if (YAML::Node plant = top.child("plant", false); plant.IsDefined()) {
@@ -850,18 +899,9 @@ Scenario parse_scenario(const std::string& text, const std::string& file, KeysRe
 
   if (YAML::Node e = top.child("ensemble", false); e.IsDefined()) {
     MapReader em(d, e, "ensemble");
-    if (auto runs = em.integer("runs", false)) {
-      em.check("runs", *runs >= 1, "runs >= 1", static_cast<double>(*runs));
-      s.ensemble.runs = static_cast<std::size_t>(std::max(1LL, *runs));
-    }
-    if (auto steps = em.integer("steps", false)) {
-      em.check("steps", *steps >= 1, "steps >= 1", static_cast<double>(*steps));
-      s.ensemble.steps = static_cast<std::size_t>(std::max(1LL, *steps));
-    }
-    if (auto seed = em.integer("seed", false)) {
-      em.check("seed", *seed >= 0, "a seed >= 0", static_cast<double>(*seed));
-      s.ensemble.seed = static_cast<std::uint64_t>(std::max(0LL, *seed));
-    }
+    s.ensemble.runs = em.count("runs", false, io::kRuns).value_or(s.ensemble.runs);
+    s.ensemble.steps = em.count("steps", false, io::kSteps).value_or(s.ensemble.steps);
+    s.ensemble.seed = em.count("seed", false, io::kSeed).value_or(s.ensemble.seed);
     em.finish();
   }
   if (d.empty()) {
@@ -888,27 +928,8 @@ Scenario parse_scenario(const std::string& text, const std::string& file, KeysRe
                  fmt::format("expected at most the {} parking spaces the network gives {}, found {}", spaces, sub.name,
                              *sub.capacity));
       if (!sub.capacity) sub.capacity = spaces;
-      if (sub.control.reference > *sub.capacity)
-        d.report(root["suburbs"][i]["reference"].Mark(), fmt::format("suburbs[{}].reference", i),
-                 fmt::format("expected a reference <= the suburb's {} parking spaces, found {}", *sub.capacity,
-                             sub.control.reference));
     }
-  const double drivers = static_cast<double>(s.num_drivers());
-  if (!s.classes.empty() && d.empty())
-    for (std::size_t i = 0; i < s.suburbs.size(); ++i)
-      if (s.suburbs[i].control.reference > drivers)
-        d.report(root["suburbs"][i]["reference"].Mark(), fmt::format("suburbs[{}].reference", i),
-                 fmt::format("expected a reference <= the number of drivers {}, found {}", drivers,
-                             s.suburbs[i].control.reference));
-  if (s.city_control.reference && !s.classes.empty() && d.empty() && *s.city_control.reference > drivers)
-    d.report(root["city"].Mark(), "city.reference",
-             fmt::format("expected a reference <= the number of drivers {}, found {}", drivers, *s.city_control.reference));
-  // Wanted occupancies the drivers cannot all fill wind the incentives up without end.
-  double wanted = 0.0;
-  for (const auto& sub : s.suburbs) wanted += sub.control.reference;
-  if (!s.classes.empty() && d.empty() && wanted > drivers)
-    d.report(root["suburbs"].Mark(), "suburbs",
-             fmt::format("expected references summing to at most the number of drivers {}, found {}", drivers, wanted));
+  if (!s.classes.empty() && d.empty()) check_references(d, root, s);
   if (d.empty()) check_unique_names(d, root, s);
   d.throw_if_any();
   return s;

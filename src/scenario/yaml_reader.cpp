@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <fmt/format.h>
 
 namespace ergopark::scenario {
@@ -53,11 +54,38 @@ std::optional<double> as_number(const YAML::Node& node) {
   return value;
 }
 
+YAML::Node load_document(const std::string& text, const std::string& file) {
+  Diagnostics d(file);
+  std::vector<YAML::Node> documents;
+  try {
+    documents = YAML::LoadAll(text);
+  } catch (const YAML::Exception& e) {
+    d.report(e.mark, "", "not valid YAML: " + e.msg);
+  }
+  if (documents.size() > 1)
+    d.report(documents[1].Mark(), "", "file holds more than one YAML document (a second '---'?): expected one");
+  d.throw_if_any();
+  return documents.empty() ? YAML::Node() : documents.front();
+}
+
 MapReader::MapReader(Diagnostics& diagnostics, const YAML::Node& node, std::string path)
     : diagnostics_(diagnostics), node_(node), path_(std::move(path)) {
   if (!node_.IsMap()) {
     diagnostics_.report(node_.Mark(), path_, "expected a mapping, found " + describe(node_));
     ok_ = false;
+    return;
+  }
+  // yaml-cpp keeps both entries of a repeated key and a lookup finds one of them: refuse the repeat.
+  std::map<std::string, YAML::Mark, std::less<>> first;
+  for (const auto& entry : node_) {
+    if (!entry.first.IsScalar()) {
+      diagnostics_.report(entry.first.Mark(), path_, "expected a key that is a plain name, found " + describe(entry.first));
+      continue;
+    }
+    const auto [seen, fresh] = first.emplace(entry.first.Scalar(), entry.first.Mark());
+    if (!fresh)
+      diagnostics_.report(entry.first.Mark(), key_path(entry.first.Scalar()),
+                          fmt::format("duplicate key (first at line {}): expected each key once", seen->second.line + 1));
   }
 }
 
@@ -90,15 +118,16 @@ std::optional<double> MapReader::number(std::string_view key, bool required) {
   return std::nullopt;
 }
 
-std::optional<long long> MapReader::integer(std::string_view key, bool required) {
+std::optional<std::uint64_t> MapReader::count(std::string_view key, bool required, io::CountRange range) {
   const YAML::Node value = lookup(key, required, "integer");
   if (!value.IsDefined()) return std::nullopt;
-  long long n = 0;
-  if (value.IsScalar() && YAML::convert<long long>::decode(value, n)) return n;
-  diagnostics_.report(value.Mark(), key_path(key), "expected an integer, found " + describe(value));
+  std::uint64_t n = 0;
+  std::string problem = value.IsScalar() ? io::count_problem(value.Scalar(), range, n)
+                                         : "expected a whole number, found " + describe(value);
+  if (problem.empty()) return n;
+  diagnostics_.report(value.Mark(), key_path(key), std::move(problem));
   return std::nullopt;
 }
-
 std::optional<std::string> MapReader::text(std::string_view key, bool required) {
   const YAML::Node value = lookup(key, required, "string");
   if (!value.IsDefined()) return std::nullopt;

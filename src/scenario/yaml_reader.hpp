@@ -2,6 +2,7 @@
 // Reading a YAML document while collecting every problem at once: each accessor checks presence and
 // type, records a Problem (file, line, column, dotted key, expected vs found) instead of throwing, and
 // returns std::nullopt so parsing can go on and report the next problem too.
+#include "io/count.hpp"
 #include "scenario/input_error.hpp"
 
 #include <yaml-cpp/yaml.h>
@@ -62,7 +63,8 @@ class MapReader {
   YAML::Node child(std::string_view key, bool required);
 
   std::optional<double> number(std::string_view key, bool required);
-  std::optional<long long> integer(std::string_view key, bool required);
+  // A whole number within range (io/count.hpp): "250.7", "-1" or 2^32 for an int is reported, not wrapped.
+  std::optional<std::uint64_t> count(std::string_view key, bool required, io::CountRange range);
   std::optional<std::string> text(std::string_view key, bool required);
   std::optional<bool> boolean(std::string_view key, bool required);
 
@@ -83,6 +85,10 @@ class MapReader {
   bool ok_ = true;
   std::set<std::string, std::less<>> read_;
 };
+
+// The one YAML document of `text` (from `file`): InputError when it is not YAML or holds more than one
+// document (yaml-cpp's Load reads the first and ignores the rest).
+YAML::Node load_document(const std::string& text, const std::string& file);
 
 // Describes what a node holds ("a mapping", "the string 'x'", ...) for "found ..." messages.
 std::string describe(const YAML::Node& node);

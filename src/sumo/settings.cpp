@@ -260,6 +260,15 @@ NetworkLayout load_network_layout(const std::filesystem::path& directory, const 
       problems.push_back("capacities." + area + ": expected a whole number of spaces from 1 to " +
                          std::to_string(kMaxAreaSpaces) + ", found " + capacity.dump());
   }
+  // A line's ID names stats.csv columns (bus_load_max.LINE): refused rather than quoted there, as the
+  // scenario's names are (letters, digits, '_', '-').
+  const auto breaks_csv = [](unsigned char c) { return c == ',' || c == '"' || c < 0x20 || c == 0x7f; };
+  for (std::string line : layout.bus_lines)
+    if (line.empty() || std::any_of(line.begin(), line.end(), breaks_csv)) {
+      std::replace_if(line.begin(), line.end(), [](unsigned char c) { return c < 0x20 || c == 0x7f; }, '?');  // one line
+      problems.push_back("bus_lines: expected a line ID without commas, quotes or control characters (it names "
+                         "stats.csv columns), found '" + line + "'");
+    }
   if (layout.origins.empty()) problems.push_back("origins: expected at least one edge where commuters start, found none");
   std::map<std::string, std::string> location_of;
   for (const auto& [location, areas] : layout.parking_areas) {

@@ -89,7 +89,7 @@ ergopark_cli_test(check_missing_key "-DARGS=check|${ERGOPARK_BAD}/missing_key.ya
 ergopark_cli_test(check_wrong_type "-DARGS=check|${ERGOPARK_BAD}/wrong_type.yaml" -DEXPECT_EXIT=2 -DSTDERR_LINES=1
                   "-DSTDERR_REGEX=wrong_type.yaml:6:[0-9]+: suburbs\\[0\\]\\.reference: expected a number, found 'lots'")
 ergopark_cli_test(check_out_of_range "-DARGS=check|${ERGOPARK_BAD}/out_of_range.yaml" -DEXPECT_EXIT=2 -DSTDERR_LINES=1
-                  "-DSTDERR_REGEX=out_of_range.yaml:11:[0-9]+: classes\\[0\\]\\.count: expected a class with at least 1 driver, found 0")
+                  "-DSTDERR_REGEX=out_of_range.yaml:11:[0-9]+: classes\\[0\\]\\.count: expected 1 to 1000000 drivers, found 0")
 ergopark_cli_test(check_unstable "-DARGS=check|${ERGOPARK_BAD}/unstable.yaml" -DEXPECT_EXIT=2 -DSTDERR_LINES=1
                   "-DSTDERR_REGEX=unstable.yaml:7:[0-9]+: suburbs\\[0\\]\\.controller: expected a stable system")
 ergopark_cli_test(check_three_mistakes "-DARGS=check|${ERGOPARK_BAD}/three_mistakes.yaml" -DEXPECT_EXIT=2
@@ -577,7 +577,7 @@ ergopark_cli_test(check_unknown_charger_location "-DARGS=check|${ERGOPARK_BAD}/u
                   -DSTDERR_LINES=1
                   "-DSTDERR_REGEX=^error: .*unknown_charger_location.yaml:6:[0-9]+: plant\\.chargers\\.city: expected a location with charging stations \\(layout.json charging_stations: suburb1, suburb2\\), found 'city'")
 ergopark_cli_test(check_zero_chargers "-DARGS=check|${ERGOPARK_BAD}/zero_chargers.yaml" -DEXPECT_EXIT=2 -DSTDERR_LINES=1
-                  "-DSTDERR_REGEX=^error: .*zero_chargers.yaml:6:[0-9]+: plant\\.chargers\\.suburb2: .*a whole number of chargers >= 1")
+                  "-DSTDERR_REGEX=^error: .*zero_chargers.yaml:6:[0-9]+: plant\\.chargers\\.suburb2: .*expected 1 to 10000 chargers, found 0")
 # ensemble refuses it as check does, before anything is created.
 ergopark_cli_test(ensemble_meso_chargers "-DARGS=ensemble|${ERGOPARK_BAD}/meso_chargers.yaml|--out|${ERGOPARK_CLI_OUT}/meso_chargers"
                   -DEXPECT_EXIT=2 -DSTDERR_LINES=1 "-DREMOVE_FIRST=${ERGOPARK_CLI_OUT}/meso_chargers"
@@ -869,3 +869,4 @@ if(ERGOPARK_MPI)
   endforeach()
 endif()
 include(${CMAKE_CURRENT_SOURCE_DIR}/reliability.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/values.cmake)

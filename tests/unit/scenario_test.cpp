@@ -198,17 +198,17 @@ TEST(ScenarioErrors, MissingKey) {
 }
 
 TEST(ScenarioErrors, WrongType) {
-  expect_one_problem(edited("count: 40", "count: many"), "classes[0].count", 10, "expected an integer, found 'many'");
+  expect_one_problem(edited("count: 40", "count: many"), "classes[0].count", 10, "expected a whole number from 1 to 1000000, found 'many'");
   expect_one_problem(edited("beta: 0.9", "beta: high"), "suburbs[0].controller.beta", 6, "expected a number, found 'high'");
   expect_one_problem(edited("reference: 25", "reference: [25]"), "suburbs[0].reference", 5, "expected a number");
 }
 
 TEST(ScenarioErrors, OutOfRangeValues) {
-  expect_one_problem(edited("count: 40", "count: 0"), "classes[0].count", 10, "at least 1 driver");
+  expect_one_problem(edited("count: 40", "count: 0"), "classes[0].count", 10, "expected 1 to 1000000 drivers, found 0");
   expect_one_problem(edited("reference: 25", "reference: -5"), "suburbs[0].reference", 5, "reference >= 0");
   expect_one_problem(edited("reference: 25", "reference: 150"), "suburbs[0].reference", 5,
                      "reference <= the number of drivers 40");
-  expect_one_problem(edited("steps: 1}", "steps: 0}"), "suburbs[0].filter.steps", 7, "expected an integer from 1 to");
+  expect_one_problem(edited("steps: 1}", "steps: 0}"), "suburbs[0].filter.steps", 7, "expected 1 to 500 steps, found 0");
 }
 
 TEST(ScenarioErrors, UnstableControllerNeedsAcceptUnstable) {
@@ -417,7 +417,7 @@ TEST(ScenarioForms, SumoPersonsAndBusLines) {
   expect_one_problem(small_sumo("  bus_lines: {L99: {capacity: 10}}\n"), "plant.bus_lines.L99", small_plant_line(),
                      "expected a bus line of the network (layout.json bus_lines: L12, L21), found 'L99'");
   expect_one_problem(small_sumo("  bus_lines: {L12: {capacity: 0}}\n"), "plant.bus_lines.L12.capacity", small_plant_line(),
-                     "a whole number of persons >= 1");
+                     "expected 1 to 10000 persons, found 0");
   expect_one_problem(small_sumo("  bus_lines: {L12: {headway: 300}}\n"), "plant.bus_lines.L12.headway", small_plant_line(), "unknown");
 }
 
@@ -429,8 +429,8 @@ TEST(ScenarioForms, SumoChargers) {
   EXPECT_EQ(s.sumo->network.charging_stations.at("suburb1"), (std::vector<std::string>{"cs_s1"}));
   expect_one_problem(small_sumo("  chargers: {city: 4}\n"), "plant.chargers.city", small_plant_line(),
                      "expected a location with charging stations (layout.json charging_stations: suburb1, suburb2), found 'city'");
-  expect_one_problem(small_sumo("  chargers: {suburb1: 0}\n"), "plant.chargers.suburb1", small_plant_line(), "a whole number of chargers >= 1");
-  expect_one_problem(small_sumo("  chargers: {suburb1: 2.5}\n"), "plant.chargers.suburb1", small_plant_line(), "expected an integer");
+  expect_one_problem(small_sumo("  chargers: {suburb1: 0}\n"), "plant.chargers.suburb1", small_plant_line(), "expected 1 to 10000 chargers, found 0");
+  expect_one_problem(small_sumo("  chargers: {suburb1: 2.5}\n"), "plant.chargers.suburb1", small_plant_line(), "expected a whole number from 1 to 10000, found '2.5'");
   expect_one_problem(small_sumo("  model: meso\n  chargers: {suburb1: 4}\n"), "plant.chargers", small_plant_line() + 1,
                      "chargers need model: micro");
 }

@@ -36,7 +36,7 @@ classes:
 policies:
   - {name: banded, type: band, band: 0.1, step: 0.5, every: 2, limits: {min: 0, max: 5}, initial: {north: 1, south: 1}}
   - {name: priced, type: cbd_price, controller: {type: lag, alpha: 0, beta: 0.9, kappa: 0.001}, limits: {min: 0, max: 5}}
-  - {name: relieved, type: cbd_relief, split: {north: 1, south: 1},
+  - {name: relieved, type: cbd_relief, split: {north: 0.5, south: 0.5},
      rule: {band: 0.1, step: 0.5, every: 1, limits: {min: 0, max: 5}, initial: 0}}
   - {name: priced-pi, type: cbd_price, controller: {type: pi, kp: 0.001, ki: 0.0001}}
   - {name: priced-state-space, type: cbd_price,

@@ -1,0 +1,47 @@
+# Issue 26, classes 5-7: hostile values are refused at load (exit 2, one line per problem naming the
+# file, line and key) by one count reader (io/count.hpp) and cross-field checks of every value in force.
+set(hostile "${ERGOPARK_BAD}/input")
+function(ergopark_hostile name file regex)
+  ergopark_cli_test(check_${name} "-DARGS=check|${hostile}/${file}" -DEXPECT_EXIT=2 "-DSTDERR_REGEX=${regex}" ${ARGN})
+endfunction()
+ergopark_hostile(count_huge count_huge.yaml
+                 "count_huge.yaml:11:[0-9]+: classes\\[0\\]\\.count: expected 1 to 1000000 drivers, found 9223372036854775807" -DSTDERR_LINES=1)
+ergopark_hostile(count_fraction count_fraction.yaml
+                 "count_fraction.yaml:11:[0-9]+: classes\\[0\\]\\.count: expected a whole number from 1 to 1000000, found '250.7'" -DSTDERR_LINES=1)
+ergopark_hostile(event_reference_above_n event_reference_above_n.yaml
+                 "events: expected a reference <= the number of drivers 600 from step 5 on, found 700 for north")
+ergopark_hostile(event_sum_above_n event_sum_above_n.yaml
+                 "events: expected references summing to at most the number of drivers 600 from step 5 on, found 620" -DSTDERR_LINES=1)
+ergopark_hostile(count_event_below count_event_below.yaml
+                 "events: expected a reference <= the number of drivers 130 from step 5 on, found 160 for east")
+ergopark_hostile(band_initial_outside band_initial_outside.yaml
+                 "policies\\[0\\]\\.initial: expected an incentive within the limits \\[0, 10\\], found 50 for north")
+ergopark_hostile(relief_split relief_split.yaml
+                 "policies\\[0\\]\\.split: expected shares summing to 1 \\(or split: jacobian\\), found 0.7 \\+ 0.4 \\+ 0.3 summing to 1.4" -DSTDERR_LINES=1)
+ergopark_hostile(duplicate_key duplicate_key.yaml "duplicate_key.yaml:16:1: ensemble: duplicate key \\(first at line 15\\)" -DSTDERR_LINES=1)
+ergopark_hostile(two_documents two_documents.yaml "two_documents.yaml:[0-9]+:[0-9]+: file holds more than one YAML document" -DSTDERR_LINES=1)
+ergopark_hostile(chargers_2_31 chargers_2_31.yaml "plant\\.chargers\\.suburb2: expected 1 to 10000 chargers, found 2147483648" -DSTDERR_LINES=1)
+ergopark_hostile(chargers_list chargers_list.yaml "chargers_list.yaml:6:[0-9]+: plant\\.chargers: expected a mapping, found a list" -DSTDERR_LINES=1)
+ergopark_hostile(bus_lines_list bus_lines_list.yaml "bus_lines_list.yaml:6:[0-9]+: plant\\.bus_lines: expected a mapping, found a list" -DSTDERR_LINES=1)
+ergopark_hostile(bus_period_tiny bus_period_tiny.yaml
+                 "plant\\.bus_lines\\.L12\\.period_s: expected a headway from the step length 1 s to day_end_s [0-9]+ s, found 1e-06" -DSTDERR_LINES=1)
+ergopark_hostile(bus_capacity_wraps bus_capacity_wraps.yaml
+                 "plant\\.bus_lines\\.L12\\.capacity: expected 1 to 10000 persons, found 4294967297" -DSTDERR_LINES=1)
+# The CLI's largest seed is a scenario's too (one reader).
+ergopark_cli_test(check_seed_max "-DARGS=check|${hostile}/seed_max.yaml" -DEXPECT_EXIT=0 "-DSTDOUT_REGEX=is valid")
+# Positional arguments may follow a list option; a floating option refuses NaN before anything is written.
+set(after_list_out "${ERGOPARK_CLI_OUT}/scenario_after_list")
+ergopark_cli_test(compare_scenario_after_list
+                  "-DARGS=compare|--policies|controlled,none|${ERGOPARK_PAPER}|--out|${after_list_out}|--runs|2|--steps|3|--quiet"
+                  -DEXPECT_EXIT=0 "-DREMOVE_FIRST=${after_list_out}" "-DFILE_REGEX=${after_list_out}/comparison.md=\\| controlled \\|")
+set(nan_out "${ERGOPARK_CLI_OUT}/tune_nan/t.yaml")
+ergopark_cli_test(tune_spread_nan "-DARGS=tune|${ERGOPARK_PAPER}|--out|${nan_out}|--spread|nan" -DEXPECT_EXIT=2 -DSTDERR_LINES=1
+                  "-DSTDERR_REGEX=--spread: expected a finite number, found 'nan'" "-DEXPECT_ABSENT=${nan_out}")
+ergopark_cli_test(network_cbd_radius_nan "-DARGS=network|--net|x.net.xml|--city|a|--out|${ERGOPARK_CLI_OUT}/net_nan|--cbd-radius|nan"
+                  -DEXPECT_EXIT=2 "-DSTDERR_REGEX=--cbd-radius: expected a finite number, found 'nan'"
+                  "-DEXPECT_ABSENT=${ERGOPARK_CLI_OUT}/net_nan")
+ergopark_cli_test(network_suburb_climbs "-DARGS=network|--net|x.net.xml|--city|a|--suburb|../x=b|--out|${ERGOPARK_CLI_OUT}/net_climb"
+                  -DEXPECT_EXIT=2 "-DSTDERR_REGEX=--suburb: expected a NAME of letters, digits, '_' or '-' starting with a letter.*found '../x'"
+                  "-DEXPECT_ABSENT=${ERGOPARK_CLI_OUT}/net_climb")
+ergopark_hostile(drivers_total drivers_total.yaml
+                 "drivers_total.yaml:11:[0-9]+: classes: expected at most 1000000 drivers in all classes together, found 1200000" -DSTDERR_LINES=1)
