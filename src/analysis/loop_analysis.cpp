@@ -29,12 +29,12 @@ std::string format_poles(const Eigen::VectorXcd& poles, int digits) {
 std::vector<ModelErrorEffect> model_error_effects(const scenario::Scenario& s, std::span<const double> incentive,
                                                   const design::LoopAnalysis& loop, double utility) {
   const std::size_t m = s.suburbs.size();
-  const Eigen::VectorXd model = choice::response(s.population(), incentive).expected.head(static_cast<Eigen::Index>(m));
+  const Eigen::VectorXd model = choice::expected_occupancy(s.population(), incentive).head(static_cast<Eigen::Index>(m));
   const auto effect = [&](std::string what, std::size_t location, double by) {
     std::vector<choice::DriverClass> wrong = s.classes;
     for (auto& c : wrong) c.attribute_utility[location] += by;
     const Eigen::VectorXd d =
-        choice::response(s.population(wrong), incentive).expected.head(static_cast<Eigen::Index>(m)) - model;
+        choice::expected_occupancy(s.population(wrong), incentive).head(static_cast<Eigen::Index>(m)) - model;
     ModelErrorEffect e{std::move(what), std::vector<double>(d.begin(), d.end()), {}};
     if (loop.stable) {
       const Eigen::VectorXd left = -loop.steady_error * d;  // e = S d, and y - r = -e at rest

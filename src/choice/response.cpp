@@ -28,4 +28,16 @@ Response response(const Population& population, std::span<const double> offer) {
   return r;
 }
 
+Eigen::VectorXd expected_occupancy(const Population& population, std::span<const double> offer) {
+  const auto locations = static_cast<Eigen::Index>(population.num_locations());
+  Eigen::VectorXd expected = Eigen::VectorXd::Zero(locations);
+  std::vector<double> p(population.num_locations());
+  for (std::size_t g = 0; g < population.num_groups(); ++g) {
+    population.group_utilities(g, offer, p);
+    logit_probabilities(p, p);
+    expected += static_cast<double>(population.group_size(g)) * Eigen::Map<const Eigen::VectorXd>(p.data(), locations);
+  }
+  return expected;
+}
+
 }  // namespace ergopark::choice

@@ -26,5 +26,8 @@ struct Response {
 
 // At `offer`: the incentives (M), optionally followed by the City's fee change.
 Response response(const Population& population, std::span<const double> offer);
+// E[y] alone (M + 1), in O(groups x locations) where the response's matrices cost O(groups x locations^2):
+// what a search along one incentive asks for at every point.
+Eigen::VectorXd expected_occupancy(const Population& population, std::span<const double> offer);
 
 }  // namespace ergopark::choice

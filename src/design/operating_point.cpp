@@ -16,7 +16,7 @@ constexpr double kTolerance = 1e-9;  // vehicles
 
 double expected_at(const choice::Population& population, std::vector<double>& pi, std::size_t j, double value) {
   pi[j] = value;
-  return choice::response(population, pi).expected(static_cast<Eigen::Index>(j));
+  return choice::expected_occupancy(population, pi)(static_cast<Eigen::Index>(j));
 }
 
 }  // namespace
@@ -91,22 +91,23 @@ CityOperatingPoint city_operating_point(const choice::Population& population, st
                                         double reference, control::Limits limits) {
   const auto city = static_cast<Eigen::Index>(population.num_suburbs());
   std::vector<double> offer(direction.size());
-  const auto at = [&](double u) {
+  const auto offer_at = [&](double u) {
     for (std::size_t l = 0; l < offer.size(); ++l) offer[l] = u * direction[l];
-    return choice::response(population, offer);
+    return std::span<const double>(offer);
   };
+  const auto city_at = [&](double u) { return choice::expected_occupancy(population, offer_at(u))(city); };
   double a = limits.min, b = limits.max;
   CityOperatingPoint p;
-  if (at(a).expected(city) <= reference) {
+  if (const double y = city_at(a); y <= reference) {
     p.scale = a;
-    p.reached = std::abs(at(a).expected(city) - reference) < 1e-6;
-  } else if (at(b).expected(city) >= reference) {
+    p.reached = std::abs(y - reference) < 1e-6;
+  } else if (const double z = city_at(b); z >= reference) {
     p.scale = b;
-    p.reached = std::abs(at(b).expected(city) - reference) < 1e-6;
+    p.reached = std::abs(z - reference) < 1e-6;
   } else {
     for (int i = 0; i < 200 && b - a > 1e-13 * std::max(1.0, std::abs(a)); ++i) {
       const double mid = 0.5 * (a + b);
-      const double y = at(mid).expected(city);
+      const double y = city_at(mid);
       if (std::abs(y - reference) < kTolerance) {
         a = b = mid;
         break;
@@ -116,7 +117,7 @@ CityOperatingPoint city_operating_point(const choice::Population& population, st
     p.scale = 0.5 * (a + b);
     p.reached = true;
   }
-  const choice::Response r = at(p.scale);
+  const choice::Response r = choice::response(population, offer_at(p.scale));
   for (std::size_t l = 0; l < direction.size(); ++l) p.slope += r.jacobian(city, static_cast<Eigen::Index>(l)) * direction[l];
   return p;
 }

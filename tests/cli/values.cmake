@@ -45,3 +45,18 @@ ergopark_cli_test(network_suburb_climbs "-DARGS=network|--net|x.net.xml|--city|a
                   "-DEXPECT_ABSENT=${ERGOPARK_CLI_OUT}/net_climb")
 ergopark_hostile(drivers_total drivers_total.yaml
                  "drivers_total.yaml:11:[0-9]+: classes: expected at most 1000000 drivers in all classes together, found 1200000" -DSTDERR_LINES=1)
+# `check` of 300 suburbs took over ten minutes (the operating point's search built the response's
+# (M+1)^2 matrices at every point of every bisection): it now takes about a second. The timeout is a hang
+# guard far above that, not a benchmark.
+set(many "${ERGOPARK_CLI_OUT}/many_suburbs.yaml")
+set(many_text "name: many\nplant: {type: abstract}\ncity: city\nsuburbs:\n")
+set(many_utility "")
+foreach(j RANGE 299)
+  string(APPEND many_text "  - {name: s${j}, reference: 1, controller: {type: lag, alpha: 0, beta: 0.995, kappa: 0.0045, "
+                          "feedforward: 1}, filter: {type: delay, steps: 1, initial: reference}}\n")
+  string(APPEND many_utility "s${j}: -5, ")
+endforeach()
+string(APPEND many_text "classes:\n  - {name: all, count: 1000, incentive_weight: 1, utility: {${many_utility}city: -3}}\n")
+file(WRITE "${many}" "${many_text}")
+ergopark_cli_test(check_300_suburbs "-DARGS=check|${many}" -DEXPECT_EXIT=0 "-DSTDOUT_REGEX=300 suburbs and the city")
+set_tests_properties(cli.check_300_suburbs PROPERTIES TIMEOUT 300)
