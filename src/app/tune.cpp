@@ -175,11 +175,21 @@ int command_tune(const TuneArgs& args) {
   goals.steady_error = args.steady_error_percent / 100.0;
 
   const analysis::LoopReport before = analysis::analyse_loop(s);
+  // A reference the logit cannot meet (0 or every driver; beyond the limits' reach) leaves nothing to
+  // design: the feedforward would sit at a limit and the feedback wind against it.
   if (!before.point.unreachable.empty()) {
-    std::vector<std::string> names;
-    for (std::size_t j : before.point.unreachable) names.push_back(s.suburbs[j].name);
-    spdlog::warn("references no incentive within the limits reaches: {}; their feedforward stays at the limit",
-                 fmt::join(names, ", "));
+    const YAML::Node suburbs = YAML::Load(s.source)["suburbs"];
+    std::vector<Problem> problems;
+    for (std::size_t j : before.point.unreachable) {
+      const YAML::Mark mark = suburbs[j]["reference"].Mark();
+      problems.push_back(Problem{s.path.string(), mark.line + 1, mark.column + 1, fmt::format("suburbs[{}].reference", j),
+                                 fmt::format("expected a reference an incentive within the limits reaches (the logit gives "
+                                             "every location a share: above 0, below the {} drivers), found {} (at the "
+                                             "nearest limit, an incentive of {:.4g}, E[occupancy] is {:.4g}): nothing to tune",
+                                             s.num_drivers(), s.suburbs[j].control.reference, before.point.incentive[j],
+                                             before.point.response.expected(static_cast<Eigen::Index>(j)))});
+    }
+    throw InputError(std::move(problems));
   }
   if (args.identify_days) {
     // The fit has a slope per suburb and an intercept; what is left over is all that tells its noise.
@@ -199,7 +209,18 @@ int command_tune(const TuneArgs& args) {
   for (const auto& line : model.probes) spdlog::info("{}", line);
   std::vector<loop::SuburbControl> current;
   for (const auto& sub : s.suburbs) current.push_back(sub.control);
-  const design::Design d = design::tune(current, model.jacobian, model.covariance, model.operating_incentive, goals);
+  design::Design d = design::tune(current, model.jacobian, model.covariance, model.operating_incentive, goals);
+  // The design's predictions are those of a linear loop with Gaussian noise: with a spread below one
+  // vehicle the occupancy is a count of a few drivers, and spread and settling are not what it will show.
+  for (std::size_t j = 0; j < s.suburbs.size(); ++j)
+    if (const double floor = std::sqrt(std::max(0.0, model.covariance(static_cast<Eigen::Index>(j), static_cast<Eigen::Index>(j))));
+        floor < 1.0) {
+      d.notes.push_back(fmt::format("{}: its binomial floor is {:.3g} vehicles, so its occupancy takes only a few values; "
+                                    "the predicted spread and settling assume many drivers and will not hold (run an "
+                                    "ensemble of the tuned scenario to see what it does)",
+                                    s.suburbs[j].name, floor));
+      spdlog::warn("{}", d.notes.back());
+    }
 
   std::vector<std::string> controllers;
   for (const auto& sd : d.suburbs) controllers.push_back(controller_yaml(sd, d.form));

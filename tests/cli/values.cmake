@@ -60,3 +60,13 @@ string(APPEND many_text "classes:\n  - {name: all, count: 1000, incentive_weight
 file(WRITE "${many}" "${many_text}")
 ergopark_cli_test(check_300_suburbs "-DARGS=check|${many}" -DEXPECT_EXIT=0 "-DSTDOUT_REGEX=300 suburbs and the city")
 set_tests_properties(cli.check_300_suburbs PROPERTIES TIMEOUT 300)
+# Class 8: tune on degenerate inputs. A reference of 0 is refused (nothing written); two drivers get
+# their design with a note that its linear predictions cannot hold.
+set(tune_zero "${ERGOPARK_CLI_OUT}/tune_degenerate/zero.yaml")
+ergopark_cli_test(tune_reference_zero "-DARGS=tune|${hostile}/tune_reference_zero.yaml|--out|${tune_zero}" -DEXPECT_EXIT=2
+                  -DSTDERR_LINES=1 "-DEXPECT_ABSENT=${tune_zero}"
+                  "-DSTDERR_REGEX=tune_reference_zero.yaml:[0-9]+:[0-9]+: suburbs\\[0\\]\\.reference: expected a reference an incentive within the limits reaches.*found 0 ")
+set(tune_two "${ERGOPARK_CLI_OUT}/tune_degenerate/two.yaml")
+ergopark_cli_test(tune_two_drivers "-DARGS=tune|${hostile}/tune_two_drivers.yaml|--out|${tune_two}" -DEXPECT_EXIT=0
+                  "-DREMOVE_FIRST=${tune_two}"
+                  "-DFILE_REGEX=${tune_two}=# Note: suburb1: its binomial floor is 0.5[0-9]* vehicles, so its occupancy takes only a few values")
