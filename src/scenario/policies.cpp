@@ -1,11 +1,16 @@
 #include "scenario/policies.hpp"
 
+#include "choice/response.hpp"
+#include "design/operating_point.hpp"
 #include "policy/band.hpp"
 #include "policy/city.hpp"
 #include "policy/fixed.hpp"
+#include "policy/lti.hpp"
 #include "scenario/blocks.hpp"
+#include "scenario/sections.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <array>
@@ -185,5 +190,70 @@ std::span<const PolicyRegistration> policy_registry() {
       {{"fixed", parse_fixed}, {"band", parse_band}, {"cbd_price", parse_cbd_price}, {"cbd_relief", parse_cbd_relief}}};
   return kPolicies;
 }
+
+namespace sections {
+
+// `policies:`: each entry {name, type, ...parameters}, built by its type's registered parser.
+void parse_policies(MapReader& top, Scenario& s) {
+  Diagnostics& d = top.diagnostics();
+  std::vector<control::Controller> controllers;
+  for (const auto& sub : s.suburbs) controllers.push_back(sub.control.controller);
+  s.policies.push_back({"controlled", std::make_shared<policy::LtiPolicy>(std::move(controllers))});
+  s.policies.push_back({"none", std::make_shared<policy::FixedPolicy>(std::vector<double>(s.suburbs.size(), 0.0),
+                                                                      "no incentives")});
+  const YAML::Node list = top.child("policies", false);
+  if (!list.IsDefined()) return;
+  if (!list.IsSequence()) {
+    top.report("policies", "expected a list of {name, type, ...}, found " + describe(list));
+    return;
+  }
+  std::optional<std::vector<double>> operating;
+  std::optional<choice::Population> population;
+  const auto drivers = [&]() -> const choice::Population& {
+    if (!population) population = s.population();
+    return *population;
+  };
+  const PolicyContext context{
+      s.suburb_names(),
+      [&] {
+        if (!operating) operating = design::operating_point(drivers(), s.references(), s.incentive_limits()).incentive;
+        return *operating;
+      },
+      s.city_control.reference,
+      [&] {
+        const std::vector<double> none(s.suburbs.size() + 1, 0.0);
+        const Eigen::VectorXd row = choice::response(drivers(), none).jacobian.row(static_cast<Eigen::Index>(s.suburbs.size()));
+        return std::vector<double>(row.begin(), row.end());
+      },
+      [&](std::span<const double> direction, control::Limits limits) {
+        const design::CityOperatingPoint p =
+            design::city_operating_point(drivers(), direction, *s.city_control.reference, limits);
+        return CityPoint{p.scale, p.slope, p.reached};
+      }};
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    MapReader entry(d, list[i], fmt::format("policies[{}]", i));
+    if (!entry.ok()) continue;
+    const std::string name = name_of(entry).value_or("");
+    const bool taken = std::any_of(s.policies.begin(), s.policies.end(), [&](const auto& p) { return p.name == name; });
+    if (!name.empty() && taken)
+      entry.report("name", fmt::format("expected a policy name not used before ({} are built in), found '{}'",
+                                       "controlled and none", name));
+    const std::string type = entry.text("type", true).value_or("");
+    const auto registered = policy_registry();
+    const auto it = std::find_if(registered.begin(), registered.end(), [&](const auto& r) { return type == r.type; });
+    std::shared_ptr<const policy::Policy> built;
+    if (it != registered.end()) {
+      built = it->parse(entry, context);
+    } else if (entry.has("type")) {
+      std::vector<std::string> types;
+      for (const auto& r : registered) types.emplace_back(r.type);
+      entry.report("type", fmt::format("expected one of {}, found '{}'", fmt::join(types, ", "), type));
+    }
+    entry.finish();
+    if (built && !taken && !name.empty()) s.policies.push_back({name, std::move(built)});
+  }
+}
+
+}  // namespace sections
 
 }  // namespace ergopark::scenario
