@@ -1,7 +1,5 @@
 #include "scenario/sections.hpp"
 
-#include "sumo/step_totals.hpp"
-
 #include <fmt/format.h>
 
 #include <algorithm>
