@@ -98,12 +98,12 @@ CityOperatingPoint city_operating_point(const choice::Population& population, st
   const auto city_at = [&](double u) { return choice::expected_occupancy(population, offer_at(u))(city); };
   double a = limits.min, b = limits.max;
   CityOperatingPoint p;
-  if (const double y = city_at(a); y <= reference) {
+  if (const double at_min = city_at(a); at_min <= reference) {
     p.scale = a;
-    p.reached = std::abs(y - reference) < 1e-6;
-  } else if (const double z = city_at(b); z >= reference) {
+    p.reached = std::abs(at_min - reference) < 1e-6;
+  } else if (const double at_max = city_at(b); at_max >= reference) {
     p.scale = b;
-    p.reached = std::abs(z - reference) < 1e-6;
+    p.reached = std::abs(at_max - reference) < 1e-6;
   } else {
     for (int i = 0; i < 200 && b - a > 1e-13 * std::max(1.0, std::abs(a)); ++i) {
       const double mid = 0.5 * (a + b);

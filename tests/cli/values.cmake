@@ -70,3 +70,27 @@ set(tune_two "${ERGOPARK_CLI_OUT}/tune_degenerate/two.yaml")
 ergopark_cli_test(tune_two_drivers "-DARGS=tune|${hostile}/tune_two_drivers.yaml|--out|${tune_two}" -DEXPECT_EXIT=0
                   "-DREMOVE_FIRST=${tune_two}"
                   "-DFILE_REGEX=${tune_two}=# Note: suburb1: its binomial floor is 0.5[0-9]* vehicles, so its occupancy takes only a few values")
+# Class 6: a bus line ID names stats.csv columns (bus_load_max.LINE): one with a comma or a quote is
+# refused at load, naming layout.json's key, rather than breaking the file.
+foreach(case IN ITEMS comma quote)
+  set(dir "${ERGOPARK_CLI_OUT}/csv_ids/${case}")
+  file(REMOVE_RECURSE "${dir}")
+  file(COPY "${small_net}" DESTINATION "${dir}/networks")
+  file(COPY "${PROJECT_SOURCE_DIR}/scenarios/small.yaml" DESTINATION "${dir}/scenarios")
+  if(case STREQUAL "comma")
+    set(id "L,12")
+  else()
+    set(id "L\\\"12")
+  endif()
+  file(READ "${dir}/networks/small/layout.json" layout)
+  string(REPLACE "\"L12\"" "\"${id}\"" layout "${layout}")
+  file(WRITE "${dir}/networks/small/layout.json" "${layout}")
+  ergopark_cli_test(check_bus_line_${case} "-DARGS=check|${dir}/scenarios/small.yaml" -DEXPECT_EXIT=2 -DSTDERR_LINES=1
+                    "-DSTDERR_REGEX=layout.json: bus_lines: expected a line ID without commas, quotes or control characters")
+endforeach()
+# Class 7: a name that climbs out of a folder (suburbs name files and columns) is refused.
+file(READ "${PROJECT_SOURCE_DIR}/scenarios/paper.yaml" paper_yaml)
+string(REPLACE "suburb1" "../x" climbing "${paper_yaml}")
+file(WRITE "${ERGOPARK_CLI_OUT}/climbing_name.yaml" "${climbing}")
+ergopark_cli_test(check_name_climbs "-DARGS=check|${ERGOPARK_CLI_OUT}/climbing_name.yaml" -DEXPECT_EXIT=2 -DSTDERR_LINES=1
+                  "-DSTDERR_REGEX=suburbs\\[0\\]\\.name: expected a name of letters, digits, '_' or '-' starting with a letter, found '../x'")
