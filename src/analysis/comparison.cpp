@@ -482,6 +482,10 @@ std::string comparison_markdown(const scenario::Scenario& s, const std::vector<P
   fmt::format_to(out, "# {}: what each policy bought\n\n", s.name);
   fmt::format_to(out, "Steps {}..{} of {} runs on common random numbers", settings.from_step, steps - 1, runs);
   if (!s.events.empty()) fmt::format_to(out, "; events at steps {}", fmt::join(s.events.steps, ", "));
+  if (s.sumo && s.sumo->meso_days > 0)
+    fmt::format_to(out, "; days 0..{} ran in meso (to settle), days {}..{} in micro{}", s.sumo->meso_days - 1,
+                   s.sumo->meso_days, steps - 1,
+                   settings.from_step < s.sumo->meso_days ? " (**the window reaches into the meso days**)" : "");
   fmt::format_to(out, ". ");
   if (runs < 2)
     fmt::format_to(out,

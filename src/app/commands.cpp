@@ -147,6 +147,11 @@ int command_check(const std::string& path, bool json) {
   return 0;
 }
 
+// The window's first step by default: the first micro day of a study settled in meso, else the second half.
+std::size_t first_window_step(const scenario::Scenario& s, std::size_t steps) {
+  return s.sumo && s.sumo->meso_days > 0 ? s.sumo->meso_days : steps / 2;
+}
+
 RunSettings settings_for(const scenario::Scenario& s, const RunArgs& args, std::size_t default_runs) {
   RunSettings r;
   r.runs = args.runs.value_or(default_runs);
@@ -159,7 +164,11 @@ RunSettings settings_for(const scenario::Scenario& s, const RunArgs& args, std::
   // The scenario's defaults face the same limits as the options.
   check_count("--runs", r.runs, kRuns);
   check_count("--steps", r.steps, kSteps);
-  r.window_from = r.steps / 2;
+  if (s.sumo && s.sumo->meso_days >= r.steps)
+    bad_argument("--days", fmt::format("expected more days than the scenario's {} meso_days (what a study measures "
+                                       "runs in micro), found {}",
+                                       s.sumo->meso_days, r.steps));
+  r.window_from = first_window_step(s, r.steps);
   r.quiet = args.quiet;
   r.sumo_outputs = args.sumo_outputs;
   r.transport = transport_for(args.gui, args.connect, args.connect_timeout_s);
@@ -391,7 +400,7 @@ int finish_comparison(const fs::path& out, bool quiet) {
 StudyDesign study_design(const RunArgs& args, const CompareArgs& c, const scenario::Scenario& s,
                          RunSettings& settings) {
   StudyDesign d;
-  d.from_step = args.from_step.value_or(settings.steps / 2);
+  d.from_step = args.from_step.value_or(first_window_step(s, settings.steps));
   d.confidence = c.confidence;
   d.metrics = c.metrics;
   const std::size_t per_batch = runs_per_batch(s);
@@ -673,7 +682,7 @@ int run_cli(int argc, char** argv) {
                                                   "scenario's: controlled and its `policies:`)")
       ->delimiter(',');
   compare->add_option("--from-step", cmp.from_step, "First step of the window the tables summarise (default: the "
-                                                    "second half)");
+                                                    "second half, or the first micro day after plant.meso_days)");
   CompareArgs cmp_stats;
   compare->add_option("--confidence", cmp_stats.confidence, "Confidence of every interval, and of --select-best's "
                                                             "guarantee")

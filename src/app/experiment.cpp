@@ -99,6 +99,9 @@ Outcome run_from(const scenario::Scenario& s, const std::string& scenario_path, 
                on_mpi()  ? "over MPI ranks"
                : s.sumo ? fmt::format("{} SUMO worker processes", std::min(settings.workers, settings.runs))
                         : fmt::format("{} threads", settings.threads));
+  if (s.sumo && s.sumo->meso_days > 0)
+    spdlog::info("days 0..{} in meso (to settle), days {}..{} in micro (to measure)", s.sumo->meso_days - 1,
+                 s.sumo->meso_days, settings.steps - 1);
   // A SUMO step (a day, or a period of one) takes seconds: each gets its line in a log.
   Progress progress(days ? "days" : "steps", settings.runs * settings.steps, settings.quiet || !writes_outputs(),
                     s.sumo.has_value());

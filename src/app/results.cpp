@@ -58,7 +58,7 @@ void write_results(const scenario::Scenario& s, const std::string& scenario_path
   if (s.city_control.reference) add(s.city, [&](std::size_t k) { return loop.city_reference_at(k); });
   nlohmann::json signals = nlohmann::json::object();
   for (const SignalSummary& e : summarise(layout, result.stats, settings.window_from)) signals[e.name] = {{"mean", e.mean}, {"std", e.std}};
-  const nlohmann::json summary = {{"scenario", {{"name", s.name}, {"path", scenario_path}, {"text", s.source}}},
+  nlohmann::json summary = {{"scenario", {{"name", s.name}, {"path", scenario_path}, {"text", s.source}}},
                                   {"plant", s.sumo ? "sumo" : "abstract"},
                                   {"policy", policy},
                                   {"event_steps", s.events.steps},
@@ -72,6 +72,9 @@ void write_results(const scenario::Scenario& s, const std::string& scenario_path
                                   {"signals", signals},
                                   {"versions", versions()},
                                   {"wall_time_s", wall_s}};
+  if (s.sumo && s.sumo->meso_days > 0)  // which days ran in which model
+    summary["day_models"] = {{{"model", "meso"}, {"days", {0, s.sumo->meso_days - 1}}},
+                             {{"model", "micro"}, {"days", {s.sumo->meso_days, settings.steps - 1}}}};
   io::write_atomically(out / "summary.json", summary.dump(2) + "\n");
 }
 

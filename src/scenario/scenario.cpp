@@ -181,7 +181,7 @@ Scenario parse_scenario(const std::string& text, const std::string& file, KeysRe
       if (!s.classes[i].measured.empty())
         d.report(root["classes"][i]["measured"].Mark(), fmt::format("classes[{}].measured", i), no_learning);
   // Charging is read from the cars SUMO reports parking; meso reports none, so charge_kwh would never move.
-  if (no_learning.empty() && s.sumo->model == sumo::TrafficModel::meso)
+  if (no_learning.empty() && (s.sumo->model == sumo::TrafficModel::meso || s.sumo->meso_days > 0))
     for (std::size_t i = 0; i < s.classes.size(); ++i)
       for (const auto& m : s.classes[i].measured)
         if (m.measure == choice::Measure::charge_kwh)

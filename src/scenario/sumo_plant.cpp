@@ -50,6 +50,11 @@ std::optional<sumo::SumoSettings> parse_sumo(MapReader& pm, const std::filesyste
     if (*profile == "uniform") s.profile = sumo::DepartureProfile::uniform;
     else if (*profile != "triangular") pm.report("profile", "expected uniform or triangular, found '" + *profile + "'");
   }
+  if (const auto days = pm.count("meso_days", false, {1, io::kDays.max, "days"})) {
+    s.meso_days = *days;
+    if (s.model != sumo::TrafficModel::micro || s.time_scale != sumo::TimeScale::day_to_day)
+      pm.report("meso_days", "meso days settle a micro study day by day: expected model: micro and time_scale: day_to_day");
+  }
   s.step_length_s = positive_seconds(pm, "step_length_s", s.step_length_s);
   s.peak_start_s = pm.number("peak_start_s", false).value_or(s.peak_start_s);
   pm.check("peak_start_s", s.peak_start_s >= 0.0, "a time >= 0 (seconds)", s.peak_start_s);
@@ -91,8 +96,9 @@ std::optional<sumo::SumoSettings> parse_sumo(MapReader& pm, const std::filesyste
   }
   s.persons = pm.boolean("persons", false).value_or(s.persons);
   // Meso starts no persons: SUMO 1.15's meso reports no parking cars to start a person from.
-  if (s.persons && s.model == sumo::TrafficModel::meso)
-    pm.report("persons", "persons need model: micro (SUMO 1.15's meso reports no parked cars to walk on from)");
+  if (s.persons && (s.model == sumo::TrafficModel::meso || s.meso_days > 0))
+    pm.report("persons", fmt::format("persons need model: micro{} (SUMO 1.15's meso reports no parked cars to walk on from)",
+                                     s.meso_days > 0 ? " on every day, no meso_days" : ""));
   // bus_lines: {LINE: {period_s, capacity}}: the service a planner pairs with its incentives.
   if (YAML::Node lines = pm.child("bus_lines", false); lines.IsDefined()) {
     MapReader lm(d, lines, pm.key_path("bus_lines"));
@@ -138,8 +144,9 @@ std::optional<sumo::SumoSettings> parse_sumo(MapReader& pm, const std::filesyste
     }
     cm.finish();
     // Meso measures no charging: it reports no parked cars.
-    if (s.model == sumo::TrafficModel::meso)
-      pm.report("chargers", "chargers need model: micro (SUMO 1.15's meso reports no parked cars to charge)");
+    if (s.model == sumo::TrafficModel::meso || s.meso_days > 0)
+      pm.report("chargers", fmt::format("chargers need model: micro{} (SUMO 1.15's meso reports no parked cars to charge)",
+                                        s.meso_days > 0 ? " on every day, no meso_days" : ""));
   }
   if (pm.has("fixed_incentive")) {
     pm.child("fixed_incentive", false);

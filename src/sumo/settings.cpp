@@ -179,6 +179,10 @@ void read_rerouters(NetworkLayout& layout, const std::map<std::string, std::stri
 }  // namespace
 
 
+TrafficModel model_on_day(const SumoSettings& settings, std::size_t day) {
+  return day < settings.meso_days ? TrafficModel::meso : settings.model;
+}
+
 double period_starting_at(const SumoSettings& s, double time_s) {
   return std::ceil((time_s - s.peak_start_s) / s.control_period_s - 1e-9);
 }

@@ -66,6 +66,9 @@ struct SumoSettings {
   NetworkLayout network;
   TimeScale time_scale = TimeScale::day_to_day;
   TrafficModel model = TrafficModel::micro;
+  // Day to day in micro: the first days run in meso (to let the controllers settle at meso's cost), the
+  // rest in micro (to measure); every state a day leaves carries across the switch (model_on_day).
+  std::size_t meso_days = 0;
   double step_length_s = 1.0;
   double peak_start_s = 0.0;
   double peak_duration_s = 3600.0;
@@ -106,6 +109,9 @@ struct CapacitiesFrom {
 // wait at home (metric.depart_delay_min) and the morning would stretch.
 inline constexpr double kInsertionsPerLaneHour = 1400.0;  // measured: 1-lane 50 km/h edge, departSpeed max
 std::optional<std::string> insertion_warning(const SumoSettings& settings, std::size_t drivers);
+
+// The model day `day` runs in: meso for the first meso_days, `model` after.
+TrafficModel model_on_day(const SumoSettings& settings, std::size_t day);
 
 // Control steps in one within-day run: the day's length over the control period.
 // Within a day: the first control period that starts at or after time_s (periods start at the peak's

@@ -187,7 +187,7 @@ void SumoPlant::publish_outputs() {
 
 std::vector<std::string> SumoPlant::day_options(std::size_t day, std::uint64_t sumo_seed) const {
   const NetworkLayout& n = settings_.network;
-  const bool meso = settings_.model == TrafficModel::meso;
+  const bool meso = model_on_day(settings_, day) == TrafficModel::meso;
   std::vector<std::filesystem::path> additional = additional_files_;
   if (meso)  // SUMO 1.15's meso refuses parking rerouters ("parkingZoneReroute not implemented for meso")
     std::erase_if(additional, [&n](const auto& f) { return std::count(n.rerouter_files.begin(), n.rerouter_files.end(), f) > 0; });
@@ -269,12 +269,14 @@ void SumoPlant::begin_day(std::size_t day, random::Rng& rng) {
   charging_.begin_day();
   if (area_edge_.empty())
     for (const auto& [area, location] : area_location_) area_edge_[area] = traffic_->parking_area_edge(area);
-  if (settings_.model == TrafficModel::meso) {
+  if (model_on_day(settings_, day) == TrafficModel::meso) {
     if (!search_)
       search_.emplace(settings_.network.search_alternatives, [this](const std::string& from, const std::string& to) {
         return traffic_->distance_m(area_edge_.at(from), area_edge_.at(to));
       });
     search_->reset(capacities_);
+  } else {
+    search_.reset();  // a micro day after meso ones: SUMO's rerouters search again
   }
   route_ids_.clear();  // routes live in one simulation; their edges are kept for the run
   observed_steps_ = 0;  // each day samples emissions from its own first step, whatever ran before

@@ -870,3 +870,9 @@ if(ERGOPARK_MPI)
 endif()
 include(${CMAKE_CURRENT_SOURCE_DIR}/reliability.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/values.cmake)
+# plant.meso_days: a study must have micro days to measure (issue 28).
+string(REPLACE "network: ../networks/small" "network: ${small_net}\n  meso_days: 3" hybrid_yaml "${small_yaml}")
+file(WRITE "${ERGOPARK_CLI_OUT}/hybrid.yaml" "${hybrid_yaml}")
+ergopark_cli_test(ensemble_no_micro_day "-DARGS=ensemble|${ERGOPARK_CLI_OUT}/hybrid.yaml|--days|3|--out|${ERGOPARK_CLI_OUT}/no_micro"
+                  -DEXPECT_EXIT=2 -DSTDERR_LINES=1 "-DEXPECT_ABSENT=${ERGOPARK_CLI_OUT}/no_micro"
+                  "-DSTDERR_REGEX=--days: expected more days than the scenario's 3 meso_days")

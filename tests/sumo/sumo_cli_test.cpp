@@ -120,6 +120,58 @@ TEST(SumoCompare, IncentivesMoveCommutersOutOfTheCbdInMeso) {
   expect_incentives_move_commuters_out_of_the_cbd(meso_small(dir), dir / "compare");
 }
 
+std::string text_of_file(const fs::path& file) {
+  std::ifstream in(file);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// The rows of stats.csv for steps first..last (the header dropped).
+std::string stats_rows(const fs::path& file, std::size_t first, std::size_t last) {
+  std::ifstream in(file);
+  std::string line, rows;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    const std::size_t step = std::stoul(line.substr(0, line.find(',')));
+    if (step >= first && step <= last) rows += line + "\n";
+  }
+  return rows;
+}
+
+// plant.meso_days (issue 28): the first days run in meso and are exactly an all-meso study's first days
+// (same seeds: every state and random stream is the plant's, whatever model comes next); from the switch
+// on SUMO runs micro (no --mesosim, its parking rerouters back), on the state the meso days left; and
+// summary.json and compare's table say which days ran in which model, compare's window starting at the
+// first micro day.
+TEST(SumoHybrid, MesoDaysSettleThenMicroDaysMeasure) {
+  const fs::path dir = fresh_directory("hybrid");
+  const fs::path hybrid = small_with(dir, "small-hybrid.yaml", "  meso_days: 2\n");
+  const fs::path meso = meso_small(dir);
+  for (const auto& [scenario, out] : {std::pair{hybrid, dir / "hybrid"}, std::pair{meso, dir / "meso"}})
+    ASSERT_EQ(cli({"ensemble", scenario.string(), "--out", out.string(), "--runs", "2", "--days", "4", "--seed", "3",
+                   "--sumo-outputs", "-q"}),
+              0);
+  EXPECT_EQ(stats_rows(dir / "hybrid/stats.csv", 0, 1), stats_rows(dir / "meso/stats.csv", 0, 1));
+  EXPECT_FALSE(stats_rows(dir / "hybrid/stats.csv", 0, 1).empty());
+  EXPECT_NE(stats_rows(dir / "hybrid/stats.csv", 2, 3), stats_rows(dir / "meso/stats.csv", 2, 3));
+  for (int day = 0; day < 4; ++day) {
+    const std::string options = text_of_file(dir / "hybrid/sumo/run0" / ("day" + std::to_string(day)) / "sumo_options.txt");
+    EXPECT_EQ(options.find("--mesosim") != std::string::npos, day < 2) << "day " << day;
+    EXPECT_EQ(options.find("rerouters.add.xml") != std::string::npos, day >= 2) << "day " << day;
+  }
+  EXPECT_NE(text_of_file(dir / "hybrid/summary.json").find(R"("day_models": [)"), std::string::npos);
+
+  const fs::path compared = dir / "compare";
+  ASSERT_EQ(cli({"compare", hybrid.string(), "--out", compared.string(), "--policies", "controlled", "--runs", "1",
+                 "--days", "3", "--seed", "3", "-q"}),
+            0);
+  const std::string md = text_of_file(compared / "comparison.md");
+  EXPECT_NE(md.find("Steps 2..2 of 1 runs"), std::string::npos) << md.substr(0, 400);
+  EXPECT_NE(md.find("days 0..1 ran in meso (to settle), days 2..2 in micro"), std::string::npos) << md.substr(0, 400);
+  // A study with no micro day measures nothing in micro: refused (main's exit 2) before anything runs.
+  EXPECT_THROW(cli({"ensemble", hybrid.string(), "--out", (dir / "none").string(), "--days", "2", "-q"}), std::exception);
+  EXPECT_FALSE(fs::exists(dir / "none"));
+}
+
 // Finite chargers (plant.chargers) put the chargers' share in use and the queue beside the energy in
 // comparison.md's trade-off, and among the signals; 2 charge points per suburb for small's 60 electric
 // cars, over both days (day 0's random initial choices send electric cars to both suburbs under every

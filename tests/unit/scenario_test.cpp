@@ -421,6 +421,17 @@ TEST(ScenarioForms, SumoPersonsAndBusLines) {
   expect_one_problem(small_sumo("  bus_lines: {L12: {headway: 300}}\n"), "plant.bus_lines.L12.headway", small_plant_line(), "unknown");
 }
 
+// plant.meso_days: a micro day-to-day study's first days in meso; nothing else takes it.
+TEST(ScenarioForms, SumoMesoDays) {
+  EXPECT_EQ(parse_scenario(small_sumo(""), "test.yaml").sumo->meso_days, 0U);
+  EXPECT_EQ(parse_scenario(small_sumo("  meso_days: 5\n"), "test.yaml").sumo->meso_days, 5U);
+  expect_one_problem(small_sumo("  meso_days: 0\n"), "plant.meso_days", small_plant_line(), "expected 1 to 100000 days, found 0");
+  expect_one_problem(small_sumo("  model: meso\n  meso_days: 5\n"), "plant.meso_days", small_plant_line() + 1,
+                     "expected model: micro and time_scale: day_to_day");
+  expect_one_problem(small_sumo("  meso_days: 5\n  persons: true\n"), "plant.persons", small_plant_line() + 1,
+                     "persons need model: micro on every day, no meso_days");
+}
+
 // Finite chargers per location with charging stations (layout.json charging_stations); none: unlimited.
 TEST(ScenarioForms, SumoChargers) {
   EXPECT_TRUE(parse_scenario(small_sumo(""), "test.yaml").sumo->chargers.empty());
