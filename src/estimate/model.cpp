@@ -199,7 +199,7 @@ int ModelSpec::find(const std::string& name) const {
 }
 
 ModelSpec parse_model(const std::string& text, const std::string& file) {
-  const YAML::Node root = scenario::load_document(text, file);
+  YAML::Node root = scenario::load_document(text, file);  // mutable: see parse_scenario
   Diagnostics d(file);
   ModelSpec m;
   m.file = file;

@@ -127,7 +127,9 @@ std::vector<std::string> Scenario::plant_metrics() const {
 }
 
 Scenario parse_scenario(const std::string& text, const std::string& file, KeysRead* keys_read) {
-  const YAML::Node root = load_document(text, file);
+  // Not const: a const Node's operator[] answers a missing key with an invalid node, which throws on
+  // IsSequence() or Mark(); a mutable one answers with an undefined node.
+  YAML::Node root = load_document(text, file);
   Diagnostics d(file, keys_read);
   Scenario s;
   s.source = text;

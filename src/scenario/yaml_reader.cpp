@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
+#include <string_view>
 #include <fmt/format.h>
 
 namespace ergopark::scenario {
@@ -22,6 +24,38 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
     }
   }
   return row[b.size()];
+}
+
+// Where a second document starts (0-based line), if the text has one: a `---` at column 0 after the
+// first document's content, or content after a `...` end marker. Scanned, not parsed: yaml-cpp 0.7's
+// LoadAll, which would tell, loops without end on some malformed input (found by the fuzzer: a 373-byte
+// scenario ran for minutes and gigabytes), while Load, which reads the first document only, does not.
+std::optional<int> second_document_line(const std::string& text) {
+  bool content = false, ended = false;
+  int line = 0;
+  for (std::size_t start = 0; start < text.size(); ++line) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    std::string_view l(text.data() + start, end - start);
+    start = end + 1;
+    if (!l.empty() && l.back() == '\r') l.remove_suffix(1);
+    const auto marker = [&l](std::string_view m) {
+      return l.substr(0, 3) == m && (l.size() == 3 || l[3] == ' ' || l[3] == '\t');
+    };
+    const std::size_t first = l.find_first_not_of(" \t");
+    const bool blank = first == std::string_view::npos || l[first] == '#';
+    if (marker("---")) {
+      if (content || ended) return line;
+      const std::size_t rest = l.find_first_not_of(" \t", 3);
+      content = rest != std::string_view::npos && l[rest] != '#';  // `--- {a: 1}` starts with content
+    } else if (marker("...")) {
+      ended = true;
+    } else if (!blank && !(l.front() == '%' && !content)) {  // directives precede a document
+      if (ended) return line;
+      content = true;
+    }
+  }
+  return std::nullopt;
 }
 
 }  // namespace
@@ -56,16 +90,19 @@ std::optional<double> as_number(const YAML::Node& node) {
 
 YAML::Node load_document(const std::string& text, const std::string& file) {
   Diagnostics d(file);
-  std::vector<YAML::Node> documents;
+  YAML::Node root;
   try {
-    documents = YAML::LoadAll(text);
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     d.report(e.mark, "", "not valid YAML: " + e.msg);
   }
-  if (documents.size() > 1)
-    d.report(documents[1].Mark(), "", "file holds more than one YAML document (a second '---'?): expected one");
+  if (const auto line = second_document_line(text); line && d.empty()) {
+    YAML::Mark mark;
+    mark.line = *line;
+    d.report(mark, "", "file holds more than one YAML document (a second '---'?): expected one");
+  }
   d.throw_if_any();
-  return documents.empty() ? YAML::Node() : documents.front();
+  return root;
 }
 
 MapReader::MapReader(Diagnostics& diagnostics, const YAML::Node& node, std::string path)

@@ -94,3 +94,10 @@ string(REPLACE "suburb1" "../x" climbing "${paper_yaml}")
 file(WRITE "${ERGOPARK_CLI_OUT}/climbing_name.yaml" "${climbing}")
 ergopark_cli_test(check_name_climbs "-DARGS=check|${ERGOPARK_CLI_OUT}/climbing_name.yaml" -DEXPECT_EXIT=2 -DSTDERR_LINES=1
                   "-DSTDERR_REGEX=suburbs\\[0\\]\\.name: expected a name of letters, digits, '_' or '-' starting with a letter, found '../x'")
+# Found by the fuzzer: a SUMO scenario without classes read `classes` through a const node (an invalid
+# node, "invalid node; first invalid key", exit 1); it is one more missing key.
+file(WRITE "${ERGOPARK_CLI_OUT}/sumo_no_classes.yaml"
+     "name: partial\nplant: {type: sumo, network: ${small_net}}\ncity: city\nsuburbs:\n"
+     "  - {name: suburb1, reference: 25, controller: {type: lag, alpha: 0, beta: 0.9, kappa: 0.1}, filter: {type: delay, steps: 1}}\n")
+ergopark_cli_test(check_sumo_no_classes "-DARGS=check|${ERGOPARK_CLI_OUT}/sumo_no_classes.yaml" -DEXPECT_EXIT=2
+                  "-DSTDERR_REGEX=sumo_no_classes.yaml:1:1: classes: missing \\(required\\)")

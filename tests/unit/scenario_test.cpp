@@ -1,6 +1,7 @@
 // Scenario files: the paper's numbers, and precise error reports (scenario/scenario.hpp, input_error.hpp).
 #include "scenario/input_error.hpp"
 #include "scenario/scenario.hpp"
+#include "scenario/yaml_reader.hpp"
 #include "support/test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -195,6 +196,39 @@ TEST(ScenarioErrors, MissingKey) {
   // Reported at the mapping that lacks it: the class starting on line 9.
   expect_one_problem(edited("    count: 40\n", ""), "classes[0].count", 9, "missing (required)");
   expect_one_problem(edited(", kappa: 0.15}", "}"), "suburbs[0].controller.kappa", 6, "missing (required)");
+}
+
+// One YAML document per file, told without yaml-cpp's LoadAll (which loops on some malformed input).
+TEST(ScenarioErrors, OneYamlDocumentPerFile) {
+  using ergopark::scenario::load_document;
+  const auto second_document_at = [](const std::string& text) -> int {
+    try {
+      load_document(text, "test.yaml");
+      return 0;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.problems().size(), 1U);
+      EXPECT_NE(e.problems().front().message.find("more than one YAML document"), std::string::npos) << e.what();
+      return e.problems().front().line;
+    }
+  };
+  EXPECT_EQ(second_document_at("a: 1\n---\nb: 2\n"), 2);
+  EXPECT_EQ(second_document_at("a: 1\n...\nb: 2\n"), 3);
+  EXPECT_EQ(second_document_at("--- {a: 1}\n--- {b: 2}\n"), 2);
+  EXPECT_EQ(second_document_at("# comment\n---\na: 1\n"), 0);
+  EXPECT_EQ(second_document_at("%YAML 1.2\n---\na: 1\n...\n# done\n"), 0);
+  EXPECT_EQ(second_document_at("a: |\n  ---\n  text\nb: 2\n"), 0);
+  // The fuzzer's input on which LoadAll ran for minutes, taking gigabytes: now refused at once.
+  const std::string fuzzed =
+      "# One mistake: no charge points at a suburb \xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""\xff""  network: ../../../networks/small\n"
+      "  ,hargers: {subur[b2: 4, suburb2: 0}\n"
+      "  vehicle_types: {electric: commuter_electric}\n"
+      "city: city\n"
+      "suburbs:\n"
+      "  - name: suburb0\n"
+      "    reference: 25\n"
+      "    contr   utility: {suburb1: -62.28, cuburb2: -66, city: -53.12}\n"
+      "\n";
+  EXPECT_THROW(ergopark::scenario::parse_scenario(fuzzed, "fuzzed.yaml"), InputError);
 }
 
 TEST(ScenarioErrors, WrongType) {
