@@ -41,6 +41,22 @@ const std::map<std::string, Takes>& allowed() {
       {"--parking.maneuver", Takes::nothing},
       {"--no-warnings", Takes::nothing},
       {"--no-internal-links", Takes::nothing},
+      // Mesoscopic queue model (used on meso days, ignored on micro ones)
+      {"--meso-edgelength", Takes::number},
+      {"--meso-tauff", Takes::number},
+      {"--meso-taufj", Takes::number},
+      {"--meso-taujf", Takes::number},
+      {"--meso-taujj", Takes::number},
+      {"--meso-jam-threshold", Takes::number},
+      {"--meso-multi-queue", Takes::nothing},
+      {"--meso-lane-queue", Takes::nothing},
+      {"--meso-junction-control", Takes::nothing},
+      {"--meso-junction-control.limited", Takes::nothing},
+      {"--meso-tls-penalty", Takes::number},
+      {"--meso-tls-flow-penalty", Takes::number},
+      {"--meso-minor-penalty", Takes::number},
+      {"--meso-overtaking", Takes::nothing},
+      {"--meso-recheck", Takes::number},
   };
   return options;
 }

@@ -21,17 +21,35 @@ ParkingSearch::ParkingSearch(const std::map<std::string, std::vector<std::string
 
 void ParkingSearch::reset(std::map<std::string, int> capacities) {
   capacities_ = std::move(capacities);
+  held_.clear();
   parked_.clear();
-  for (const auto& [area, spaces] : capacities_) parked_[area] = 0;
+  free_s_.clear();
+  for (const auto& [area, spaces] : capacities_) {
+    held_[area] = 0;
+    parked_[area] = 0;
+    free_s_[area] = 0.0;
+  }
 }
 
-bool ParkingSearch::has_room(const std::string& area) const { return parked_.at(area) < capacities_.at(area); }
+bool ParkingSearch::has_room(const std::string& area) const { return held_.at(area) < capacities_.at(area); }
 
-bool ParkingSearch::park(const std::string& area) {
+bool ParkingSearch::claim(const std::string& area) {
   if (!has_room(area)) return false;
-  ++parked_.at(area);
+  ++held_.at(area);
   return true;
 }
+
+void ParkingSearch::release(const std::string& area) { --held_.at(area); }
+
+std::optional<double> ParkingSearch::queue(const std::string& area, double now, double deadline_s) {
+  double& free = free_s_.at(area);
+  const double in_s = std::max(now, free);
+  if (in_s > deadline_s) return std::nullopt;
+  free = in_s + kEntranceHeadwayS;
+  return in_s;
+}
+
+void ParkingSearch::enter(const std::string& area) { ++parked_.at(area); }
 
 std::optional<std::string> ParkingSearch::next_area(const std::string& full_area) const {
   const auto it = nearest_first_.find(full_area);

@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <unordered_map>
 
@@ -192,7 +193,16 @@ std::vector<std::string> SumoPlant::day_options(std::size_t day, std::uint64_t s
   if (meso)  // SUMO 1.15's meso refuses parking rerouters ("parkingZoneReroute not implemented for meso")
     std::erase_if(additional, [&n](const auto& f) { return std::count(n.rerouter_files.begin(), n.rerouter_files.end(), f) > 0; });
   std::vector<std::string> options{"-n", n.net_file.string(), "-a", join(additional)};
-  if (meso) options.insert(options.end(), {"--mesosim", "true"});
+  if (meso) {
+    options.insert(options.end(), {"--mesosim", "true"});
+    // Junctions that hold traffic as micro's do (right of way, signals): without them meso's cars crossed
+    // city faster and overflowed to farther areas in time (docs/sumo-plants.md, "Meso that parts less").
+    // SUMO refuses an option given twice, so a scenario's own choice stands.
+    const bool chosen = std::any_of(settings_.sumo_options.begin(), settings_.sumo_options.end(), [](const std::string& o) {
+      return o.substr(0, o.find('=')) == "--meso-junction-control";
+    });
+    if (!chosen) options.insert(options.end(), {"--meso-junction-control", "true"});
+  }
   if (!n.route_files.empty()) options.insert(options.end(), {"-r", join(n.route_files)});  // a network may have none
   options.insert(options.end(), {"--seed", std::to_string(sumo_seed), "--step-length", fmt::format("{}", settings_.step_length_s),
                                  "--no-step-log", "true", "--duration-log.disable", "true"});
@@ -367,11 +377,20 @@ void SumoPlant::observe(double dt, StepTotals& totals) {
   // emission rates every kEmissionSampleSteps steps (SUMO computes emissions on demand; sampled, they
   // cost a fifth and integrate the same over a trip).
   const bool sample_emissions = ++observed_steps_ % kEmissionSampleSteps == 0;
+  double cruising = 0.0;  // meso: City searchers with every area full, off the road in SUMO
   for (std::size_t i : en_route_) {
     Commuter& c = commuters_[i];
     if (!c.en_route) continue;
     totals.vehicle_s += dt;
-    if (!c.off_road && (c.reached_target_s < 0.0 || search_) && now >= c.watch_from_s) {
+    if (c.enter_s >= 0.0) {  // meso: queued at its area's entrance
+      if (now >= c.enter_s) {
+        search_->enter(c.target_area);
+        count_parked(c, c.target_area, now, totals);
+        continue;
+      }
+    } else if (c.off_road && search_ && area_location_.at(c.target_area) + 1 == locations_.size()) {
+      ++cruising;
+    } else if (!c.off_road && (c.reached_target_s < 0.0 || search_) && now >= c.watch_from_s) {
       const std::string road = traffic_->road(c.vehicle);
       if (road.empty()) continue;  // waiting for insertion
       if (!c.inserted) {
@@ -381,7 +400,7 @@ void SumoPlant::observe(double dt, StepTotals& totals) {
       }
       c.inserted = true;
       if (search_) {
-        search_step(c, road, now, totals);
+        search_step(c, road, now);
         if (!c.en_route) continue;
         c.watch_from_s = earliest_at_approach(c, road, now);
       } else if (road == area_edge_.at(c.chosen_area)) {
@@ -399,11 +418,18 @@ void SumoPlant::observe(double dt, StepTotals& totals) {
   }
   std::erase_if(en_route_, [this](std::size_t i) { return !commuters_[i].en_route; });
   totals.teleports += static_cast<std::size_t>(traffic_->teleports_started());
+  const double cbd_m_before = totals.cbd_vehicle_m, cbd_s_before = totals.cbd_vehicle_s;
   for (const std::string& e : settings_.network.cbd_edges) {
     const EdgeLoad load = traffic_->edge_load(e);
     totals.cbd_vehicle_m += load.vehicles * load.mean_speed_m_s * dt;
     totals.cbd_vehicle_s += load.vehicles * dt;
     totals.cbd_halting_s += load.halting * dt;
+  }
+  // A micro searcher with nowhere to park drives the CBD's loops: a meso one, stopped at its full area,
+  // is counted as driving them at the speed the CBD's traffic moves at now.
+  if (const double moving_s = totals.cbd_vehicle_s - cbd_s_before; cruising > 0.0 && moving_s > 0.0) {
+    totals.cbd_vehicle_m += cruising * dt * (totals.cbd_vehicle_m - cbd_m_before) / moving_s;
+    totals.cbd_vehicle_s += cruising * dt;
   }
   onward_.observe(now, dt, left, totals);
   charging_.observe(dt, left, totals);
@@ -433,6 +459,7 @@ void SumoPlant::give_up(Commuter& c, double now, StepTotals& totals) {
     totals.time_loss_s += traffic_->time_loss_s(c.vehicle);
     traffic_->remove(c.vehicle);
   }
+  if (search_ && c.claimed) search_->release(c.target_area);  // it gave up in the entrance queue
   c.en_route = false;
   c.gave_up_s = now;
 }
@@ -455,36 +482,49 @@ void SumoPlant::count_parked(Commuter& c, const std::string& area, double now, S
 
 // A car claims its space as it enters the edge before its area's: meso stops a car as soon as it reaches
 // its stop's segment, and a reached stop can no longer be replaced (SUMO's rerouter decides on the area's
-// edge itself). Finding the area full there, the car searches from then on and is sent to the next area.
-// With none free it drives on to its full area and stops there uncounted (as a micro searcher with nowhere
-// to go holds the road), searching in ergopark's books until it gives up or the day ends; SUMO 1.15's meso
-// cannot remove a stopped car (an assertion in MESegment::Queue::remove). It parks on its area's edge.
-void SumoPlant::search_step(Commuter& c, const std::string& road, double now, StepTotals& totals) {
+// edge itself). On the area's edge it queues at the entrance (ParkingSearch::queue) and is parked when
+// its turn comes. Finding the area full at the edge before, it searches from then on and drives on to
+// the next area at once: holding it behind the entrance queue first, as the lane would, sent no searcher
+// of city's day 0 on in time where micro sent 39 (docs/sumo-plants.md, "Meso that parts less"). With
+// no area free it stops at its full area uncounted (as a micro searcher with nowhere to go holds the road,
+// or cruises the CBD), searching in ergopark's books until it gives up or the day ends; SUMO 1.15's meso
+// cannot remove a stopped car (an assertion in MESegment::Queue::remove).
+void SumoPlant::search_step(Commuter& c, const std::string& road, double now) {
   const bool at_area = road == area_edge_.at(c.target_area);
-  if (c.claimed || (at_area && search_->park(c.target_area))) {  // at_area unclaimed: a route of one edge
-    c.claimed = true;
-    if (at_area) count_parked(c, c.target_area, now, totals);
-    return;
-  }
-  if (at_area) {  // inserted on its full area's edge, already stopping there: it can neither go on nor leave
+  if (at_area && !c.claimed && !search_->claim(c.target_area)) {
+    // inserted on its full area's edge, already stopping there: it can neither go on nor leave
     if (c.reached_target_s < 0.0) c.reached_target_s = now;
     c.off_road = true;
     return;
   }
-  if (road != c.approach_edge) return;
-  if (search_->park(c.target_area)) {
+  if (at_area) {  // a route of one edge claims here
+    c.claimed = true;
+    if (c.reached_target_s < 0.0) c.reached_target_s = now;
+    const double deadline_s = settings_.search_limit_s ? c.reached_target_s + *settings_.search_limit_s
+                                                       : std::numeric_limits<double>::infinity();
+    c.enter_s = search_->queue(c.target_area, now, deadline_s).value_or(std::numeric_limits<double>::infinity());
+    return;
+  }
+  if (c.claimed || road != c.approach_edge) return;
+  if (search_->claim(c.target_area)) {
     c.claimed = true;
     return;
   }
   if (c.reached_target_s < 0.0) c.reached_target_s = now;
+  drive_on(c);
+}
+
+// On to the next area as a fresh vehicle from the edge after its full area's approach edge, if one has
+// room. The car it was is left to stop, uncounted, at the full area: in SUMO 1.15's meso, changing a
+// driving car's stop or route (replaceStop) and removing a car both trip assertions in MESegment
+// (docs/sumo-plants.md, "Mesoscopic SUMO").
+void SumoPlant::drive_on(Commuter& c) {
   const auto next = search_->next_area(c.target_area);
-  if (!next) {
+  if (!next) {  // every area full: searching off the road
     c.off_road = true;
     return;
   }
-  // On to the next area as a fresh vehicle from the edge after this one. The car it was is left to stop,
-  // uncounted, at the full area: in SUMO 1.15's meso, changing a driving car's stop or route
-  // (replaceStop) and removing a car both trip assertions in MESegment (docs/sumo-plants.md, "Mesoscopic SUMO").
+  const std::string& road = c.approach_edge;
   std::vector<std::string> edges = traffic_->route(road, area_edge_.at(*next));
   if (edges.size() > 1) edges.erase(edges.begin());
   c.vehicle = fmt::format("commuter{}_{}", c.driver, *next);
@@ -495,7 +535,8 @@ void SumoPlant::search_step(Commuter& c, const std::string& road, double now, St
                                 settings_.parking_duration_s);
   vehicle_index_[c.vehicle] = static_cast<std::size_t>(&c - commuters_.data());
   c.target_area = *next;
-  c.approach_edge = approach_edge(*c.driving, road, area_edge_.at(*next));
+  c.approach_edge = approach_edge(*c.driving, c.driving->front(), area_edge_.at(*next));
+  c.watch_from_s = 0.0;
 }
 
 // Asked before each poll of a meso commuter's road (one libsumo call per commuter and step, a third of a

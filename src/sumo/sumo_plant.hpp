@@ -66,8 +66,9 @@ class SumoPlant final : public loop::Plant {
     const std::vector<std::string>* driving = nullptr;  // meso: the route of its vehicle now
     double watch_from_s = 0.0;  // meso: it cannot reach approach_edge sooner, so its road is not asked before
     // meso: found every area full; no longer watched in SUMO (it stops at its full area, uncounted),
-    // searching on in ergopark's books until it gives up or the day ends
+    // searching on in ergopark's books until it gives up or the day ends (cruising, if in the City)
     bool off_road = false;
+    double enter_s = -1.0;       // meso: queued at its area's entrance, in then (infinity: gives up first)
     std::string vehicle;       // SUMO ID, set at departure
     std::string route;         // SUMO route ID, set at departure
     double reached_target_s = -1.0;  // when it first reached its chosen area's edge
@@ -89,7 +90,9 @@ class SumoPlant final : public loop::Plant {
   void count_trip(const Commuter& c, double now, StepTotals& totals);
   void count_failed(const Commuter& c, double now, StepTotals& totals);  // it will not park today  // a trip ends: parked, given up, off the net or the day over
   // Meso: ergopark's parking search for a commuter now on `road` (see the definition).
-  void search_step(Commuter& c, const std::string& road, double now, StepTotals& totals);
+  void search_step(Commuter& c, const std::string& road, double now);
+  // Meso: a commuter who found its area full drives on, to the nearest area with room if any.
+  void drive_on(Commuter& c);
   // Meso: the earliest the commuter, on `road` now, could enter its approach edge.
   double earliest_at_approach(const Commuter& c, const std::string& road, double now);
   // day_over: the day ends with this step, so commuters not parked by now failed to park.

@@ -61,11 +61,15 @@ TEST(MesoPlant, AgreesWithMicroOnTheSameDays) {
     EXPECT_EQ(meso[k].choices, micro[k].choices);  // the same commuters chose the same
     EXPECT_EQ(meso[k].occupancy, micro[k].occupancy);  // exact: every location binds or takes all who came
     EXPECT_EQ(meso[k].metrics.at("overflows") > 0, micro[k].metrics.at("overflows") > 0);
-    // Commuter time on the road agrees within 35 % (measured: 31 % and 26 % low: meso has no queues at
-    // the areas' entrances nor car following). CBD vehicle-km, speeds, halting, emissions and time loss are not compared: a micro
-    // searcher with nowhere to go cruises the CBD, a meso one waits at its full area (docs/sumo-plants.md).
+    // Commuter time on the road agrees within 25 % (measured: 22 % low with the CBD full, 0.5 % with
+    // suburb1 full: meso has no car following, and its entrance queues are kept in ergopark's books, not
+    // on the road). CBD vehicle-km within 10 % (measured 0.8 % and 4 %): a meso searcher with nowhere to
+    // park is counted as cruising the CBD as a micro one does (without that, meso's were 72 % low).
+    // Speeds, halting, emissions and time loss are not compared (docs/sumo-plants.md).
     EXPECT_NEAR(meso[k].metrics.at("vehicle_hours"), micro[k].metrics.at("vehicle_hours"),
-                0.35 * micro[k].metrics.at("vehicle_hours"));
+                0.25 * micro[k].metrics.at("vehicle_hours"));
+    EXPECT_NEAR(meso[k].metrics.at("cbd_vehicle_km"), micro[k].metrics.at("cbd_vehicle_km"),
+                0.10 * micro[k].metrics.at("cbd_vehicle_km"));
     // Insertion waits are whole SUMO steps, so the mean is 0 or at least one step over all commuters: the
     // rounding residue of step times once read as a delay of 1e-7 min where nobody waited.
     const double one_step_min = small.sumo->step_length_s / (60.0 * commuters);
