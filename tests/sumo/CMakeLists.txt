@@ -28,3 +28,14 @@ foreach(name sumo_plant_test sumo_cli_test meso_plant_test)
        "if(${name}_long)\n  set_tests_properties(\${${name}_long} PROPERTIES LABELS \"sumo;long\")\nendif()\n")
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${labels_script}")
 endforeach()
+
+# plant.meso_days validated as a user would (docs/sumo-plants.md, "Meso to settle, micro to measure"):
+# `compare` of small all in micro and with its first 6 days in meso, the same seed and 4 runs, window
+# days 6..9 (micro in both); tools/bench_meso.py --hybrid exits 1 unless every window metric of every
+# policy lies in the all-micro 95 % interval (or within 5 % of its mean where that is narrower) and the
+# rankings agree. Deterministic (fixed seed), a few minutes of SUMO: label "long".
+add_test(NAME SumoHybrid.ValidationAgainstAllMicroOnSmall
+         COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/tools/bench_meso.py" --hybrid --scenario small
+                 --days 10 --meso-days 6 --runs 4 --out "${CMAKE_CURRENT_BINARY_DIR}/hybrid_small")
+set_tests_properties(SumoHybrid.ValidationAgainstAllMicroOnSmall PROPERTIES LABELS "sumo;long" TIMEOUT 1500
+                     ENVIRONMENT "SUMO_HOME=/usr/share/sumo;ERGOPARK=$<TARGET_FILE:ergopark>")

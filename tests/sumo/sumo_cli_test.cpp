@@ -156,9 +156,18 @@ TEST(SumoHybrid, MesoDaysSettleThenMicroDaysMeasure) {
   for (int day = 0; day < 4; ++day) {
     const std::string options = text_of_file(dir / "hybrid/sumo/run0" / ("day" + std::to_string(day)) / "sumo_options.txt");
     EXPECT_EQ(options.find("--mesosim") != std::string::npos, day < 2) << "day " << day;
+    // meso's junctions hold traffic as micro's do (docs/sumo-plants.md, "Meso that parts less")
+    EXPECT_EQ(options.find("--meso-junction-control\ntrue") != std::string::npos, day < 2) << "day " << day;
     EXPECT_EQ(options.find("rerouters.add.xml") != std::string::npos, day >= 2) << "day " << day;
   }
   EXPECT_NE(text_of_file(dir / "hybrid/summary.json").find(R"("day_models": [)"), std::string::npos);
+  // A scenario's own choice of junction control stands (SUMO refuses an option given twice).
+  ASSERT_EQ(cli({"ensemble", meso.string(), "--out", (dir / "own").string(), "--runs", "1", "--days", "1",
+                 "--sumo-outputs", "--sumo-option=--meso-junction-control", "--sumo-option=false", "-q"}),
+            0);
+  const std::string own = text_of_file(dir / "own/sumo/run0/day0/sumo_options.txt");
+  EXPECT_NE(own.find("--meso-junction-control\nfalse"), std::string::npos) << own;
+  EXPECT_EQ(own.find("--meso-junction-control\ntrue"), std::string::npos) << own;
 
   const fs::path compared = dir / "compare";
   ASSERT_EQ(cli({"compare", hybrid.string(), "--out", compared.string(), "--policies", "controlled", "--runs", "1",
