@@ -1,5 +1,7 @@
 #include "sumo/settings.hpp"
 
+#include "io/count.hpp"
+
 #include "io/input_file.hpp"
 #include "sumo/loaded_files.hpp"
 #include "sumo/xml_tags.hpp"
@@ -19,7 +21,6 @@
 namespace ergopark::sumo {
 
 // The most spaces one parking area may have (the largest car parks hold a few tens of thousands).
-constexpr std::uint64_t kMaxAreaSpaces = 1'000'000;
 
 namespace {
 
@@ -258,11 +259,11 @@ NetworkLayout load_network_layout(const std::filesystem::path& directory, const 
   // from, no area to park in) or count an area listed twice for neither location correctly.
   std::vector<std::string> problems;
   for (const auto& [area, capacity] : capacities) {
-    if (capacity.is_number_unsigned() && capacity.get<std::uint64_t>() >= 1 && capacity.get<std::uint64_t>() <= kMaxAreaSpaces)
-      layout.capacities[area] = capacity.get<int>();
+    std::uint64_t spaces = 0;
+    if (const std::string problem = io::count_problem(capacity.dump(), io::kAreaSpaces, spaces); problem.empty())
+      layout.capacities[area] = static_cast<int>(spaces);
     else
-      problems.push_back("capacities." + area + ": expected a whole number of spaces from 1 to " +
-                         std::to_string(kMaxAreaSpaces) + ", found " + capacity.dump());
+      problems.push_back("capacities." + area + ": " + problem);
   }
   // A line's ID names stats.csv columns (bus_load_max.LINE): refused rather than quoted there, as the
   // scenario's names are (letters, digits, '_', '-').

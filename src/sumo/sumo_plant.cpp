@@ -242,6 +242,7 @@ std::vector<std::string> SumoPlant::day_options(std::size_t day, std::uint64_t s
 void SumoPlant::start_run(std::uint64_t run, random::Rng& rng) {
   run_ = run;
   route_edges_.clear();  // routing results stay within a run, so runs do not depend on each other
+  routes_model_.reset();
   taste_rng_ = rng;
   population_.emplace(classes_, rng);
   learning_.emplace(classes_);
@@ -289,6 +290,13 @@ void SumoPlant::begin_day(std::size_t day, random::Rng& rng) {
     search_.reset();  // a micro day after meso ones: SUMO's rerouters search again
   }
   route_ids_.clear();  // routes live in one simulation; their edges are kept for the run
+  // ...and for the model: meso's edges cost their junction penalties too, so its router broke the ties
+  // of small's CBD grid otherwise than micro's, and the micro days after meso ones drove other routes
+  // than an all-micro study's (CBD halting 12 % low on small's window).
+  if (const TrafficModel model = model_on_day(settings_, day); routes_model_ != model) {
+    route_edges_.clear();
+    routes_model_ = model;
+  }
   observed_steps_ = 0;  // each day samples emissions from its own first step, whatever ran before
   commuters_.clear();
   vehicle_index_.clear();
@@ -388,8 +396,10 @@ void SumoPlant::observe(double dt, StepTotals& totals) {
         count_parked(c, c.target_area, now, totals);
         continue;
       }
-    } else if (c.off_road && search_ && area_location_.at(c.target_area) + 1 == locations_.size()) {
-      ++cruising;
+    } else if (c.off_road && search_) {
+      // (an area a rerouter lists need not belong to a location)
+      const auto at = area_location_.find(c.target_area);
+      if (at != area_location_.end() && at->second + 1 == locations_.size()) ++cruising;
     } else if (!c.off_road && (c.reached_target_s < 0.0 || search_) && now >= c.watch_from_s) {
       const std::string road = traffic_->road(c.vehicle);
       if (road.empty()) continue;  // waiting for insertion

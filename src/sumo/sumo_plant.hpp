@@ -142,6 +142,7 @@ class SumoPlant final : public loop::Plant {
   std::map<std::string, std::size_t> area_location_;
   std::map<std::pair<std::size_t, std::string>, std::string> route_ids_;  // (home, area) -> route, today
   std::map<std::string, std::vector<std::string>> route_edges_;           // route -> edges, this run
+  std::optional<TrafficModel> routes_model_;                              // the model route_edges_ were found in
   std::unordered_map<std::string, double> free_flow_s_;                   // edge -> Traffic::free_flow_s (the network's)
   std::vector<Commuter> commuters_;  // sorted by departure
   std::size_t next_departure_ = 0;

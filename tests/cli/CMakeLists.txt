@@ -846,12 +846,14 @@ endforeach()
 # Issue 26, class 7: refused at the door, not exit 1 mid-run: --gui with --connect (that SUMO runs already),
 # --connect-timeout-s without --connect, and an allowed --sumo-option whose value is an output option.
 set(door_out "${ERGOPARK_CLI_OUT}/sumo_door")
+# The meso queue options (issue 28) are checked by kind like the others: a path is no number.
 foreach(case IN ITEMS "--gui|--connect|localhost:8813" "--connect-timeout-s|5"
-                      "--sumo-option=--time-to-teleport|--sumo-option=--tripinfo-output=${door_out}/t.xml")
+                      "--sumo-option=--time-to-teleport|--sumo-option=--tripinfo-output=${door_out}/t.xml"
+                      "--sumo-option=--meso-tauff|--sumo-option=--tripinfo-output=${door_out}/t.xml")
   string(MAKE_C_IDENTIFIER "${case}" id)
   ergopark_cli_test(run_door${id} "-DARGS=run|${PROJECT_SOURCE_DIR}/scenarios/small.yaml|--out|${door_out}|--days|1|${case}"
                     -DEXPECT_EXIT=2 -DSTDERR_LINES=1
-                    "-DSTDERR_REGEX=^error: command line: --(gui: cannot be combined with --connect|connect-timeout-s: expected --connect too|sumo-option: SUMO option '--time-to-teleport': expected a number, found '--tripinfo-output=)"
+                    "-DSTDERR_REGEX=^error: command line: --(gui: cannot be combined with --connect|connect-timeout-s: expected --connect too|sumo-option: SUMO option '--(time-to-teleport|meso-tauff)': expected a number, found '--tripinfo-output=)"
                     "-DREMOVE_FIRST=${door_out}" "-DEXPECT_ABSENT=${door_out}")
 endforeach()
 

@@ -92,4 +92,4 @@ string(REPLACE "\"pa_s1\": 250" "\"pa_s1\": 250.7" layout "${layout}")
 string(REPLACE "\"pa_s2\": 250" "\"pa_s2\": 4294967297" layout "${layout}")
 file(WRITE "${fractional}/networks/small/layout.json" "${layout}")
 ergopark_cli_test(layout_capacity_not_whole "-DARGS=check|${fractional}/scenarios/small.yaml" -DEXPECT_EXIT=2 -DSTDERR_LINES=1
-                  "-DSTDERR_REGEX=capacities.pa_s1: expected a whole number of spaces from 1 to 1000000, found 250.7. capacities.pa_s2: expected a whole number of spaces from 1 to 1000000, found 4294967297")
+                  "-DSTDERR_REGEX=capacities.pa_s1: expected a whole number from 1 to 1000000, found '250.7'. capacities.pa_s2: expected 1 to 1000000 spaces, found 4294967297")

@@ -146,13 +146,20 @@ TEST(SumoHybrid, MesoDaysSettleThenMicroDaysMeasure) {
   const fs::path dir = fresh_directory("hybrid");
   const fs::path hybrid = small_with(dir, "small-hybrid.yaml", "  meso_days: 2\n");
   const fs::path meso = meso_small(dir);
-  for (const auto& [scenario, out] : {std::pair{hybrid, dir / "hybrid"}, std::pair{meso, dir / "meso"}})
+  const fs::path micro = test_support::source_path("scenarios/small.yaml");
+  for (const auto& [scenario, out] : {std::pair{hybrid, dir / "hybrid"}, std::pair{meso, dir / "meso"},
+                                      std::pair{micro, dir / "micro"}})
     ASSERT_EQ(cli({"ensemble", scenario.string(), "--out", out.string(), "--runs", "2", "--days", "4", "--seed", "3",
                    "--sumo-outputs", "-q"}),
               0);
   EXPECT_EQ(stats_rows(dir / "hybrid/stats.csv", 0, 1), stats_rows(dir / "meso/stats.csv", 0, 1));
   EXPECT_FALSE(stats_rows(dir / "hybrid/stats.csv", 0, 1).empty());
   EXPECT_NE(stats_rows(dir / "hybrid/stats.csv", 2, 3), stats_rows(dir / "meso/stats.csv", 2, 3));
+  // On small meso parks exactly the numbers micro parks (meso_plant_test), so the meso days leave the
+  // controllers, filters and drivers as micro days would have: the micro days are then an all-micro
+  // study's, to the byte, unless something of meso leaks across the switch (its routes did).
+  EXPECT_EQ(stats_rows(dir / "hybrid/stats.csv", 2, 3), stats_rows(dir / "micro/stats.csv", 2, 3));
+  EXPECT_NE(stats_rows(dir / "hybrid/stats.csv", 0, 1), stats_rows(dir / "micro/stats.csv", 0, 1));
   for (int day = 0; day < 4; ++day) {
     const std::string options = text_of_file(dir / "hybrid/sumo/run0" / ("day" + std::to_string(day)) / "sumo_options.txt");
     EXPECT_EQ(options.find("--mesosim") != std::string::npos, day < 2) << "day " << day;
