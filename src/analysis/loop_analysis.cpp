@@ -10,11 +10,26 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <optional>
 
 namespace ergopark::analysis {
 namespace {
 
 double max_of(const std::vector<double>& v) { return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end()); }
+
+// One value per suburb, or with many suburbs the largest in magnitude and where: 300 suburbs' full lists
+// made check's report 2.6 MB (check --json keeps them all).
+constexpr std::size_t kListedSuburbs = 8;
+// `skip`: a suburb left out of the largest (a row of J's own diagonal entry, given apart).
+std::string per_suburb(const std::vector<double>& values, const std::vector<std::string>& suburbs, int digits,
+                       const char* separator = " / ", std::optional<std::size_t> skip = std::nullopt) {
+  if (values.size() <= kListedSuburbs) return fmt::format("{:.{}g}", fmt::join(values, separator), digits);
+  std::size_t largest = skip == 0 ? 1 : 0;
+  for (std::size_t j = 0; j < values.size(); ++j)
+    if (j != skip && std::abs(values[j]) > std::abs(values[largest])) largest = j;
+  return fmt::format("largest{} {:.{}g} ({} of {} suburbs)", skip ? " other" : "", values[largest], digits,
+                     suburbs.at(largest), values.size());
+}
 
 }  // namespace
 
@@ -50,7 +65,7 @@ std::vector<ModelErrorEffect> model_error_effects(const scenario::Scenario& s, s
 }
 
 std::vector<std::string> format_model_errors(const design::LoopAnalysis& loop, const std::vector<ModelErrorEffect>& effects,
-                                             double utility) {
+                                             double utility, const std::vector<std::string>& suburbs) {
   std::vector<std::string> out;
   out.push_back(loop.stable ? fmt::format("Model error (occupancy minus reference at rest, linearised; a model wrong by {:g} "
                                           "util): the loop leaves at most {:.3g} % of any model error",
@@ -59,9 +74,9 @@ std::vector<std::string> format_model_errors(const design::LoopAnalysis& loop, c
                                           "is unstable, it does not settle",
                                           utility));
   for (const auto& e : effects)
-    out.push_back(fmt::format("  {}: at a constant pi* {:.3g}; {}", e.what, fmt::join(e.open_loop, " / "),
+    out.push_back(fmt::format("  {}: at a constant pi* {}; {}", e.what, per_suburb(e.open_loop, suburbs, 3),
                               e.closed_loop.empty() ? std::string("no steady state")
-                                                    : fmt::format("this loop {:.2g}", fmt::join(e.closed_loop, " / "))));
+                                                    : "this loop " + per_suburb(e.closed_loop, suburbs, 2)));
   return out;
 }
 
@@ -116,7 +131,8 @@ std::string format_report(const scenario::Scenario& s, const LoopReport& r) {
                                                  sub.control.reference, r.point.response.expected(jj))
                                    : "",
                        J(jj, jj), s.currency.empty() ? "unit" : s.currency,
-                       fmt::format("{:.3g}", fmt::join(std::vector<double>(J.row(jj).begin(), J.row(jj).end()), ", ")), gain);
+                       per_suburb(std::vector<double>(J.row(jj).begin(), J.row(jj).end()), s.suburb_names(), 3, ", ", j),
+                       gain);
     out += fmt::format("    binomial floor {:.3g} vehicles; predicted error std {}\n", floor[j],
                        r.loop.stable ? fmt::format("{:.3g} ({:.2f}x the floor), occupancy std {:.3g}", r.loop.error_std[j],
                                                    r.loop.error_std[j] / floor[j], r.loop.occupancy_std[j])
@@ -144,7 +160,8 @@ std::string format_report(const scenario::Scenario& s, const LoopReport& r) {
   if (!r.loop.stable)
     out += "  (Theorem 1's invariant measure is then a herding one; `ergopark tune` designs gains that hold the "
            "references)\n";
-  for (const auto& line : format_model_errors(r.loop, r.model_errors, r.model_error_utility)) out += line + "\n";
+  for (const auto& line : format_model_errors(r.loop, r.model_errors, r.model_error_utility, s.suburb_names()))
+    out += line + "\n";
   out += "Policies (ensemble/run --policy NAME; compare runs them all):\n";
   for (const auto& p : s.policies)
     out += fmt::format("  {}: {}; {}\n", p.name, p.policy->describe(),

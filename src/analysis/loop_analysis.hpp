@@ -50,9 +50,10 @@ LoopReport analyse_loop(const scenario::Scenario& s, double model_error_utility 
 std::vector<ModelErrorEffect> model_error_effects(const scenario::Scenario& s, std::span<const double> incentive,
                                                   const design::LoopAnalysis& loop, double utility);
 
-// The report's lines on them ("Model error ..."), for check and for tune's comment block.
+// The report's lines on them ("Model error ..."), for check and for tune's comment block; with more than
+// 8 suburbs each line gives the largest effect and its suburb (of `suburbs`, in signal order).
 std::vector<std::string> format_model_errors(const design::LoopAnalysis& loop, const std::vector<ModelErrorEffect>& effects,
-                                             double utility);
+                                             double utility, const std::vector<std::string>& suburbs);
 
 // The report as `check` prints it and as `check --json` writes it.
 std::string format_report(const scenario::Scenario& s, const LoopReport& r);

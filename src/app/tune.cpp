@@ -142,7 +142,8 @@ std::string design_comment(const scenario::Scenario& s, const analysis::LoopRepo
                      d.analysis.error_std[j], d.analysis.floor[j], d.analysis.error_std[j] / d.analysis.floor[j]);
   }
   c += fmt::format("# Linearised closed loop: {}.\n", analysis::loop_verdict(d.analysis, {}));
-  for (const auto& line : analysis::format_model_errors(d.analysis, analysis::model_error_effects(s, model.operating_incentive, d.analysis, model_error_utility), model_error_utility))
+  const auto effects = analysis::model_error_effects(s, model.operating_incentive, d.analysis, model_error_utility);
+  for (const auto& line : analysis::format_model_errors(d.analysis, effects, model_error_utility, s.suburb_names()))
     c += fmt::format("# {}\n", line);
   for (const auto& note : d.notes) c += fmt::format("# Note: {}.\n", note);
   return c;

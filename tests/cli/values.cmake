@@ -60,6 +60,11 @@ string(APPEND many_text "classes:\n  - {name: all, count: 1000, incentive_weight
 file(WRITE "${many}" "${many_text}")
 ergopark_cli_test(check_300_suburbs "-DARGS=check|${many}" -DEXPECT_EXIT=0 "-DSTDOUT_REGEX=300 suburbs and the city")
 set_tests_properties(cli.check_300_suburbs PROPERTIES TIMEOUT 300)
+# Beyond 8 suburbs a row of J and a model error's effects are summarised by their largest entry: 300
+# suburbs' lists of 300 made the report 2.6 MB.
+ergopark_cli_test(check_300_suburbs_summarised "-DARGS=check|${many}" -DEXPECT_EXIT=0
+                  "-DSTDOUT_REGEX=row of J: largest other [-0-9.e]+ \\(s[0-9]+ of 300 suburbs\\).*s299 liked 1 less by every class: at a constant pi\\* largest [-0-9.e]+ \\(s[0-9]+ of 300 suburbs\\)")
+set_tests_properties(cli.check_300_suburbs_summarised PROPERTIES TIMEOUT 300)
 # Class 8: tune on degenerate inputs. A reference of 0 is refused (nothing written); two drivers get
 # their design with a note that its linear predictions cannot hold.
 set(tune_zero "${ERGOPARK_CLI_OUT}/tune_degenerate/zero.yaml")
