@@ -164,14 +164,15 @@ def cpu_timed(cmd):
 
 
 def comparison_rows(directory):
-    """(policy, metric) -> (mean, ci_low, ci_high) of a compare directory's comparison.csv, and its ranking."""
+    """(policy, metric) -> (mean, ci_low, ci_high) of a compare directory's comparison.csv, and its
+    comparison.json (the ranking and its metric)."""
     rows = {}
     with open(os.path.join(directory, "comparison.csv")) as f:
         for row in csv.DictReader(f):
             if row["metric"].startswith(("choices.", "error.", "window.")):
                 continue
             rows[(row["policy"], row["metric"])] = tuple(float(row[k]) for k in ("mean", "ci_low", "ci_high"))
-    return rows, json.load(open(os.path.join(directory, "comparison.json")))["ranking"]
+    return rows, json.load(open(os.path.join(directory, "comparison.json")))
 
 
 def agreement(micro, hybrid):
@@ -199,8 +200,9 @@ def hybrid_validation(scenario, days, meso_days, runs, seed, workers, out, reuse
     subprocess.run([ERGOPARK, "gate", os.path.join(out, "micro"), os.path.join(out, "hybrid"), "--json", gate_json],
                    env=ENV, stdout=subprocess.DEVNULL)
     paired = {(m["policy"], m["metric"]): m["difference"] for m in json.load(open(gate_json))["metrics"]}
-    micro, micro_rank = comparison_rows(os.path.join(out, "micro"))
-    hybrid, hybrid_rank = comparison_rows(os.path.join(out, "hybrid"))
+    micro, micro_summary = comparison_rows(os.path.join(out, "micro"))
+    hybrid, hybrid_summary = comparison_rows(os.path.join(out, "hybrid"))
+    micro_rank, hybrid_rank = micro_summary["ranking"], hybrid_summary["ranking"]
     name = os.path.splitext(os.path.basename(scenario))[0]
     lines = [f"# {name}: days 0..{meso_days - 1} in meso, then micro, against all micro",
              "",
@@ -209,12 +211,12 @@ def hybrid_validation(scenario, days, meso_days, runs, seed, workers, out, reuse
              f"{cost['hybrid'][0]:.0f} s ({cost['hybrid'][0] / cost['micro'][0]:.2f}x); wall {cost['micro'][1]:.0f} s "
              f"and {cost['hybrid'][1]:.0f} s.",
              "",
-             f"Ranking (by {json.load(open(os.path.join(out, 'micro', 'comparison.json')))['ranking_metric']}): "
+             f"Ranking (by {micro_summary['ranking_metric']}): "
              f"all-micro {', '.join(micro_rank)}; hybrid {', '.join(hybrid_rank)}"
              f" ({'the same' if micro_rank == hybrid_rank else 'DIFFERENT'}).",
-             "",
-             "| policy | metric | all-micro [95 %] | hybrid | hybrid - all-micro, paired [95 %] | agrees |",
-             "|---|---|---:|---:|---:|---|"]
+             ""]
+    header = ["| policy | metric | all-micro [95 %] | hybrid | hybrid - all-micro, paired [95 %] | agrees |",
+              "|---|---|---:|---:|---:|---|"]
     # Metrics this scenario does not measure (persons, chargers) are 0 in both and left out.
     measured = [k for k, m in micro.items() if any(m) or hybrid[k][0]]
     outside, differs, rows = [], 0, {}
@@ -229,12 +231,12 @@ def hybrid_validation(scenario, days, meso_days, runs, seed, workers, out, reuse
         rows[key] = (f"| {key[0]} | {key[1]} | {m[0]:.4g} [{m[1]:.4g}, {m[2]:.4g}] | {h:.4g} | {diff} | "
                      f"{'yes' if ok else 'NO'} |")
     key_metrics = [k for k in rows if k[1] in KEY_METRICS or k[1].startswith("occupancy.")]
-    lines += [rows[k] for k in key_metrics]
+    lines += header + [rows[k] for k in key_metrics]
     lines += ["", f"{len(measured) - len(outside)} of {len(measured)} window metrics agree (in the all-micro 95 % "
               f"interval, or within 5 % of its mean where that is narrower); {differs} paired differences exclude "
               "zero (*)." + (f" Outside: {', '.join(outside)}." if outside else ""),
-              "", "Every metric:", "", lines[-len(key_metrics) - 2], lines[-len(key_metrics) - 1]]
-    lines += [rows[k] for k in measured]
+              "", "Every metric:", ""]
+    lines += header + [rows[k] for k in measured]
     text = "\n".join(lines) + "\n"
     open(os.path.join(out, "validation.md"), "w").write(text)
     print(text)

@@ -24,7 +24,8 @@ inline constexpr CountRange kThreads{1, 1024, "threads"};
 inline constexpr CountRange kWorkers{1, 1024, "workers"};
 inline constexpr CountRange kPoints{2, 1001, "points"};
 inline constexpr CountRange kSeed{0, UINT64_MAX, "seeds"};
-inline constexpr CountRange kAreaSpaces{1, 1'000'000, "spaces"};  // one parking area's (layout.json)
+// One parking area's spaces (layout.json): the largest car parks hold a few tens of thousands.
+inline constexpr CountRange kAreaSpaces{1, 1'000'000, "spaces"};
 
 // "" when `text` is a whole number within range (stored in value), else what was expected and found.
 std::string count_problem(std::string_view text, CountRange range, std::uint64_t& value);

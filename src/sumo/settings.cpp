@@ -1,7 +1,6 @@
 #include "sumo/settings.hpp"
 
 #include "io/count.hpp"
-
 #include "io/input_file.hpp"
 #include "sumo/loaded_files.hpp"
 #include "sumo/xml_tags.hpp"
@@ -19,8 +18,6 @@
 #include <stdexcept>
 
 namespace ergopark::sumo {
-
-// The most spaces one parking area may have (the largest car parks hold a few tens of thousands).
 
 namespace {
 

@@ -546,7 +546,6 @@ void SumoPlant::drive_on(Commuter& c) {
   vehicle_index_[c.vehicle] = static_cast<std::size_t>(&c - commuters_.data());
   c.target_area = *next;
   c.approach_edge = approach_edge(*c.driving, c.driving->front(), area_edge_.at(*next));
-  c.watch_from_s = 0.0;
 }
 
 // Asked before each poll of a meso commuter's road (one libsumo call per commuter and step, a third of a
